@@ -1,0 +1,78 @@
+cmake_minimum_required(VERSION 3.10)
+project(swarm_coverage)
+
+set(CMAKE_CXX_STANDARD 14)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(catkin REQUIRED)
+find_package(Eigen3 REQUIRED)
+
+# The ROS-free layers, each a library depending only on the layers before it (house style):
+# core -> online, offline -> sim -> field. A layer exists once it has sources.
+set(SWARM_COVERAGE_LAYERS core online offline sim field)
+set(SWARM_COVERAGE_LIBRARIES "")
+foreach(layer ${SWARM_COVERAGE_LAYERS})
+  file(GLOB layer_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${layer}/*.cpp)
+  if(layer_sources)
+    list(APPEND SWARM_COVERAGE_LIBRARIES swarm_coverage_${layer})
+  endif()
+endforeach()
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${SWARM_COVERAGE_LIBRARIES}
+)
+
+set(lower_layers "")
+foreach(layer ${SWARM_COVERAGE_LAYERS})
+  file(GLOB layer_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${layer}/*.cpp)
+  if(layer_sources)
+    add_library(swarm_coverage_${layer} ${layer_sources})
+    target_include_directories(swarm_coverage_${layer} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+    target_include_directories(swarm_coverage_${layer} SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIRS})
+    target_link_libraries(swarm_coverage_${layer} ${lower_layers})
+    list(APPEND lower_layers swarm_coverage_${layer})
+  endif()
+endforeach()
+
+# The `coverage` command line (interfaces.md).
+file(GLOB tool_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tools/*.cpp)
+add_executable(coverage ${tool_sources})
+target_link_libraries(coverage ${SWARM_COVERAGE_LIBRARIES})
+
+install(TARGETS ${SWARM_COVERAGE_LIBRARIES} coverage
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY maps launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  # One gtest executable per source area: test/<area>/*_test.cpp. Tests of a ROS-free layer link that
+  # layer only, so no ROS symbol can creep into the core.
+  foreach(area ${SWARM_COVERAGE_LAYERS} tools)
+    file(GLOB area_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/${area}/*_test.cpp)
+    file(GLOB area_helpers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/${area}/*_checker.cpp
+         ${PROJECT_SOURCE_DIR}/test/common/*.cpp)
+    if(area_tests)
+      catkin_add_gtest(${area}_test ${area_tests} ${area_helpers} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+      target_link_libraries(${area}_test gtest_main)
+      target_include_directories(${area}_test PRIVATE ${PROJECT_SOURCE_DIR}/test)
+      target_compile_definitions(${area}_test PRIVATE
+        SWARM_COVERAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        SWARM_COVERAGE_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/test_tmp")
+      if(area STREQUAL "tools")
+        target_link_libraries(${area}_test ${SWARM_COVERAGE_LIBRARIES})
+        add_dependencies(${area}_test coverage)
+        target_compile_definitions(${area}_test PRIVATE COVERAGE_EXECUTABLE="$<TARGET_FILE:coverage>")
+      else()
+        target_link_libraries(${area}_test swarm_coverage_${area})
+      endif()
+    endif()
+  endforeach()
+endif()

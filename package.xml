@@ -1,0 +1,17 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>swarm_coverage</name>
+  <version>0.1.0</version>
+  <description>
+    Complete and fast coverage of a disaster area by a swarm of MAVs: online real-time search
+    (Node Counting, LRTA*, Edge Counting, PatrolGRAPH*) and offline min-max VRP planning, after
+    F. Wanderlingh, "Swarm of autonomous MAVs in Urban Search and Rescue applications".
+  </description>
+  <maintainer email="swarm-coverage@example.org">swarm_coverage developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>eigen</depend>
+  <test_depend>rosunit</test_depend>
+  <test_depend>gtest</test_depend>
+</package>

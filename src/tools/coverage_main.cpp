@@ -1,0 +1,3 @@
+// Placeholder entry point; replaced by the real CLI.
+#include <iostream>
+int main() { std::cerr << "error: not built yet\n"; return 1; }
