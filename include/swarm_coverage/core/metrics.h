@@ -1,0 +1,42 @@
+/// @file metrics.h
+/// The one metrics module: path-length indexes of thesis ch. 5 and the coverage criterion of eq. 5.1.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "swarm_coverage/core/navigation_graph.h"
+
+namespace swarm_coverage {
+
+/// A robot's walk: the vertex ids it visits, its start first (interfaces.md).
+using Path = std::vector<VertexId>;
+
+/// Length l_i of a path in moves: len(path) - 1 (0 for an empty path).
+int pathLength(const Path& path);
+
+/// The performance indexes of thesis ch. 5 over the robots' paths [moves].
+struct PathMetrics {
+  int max_length = 0;       ///< max_i l_i, the thesis's main objective (eq. 4.1)
+  long total_length = 0;    ///< sum_i l_i
+  double std_length = 0.0;  ///< population standard deviation sqrt(mean((l_i - mean)^2))
+};
+
+/// Computes PathMetrics; all zeros for no paths.
+PathMetrics computePathMetrics(const std::vector<Path>& paths);
+
+/// Visit count per cell id: every occurrence of a vertex in any path counts once (a start counts as a visit).
+/// @throw std::out_of_range for an id outside the graph's grid.
+std::vector<int> countVisits(const NavigationGraph& graph, const std::vector<Path>& paths);
+
+/// Number of free vertices visited fewer than `min_visits` times.
+int countUndercovered(const NavigationGraph& graph, const std::vector<int>& visits, int min_visits);
+
+/// Coverage criterion of thesis eq. 5.1 generalised to C visits: min_v c(v) >= min_visits over all free vertices.
+bool isCoverageComplete(const NavigationGraph& graph, const std::vector<int>& visits, int min_visits);
+
+/// Checks that `path` is a walk on `graph`: non-empty, every id a vertex, consecutive ids adjacent.
+/// Returns an empty string when valid, otherwise a description of the first defect.
+std::string describeWalkDefect(const NavigationGraph& graph, const Path& path);
+
+}  // namespace swarm_coverage

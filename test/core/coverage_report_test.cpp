@@ -1,0 +1,82 @@
+#include "swarm_coverage/core/coverage_report.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "swarm_coverage/core/atomic_file.h"
+#include "swarm_coverage/core/json_writer.h"
+
+namespace swarm_coverage {
+namespace {
+
+TEST(JsonWriter, WritesNestedValuesWithEscapes) {
+  JsonWriter w;
+  w.beginObject();
+  w.key("a\"b");
+  w.beginArray();
+  w.value(1);
+  w.value(2.5);
+  w.value(true);
+  w.value("x\ny");
+  w.null();
+  w.endArray();
+  w.key("r");
+  w.value(0.0012);
+  w.key("whole");
+  w.value(3.0);
+  w.endObject();
+  EXPECT_EQ(w.str(), "{\"a\\\"b\":[1,2.5,true,\"x\\ny\",null],\"r\":0.0012,\"whole\":3.0}");
+}
+
+TEST(JsonWriter, RejectsMisuse) {
+  JsonWriter w;
+  w.beginObject();
+  EXPECT_THROW(w.value(1), std::logic_error);
+  EXPECT_THROW(w.str(), std::logic_error);
+  EXPECT_THROW(w.endArray(), std::logic_error);
+}
+
+TEST(CoverageReport, MetricsAndVerdictComeFromThePaths) {
+  const NavigationGraph graph{GridMap(2, 2)};
+  std::vector<RobotResult> robots(2);
+  robots[0] = {0, 0, {0, 1, 0}};
+  robots[1] = {1, 0, {0, 2, 3, 2, 0}};
+  CoverageReport r = makeCoverageReport(graph, "m.txt", "greedy-fw", robots, 1);
+  r.lower_bound = 2;
+  EXPECT_EQ(r.free_cells, 4);
+  EXPECT_EQ(r.metrics.max_length, 4);
+  EXPECT_EQ(r.metrics.total_length, 6);
+  EXPECT_TRUE(r.complete);
+  EXPECT_FALSE(makeCoverageReport(graph, "m.txt", "x", {robots[0]}, 1).complete);
+  const std::string json = toJson(r);
+  EXPECT_NE(json.find("\"map\":{\"file\":\"m.txt\",\"width\":2,\"height\":2,\"free_cells\":4}"), std::string::npos);
+  EXPECT_NE(json.find("{\"id\":1,\"start\":0,\"path\":[0,2,3,2,0]}"), std::string::npos);
+  EXPECT_NE(json.find("\"metrics\":{\"max_length\":4,\"total_length\":6,\"std_length\":1.0,\"lower_bound\":2"),
+            std::string::npos);
+  EXPECT_NE(json.find("\"coverage\":{\"min_visits\":1,\"complete\":true}"), std::string::npos);
+  EXPECT_EQ(json.find("unreachable_cells"), std::string::npos);
+  r.unreachable_cells = 3;
+  r.extra.push_back({"sim", "{\"kind\":\"kinematic\"}"});
+  EXPECT_NE(toJson(r).find("\"unreachable_cells\":3,\"sim\":{\"kind\":\"kinematic\"}}"), std::string::npos);
+}
+
+TEST(AtomicFile, WritesAllOrNothing) {
+  const std::string dir = SWARM_COVERAGE_TEST_TMP;
+  ASSERT_EQ(std::system(("mkdir -p " + dir).c_str()), 0);
+  const std::string good = dir + "/atomic_good.txt";
+  writeFileAtomically(good, "hello\n");
+  std::ifstream in(good);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), "hello\n");
+
+  const std::string first = dir + "/atomic_first.txt";
+  std::remove(first.c_str());
+  EXPECT_THROW(writeFilesAtomically({{first, "a"}, {dir + "/no/such/dir/second.txt", "b"}}), std::runtime_error);
+  EXPECT_FALSE(std::ifstream(first).good());  // the first file was not renamed into place either
+}
+
+}  // namespace
+}  // namespace swarm_coverage
