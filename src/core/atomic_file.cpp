@@ -1,11 +1,12 @@
 #include "swarm_coverage/core/atomic_file.h"
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace swarm_coverage {
 

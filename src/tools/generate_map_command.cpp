@@ -1,5 +1,6 @@
 // Temporary: replaced by the real subcommand in this session's work.
 #include <iostream>
+
 #include "commands.h"
 namespace swarm_coverage {
 namespace tools {
