@@ -11,6 +11,16 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED)
 find_package(Eigen3 REQUIRED)
+find_package(PNG REQUIRED)
+find_package(Bullet REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED osmesa)
+
+# Third-party libraries each ROS-free layer links, besides the layers before it.
+set(layer_system_includes_core ${EIGEN3_INCLUDE_DIRS} ${PNG_INCLUDE_DIRS})
+set(layer_libraries_core ${PNG_LIBRARIES})
+set(layer_system_includes_sim ${BULLET_INCLUDE_DIRS} ${OSMESA_INCLUDE_DIRS})
+set(layer_libraries_sim ${BULLET_LIBRARIES} ${OSMESA_LIBRARIES})
 
 # The ROS-free layers, each a library depending only on the layers before it (house style):
 # core -> online, offline -> sim -> field. A layer exists once it has sources.
@@ -34,8 +44,8 @@ foreach(layer ${SWARM_COVERAGE_LAYERS})
   if(layer_sources)
     add_library(swarm_coverage_${layer} ${layer_sources})
     target_include_directories(swarm_coverage_${layer} PUBLIC ${PROJECT_SOURCE_DIR}/include)
-    target_include_directories(swarm_coverage_${layer} SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIRS})
-    target_link_libraries(swarm_coverage_${layer} ${lower_layers})
+    target_include_directories(swarm_coverage_${layer} SYSTEM PUBLIC ${layer_system_includes_${layer}})
+    target_link_libraries(swarm_coverage_${layer} ${lower_layers} ${layer_libraries_${layer}})
     list(APPEND lower_layers swarm_coverage_${layer})
   endif()
 endforeach()

@@ -12,6 +12,9 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>eigen</depend>
+  <depend>libpng-dev</depend>
+  <depend>bullet</depend>
+  <depend>libosmesa6-dev</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
 </package>
