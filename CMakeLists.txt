@@ -86,3 +86,9 @@ if(CATKIN_ENABLE_TESTING)
     endif()
   endforeach()
 endif()
+
+# Real-time-factor benchmark of the Bullet simulator (issue 6): `sim_benchmark --map maps/city_20x20.txt`.
+if(TARGET swarm_coverage_sim)
+  add_executable(sim_benchmark src/benchmarks/sim_benchmark.cpp)
+  target_link_libraries(sim_benchmark swarm_coverage_sim)
+endif()
