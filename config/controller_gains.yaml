@@ -9,7 +9,7 @@ position_ki_xy: 0.4               # [1/s^3]
 position_ki_z: 1.5                # [1/s^3]
 position_kd_xy: 3.2               # [1/s]
 position_kd_z: 4.5                # [1/s]
-position_integral_limit_xy: 1.0   # bound on |integral of the error| [m s] (anti-windup)
+position_integral_limit_xy: 2.5   # bound on |integral of the error| [m s] (anti-windup; Ki x 2.5 = 1 m/s^2 of wind)
 position_integral_limit_z: 1.0    # [m s]
 position_integral_zone_xy: 0.3    # integrate only while |error| < this [m] (integral separation)
 position_integral_zone_z: 0.3     # [m]

@@ -43,6 +43,7 @@ struct SimWorld::Impl {
     std::unique_ptr<btRigidBody> body;
     bool crashed = false;
     long saturated_steps = 0;
+    Eigen::Vector3d velocity_before_step = Eigen::Vector3d::Zero();  // the contact solver changes it
   };
 
   Impl(const GridMap& grid, const SimWorldParams& p)
@@ -121,6 +122,7 @@ struct SimWorld::Impl {
     const Eigen::Matrix3d r = q.normalized().toRotationMatrix();
     const Eigen::Vector3d position = toEigen(transform.getOrigin());
     const Eigen::Vector3d velocity = toEigen(v.body->getLinearVelocity());
+    v.velocity_before_step = velocity;
     const Eigen::Vector3d body_rates = r.transpose() * toEigen(v.body->getAngularVelocity());
     if (!v.crashed) {
       v.position_controller.setState(position, velocity);
@@ -175,7 +177,7 @@ struct SimWorld::Impl {
     } else if (other == kBuildingIndex) {
       crash(self, ContactKind::kBuilding, -1);
     } else if (other == kGroundIndex) {
-      const double speed = vehicles[self]->body->getLinearVelocity().length();
+      const double speed = vehicles[self]->velocity_before_step.norm();  // impact speed
       if (speed > params.ground_crash_speed) crash(self, ContactKind::kGround, -1);
     }
   }

@@ -59,6 +59,9 @@ class PositionController {
   /// Clears the integral of eq. 6.2 (e.g. when a crashed vehicle is reset).
   void resetIntegral() { integral_.setZero(); }
 
+  /// The integral of the position error in eq. 6.2 [m s].
+  const Eigen::Vector3d& integral() const { return integral_; }
+
   /// Collective thrust setpoint u [N].
   double getThrust() const { return thrust_; }
   /// Attitude setpoint (roll phi_d, pitch theta_d, yaw psi_d) [rad] for the inner loop.
