@@ -11,6 +11,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 find_package(catkin REQUIRED)
 find_package(Eigen3 REQUIRED)
+find_package(PNG REQUIRED)  # map_server PNG maps (src/core/png_format.cpp)
 
 # The ROS-free layers, each a library depending only on the layers before it (house style):
 # core -> online, offline -> sim -> field. A layer exists once it has sources.
@@ -36,6 +37,9 @@ foreach(layer ${SWARM_COVERAGE_LAYERS})
     target_include_directories(swarm_coverage_${layer} PUBLIC ${PROJECT_SOURCE_DIR}/include)
     target_include_directories(swarm_coverage_${layer} SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIRS})
     target_link_libraries(swarm_coverage_${layer} ${lower_layers})
+    if(layer STREQUAL "core")
+      target_link_libraries(swarm_coverage_core PNG::PNG)
+    endif()
     list(APPEND lower_layers swarm_coverage_${layer})
   endif()
 endforeach()

@@ -12,6 +12,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>eigen</depend>
+  <depend>libpng-dev</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
 </package>

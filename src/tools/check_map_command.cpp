@@ -1,11 +1,100 @@
-// Temporary: replaced by the real subcommand in this session's work.
+// `coverage check-map MAP [--start V]... [--allow-unreachable]`: validates a map and prints a summary.
+#include <algorithm>
 #include <iostream>
+#include <sstream>
+
+#include "cli_args.h"
 #include "commands.h"
+#include "swarm_coverage/core/map_io.h"
+#include "swarm_coverage/core/navigation_graph.h"
+
 namespace swarm_coverage {
 namespace tools {
-int checkMapCommand(const Arguments&) {
-  std::cerr << "internal error: not built yet\n";
-  return 1;
+
+namespace {
+
+const char* const kUsage =
+    "usage: coverage check-map MAP [--start V]... [--allow-unreachable]\n"
+    "\n"
+    "Loads MAP (.txt/.grid thesis grid, .map Moving AI, .yaml/.yml ROS map_server, .adj + .pos adjacency\n"
+    "graph) and prints its size, cell size, free/blocked cells, edges, connected components and min/max\n"
+    "degree of the 4-connected navigation graph.\n"
+    "\n"
+    "  --start V            a start vertex (id row*width+col); may be repeated. Checks that every start is a\n"
+    "                       free cell and that every free cell is reachable from the starts.\n"
+    "  --allow-unreachable  report unreachable free cells instead of failing on them\n"
+    "  --help               this text\n"
+    "\n"
+    "Exit codes: 0 ok, 2 bad map / bad start / unreachable cells / bad arguments, 1 internal error.\n";
+
+}  // namespace
+
+int checkMapCommand(const Arguments& args) {
+  ParsedArguments parsed;
+  std::vector<VertexId> starts;
+  try {
+    parsed = parseArguments(args, {{"--start", true, true}, {"--allow-unreachable", false, false}});
+    if (parsed.help) {
+      std::cout << kUsage;
+      return kExitOk;
+    }
+    requireOperands(parsed, 1, 1, "MAP");
+    for (const std::string& v : parsed.values("--start")) starts.push_back(parseVertexId("--start", v));
+  } catch (const UsageError& e) {
+    return reportUsageError(std::cerr, "check-map", e.what(), kUsage);
+  }
+  const std::string& path = parsed.positional[0];
+
+  GridMap map;
+  MapFormat format;
+  try {
+    format = formatFromPath(path);
+    map = loadMap(path);
+  } catch (const MapFormatError& e) {
+    return reportBadInput(std::cerr, e.what());
+  }
+  const NavigationGraph graph(map);
+  const Components components = graph.components();
+  const int largest = components.size.empty() ? 0 : *std::max_element(components.size.begin(), components.size.end());
+
+  std::ostringstream out;
+  out << "file: " << path << "\n"
+      << "format: " << formatName(format) << "\n"
+      << "size: " << map.height() << "x" << map.width() << " (HxW)\n"
+      << "cell size [m]: " << map.cellSize() << "\n"
+      << "origin [m]: " << map.originX() << " " << map.originY() << "\n"
+      << "free cells: " << graph.vertexCount() << "\n"
+      << "blocked cells: " << map.cellCount() - graph.vertexCount() << "\n"
+      << "edges: " << graph.edgeCount() << "\n"
+      << "connected components: " << components.count() << " (largest " << largest << ")\n"
+      << "degree: min " << graph.minDegree() << ", max " << graph.maxDegree() << " (delta, Delta)\n";
+
+  if (!starts.empty()) {
+    for (VertexId s : starts) {
+      int unreachable = 0;
+      const std::string why = validateStarts(graph, {s}, &unreachable);
+      if (!why.empty()) {
+        std::ostringstream message;
+        message << path << ": --start " << s << ": " << why;
+        return reportBadInput(std::cerr, message.str());
+      }
+    }
+    int unreachable = 0;
+    validateStarts(graph, starts, &unreachable);
+    if (unreachable > 0 && !parsed.has("--allow-unreachable")) {
+      std::ostringstream message;
+      message << path << ": " << unreachable << " of " << graph.vertexCount()
+              << " free cells are unreachable from the starts (pass --allow-unreachable to cover only the "
+                 "reachable part)";
+      return reportBadInput(std::cerr, message.str());
+    }
+    out << "starts:";
+    for (VertexId s : starts) out << " " << s;
+    out << "\nunreachable free cells: " << unreachable << " of " << graph.vertexCount() << "\n";
+  }
+  std::cout << out.str();
+  return kExitOk;
 }
+
 }  // namespace tools
 }  // namespace swarm_coverage

@@ -1,11 +1,53 @@
-// Temporary: replaced by the real subcommand in this session's work.
+// `coverage convert IN OUT`: loads a map and saves it in the format of OUT's extension.
 #include <iostream>
+
+#include "cli_args.h"
 #include "commands.h"
+#include "swarm_coverage/core/map_io.h"
+
 namespace swarm_coverage {
 namespace tools {
-int convertCommand(const Arguments&) {
-  std::cerr << "internal error: not built yet\n";
-  return 1;
+
+namespace {
+
+const char* const kUsage =
+    "usage: coverage convert IN OUT\n"
+    "\n"
+    "Loads the map IN and writes it to OUT; both formats are chosen by extension: .txt/.grid thesis grid,\n"
+    ".map Moving AI, .yaml/.yml ROS map_server (writes OUT and a .pgm image next to it), .adj adjacency\n"
+    "matrix (writes OUT and the sibling .pos file; at most 10000 free cells). Cell size and origin survive\n"
+    "only in .yaml. Nothing is written when anything fails.\n"
+    "\n"
+    "  --help  this text\n"
+    "\n"
+    "Exit codes: 0 ok, 2 bad input map / unsupported output / bad arguments, 1 internal error.\n";
+
+}  // namespace
+
+int convertCommand(const Arguments& args) {
+  ParsedArguments parsed;
+  try {
+    parsed = parseArguments(args, {});
+    if (parsed.help) {
+      std::cout << kUsage;
+      return kExitOk;
+    }
+    requireOperands(parsed, 2, 2, parsed.positional.empty() ? "IN and OUT" : "OUT");
+  } catch (const UsageError& e) {
+    return reportUsageError(std::cerr, "convert", e.what(), kUsage);
+  }
+  const std::string& in = parsed.positional[0];
+  const std::string& out = parsed.positional[1];
+  try {
+    formatFromPath(out);  // refuse an unsupported output before reading the input
+    const GridMap map = loadMap(in);
+    saveMap(map, out);
+  } catch (const MapFormatError& e) {
+    return reportBadInput(std::cerr, e.what());
+  }
+  std::cout << "wrote " << out << "\n";
+  return kExitOk;
 }
+
 }  // namespace tools
 }  // namespace swarm_coverage

@@ -1,0 +1,105 @@
+#include "cli_args.h"
+
+#include <sstream>
+
+namespace swarm_coverage {
+namespace tools {
+
+std::vector<std::string> ParsedArguments::values(const std::string& name) const {
+  const auto it = options.find(name);
+  return it == options.end() ? std::vector<std::string>() : it->second;
+}
+
+std::string ParsedArguments::value(const std::string& name, const std::string& fallback) const {
+  const auto it = options.find(name);
+  return it == options.end() || it->second.empty() ? fallback : it->second.back();
+}
+
+ParsedArguments parseArguments(const Arguments& args, const std::vector<OptionSpec>& specs) {
+  ParsedArguments parsed;
+  bool options_done = false;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    if (options_done || arg.size() < 2 || arg[0] != '-') {
+      parsed.positional.push_back(arg);
+      continue;
+    }
+    if (arg == "--") {
+      options_done = true;
+      continue;
+    }
+    if (arg == "--help" || arg == "-h") {
+      parsed.help = true;
+      return parsed;
+    }
+    const std::size_t equals = arg.find('=');
+    const std::string name = arg.substr(0, equals);
+    const OptionSpec* spec = nullptr;
+    for (const OptionSpec& s : specs) {
+      if (s.name == name) spec = &s;
+    }
+    if (spec == nullptr) throw UsageError("unknown option '" + name + "'");
+    std::string value;
+    if (spec->takes_value) {
+      if (equals != std::string::npos) {
+        value = arg.substr(equals + 1);
+      } else if (i + 1 < args.size()) {
+        value = args[++i];
+      } else {
+        throw UsageError("option " + name + " needs a value");
+      }
+    } else if (equals != std::string::npos) {
+      throw UsageError("option " + name + " takes no value");
+    }
+    std::vector<std::string>& values = parsed.options[name];
+    if (!values.empty() && !spec->repeatable) throw UsageError("option " + name + " given more than once");
+    values.push_back(value);
+  }
+  return parsed;
+}
+
+void requireOperands(const ParsedArguments& parsed, std::size_t min, std::size_t max, const std::string& what) {
+  const std::size_t n = parsed.positional.size();
+  if (n < min) throw UsageError("missing " + what);
+  if (n > max) throw UsageError("unexpected argument '" + parsed.positional[max] + "'");
+}
+
+VertexId parseVertexId(const std::string& option, const std::string& text) {
+  long long value = 0;
+  bool ok = !text.empty() && text.size() <= 10;
+  for (char c : text) {
+    ok = ok && c >= '0' && c <= '9';
+    if (ok) value = value * 10 + (c - '0');
+  }
+  if (!ok || value > 2147483647LL) {
+    throw UsageError(option + " '" + text + "' is not a vertex id (a non-negative integer row*width+col)");
+  }
+  return static_cast<VertexId>(value);
+}
+
+std::vector<VertexId> parseVertexList(const std::string& option, const std::string& text) {
+  std::vector<VertexId> ids;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', begin);
+    ids.push_back(
+        parseVertexId(option, text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin)));
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
+  }
+  return ids;
+}
+
+int reportUsageError(std::ostream& err, const std::string& command, const std::string& message,
+                     const std::string& usage) {
+  err << "error: coverage " << command << ": " << message << "\n" << usage;
+  return kExitBadInput;
+}
+
+int reportBadInput(std::ostream& err, const std::string& message) {
+  err << "error: " << message << "\n";
+  return kExitBadInput;
+}
+
+}  // namespace tools
+}  // namespace swarm_coverage

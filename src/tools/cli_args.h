@@ -1,0 +1,69 @@
+/// @file cli_args.h
+/// Argument parsing and error reporting shared by the `coverage` subcommands (interfaces.md: exit 0 ok,
+/// 2 bad input with a clear message on stderr, 1 internal error).
+#pragma once
+
+#include <map>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "swarm_coverage/core/grid_map.h"
+
+namespace swarm_coverage {
+namespace tools {
+
+/// Exit codes of every subcommand.
+constexpr int kExitOk = 0;
+constexpr int kExitInternalError = 1;
+constexpr int kExitBadInput = 2;
+
+/// A command line the user got wrong (unknown option, missing value, wrong number of operands...).
+class UsageError : public std::runtime_error {
+ public:
+  explicit UsageError(const std::string& what) : std::runtime_error(what) {}
+};
+
+/// One `--name` option of a subcommand.
+struct OptionSpec {
+  std::string name;          ///< with the dashes, e.g. "--start"
+  bool takes_value = false;  ///< `--name VALUE` or `--name=VALUE`
+  bool repeatable = false;   ///< may be given more than once (values are kept in order)
+};
+
+/// The parsed command line of one subcommand.
+struct ParsedArguments {
+  std::vector<std::string> positional;                      ///< operands, in order
+  std::map<std::string, std::vector<std::string>> options;  ///< option name -> its values ("" for flags)
+  bool help = false;                                        ///< `--help` or `-h` was given
+
+  bool has(const std::string& name) const { return options.count(name) != 0; }
+  /// All values of an option (empty when absent).
+  std::vector<std::string> values(const std::string& name) const;
+  /// The value of a non-repeatable option, or `fallback` when absent.
+  std::string value(const std::string& name, const std::string& fallback = std::string()) const;
+};
+
+/// Parses `args` against `specs`. `--` ends the options. `--help`/`-h` sets `help` (and stops checking).
+/// @throw UsageError for an unknown option, a missing value, or a non-repeatable option given twice.
+ParsedArguments parseArguments(const Arguments& args, const std::vector<OptionSpec>& specs);
+
+/// Throws UsageError unless there are between `min` and `max` operands (`what` names them for the message).
+void requireOperands(const ParsedArguments& parsed, std::size_t min, std::size_t max, const std::string& what);
+
+/// Parses a vertex id (a non-negative decimal integer). @throw UsageError naming `option` otherwise.
+VertexId parseVertexId(const std::string& option, const std::string& text);
+/// Parses `V1,V2,...` (e.g. `--starts`). @throw UsageError naming `option` for any bad element.
+std::vector<VertexId> parseVertexList(const std::string& option, const std::string& text);
+
+/// Prints `error: coverage COMMAND: MESSAGE` and the usage text to `err`; returns kExitBadInput.
+int reportUsageError(std::ostream& err, const std::string& command, const std::string& message,
+                     const std::string& usage);
+
+/// Prints `error: MESSAGE` to `err` (for a MapFormatError, what() is `FILE:LINE: reason`); returns kExitBadInput.
+int reportBadInput(std::ostream& err, const std::string& message);
+
+}  // namespace tools
+}  // namespace swarm_coverage
