@@ -138,6 +138,14 @@ std::vector<VertexId> DistanceOracle::path(VertexId u, VertexId v) {
   return path;
 }
 
+std::vector<int> DistanceOracle::distancesFrom(VertexId u) {
+  const std::vector<std::int32_t>& row = rowOf(denseOrThrow(u)).dist;
+  std::vector<int> result(graph_->cellCount(), kUnreachable);
+  const std::vector<VertexId>& vs = graph_->vertices();
+  for (std::size_t i = 0; i < vs.size(); ++i) result[vs[i]] = row[i];
+  return result;
+}
+
 std::vector<std::vector<int>> allPairsDistances(const NavigationGraph& graph) {
   const int n = graph.vertexCount();
   if (n > FloydWarshall::kMaxVertices) {

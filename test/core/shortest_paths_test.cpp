@@ -262,8 +262,11 @@ TEST(DistanceOracle, ByteBudgetSetsRowCapacity) {
   EXPECT_EQ(oracle.distance(1, 3), 6);
   EXPECT_TRUE(isShortestPath(graph, oracle.path(1, 3), 1, 3, 6));
   EXPECT_EQ(oracle.path(5, 5), (std::vector<VertexId>{5}));
+  EXPECT_EQ(oracle.distancesFrom(1), bfsDistances(graph, 1));
+  EXPECT_THROW(oracle.distancesFrom(2), std::invalid_argument);
   const NavigationGraph split(splitMap());
   DistanceOracle split_oracle(split);
+  EXPECT_EQ(split_oracle.distancesFrom(4), bfsDistances(split, 4));
   EXPECT_EQ(split_oracle.distance(0, 4), kUnreachable);
   EXPECT_TRUE(split_oracle.path(0, 4).empty());
 }

@@ -42,6 +42,11 @@ class DistanceOracle {
   /// result does not depend on the cache state. @throw std::invalid_argument if u or v is not a vertex.
   std::vector<VertexId> path(VertexId u, VertexId v);
 
+  /// Distances from `u` to every cell, indexed by cell id (kUnreachable for blocked/unreachable cells), as
+  /// bfsDistances() but from the cache (the row of u is computed if needed). A copy of cellCount() ints.
+  /// @throw std::invalid_argument if u is not a vertex.
+  std::vector<int> distancesFrom(VertexId u);
+
   /// Maximum number of cached rows.
   std::size_t rowCapacity() const { return capacity_; }
   /// Rows currently cached (<= rowCapacity()).
