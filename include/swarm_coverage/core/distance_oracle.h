@@ -12,7 +12,8 @@
 
 namespace swarm_coverage {
 
-/// Shortest distances between any two vertices of a (unit-cost, undirected) NavigationGraph, computed as
+/// Shortest distances between any two vertices of a (unit-cost, undirected) NavigationGraph (thesis 1.4; the
+/// all-pairs distances the offline planners of ch. 4 need, for maps too large for FloydWarshall), computed as
 /// BFS rows on demand and kept in a bounded least-recently-used cache of rows. A row holds the distances
 /// from one vertex to every vertex (one int32 per vertex), so a 50k-vertex city map needs 200 kB per row and
 /// the default 256 MB cache holds ~1300 rows.
@@ -32,6 +33,10 @@ class DistanceOracle {
 
   /// An oracle whose cache holds at most `rows` rows. @throw std::invalid_argument if rows < 1.
   static DistanceOracle withRowCapacity(const NavigationGraph& graph, std::size_t rows);
+
+  /// The oracle refers to its graph: a temporary graph would dangle.
+  explicit DistanceOracle(NavigationGraph&& graph, std::size_t cache_bytes = kDefaultCacheBytes) = delete;
+  static DistanceOracle withRowCapacity(NavigationGraph&& graph, std::size_t rows) = delete;
 
   /// Moves on a shortest u -> v path, kUnreachable (-1) when v cannot be reached from u.
   /// @throw std::invalid_argument if u or v is not a vertex of the graph.
