@@ -1,74 +1,28 @@
 /// @file sim_benchmark.cpp
 /// Real-time factor of the Bullet multirotor simulator (issue 6): N vehicles fly shortest street paths between
 /// random free cells of a city map, each through the §2.1 way-point planner, at distinct flight heights.
-/// Prints sim time / wall time on one core.
+/// Prints sim time / wall time (the real-time factor; single-threaded), and sim time / CPU time, which a busy
+/// machine disturbs less.
 ///
 /// Usage: sim_benchmark [--map FILE] [--vehicles N] [--sim-time S] [--cell-size M] [--rate HZ] [--seed K]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <deque>
-#include <fstream>
+#include <ctime>
 #include <random>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "swarm_coverage/core/bfs_distances.h"
 #include "swarm_coverage/core/grid_map.h"
+#include "swarm_coverage/core/map_io.h"
 #include "swarm_coverage/core/navigation_graph.h"
 #include "swarm_coverage/sim/sim_world.h"
 #include "swarm_coverage/sim/waypoint_planner.h"
 
 using namespace swarm_coverage;
-
-namespace {
-
-// A 0/1 text grid. TODO: use core's loadMap() (map_io.h) once its implementation is merged.
-GridMap readTextGrid(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open " + path);
-  std::vector<std::vector<int>> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::istringstream fields(line);
-    std::vector<int> row;
-    int cell;
-    while (fields >> cell) row.push_back(cell);
-    if (!row.empty()) rows.push_back(row);
-  }
-  if (rows.empty()) throw std::runtime_error(path + ": empty map");
-  GridMap map(static_cast<int>(rows[0].size()), static_cast<int>(rows.size()));
-  for (int r = 0; r < map.height(); ++r) {
-    if (static_cast<int>(rows[r].size()) != map.width()) throw std::runtime_error(path + ": ragged rows");
-    for (int c = 0; c < map.width(); ++c) map.setBlocked(r, c, rows[r][c] != 0);
-  }
-  return map;
-}
-
-// Breadth-first shortest path from `from` to `to` (both vertices), excluding `from`.
-std::deque<VertexId> shortestPath(const NavigationGraph& graph, VertexId from, VertexId to) {
-  std::vector<VertexId> parent(graph.cellCount(), -1);
-  std::deque<VertexId> queue{from};
-  parent[from] = from;
-  while (!queue.empty() && parent[to] < 0) {
-    const VertexId u = queue.front();
-    queue.pop_front();
-    for (VertexId v : graph.neighbours(u)) {
-      if (parent[v] < 0) {
-        parent[v] = u;
-        queue.push_back(v);
-      }
-    }
-  }
-  std::deque<VertexId> path;
-  if (parent[to] < 0) return path;
-  for (VertexId v = to; v != from; v = parent[v]) path.push_front(v);
-  return path;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   std::string map_path = "maps/city_20x20.txt";
@@ -98,10 +52,17 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    GridMap map = readTextGrid(map_path);
+    GridMap map = loadMap(map_path);
     map.setCellSize(cell_size);
     const NavigationGraph graph(map);
-    const std::vector<VertexId>& free_cells = graph.vertices();
+    // Fly within the largest street network (a closed courtyard would be unreachable).
+    const Components components = graph.components();
+    const int largest =
+        static_cast<int>(std::max_element(components.size.begin(), components.size.end()) - components.size.begin());
+    std::vector<VertexId> free_cells;
+    for (VertexId v : graph.vertices()) {
+      if (components.label[v] == largest) free_cells.push_back(v);
+    }
     if (static_cast<int>(free_cells.size()) < vehicles) throw std::runtime_error("more vehicles than free cells");
 
     SimWorldParams params;
@@ -114,7 +75,7 @@ int main(int argc, char** argv) {
     std::shuffle(shuffled.begin(), shuffled.end(), rng);
 
     std::vector<WaypointPlanner> planners;
-    std::vector<std::deque<VertexId>> routes(vehicles);
+    std::vector<std::vector<VertexId>> routes(vehicles);  // the rest of each route, next vertex last
     std::vector<VertexId> at(vehicles);
     for (int i = 0; i < vehicles; ++i) {
       planners.emplace_back(map, 2.0 + 0.6 * i);  // distinct flight heights: no vehicle-vehicle conflicts
@@ -126,6 +87,7 @@ int main(int argc, char** argv) {
     long vertices_reached = 0;
     const double control_period = 0.02;  // the planner runs at 50 Hz, like a coverage node
     const auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start = std::clock();
     while (world.time() < sim_time) {
       for (int i = 0; i < vehicles; ++i) {
         const Eigen::Vector3d position = world.vehicleState(i).position;
@@ -135,19 +97,25 @@ int main(int argc, char** argv) {
             at[i] = planner.targetVertex();
             ++vertices_reached;
           }
-          while (routes[i].empty()) routes[i] = shortestPath(graph, at[i], free_cells[pick(rng)]);
-          planner.setTargetVertex(routes[i].front(), position);
-          routes[i].pop_front();
+          while (routes[i].empty()) {
+            routes[i] = bfsTree(graph, at[i]).pathTo(free_cells[pick(rng)]);
+            std::reverse(routes[i].begin(), routes[i].end());
+            if (!routes[i].empty()) routes[i].pop_back();  // the vertex it is on
+          }
+          planner.setTargetVertex(routes[i].back(), position);
+          routes[i].pop_back();
         }
         world.setTarget(i, planner.command());
       }
       world.step(control_period);
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     std::printf("map %s (%dx%d, cell %.1f m, %d buildings), %d vehicles, physics %.0f Hz\n", map_path.c_str(),
                 map.width(), map.height(), cell_size, world.buildingCount(), vehicles, rate);
-    std::printf("sim_time_s %.2f wall_time_s %.3f real_time_factor %.1f vertices_reached %ld collisions %d\n",
-                world.time(), wall, world.time() / wall, vertices_reached, world.crashedCount());
+    std::printf("sim_time_s %.2f wall_time_s %.3f real_time_factor %.1f cpu_time_s %.3f cpu_real_time_factor %.1f\n",
+                world.time(), wall, world.time() / wall, cpu, world.time() / cpu);
+    std::printf("vertices_reached %ld collisions %d\n", vertices_reached, world.crashedCount());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

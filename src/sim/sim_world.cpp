@@ -30,7 +30,7 @@ Eigen::Quaterniond toEigen(const btQuaternion& q) { return Eigen::Quaterniond(q.
 
 struct SimWorld::Impl {
   struct Vehicle {
-    Vehicle(const SimWorldParams& p)
+    explicit Vehicle(const SimWorldParams& p)
         : multirotor(p.vehicle),
           position_controller(p.vehicle, p.gains.position),
           attitude_controller(p.vehicle, p.gains.attitude) {}
@@ -191,7 +191,7 @@ struct SimWorld::Impl {
   }
 };
 
-SimWorld::SimWorld(const GridMap& map, const SimWorldParams& params) : impl_(new Impl(map, params)) {
+SimWorld::SimWorld(const GridMap& map, const SimWorldParams& params) : impl_(std::make_unique<Impl>(map, params)) {
   if (!(params.physics_rate > 0.0) || !std::isfinite(params.physics_rate)) {
     throw std::invalid_argument("SimWorld: physics_rate must be positive");
   }

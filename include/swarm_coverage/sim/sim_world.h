@@ -65,6 +65,10 @@ struct VehicleState {
 /// Vehicles: Bullet rigid bodies (box collision shape, mass and inertia from MultirotorParams) driven each fixed
 /// step by PositionController -> AttitudeController -> Multirotor (allocation, motor lag), with linear drag on the
 /// airspeed and rotational drag. Deterministic: Bullet single-threaded with a fixed step, wind from `seed`.
+/// Debian's Bullet is built in single precision, so body states are floats: positions resolve to about 1e-5 m at
+/// 100 m from the origin (the controllers themselves compute in double).
+/// A crash (any contact with a building or another vehicle, or touching the ground faster than
+/// ground_crash_speed) turns the vehicle's motors off for good; it then falls and lies on the ground.
 ///
 /// Use: addVehicle() ... -> setTarget(i, p) -> step(dt) -> vehicleState(i), collisions().
 class SimWorld {
