@@ -7,6 +7,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "swarm_coverage/core/bfs_distances.h"
+#include "swarm_coverage/core/map_io.h"
+#include "swarm_coverage/core/navigation_graph.h"
 #include "swarm_coverage/sim/waypoint_planner.h"
 
 namespace swarm_coverage {
@@ -274,6 +277,45 @@ TEST(SimWorld, WindPushesAndTheIntegralHoldsThePosition) {
   EXPECT_TRUE(world.wind().isApprox(Eigen::Vector3d(3.0, 0.0, 0.0)));
   EXPECT_LT(s.roll_pitch_yaw.y(), -0.02);  // leaning into the wind (pitch back against +x)
   EXPECT_LT((s.position - Eigen::Vector3d(0.0, 0.0, 3.0)).norm(), 0.05);
+}
+
+// Three vehicles fly shortest street paths across the bundled 20x20 city (2 m cells, 0.66 m between the quad's
+// 0.68 m frame and each wall), vertex by vertex through the §2.1 planner, at their own flight heights.
+TEST(SimWorld, StreetFlightsThroughTheCityDoNotTouchBuildings) {
+  GridMap map = loadMap(SWARM_COVERAGE_SOURCE_DIR "/maps/city_20x20.txt");
+  map.setCellSize(2.0);
+  const NavigationGraph graph(map);
+  const VertexId starts[] = {map.idOf(0, 0), map.idOf(19, 19), map.idOf(0, 19)};
+  const VertexId goals[] = {map.idOf(19, 19), map.idOf(0, 0), map.idOf(19, 0)};
+  SimWorld world(map);
+  std::vector<WaypointPlanner> planners;
+  std::vector<std::vector<VertexId>> routes;
+  for (int i = 0; i < 3; ++i) {
+    planners.emplace_back(map, 2.0 + i);
+    routes.push_back(bfsTree(graph, starts[i]).pathTo(goals[i]));
+    ASSERT_GT(routes.back().size(), 20u);
+    const Eigen::Vector3d p = planners[i].vertexPosition(starts[i]);
+    world.addVehicle(p.x(), p.y(), p.z());
+  }
+  std::vector<size_t> next(3, 1);
+  bool all_done = false;
+  while (!all_done && world.time() < 300.0) {
+    all_done = true;
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Vector3d position = world.vehicleState(i).position;
+      if (!planners[i].hasTarget() || planners[i].update(position)) {
+        if (next[i] < routes[i].size()) planners[i].setTargetVertex(routes[i][next[i]++], position);
+      }
+      all_done = all_done && next[i] == routes[i].size() && planners[i].targetReached();
+      world.setTarget(i, planners[i].command());
+    }
+    world.step(0.02);
+  }
+  EXPECT_TRUE(all_done) << "not all goals reached in " << world.time() << " s";
+  EXPECT_TRUE(world.collisions().empty());
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_LT((world.vehicleState(i).position - planners[i].vertexPosition(goals[i])).norm(), 0.2) << i;
+  }
 }
 
 }  // namespace
