@@ -5,6 +5,7 @@
 /// machine disturbs less.
 ///
 /// Usage: sim_benchmark [--map FILE] [--vehicles N] [--sim-time S] [--cell-size M] [--rate HZ] [--seed K]
+///                      [--gains FILE]   (defaults: maps/city_20x20.txt, 10, 120, 4, 1000, 1, built-in gains)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -19,6 +20,7 @@
 #include "swarm_coverage/core/grid_map.h"
 #include "swarm_coverage/core/map_io.h"
 #include "swarm_coverage/core/navigation_graph.h"
+#include "swarm_coverage/sim/controller_gains.h"
 #include "swarm_coverage/sim/sim_world.h"
 #include "swarm_coverage/sim/waypoint_planner.h"
 
@@ -31,25 +33,41 @@ int main(int argc, char** argv) {
   double cell_size = 4.0;
   double rate = 1000.0;
   unsigned seed = 1;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string key = argv[i];
-    const char* value = argv[i + 1];
-    if (key == "--map")
-      map_path = value;
-    else if (key == "--vehicles")
-      vehicles = std::atoi(value);
-    else if (key == "--sim-time")
-      sim_time = std::atof(value);
-    else if (key == "--cell-size")
-      cell_size = std::atof(value);
-    else if (key == "--rate")
-      rate = std::atof(value);
-    else if (key == "--seed")
-      seed = static_cast<unsigned>(std::atoi(value));
-    else {
-      std::fprintf(stderr, "unknown option %s\n", key.c_str());
-      return 2;
+  std::string gains_path;
+  const char* const usage =
+      "usage: sim_benchmark [--map FILE] [--vehicles N] [--sim-time S] [--cell-size M] [--rate HZ] [--seed K]"
+      " [--gains FILE]\n";
+  try {
+    for (int i = 1; i < argc; i += 2) {
+      const std::string key = argv[i];
+      if (key == "--help" || key == "-h") {
+        std::printf("%s", usage);
+        return 0;
+      }
+      if (i + 1 >= argc) throw std::invalid_argument(key + " needs a value");
+      const std::string value = argv[i + 1];
+      if (key == "--map") {
+        map_path = value;
+      } else if (key == "--vehicles") {
+        vehicles = std::stoi(value);
+      } else if (key == "--sim-time") {
+        sim_time = std::stod(value);
+      } else if (key == "--cell-size") {
+        cell_size = std::stod(value);
+      } else if (key == "--rate") {
+        rate = std::stod(value);
+      } else if (key == "--seed") {
+        seed = static_cast<unsigned>(std::stoul(value));
+      } else if (key == "--gains") {
+        gains_path = value;
+      } else {
+        throw std::invalid_argument("unknown option " + key);
+      }
     }
+    if (vehicles < 1 || !(sim_time > 0.0)) throw std::invalid_argument("need --vehicles >= 1 and --sim-time > 0");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n%s", e.what(), usage);
+    return 2;
   }
   try {
     GridMap map = loadMap(map_path);
@@ -69,6 +87,7 @@ int main(int argc, char** argv) {
     params.physics_rate = rate;
     params.building_height = 30.0;
     params.seed = seed;
+    if (!gains_path.empty()) params.gains = loadControllerGains(gains_path);
     SimWorld world(map, params);
     std::mt19937 rng(seed);
     std::vector<VertexId> shuffled = free_cells;
