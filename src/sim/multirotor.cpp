@@ -27,6 +27,9 @@ void validate(const MultirotorParams& params) {
     throw std::invalid_argument("MultirotorParams: rotor_count must be even and >= 4");
   }
   requirePositive(params.arm_length, "arm_length");
+  if (!std::isfinite(params.first_rotor_angle)) {
+    throw std::invalid_argument("MultirotorParams: first_rotor_angle must be finite");
+  }
   requirePositive(params.rotor_radius, "rotor_radius");
   requirePositive(params.max_rotor_thrust, "max_rotor_thrust");
   requirePositive(params.moment_constant, "moment_constant");
@@ -59,7 +62,7 @@ Multirotor::Multirotor(const MultirotorParams& params) : params_(params) {
 }
 
 Eigen::Vector3d Multirotor::rotorPosition(int i) const {
-  const double angle = 2.0 * M_PI * i / params_.rotor_count;
+  const double angle = params_.first_rotor_angle + 2.0 * M_PI * i / params_.rotor_count;
   return Eigen::Vector3d(params_.arm_length * std::cos(angle), params_.arm_length * std::sin(angle), 0.0);
 }
 

@@ -30,15 +30,20 @@ Eigen::Quaterniond toEigen(const btQuaternion& q) { return Eigen::Quaterniond(q.
 
 struct SimWorld::Impl {
   struct Vehicle {
-    explicit Vehicle(const SimWorldParams& p)
-        : multirotor(p.vehicle),
-          position_controller(p.vehicle, p.gains.position),
-          attitude_controller(p.vehicle, p.gains.attitude) {}
+    Vehicle(const MultirotorParams& vehicle, const ControllerGains& gains)
+        : multirotor(vehicle),
+          position_controller(vehicle, gains.position),
+          attitude_controller(vehicle, gains.attitude),
+          shape(std::make_unique<btBoxShape>(btVector3(static_cast<btScalar>(vehicle.collisionHalfWidth()),
+                                                       static_cast<btScalar>(vehicle.collisionHalfWidth()),
+                                                       static_cast<btScalar>(vehicle.body_half_height)))) {}
+    const MultirotorParams& params() const { return multirotor.params(); }
     Multirotor multirotor;
     PositionController position_controller;
     AttitudeController attitude_controller;
     Eigen::Vector3d target = Eigen::Vector3d::Zero();
     double target_yaw = 0.0;
+    std::unique_ptr<btCollisionShape> shape;
     std::unique_ptr<btDefaultMotionState> motion_state;
     std::unique_ptr<btRigidBody> body;
     bool crashed = false;
@@ -65,7 +70,6 @@ struct SimWorld::Impl {
   std::unique_ptr<btDiscreteDynamicsWorld> world;
   std::unique_ptr<btCollisionShape> ground_shape;
   std::unique_ptr<btCollisionShape> building_shape;
-  std::unique_ptr<btCollisionShape> vehicle_shape;
   std::vector<std::unique_ptr<btDefaultMotionState>> static_states;
   std::vector<std::unique_ptr<btRigidBody>> static_bodies;
   std::vector<std::unique_ptr<Vehicle>> vehicles;
@@ -134,7 +138,7 @@ struct SimWorld::Impl {
       v.multirotor.setCommand(v.position_controller.getThrust(), v.attitude_controller.getTorque());
     }
     v.multirotor.update(step_size);
-    const MultirotorParams& mp = params.vehicle;
+    const MultirotorParams& mp = v.params();
     const Eigen::Vector3d airspeed = velocity - wind();
     const Eigen::Vector3d drag(-mp.linear_drag_xy * airspeed.x(), -mp.linear_drag_xy * airspeed.y(),
                                -mp.linear_drag_z * airspeed.z());
@@ -224,20 +228,23 @@ SimWorld::SimWorld(const GridMap& map, const SimWorldParams& params) : impl_(std
                           static_cast<btScalar>(half_height)),
                 kBuildingIndex);
   }
-  const double half_width = params.vehicle.collisionHalfWidth();
-  w.vehicle_shape =
-      std::make_unique<btBoxShape>(btVector3(static_cast<btScalar>(half_width), static_cast<btScalar>(half_width),
-                                             static_cast<btScalar>(params.vehicle.body_half_height)));
 }
 
 SimWorld::~SimWorld() = default;
 
 int SimWorld::addVehicle(double x, double y, double z, double yaw) {
+  return addVehicle(x, y, z, yaw, impl_->params.vehicle);
+}
+
+int SimWorld::addVehicle(double x, double y, double z, double yaw, const MultirotorParams& mp) {
   Impl& w = *impl_;
   if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) || !std::isfinite(yaw)) {
     throw std::invalid_argument("SimWorld::addVehicle: position must be finite");
   }
-  const MultirotorParams& mp = w.params.vehicle;
+  validate(mp);
+  if (mp.gravity != w.params.vehicle.gravity) {
+    throw std::invalid_argument("SimWorld::addVehicle: the vehicle's gravity differs from the world's");
+  }
   const double rest_z = mp.body_half_height + 0.01;
   const bool on_ground = z < rest_z;
   z = std::max(z, rest_z);
@@ -255,20 +262,22 @@ int SimWorld::addVehicle(double x, double y, double z, double yaw) {
   }
   for (const auto& other : w.vehicles) {
     const btVector3 p = other->body->getCenterOfMassPosition();
-    if (std::abs(x - p.x()) < 2 * r && std::abs(y - p.y()) < 2 * r && std::abs(z - p.z()) < 2 * mp.body_half_height) {
+    const double rr = r + other->params().collisionHalfWidth();
+    const double hh = mp.body_half_height + other->params().body_half_height;
+    if (std::abs(x - p.x()) < rr && std::abs(y - p.y()) < rr && std::abs(z - p.z()) < hh) {
       throw std::invalid_argument("SimWorld::addVehicle: vehicle overlaps another vehicle");
     }
   }
 
-  auto v = std::make_unique<Impl::Vehicle>(w.params);
+  auto v = std::make_unique<Impl::Vehicle>(mp, w.params.gains);
   btTransform transform;
   transform.setIdentity();
   transform.setOrigin(btVector3(static_cast<btScalar>(x), static_cast<btScalar>(y), static_cast<btScalar>(z)));
   transform.setRotation(btQuaternion(btVector3(0, 0, 1), static_cast<btScalar>(yaw)));
   v->motion_state = std::make_unique<btDefaultMotionState>(transform);
   const btVector3 inertia = toBt(mp.inertia);
-  btRigidBody::btRigidBodyConstructionInfo info(static_cast<btScalar>(mp.mass), v->motion_state.get(),
-                                                w.vehicle_shape.get(), inertia);
+  btRigidBody::btRigidBodyConstructionInfo info(static_cast<btScalar>(mp.mass), v->motion_state.get(), v->shape.get(),
+                                                inertia);
   info.m_friction = 0.8;
   info.m_restitution = 0.1;
   v->body = std::make_unique<btRigidBody>(info);

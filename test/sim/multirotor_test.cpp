@@ -50,6 +50,20 @@ TEST(Multirotor, ProducesTheCommandedWrenchAfterTheLag) {
   EXPECT_NEAR(m.rotorThrusts()[1] - m.rotorThrusts()[3], 0.3 / 0.21, 1e-9);
 }
 
+TEST(Multirotor, HexacopterAllocationProducesTheWrench) {
+  const MultirotorParams p = fireflyParams();
+  EXPECT_NO_THROW(validate(p));
+  EXPECT_NEAR(p.maxTotalThrust(), 36.02, 0.01);
+  Multirotor m(p);
+  EXPECT_NEAR(m.rotorPosition(0).x(), 0.215 * std::cos(M_PI / 6), 1e-12);
+  EXPECT_NEAR(m.rotorPosition(0).y(), 0.215 * 0.5, 1e-12);
+  const Eigen::Vector3d torque(-0.4, 0.3, -0.1);
+  m.setCommand(18.0, torque);
+  EXPECT_TRUE(m.update(1.0));
+  EXPECT_NEAR(m.thrust(), 18.0, 1e-6);
+  EXPECT_TRUE(m.torque().isApprox(torque, 1e-6)) << m.torque().transpose();
+}
+
 TEST(Multirotor, FirstOrderMotorLag) {
   Multirotor m(pelicanParams());
   m.resetRotors(0.0);

@@ -101,6 +101,24 @@ TEST(SimWorld, OneMetreStepSettlesWithSmallOvershoot) {
   EXPECT_EQ(world.saturatedSteps(0), 0);
 }
 
+TEST(SimWorld, MixedPelicanAndFireflySwarmHoversAndSteps) {
+  SimWorld world(openField());
+  world.addVehicle(0.0, 0.0, 3.0);
+  world.addVehicle(0.0, 3.0, 3.0, 0.0, fireflyParams());
+  MultirotorParams moon = pelicanParams();
+  moon.gravity = 1.62;
+  EXPECT_THROW(world.addVehicle(0.0, 6.0, 3.0, 0.0, moon), std::invalid_argument);
+  world.setTarget(0, Eigen::Vector3d(1.0, 0.0, 3.0));
+  world.setTarget(1, Eigen::Vector3d(1.0, 3.0, 3.0));
+  world.step(6.0);
+  for (int i = 0; i < 2; ++i) {
+    const VehicleState s = world.vehicleState(i);
+    EXPECT_LT((s.position - Eigen::Vector3d(1.0, 3.0 * i, 3.0)).norm(), 0.02) << i;
+    EXPECT_FALSE(s.crashed);
+  }
+  EXPECT_NEAR(world.vehicleState(1).thrust, fireflyParams().hoverThrust(), 0.05);
+}
+
 struct FlightStats {
   long saturated_steps = 0;
   double max_tilt = 0.0;

@@ -30,7 +30,7 @@ struct SimWorldParams {
   double building_height = 10.0;    ///< height of every building box [m]
   double physics_rate = 1000.0;     ///< fixed integration rate [Hz] (controllers run at the same rate)
   double ground_crash_speed = 2.0;  ///< touching the ground faster than this [m/s] is a crash; slower is landing
-  MultirotorParams vehicle;
+  MultirotorParams vehicle;         ///< the default vehicle; its gravity is the world's
   ControllerGains gains;
   WindParams wind;
   std::uint64_t seed = 1;  ///< seeds the wind gusts; same seed and inputs -> same trajectories
@@ -84,6 +84,10 @@ class SimWorld {
   /// @throw std::invalid_argument if the position is not finite or the vehicle would overlap a building or
   /// another vehicle.
   int addVehicle(double x, double y, double z, double yaw = 0.0);
+  /// The same with its own vehicle parameters (a mixed Pelican/Firefly swarm, as in thesis ch. 6); the
+  /// controller gains are shared (they are per unit mass and inertia). @throw std::invalid_argument as above, if
+  /// `vehicle` fails validate(), or if its gravity differs from SimWorldParams::vehicle's.
+  int addVehicle(double x, double y, double z, double yaw, const MultirotorParams& vehicle);
 
   /// The point vehicle i flies to (the thesis's manipulating sphere) [m], heading yaw [rad].
   /// @throw std::out_of_range for a bad index.
