@@ -309,6 +309,8 @@ void SimWorld::step(double dt) {
 
 void SimWorld::stepOnce() { impl_->stepOnce(); }
 
+const GridMap& SimWorld::map() const { return impl_->map; }
+const SimWorldParams& SimWorld::params() const { return impl_->params; }
 double SimWorld::time() const { return impl_->steps * impl_->step_size; }
 double SimWorld::fixedStep() const { return impl_->step_size; }
 int SimWorld::vehicleCount() const { return static_cast<int>(impl_->vehicles.size()); }

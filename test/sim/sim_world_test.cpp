@@ -26,8 +26,12 @@ TEST(SimWorld, BuildsOneBuildingPerBlockedCell) {
   GridMap map(3, 2);
   map.setBlocked(0, 1, true);
   map.setBlocked(1, 2, true);
-  const SimWorld world(map);
+  SimWorldParams params;
+  params.building_height = 7.5;
+  const SimWorld world(map, params);
   EXPECT_EQ(world.buildingCount(), 2);
+  EXPECT_EQ(world.map(), map);
+  EXPECT_DOUBLE_EQ(world.params().building_height, 7.5);
   EXPECT_EQ(world.vehicleCount(), 0);
 }
 

@@ -99,8 +99,10 @@ class SimWorld {
   /// Advances exactly one fixed step.
   void stepOnce();
 
-  double time() const;       ///< simulated time [s]
-  double fixedStep() const;  ///< 1 / physics_rate [s]
+  const GridMap& map() const;            ///< the map the buildings were made from
+  const SimWorldParams& params() const;  ///< as given to the constructor
+  double time() const;                   ///< simulated time [s]
+  double fixedStep() const;              ///< 1 / physics_rate [s]
   int vehicleCount() const;
   int buildingCount() const;
 

@@ -18,7 +18,10 @@ enum class ControlMode {
 
 /// Parameters of the way-point planner.
 struct WaypointPlannerParams {
-  double crit_dist = 1.5;            ///< CRIT_DIST: the largest spacing of sub-targets [m]
+  /// CRIT_DIST: the largest spacing of sub-targets [m]. The thesis gives no value; 1.5 m keeps the default
+  /// position loop's demand (Kp 4/s^2 x 1.5 m = 6 m/s^2, about 31 degrees of tilt) inside its 8 m/s^2 and
+  /// 35 degree limits.
+  double crit_dist = 1.5;
   double reach_threshold = 0.2;      ///< the target is reached when dist < this [m]
   double sub_reach_threshold = 0.5;  ///< a sub-target is reached when subDist < this [m]
   ControlMode mode = ControlMode::kSim;
