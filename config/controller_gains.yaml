@@ -6,7 +6,7 @@
 position_kp_xy: 4.0               # [1/s^2]
 position_kp_z: 6.0                # [1/s^2]
 position_ki_xy: 0.4               # [1/s^3]
-position_ki_z: 1.5                # [1/s^3]
+position_ki_z: 0.5                # [1/s^3]
 position_kd_xy: 3.2               # [1/s]
 position_kd_z: 4.5                # [1/s]
 position_integral_limit_xy: 2.5   # bound on |integral of the error| [m s] (anti-windup; Ki x 2.5 = 1 m/s^2 of wind)

@@ -79,6 +79,27 @@ TEST(SimWorld, HoverHoldsAltitudeWithin5cm) {
   EXPECT_EQ(world.crashedCount(), 0);
 }
 
+TEST(SimWorld, HoversAt500HzToo) {
+  SimWorldParams params;
+  params.physics_rate = 500.0;
+  SimWorld world(openField(), params);
+  world.addVehicle(0.0, 0.0, 2.0);
+  world.step(5.0);
+  EXPECT_LT((world.vehicleState(0).position - Eigen::Vector3d(0.0, 0.0, 2.0)).norm(), 0.05);
+}
+
+// Eq. 6.3 with psi_d != 0 in the closed loop: the vehicle turns to the heading and still reaches the point.
+TEST(SimWorld, TracksHeadingAndPositionTogether) {
+  SimWorld world(openField());
+  world.addVehicle(0.0, 0.0, 3.0);
+  world.setTarget(0, Eigen::Vector3d(1.0, -0.5, 3.5), 1.2);
+  world.step(6.0);
+  const VehicleState s = world.vehicleState(0);
+  EXPECT_LT((s.position - Eigen::Vector3d(1.0, -0.5, 3.5)).norm(), 0.02);
+  EXPECT_NEAR(s.roll_pitch_yaw.z(), 1.2, 0.01);
+  EXPECT_LT(std::abs(s.roll_pitch_yaw.x()) + std::abs(s.roll_pitch_yaw.y()), 0.01);
+}
+
 // Measured with the default gains (config/controller_gains.yaml) at 1000 Hz: overshoot 1.2 cm (1.2 %), settled
 // within 2 % (2 cm) after 2.04 s, within 5 cm after 1.79 s, peak tilt 21 degrees, altitude held within 1.6 cm. The
 // assertions leave margins.

@@ -12,7 +12,7 @@ namespace swarm_coverage {
 /// Outer loop (eq. 6.2): PID gains per world axis (x, y, z) and the limits applied to its output mu.
 struct PositionControllerGains {
   Eigen::Vector3d kp = Eigen::Vector3d(4.0, 4.0, 6.0);              ///< [1/s^2]
-  Eigen::Vector3d ki = Eigen::Vector3d(0.4, 0.4, 1.5);              ///< [1/s^3]
+  Eigen::Vector3d ki = Eigen::Vector3d(0.4, 0.4, 0.5);              ///< [1/s^3]
   Eigen::Vector3d kd = Eigen::Vector3d(3.2, 3.2, 4.5);              ///< [1/s]
   Eigen::Vector3d integral_limit = Eigen::Vector3d(2.5, 2.5, 1.0);  ///< bound on |integral of error| [m s]
   /// The error is integrated on an axis only while |error| < this (integral separation: no wind-up during a
