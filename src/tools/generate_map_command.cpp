@@ -1,12 +1,149 @@
-// Temporary: replaced by the real subcommand in this session's work.
+// `coverage generate-map --omega W --size N [--width W --height H] [--seed S] [--obstacle-fraction F] OUT`:
+// writes a random map of thesis chapter 5 (obstacle index omega) with saveMap.
+#include <cerrno>
+#include <cstdint>
+#include <cstdlib>
+#include <iomanip>
 #include <iostream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 
+#include "cli_args.h"
 #include "commands.h"
+#include "swarm_coverage/core/map_io.h"
+#include "swarm_coverage/core/navigation_graph.h"
+#include "swarm_coverage/core/random_map.h"
+
 namespace swarm_coverage {
 namespace tools {
-int generateMapCommand(const Arguments&) {
-  std::cerr << "internal error: not built yet\n";
-  return 1;
+
+namespace {
+
+const char* const kUsage =
+    "usage: coverage generate-map --omega W --size N [--width W --height H] [--seed S] [--obstacle-fraction F] OUT\n"
+    "\n"
+    "Writes a random map with obstacle index omega (thesis ch. 5) to OUT, in the format chosen by OUT's\n"
+    "extension (.txt thesis grid, .map, .yaml, .adj). Every map has one connected free region.\n"
+    "\n"
+    "  --omega W              0 obstacle-free; 1 no internal holes, min degree 2; 2 internal holes, min degree 2;\n"
+    "                         3 internal holes, min degree 1 (a dead end)\n"
+    "  --size N               an N x N map (N >= 4)\n"
+    "  --width W, --height H  override the width or height set by --size (each >= 4)\n"
+    "  --seed S               random seed, an unsigned 64-bit integer (default 1); the same arguments always\n"
+    "                         give the same map\n"
+    "  --obstacle-fraction F  target fraction of blocked cells, 0 <= F < 1 (default 0.25; the invariants may\n"
+    "                         stop earlier; omega 1..3 maps have at least one obstacle)\n"
+    "  --help                 this text\n"
+    "\n"
+    "Exit codes: 0 ok, 2 bad arguments or unwritable OUT (nothing written), 1 internal error.\n";
+
+int parseInteger(const std::string& option, const std::string& text) {
+  errno = 0;
+  char* end = nullptr;
+  const long long value = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno == ERANGE || value < std::numeric_limits<int>::min() ||
+      value > std::numeric_limits<int>::max()) {
+    throw UsageError(option + " needs an integer, not '" + text + "'");
+  }
+  return static_cast<int>(value);
 }
+
+std::uint64_t parseSeed(const std::string& text) {
+  errno = 0;
+  char* end = nullptr;
+  const unsigned long long value = std::strtoull(text.c_str(), &end, 10);
+  if (text.empty() || text[0] == '-' || text[0] == '+' || *end != '\0' || errno == ERANGE) {
+    throw UsageError("--seed needs an unsigned 64-bit integer, not '" + text + "'");
+  }
+  return value;
+}
+
+double parseFraction(const std::string& text) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(value >= 0.0 && value < 1.0)) {
+    throw UsageError("--obstacle-fraction needs a number in [0, 1), not '" + text + "'");
+  }
+  return value;
+}
+
+struct Options {
+  int omega = -1;
+  int width = -1;
+  int height = -1;
+  std::uint64_t seed = 1;
+  double obstacle_fraction = kDefaultObstacleFraction;
+  std::string out;
+  bool help = false;
+};
+
+Options parse(const Arguments& args) {
+  const ParsedArguments parsed = parseArguments(args, {{"--omega", true, false},
+                                                       {"--size", true, false},
+                                                       {"--width", true, false},
+                                                       {"--height", true, false},
+                                                       {"--seed", true, false},
+                                                       {"--obstacle-fraction", true, false}});
+  Options o;
+  if (parsed.help) {
+    o.help = true;
+    return o;
+  }
+  if (!parsed.has("--omega")) throw UsageError("--omega is required");
+  o.omega = parseInteger("--omega", parsed.value("--omega"));
+  if (o.omega < 0 || o.omega > 3) throw UsageError("--omega must be 0, 1, 2 or 3, not " + std::to_string(o.omega));
+  const int size = parsed.has("--size") ? parseInteger("--size", parsed.value("--size")) : -1;
+  o.width = parsed.has("--width") ? parseInteger("--width", parsed.value("--width")) : size;
+  o.height = parsed.has("--height") ? parseInteger("--height", parsed.value("--height")) : size;
+  if (!parsed.has("--size") && !(parsed.has("--width") && parsed.has("--height"))) {
+    throw UsageError("--size N (or both --width and --height) is required");
+  }
+  if (o.width < 4 || o.height < 4) {
+    throw UsageError("the map must be at least 4x4, not " + std::to_string(o.width) + "x" + std::to_string(o.height));
+  }
+  if (static_cast<long long>(o.width) * o.height > (1LL << 26)) {
+    throw UsageError("the map is too large (at most 2^26 cells)");
+  }
+  if (parsed.has("--seed")) o.seed = parseSeed(parsed.value("--seed"));
+  if (parsed.has("--obstacle-fraction")) o.obstacle_fraction = parseFraction(parsed.value("--obstacle-fraction"));
+  requireOperands(parsed, 1, 1, "OUT, the map file to write");
+  o.out = parsed.positional[0];
+  return o;
+}
+
+}  // namespace
+
+int generateMapCommand(const Arguments& args) {
+  Options options;
+  try {
+    options = parse(args);
+  } catch (const UsageError& e) {
+    return reportUsageError(std::cerr, "generate-map", e.what(), kUsage);
+  }
+  if (options.help) {
+    std::cout << kUsage;
+    return kExitOk;
+  }
+  try {
+    formatFromPath(options.out);  // fail on a bad extension before generating
+    const GridMap map =
+        generateRandomMap(options.omega, options.width, options.height, options.seed, options.obstacle_fraction);
+    saveMap(map, options.out);
+    const NavigationGraph graph(map);
+    const int blocked = map.cellCount() - map.freeCount();
+    std::ostringstream summary;
+    summary << options.out << ": " << map.height() << " rows x " << map.width() << " columns, omega " << options.omega
+            << ", seed " << options.seed << ", " << blocked << " blocked cells (" << std::fixed << std::setprecision(1)
+            << 100.0 * blocked / map.cellCount() << "%), min degree " << graph.minDegree() << ", internal holes "
+            << countInternalHoles(map) << "\n";
+    std::cout << summary.str();
+  } catch (const MapFormatError& e) {
+    return reportBadInput(std::cerr, e.what());
+  }
+  return kExitOk;
+}
+
 }  // namespace tools
 }  // namespace swarm_coverage
