@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 #include <stdexcept>
@@ -111,7 +112,16 @@ TEST(FloydWarshall, WeightedDirectedCostMatrix) {
   EXPECT_EQ(fw_int.path(0, 3), (std::vector<VertexId>{0, 2, 1, 3}));
   EXPECT_EQ(fw_int.distance(3, 2), kInf);
 
+  // Zero-cost edges (a zero-cost cycle 0 -> 1 -> 2 -> 0 and 2 -> 3 costing 2): parents still form a chain.
+  const FloydWarshall zero(
+      std::vector<std::vector<double>>{{0, 0, kInf, kInf}, {kInf, 0, 0, kInf}, {0, kInf, 0, 2}, {kInf, kInf, kInf, 0}});
+  EXPECT_EQ(zero.distance(0, 3), 2.0);
+  EXPECT_EQ(zero.path(0, 3), (std::vector<VertexId>{0, 1, 2, 3}));
+  EXPECT_EQ(zero.distance(2, 1), 0.0);
+  EXPECT_EQ(zero.path(2, 1), (std::vector<VertexId>{2, 0, 1}));
+
   EXPECT_THROW(FloydWarshall(std::vector<std::vector<double>>{{0, -1}, {1, 0}}), std::invalid_argument);
+  EXPECT_THROW(FloydWarshall(std::vector<std::vector<double>>{{0, std::nan("")}, {1, 0}}), std::invalid_argument);
   EXPECT_THROW(FloydWarshall(std::vector<std::vector<double>>{{0, 1}, {1}}), std::invalid_argument);
   EXPECT_THROW(fw.distance(0, 4), std::invalid_argument);
 }
