@@ -1,0 +1,160 @@
+/// @file scene_renderer.h
+/// Headless pictures of a coverage run through OSMesa (software OpenGL, no display, no GPU): a top-down and a
+/// perspective view of the city with every vehicle's trail in its own colour (thesis Figs. 5.4/5.5) and the
+/// visit-count heat map (thesis Figs. 3.2-3.5). Issue 6 part 5. Takes plain data, no physics engine types.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "swarm_coverage/core/grid_map.h"
+#include "swarm_coverage/sim/rgb_image.h"
+
+namespace swarm_coverage {
+
+/// OSMesa or OpenGL failed (no context, an OpenGL error while drawing).
+class RenderError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Fixed colours of the pictures.
+/// Top and perspective views: white background, light grey ground, grey buildings (their top faces exactly
+/// kBuildingColour; side walls darker in the perspective view), trails in the vehicle palette.
+constexpr Rgb kBackgroundColour{255, 255, 255};
+constexpr Rgb kGroundColour{225, 225, 218};
+constexpr Rgb kGridLineColour{200, 200, 193};
+constexpr Rgb kBuildingColour{120, 124, 136};
+constexpr Rgb kVehicleOutlineColour{0, 0, 0};
+/// Heat map: blocked cells dark grey, never visited free cells white, others heatColour().
+constexpr Rgb kHeatBlockedColour{40, 40, 40};
+constexpr Rgb kHeatUnvisitedColour{255, 255, 255};
+
+/// Number of distinct trail colours; vehicle i uses palette entry i mod kVehiclePaletteSize.
+constexpr int kVehiclePaletteSize = 10;
+
+/// Colour of vehicle `index`'s trail and marker: the Tableau-10 palette (blue, orange, green, red, purple,
+/// brown, pink, olive, cyan) with its grey replaced by dark indigo (57, 59, 121) so that no trail colour is
+/// close to the ground or building grey. @throw std::invalid_argument for a negative index.
+Rgb vehicleColour(int index);
+
+/// The heat map's colour scale: fully saturated hues at value 0.95 from blue (hue 240 deg, t = 0, fewest
+/// visits) through cyan, green and yellow to red (hue 0 deg, t = 1, most visits), linear in hue like the
+/// jet-style colour bars of thesis Figs. 3.2-3.5. `t` is clamped to [0, 1].
+Rgb heatColour(double t);
+
+/// Image size and drawing parameters.
+struct RenderOptions {
+  int width = 800;                   ///< image width [px], > 0
+  int height = 800;                  ///< image height [px], > 0
+  double margin_px = 16.0;           ///< blank border around the map in the top-down views [px], >= 0
+  double trail_width_px = 4.0;       ///< trail line width [px], in [1, 255]
+  double vehicle_size_px = 14.0;     ///< side of a vehicle's square marker [px], in [1, 250]
+  bool draw_grid = true;             ///< thin cell borders on the ground (top view) and in the heat map
+  int heat_max_count = 0;            ///< visits mapped to the hottest colour; 0 = the largest count of a free cell
+  double perspective_fov_deg = 40;   ///< perspective view: field of view of the image's smaller side (0, 120)
+  double camera_elevation_deg = 40;  ///< perspective view: camera elevation above the ground plane (0, 89]
+};
+
+/// What changes during a run: trails, current positions and visit counts. All positions are in the map frame
+/// of GridMap (x, y [m], see grid_map.h) with z [m] the altitude above the ground.
+struct SceneState {
+  /// trails[i]: the points vehicle i flew through, in order; drawn as a polyline in vehicleColour(i).
+  std::vector<std::vector<Eigen::Vector3d>> trails;
+  /// Optional current positions; vehicles[i] is drawn as a square marker in vehicleColour(i) with a black rim.
+  std::vector<Eigen::Vector3d> vehicles;
+  /// Optional visits per cell id (size map.cellCount(), values >= 0); needed only for the heat map.
+  std::vector<int> visit_counts;
+};
+
+/// Continuous image coordinates [px]: column u from the left edge, row v from the top edge; the pixel
+/// (x, y) covers [x, x+1) x [y, y+1).
+struct ImagePoint {
+  double u = 0.0;
+  double v = 0.0;
+};
+
+/// Renders pictures of one city: a GridMap whose blocked cells are buildings (boxes of one cell each, all
+/// `building_height` tall) on a ground plane covering the map.
+///
+/// Top-down views (top view, heat map) are orthographic, north (row 0) up, the map extent scaled uniformly to
+/// fit the image inside margin_px and centred (projectTopView gives the exact mapping). The perspective view
+/// looks at the map centre from above the map's lower-left (origin) corner, at camera_elevation_deg, far
+/// enough for the map's bounding sphere (including the buildings and the highest trail) to fit.
+/// In the top view trails and markers are drawn over the buildings; in the perspective view they are
+/// depth-tested, so buildings hide them.
+///
+/// Owns an OSMesa context and its colour buffer. Not thread-safe: use one renderer from one thread at a time.
+class SceneRenderer {
+ public:
+  /// @throw std::invalid_argument for an empty map, a non-finite or non-positive building height or invalid
+  /// options; RenderError if the OSMesa context cannot be created.
+  SceneRenderer(const GridMap& map, double building_height, const RenderOptions& options = RenderOptions());
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  const GridMap& map() const { return map_; }
+  const RenderOptions& options() const { return options_; }
+
+  /// Top-down orthographic view: ground, buildings, trails and vehicle markers (thesis Figs. 5.4/5.5).
+  /// @throw std::invalid_argument for a non-finite point; RenderError if OpenGL fails.
+  RgbImage renderTopView(const SceneState& state);
+  /// Perspective view from the elevated lower-left corner. @throw as renderTopView.
+  RgbImage renderPerspectiveView(const SceneState& state);
+  /// Top-down visit-count heat map: free cells coloured heatColour(count / max) (white if never visited),
+  /// blocked cells kHeatBlockedColour; max is options().heat_max_count or, when 0, the largest count of a free cell.
+  /// @throw std::invalid_argument unless visit_counts has map().cellCount() entries, all >= 0;
+  /// RenderError if OpenGL fails.
+  RgbImage renderHeatMap(const std::vector<int>& visit_counts);
+
+  /// Where the map point (x, y) [m] lands in the top view and the heat map.
+  ImagePoint projectTopView(double x, double y) const;
+
+  /// File names written by writeImages inside its folder.
+  static constexpr const char* kTopViewFile = "top_view.png";
+  static constexpr const char* kPerspectiveViewFile = "perspective_view.png";
+  static constexpr const char* kHeatMapFile = "heat_map.png";
+
+  /// End-of-run pictures: renders the top view, the perspective view and, when state.visit_counts is not
+  /// empty, the heat map, and writes them as PNG into `folder` (created if missing) under the names above.
+  /// Each file is written atomically (temporary, then rename); if one fails, the ones this call already wrote
+  /// are removed, so the set is all or none. On success `*written` (when not null) gets the
+  /// paths written, in that order. Returns false with `*error` (when not null) set on any failure (bad input,
+  /// OpenGL, an unwritable folder); then no picture file is left behind (a created folder may remain).
+  bool writeImages(const SceneState& state, const std::string& folder, std::vector<std::string>* written = nullptr,
+                   std::string* error = nullptr);
+
+  /// Path of video frame `index` in `folder`: folder/frame_%05d.png. @throw std::invalid_argument if index < 0.
+  static std::string framePath(const std::string& folder, int index);
+  /// One video frame: the top view of `state` written atomically to framePath(folder, index), creating the
+  /// folder if missing. Call it every K seconds of simulated time with consecutive indices (ffmpeg -i
+  /// folder/frame_%05d.png makes the video). Returns false with `*error` set on failure, as writeImages.
+  bool writeFrame(const SceneState& state, const std::string& folder, int index, std::string* path = nullptr,
+                  std::string* error = nullptr);
+
+ private:
+  struct Context;
+  struct Mesh;
+
+  void beginFrame(Rgb background);
+  RgbImage finishFrame(const char* what);
+  void setTopViewProjection();
+  void drawTrails(const SceneState& state);
+
+  GridMap map_;
+  double building_height_;
+  RenderOptions options_;
+  double centre_x_;  ///< map centre [m]; geometry is sent to OpenGL relative to it (float precision)
+  double centre_y_;
+  double pixels_per_metre_;  ///< top-down views
+  std::unique_ptr<Context> context_;
+  std::unique_ptr<Mesh> ground_;
+  std::unique_ptr<Mesh> buildings_;
+  std::unique_ptr<Mesh> grid_;  ///< cell border lines
+};
+
+}  // namespace swarm_coverage

@@ -1,0 +1,527 @@
+#include "swarm_coverage/sim/scene_renderer.h"
+
+#include <GL/osmesa.h>
+#include <sys/stat.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <utility>
+
+#include "swarm_coverage/core/atomic_file.h"
+#include "swarm_coverage/sim/png_image.h"
+
+namespace swarm_coverage {
+
+constexpr const char* SceneRenderer::kTopViewFile;
+constexpr const char* SceneRenderer::kPerspectiveViewFile;
+constexpr const char* SceneRenderer::kHeatMapFile;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+constexpr Rgb kPalette[kVehiclePaletteSize] = {
+    {31, 119, 180}, {255, 127, 14},  {44, 160, 44}, {214, 39, 40},  {148, 103, 189},
+    {140, 86, 75},  {227, 119, 194}, {57, 59, 121}, {188, 189, 34}, {23, 190, 207},
+};
+
+// Brightness of a building's side walls in the perspective view, by outward normal (tops are 1).
+constexpr double kShadeWest = 0.70;
+constexpr double kShadeEast = 0.60;
+constexpr double kShadeSouth = 0.85;
+constexpr double kShadeNorth = 0.75;
+
+Rgb shaded(Rgb colour, double factor) {
+  Rgb out;
+  out.r = static_cast<std::uint8_t>(std::lround(colour.r * factor));
+  out.g = static_cast<std::uint8_t>(std::lround(colour.g * factor));
+  out.b = static_cast<std::uint8_t>(std::lround(colour.b * factor));
+  return out;
+}
+
+std::string glErrorName(GLenum code) {
+  switch (code) {
+    case GL_INVALID_ENUM:
+      return "GL_INVALID_ENUM";
+    case GL_INVALID_VALUE:
+      return "GL_INVALID_VALUE";
+    case GL_INVALID_OPERATION:
+      return "GL_INVALID_OPERATION";
+    case GL_STACK_OVERFLOW:
+      return "GL_STACK_OVERFLOW";
+    case GL_STACK_UNDERFLOW:
+      return "GL_STACK_UNDERFLOW";
+    case GL_OUT_OF_MEMORY:
+      return "GL_OUT_OF_MEMORY";
+    default: {
+      char text[32];
+      std::snprintf(text, sizeof(text), "0x%04x", static_cast<unsigned>(code));
+      return text;
+    }
+  }
+}
+
+/// mkdir -p. Returns false with `error` set if a component cannot be created or is not a directory.
+bool makeDirectories(const std::string& folder, std::string* error) {
+  if (folder.empty()) {
+    *error = "empty folder name";
+    return false;
+  }
+  std::size_t pos = 0;
+  while (pos != std::string::npos) {
+    pos = folder.find('/', pos + 1);
+    const std::string prefix = folder.substr(0, pos);
+    struct stat info;
+    if (::stat(prefix.c_str(), &info) == 0) {
+      if (!S_ISDIR(info.st_mode)) {
+        *error = prefix + ": not a directory";
+        return false;
+      }
+      continue;
+    }
+    if (::mkdir(prefix.c_str(), 0755) != 0 && errno != EEXIST) {
+      *error = prefix + ": cannot create directory (" + std::strerror(errno) + ")";
+      return false;
+    }
+  }
+  return true;
+}
+
+void checkPoint(const Eigen::Vector3d& p, const char* what) {
+  if (!p.allFinite()) throw std::invalid_argument(std::string("SceneRenderer: non-finite ") + what + " point");
+}
+
+}  // namespace
+
+Rgb vehicleColour(int index) {
+  if (index < 0) throw std::invalid_argument("vehicleColour: negative index " + std::to_string(index));
+  return kPalette[index % kVehiclePaletteSize];
+}
+
+Rgb heatColour(double t) {
+  if (!(t > 0.0)) t = 0.0;  // also maps NaN to 0
+  if (t > 1.0) t = 1.0;
+  // HSV with S = 1, V = 0.95, hue from 240 deg down to 0 deg.
+  const double hue = 240.0 * (1.0 - t) / 60.0;  // sector 0..4
+  const double value = 0.95 * 255.0;
+  const int sector = std::min(3, static_cast<int>(std::floor(hue)));
+  const double f = hue - sector;
+  double r = 0.0, g = 0.0, b = 0.0;
+  switch (sector) {
+    case 0:  // red -> yellow
+      r = 1.0, g = f, b = 0.0;
+      break;
+    case 1:  // yellow -> green
+      r = 1.0 - f, g = 1.0, b = 0.0;
+      break;
+    case 2:  // green -> cyan
+      r = 0.0, g = 1.0, b = f;
+      break;
+    default:  // cyan -> blue
+      r = 0.0, g = 1.0 - f, b = 1.0;
+      break;
+  }
+  Rgb out;
+  out.r = static_cast<std::uint8_t>(std::lround(r * value));
+  out.g = static_cast<std::uint8_t>(std::lround(g * value));
+  out.b = static_cast<std::uint8_t>(std::lround(b * value));
+  return out;
+}
+
+/// The OSMesa context and the RGBA buffer it renders into (row 0 = bottom row, OSMesa's default).
+struct SceneRenderer::Context {
+  struct Destroy {
+    void operator()(osmesa_context* context) const { OSMesaDestroyContext(context); }
+  };
+  std::unique_ptr<osmesa_context, Destroy> handle;
+  std::vector<GLubyte> buffer;
+};
+
+/// Vertices (relative to the map centre) with one colour each, drawn as one primitive type.
+struct SceneRenderer::Mesh {
+  GLenum mode = GL_TRIANGLES;
+  std::vector<GLfloat> positions;  ///< x y z per vertex
+  std::vector<GLubyte> colours;    ///< r g b per vertex
+
+  void add(double x, double y, double z, Rgb c) {
+    positions.push_back(static_cast<GLfloat>(x));
+    positions.push_back(static_cast<GLfloat>(y));
+    positions.push_back(static_cast<GLfloat>(z));
+    colours.push_back(c.r);
+    colours.push_back(c.g);
+    colours.push_back(c.b);
+  }
+  /// Quad a-b-c-d (in order around its border) as two triangles.
+  void addQuad(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, const Eigen::Vector3d& d,
+               Rgb colour) {
+    for (const Eigen::Vector3d* p : {&a, &b, &c, &a, &c, &d}) add(p->x(), p->y(), p->z(), colour);
+  }
+  void draw() const {
+    if (positions.empty()) return;
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glEnableClientState(GL_COLOR_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, positions.data());
+    glColorPointer(3, GL_UNSIGNED_BYTE, 0, colours.data());
+    glDrawArrays(mode, 0, static_cast<GLsizei>(positions.size() / 3));
+    glDisableClientState(GL_COLOR_ARRAY);
+    glDisableClientState(GL_VERTEX_ARRAY);
+  }
+};
+
+SceneRenderer::SceneRenderer(const GridMap& map, double building_height, const RenderOptions& options)
+    : map_(map), building_height_(building_height), options_(options) {
+  if (map.cellCount() == 0) throw std::invalid_argument("SceneRenderer: empty map");
+  if (!std::isfinite(building_height) || building_height <= 0.0) {
+    throw std::invalid_argument("SceneRenderer: building height must be positive and finite");
+  }
+  const RenderOptions& o = options;
+  if (o.width <= 0 || o.height <= 0 || o.width > 16384 || o.height > 16384) {
+    throw std::invalid_argument("SceneRenderer: image size must be in 1..16384 px");
+  }
+  if (!(o.margin_px >= 0.0) || 2.0 * o.margin_px >= std::min(o.width, o.height)) {
+    throw std::invalid_argument("SceneRenderer: margin must be >= 0 and leave room for the map");
+  }
+  if (!(o.trail_width_px >= 1.0 && o.trail_width_px <= 255.0)) {
+    throw std::invalid_argument("SceneRenderer: trail width must be in [1, 255] px");
+  }
+  if (!(o.vehicle_size_px >= 1.0 && o.vehicle_size_px <= 250.0)) {
+    throw std::invalid_argument("SceneRenderer: vehicle marker size must be in [1, 250] px");
+  }
+  if (o.heat_max_count < 0) throw std::invalid_argument("SceneRenderer: heat_max_count must be >= 0");
+  if (!(o.perspective_fov_deg > 0.0 && o.perspective_fov_deg < 120.0)) {
+    throw std::invalid_argument("SceneRenderer: perspective field of view must be in (0, 120) deg");
+  }
+  if (!(o.camera_elevation_deg > 0.0 && o.camera_elevation_deg <= 89.0)) {
+    throw std::invalid_argument("SceneRenderer: camera elevation must be in (0, 89] deg");
+  }
+
+  const double size = map.cellSize();
+  const double extent_x = map.width() * size;
+  const double extent_y = map.height() * size;
+  centre_x_ = map.originX() + 0.5 * extent_x;
+  centre_y_ = map.originY() + 0.5 * extent_y;
+  pixels_per_metre_ = std::min((o.width - 2.0 * o.margin_px) / extent_x, (o.height - 2.0 * o.margin_px) / extent_y);
+
+  // Ground and buildings, relative to the map centre. A wall is built only where it faces a free cell or the
+  // map border, so neighbouring buildings merge into blocks.
+  ground_.reset(new Mesh());
+  buildings_.reset(new Mesh());
+  const double x0 = -0.5 * extent_x, x1 = 0.5 * extent_x;
+  const double y0 = -0.5 * extent_y, y1 = 0.5 * extent_y;
+  ground_->addQuad({x0, y0, 0}, {x1, y0, 0}, {x1, y1, 0}, {x0, y1, 0}, kGroundColour);
+  const double h = building_height;
+  auto blocked = [&map](int row, int col) { return map.contains(row, col) && map.isBlocked(row, col); };
+  for (int row = 0; row < map.height(); ++row) {
+    for (int col = 0; col < map.width(); ++col) {
+      if (!map.isBlocked(row, col)) continue;
+      const VertexId id = map.idOf(row, col);
+      const double cx = map.cellCenterX(id) - centre_x_, cy = map.cellCenterY(id) - centre_y_;
+      const double w = cx - 0.5 * size, e = cx + 0.5 * size, s = cy - 0.5 * size, n = cy + 0.5 * size;
+      buildings_->addQuad({w, s, h}, {e, s, h}, {e, n, h}, {w, n, h}, kBuildingColour);
+      if (!blocked(row + 1, col)) {
+        buildings_->addQuad({w, s, 0}, {e, s, 0}, {e, s, h}, {w, s, h}, shaded(kBuildingColour, kShadeSouth));
+      }
+      if (!blocked(row - 1, col)) {
+        buildings_->addQuad({e, n, 0}, {w, n, 0}, {w, n, h}, {e, n, h}, shaded(kBuildingColour, kShadeNorth));
+      }
+      if (!blocked(row, col - 1)) {
+        buildings_->addQuad({w, n, 0}, {w, s, 0}, {w, s, h}, {w, n, h}, shaded(kBuildingColour, kShadeWest));
+      }
+      if (!blocked(row, col + 1)) {
+        buildings_->addQuad({e, s, 0}, {e, n, 0}, {e, n, h}, {e, s, h}, shaded(kBuildingColour, kShadeEast));
+      }
+    }
+  }
+  grid_.reset(new Mesh());
+  grid_->mode = GL_LINES;
+  for (int col = 0; col <= map.width(); ++col) {
+    grid_->add(x0 + col * size, y0, 0, kGridLineColour);
+    grid_->add(x0 + col * size, y1, 0, kGridLineColour);
+  }
+  for (int row = 0; row <= map.height(); ++row) {
+    grid_->add(x0, y0 + row * size, 0, kGridLineColour);
+    grid_->add(x1, y0 + row * size, 0, kGridLineColour);
+  }
+
+  context_.reset(new Context());
+  context_->handle.reset(OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr));
+  if (!context_->handle) throw RenderError("SceneRenderer: OSMesaCreateContextExt failed");
+  context_->buffer.assign(static_cast<std::size_t>(o.width) * o.height * 4, 0);
+}
+
+SceneRenderer::~SceneRenderer() = default;
+
+ImagePoint SceneRenderer::projectTopView(double x, double y) const {
+  ImagePoint p;
+  p.u = 0.5 * options_.width + (x - centre_x_) * pixels_per_metre_;
+  p.v = 0.5 * options_.height - (y - centre_y_) * pixels_per_metre_;
+  return p;
+}
+
+void SceneRenderer::beginFrame(Rgb background) {
+  if (!OSMesaMakeCurrent(context_->handle.get(), context_->buffer.data(), GL_UNSIGNED_BYTE, options_.width,
+                         options_.height)) {
+    throw RenderError("SceneRenderer: OSMesaMakeCurrent failed");
+  }
+  while (glGetError() != GL_NO_ERROR) {
+  }
+  glViewport(0, 0, options_.width, options_.height);
+  glDisable(GL_LIGHTING);
+  glDisable(GL_BLEND);
+  glDisable(GL_DITHER);  // exact flat colours
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_LINE_SMOOTH);
+  glDisable(GL_POINT_SMOOTH);
+  glShadeModel(GL_FLAT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDepthMask(GL_TRUE);
+  glClearColor(background.r / 255.0f, background.g / 255.0f, background.b / 255.0f, 1.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+}
+
+RgbImage SceneRenderer::finishFrame(const char* what) {
+  glFinish();
+  const GLenum code = glGetError();
+  if (code != GL_NO_ERROR) {
+    while (glGetError() != GL_NO_ERROR) {
+    }
+    throw RenderError(std::string("SceneRenderer: OpenGL error ") + glErrorName(code) + " while rendering the " + what);
+  }
+  const int w = options_.width, h = options_.height;
+  RgbImage image(w, h);
+  std::vector<std::uint8_t>& out = image.data();
+  const std::vector<GLubyte>& in = context_->buffer;
+  for (int y = 0; y < h; ++y) {
+    const GLubyte* src = &in[static_cast<std::size_t>(h - 1 - y) * w * 4];  // buffer row 0 is the bottom
+    std::uint8_t* dst = &out[static_cast<std::size_t>(y) * w * 3];
+    for (int x = 0; x < w; ++x) {
+      dst[3 * x] = src[4 * x];
+      dst[3 * x + 1] = src[4 * x + 1];
+      dst[3 * x + 2] = src[4 * x + 2];
+    }
+  }
+  return image;
+}
+
+void SceneRenderer::setTopViewProjection() {
+  const double half_w = 0.5 * options_.width / pixels_per_metre_;
+  const double half_h = 0.5 * options_.height / pixels_per_metre_;
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  // Looking down -z: everything between z = -1 and just above the roofs is visible.
+  glOrtho(-half_w, half_w, -half_h, half_h, -(building_height_ + 1.0), 1.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+}
+
+void SceneRenderer::drawTrails(const SceneState& state) {
+  const GLfloat width = static_cast<GLfloat>(options_.trail_width_px);
+  for (std::size_t i = 0; i < state.trails.size(); ++i) {
+    const std::vector<Eigen::Vector3d>& trail = state.trails[i];
+    if (trail.empty()) continue;
+    const Rgb c = vehicleColour(static_cast<int>(i));
+    glColor3ub(c.r, c.g, c.b);
+    glLineWidth(width);
+    glBegin(GL_LINE_STRIP);
+    for (const Eigen::Vector3d& p : trail) glVertex3d(p.x() - centre_x_, p.y() - centre_y_, p.z());
+    glEnd();
+    // Square points of the line's width fill the notches thick lines leave at their joints.
+    glPointSize(width);
+    glBegin(GL_POINTS);
+    for (const Eigen::Vector3d& p : trail) glVertex3d(p.x() - centre_x_, p.y() - centre_y_, p.z());
+    glEnd();
+  }
+  const GLfloat size = static_cast<GLfloat>(options_.vehicle_size_px);
+  for (std::size_t i = 0; i < state.vehicles.size(); ++i) {
+    const Eigen::Vector3d& p = state.vehicles[i];
+    const Rgb c = vehicleColour(static_cast<int>(i));
+    glPointSize(size + 4.0f);
+    glColor3ub(kVehicleOutlineColour.r, kVehicleOutlineColour.g, kVehicleOutlineColour.b);
+    glBegin(GL_POINTS);
+    glVertex3d(p.x() - centre_x_, p.y() - centre_y_, p.z());
+    glEnd();
+    glPointSize(size);
+    glColor3ub(c.r, c.g, c.b);
+    glBegin(GL_POINTS);
+    glVertex3d(p.x() - centre_x_, p.y() - centre_y_, p.z());
+    glEnd();
+  }
+  glLineWidth(1.0f);
+  glPointSize(1.0f);
+}
+
+namespace {
+
+void checkState(const SceneState& state) {
+  for (const std::vector<Eigen::Vector3d>& trail : state.trails) {
+    for (const Eigen::Vector3d& p : trail) checkPoint(p, "trail");
+  }
+  for (const Eigen::Vector3d& p : state.vehicles) checkPoint(p, "vehicle");
+}
+
+}  // namespace
+
+RgbImage SceneRenderer::renderTopView(const SceneState& state) {
+  checkState(state);
+  beginFrame(kBackgroundColour);
+  setTopViewProjection();
+  // Painter's order for the flat ground layers, depth-tested buildings (their walls are edge-on from above),
+  // then trails and markers over everything.
+  glDisable(GL_DEPTH_TEST);
+  ground_->draw();
+  if (options_.draw_grid) grid_->draw();
+  glEnable(GL_DEPTH_TEST);
+  buildings_->draw();
+  glDisable(GL_DEPTH_TEST);
+  drawTrails(state);
+  return finishFrame("top view");
+}
+
+RgbImage SceneRenderer::renderPerspectiveView(const SceneState& state) {
+  checkState(state);
+  double top = building_height_;
+  for (const std::vector<Eigen::Vector3d>& trail : state.trails) {
+    for (const Eigen::Vector3d& p : trail) top = std::max(top, p.z());
+  }
+  for (const Eigen::Vector3d& p : state.vehicles) top = std::max(top, p.z());
+
+  const double extent_x = map_.width() * map_.cellSize(), extent_y = map_.height() * map_.cellSize();
+  const Eigen::Vector3d target(0.0, 0.0, 0.5 * top);
+  const double radius = 0.5 * std::sqrt(extent_x * extent_x + extent_y * extent_y + top * top);
+  const double half_fov = 0.5 * options_.perspective_fov_deg * kPi / 180.0;
+  const double distance = radius / std::sin(half_fov);
+  const double elevation = options_.camera_elevation_deg * kPi / 180.0;
+  const Eigen::Vector2d towards_corner = Eigen::Vector2d(-extent_x, -extent_y).normalized();
+  const Eigen::Vector3d eye =
+      target + distance * Eigen::Vector3d(std::cos(elevation) * towards_corner.x(),
+                                          std::cos(elevation) * towards_corner.y(), std::sin(elevation));
+
+  beginFrame(kBackgroundColour);
+  const double near_plane = std::max(0.9 * (distance - radius), 1e-3 * distance);
+  const double far_plane = 1.1 * (distance + radius);
+  const double aspect = static_cast<double>(options_.width) / options_.height;
+  double half_h = near_plane * std::tan(half_fov), half_w = half_h * aspect;
+  if (aspect < 1.0) {
+    half_w = near_plane * std::tan(half_fov);
+    half_h = half_w / aspect;
+  }
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(-half_w, half_w, -half_h, half_h, near_plane, far_plane);
+
+  // Look-at matrix (column-major), z up.
+  const Eigen::Vector3d f = (target - eye).normalized();
+  const Eigen::Vector3d s = f.cross(Eigen::Vector3d::UnitZ()).normalized();
+  const Eigen::Vector3d u = s.cross(f);
+  const GLdouble view[16] = {s.x(), u.x(), -f.x(), 0.0, s.y(),       u.y(),       -f.y(),     0.0,
+                             s.z(), u.z(), -f.z(), 0.0, -s.dot(eye), -u.dot(eye), f.dot(eye), 1.0};
+  glMatrixMode(GL_MODELVIEW);
+  glLoadMatrixd(view);
+
+  ground_->draw();
+  buildings_->draw();
+  drawTrails(state);
+  return finishFrame("perspective view");
+}
+
+RgbImage SceneRenderer::renderHeatMap(const std::vector<int>& visit_counts) {
+  if (static_cast<int>(visit_counts.size()) != map_.cellCount()) {
+    throw std::invalid_argument("SceneRenderer::renderHeatMap: " + std::to_string(visit_counts.size()) +
+                                " visit counts for " + std::to_string(map_.cellCount()) + " cells");
+  }
+  int max_count = options_.heat_max_count;
+  for (VertexId id = 0; id < map_.cellCount(); ++id) {
+    if (visit_counts[id] < 0) throw std::invalid_argument("SceneRenderer::renderHeatMap: negative visit count");
+    if (options_.heat_max_count == 0 && map_.isFree(id)) max_count = std::max(max_count, visit_counts[id]);
+  }
+  Mesh cells;
+  const double size = map_.cellSize();
+  for (VertexId id = 0; id < map_.cellCount(); ++id) {
+    Rgb colour = kHeatBlockedColour;
+    if (map_.isFree(id)) {
+      colour = visit_counts[id] == 0 ? kHeatUnvisitedColour
+                                     : heatColour(static_cast<double>(visit_counts[id]) / std::max(max_count, 1));
+    }
+    const double cx = map_.cellCenterX(id) - centre_x_, cy = map_.cellCenterY(id) - centre_y_;
+    const double w = cx - 0.5 * size, e = cx + 0.5 * size, s = cy - 0.5 * size, n = cy + 0.5 * size;
+    cells.addQuad({w, s, 0}, {e, s, 0}, {e, n, 0}, {w, n, 0}, colour);
+  }
+  beginFrame(kBackgroundColour);
+  setTopViewProjection();
+  glDisable(GL_DEPTH_TEST);
+  cells.draw();
+  if (options_.draw_grid) grid_->draw();
+  return finishFrame("heat map");
+}
+
+bool SceneRenderer::writeImages(const SceneState& state, const std::string& folder, std::vector<std::string>* written,
+                                std::string* error) {
+  std::string why;
+  try {
+    std::vector<std::pair<std::string, std::string>> files;
+    files.emplace_back(folder + "/" + kTopViewFile, encodePng(renderTopView(state)));
+    files.emplace_back(folder + "/" + kPerspectiveViewFile, encodePng(renderPerspectiveView(state)));
+    if (!state.visit_counts.empty()) {
+      files.emplace_back(folder + "/" + kHeatMapFile, encodePng(renderHeatMap(state.visit_counts)));
+    }
+    if (!makeDirectories(folder, &why)) {
+      if (error != nullptr) *error = why;
+      return false;
+    }
+    // One file at a time, removing this call's earlier pictures if a later one fails: all or none.
+    std::vector<std::string> done;
+    for (const auto& file : files) {
+      try {
+        writeFileAtomically(file.first, file.second);
+      } catch (const std::exception&) {
+        for (const std::string& path : done) std::remove(path.c_str());
+        throw;
+      }
+      done.push_back(file.first);
+    }
+    if (written != nullptr) {
+      written->clear();
+      for (const auto& file : files) written->push_back(file.first);
+    }
+    return true;
+  } catch (const std::exception& e) {
+    if (error != nullptr) *error = e.what();
+    return false;
+  }
+}
+
+std::string SceneRenderer::framePath(const std::string& folder, int index) {
+  if (index < 0) throw std::invalid_argument("SceneRenderer::framePath: negative index " + std::to_string(index));
+  char name[32];
+  std::snprintf(name, sizeof(name), "frame_%05d.png", index);
+  return folder + "/" + name;
+}
+
+bool SceneRenderer::writeFrame(const SceneState& state, const std::string& folder, int index, std::string* path,
+                               std::string* error) {
+  std::string why;
+  try {
+    const std::string file = framePath(folder, index);
+    const std::string bytes = encodePng(renderTopView(state));
+    if (!makeDirectories(folder, &why)) {
+      if (error != nullptr) *error = why;
+      return false;
+    }
+    writeFileAtomically(file, bytes);
+    if (path != nullptr) *path = file;
+    return true;
+  } catch (const std::exception& e) {
+    if (error != nullptr) *error = e.what();
+    return false;
+  }
+}
+
+}  // namespace swarm_coverage
