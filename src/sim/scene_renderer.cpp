@@ -404,25 +404,44 @@ RgbImage SceneRenderer::renderPerspectiveView(const SceneState& state) {
       target + distance * Eigen::Vector3d(std::cos(elevation) * towards_corner.x(),
                                           std::cos(elevation) * towards_corner.y(), std::sin(elevation));
 
-  beginFrame(kBackgroundColour);
-  const double near_plane = std::max(0.9 * (distance - radius), 1e-3 * distance);
-  const double far_plane = 1.1 * (distance + radius);
-  const double aspect = static_cast<double>(options_.width) / options_.height;
-  double half_h = near_plane * std::tan(half_fov), half_w = half_h * aspect;
-  if (aspect < 1.0) {
-    half_w = near_plane * std::tan(half_fov);
-    half_h = half_w / aspect;
-  }
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glFrustum(-half_w, half_w, -half_h, half_h, near_plane, far_plane);
-
   // Look-at matrix (column-major), z up.
   const Eigen::Vector3d f = (target - eye).normalized();
   const Eigen::Vector3d s = f.cross(Eigen::Vector3d::UnitZ()).normalized();
   const Eigen::Vector3d u = s.cross(f);
   const GLdouble view[16] = {s.x(), u.x(), -f.x(), 0.0, s.y(),       u.y(),       -f.y(),     0.0,
                              s.z(), u.z(), -f.z(), 0.0, -s.dot(eye), -u.dot(eye), f.dot(eye), 1.0};
+
+  // Frame the bounding box tightly: the directions to its corners, as slopes x/depth and y/depth in the
+  // camera frame, span the (off-centre) frustum; then pad it and widen one side to the image's aspect.
+  double left = 1e300, right = -1e300, bottom = 1e300, top_slope = -1e300;
+  double nearest = 1e300, farthest = 0.0;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3d p((corner & 1 ? 0.5 : -0.5) * extent_x, (corner & 2 ? 0.5 : -0.5) * extent_y,
+                            corner & 4 ? top : 0.0);
+    const Eigen::Vector3d rel = p - eye;
+    const double depth = rel.dot(f);  // > 0: the camera is outside the bounding sphere
+    left = std::min(left, rel.dot(s) / depth);
+    right = std::max(right, rel.dot(s) / depth);
+    bottom = std::min(bottom, rel.dot(u) / depth);
+    top_slope = std::max(top_slope, rel.dot(u) / depth);
+    nearest = std::min(nearest, depth);
+    farthest = std::max(farthest, depth);
+  }
+  const double aspect = static_cast<double>(options_.width) / options_.height;
+  double span_x = 1.08 * (right - left), span_y = 1.08 * (top_slope - bottom);
+  if (span_x < span_y * aspect) {
+    span_x = span_y * aspect;
+  } else {
+    span_y = span_x / aspect;
+  }
+  const double mid_x = 0.5 * (left + right), mid_y = 0.5 * (bottom + top_slope);
+  const double near_plane = 0.5 * nearest, far_plane = 1.5 * farthest;
+
+  beginFrame(kBackgroundColour);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glFrustum(near_plane * (mid_x - 0.5 * span_x), near_plane * (mid_x + 0.5 * span_x),
+            near_plane * (mid_y - 0.5 * span_y), near_plane * (mid_y + 0.5 * span_y), near_plane, far_plane);
   glMatrixMode(GL_MODELVIEW);
   glLoadMatrixd(view);
 

@@ -48,14 +48,17 @@ Rgb heatColour(double t);
 
 /// Image size and drawing parameters.
 struct RenderOptions {
-  int width = 800;                   ///< image width [px], > 0
-  int height = 800;                  ///< image height [px], > 0
-  double margin_px = 16.0;           ///< blank border around the map in the top-down views [px], >= 0
-  double trail_width_px = 4.0;       ///< trail line width [px], in [1, 255]
-  double vehicle_size_px = 14.0;     ///< side of a vehicle's square marker [px], in [1, 250]
-  bool draw_grid = true;             ///< thin cell borders on the ground (top view) and in the heat map
-  int heat_max_count = 0;            ///< visits mapped to the hottest colour; 0 = the largest count of a free cell
-  double perspective_fov_deg = 40;   ///< perspective view: field of view of the image's smaller side (0, 120)
+  int width = 800;                ///< image width [px], > 0
+  int height = 800;               ///< image height [px], > 0
+  double margin_px = 16.0;        ///< blank border around the map in the top-down views [px], >= 0
+  double trail_width_px = 4.0;    ///< trail line width [px], in [1, 255]
+  double vehicle_size_px = 14.0;  ///< side of a vehicle's square marker [px], in [1, 250]
+  bool draw_grid = true;          ///< thin cell borders on the ground (top view) and in the heat map
+  int heat_max_count = 0;         ///< visits mapped to the hottest colour; 0 = the largest count of a free cell
+  /// Perspective view, in (0, 120) deg: the camera stands where the scene's bounding sphere just fills a
+  /// cone of this opening angle (smaller = farther away = flatter perspective); the picture is then framed
+  /// tightly around the scene's bounding box.
+  double perspective_fov_deg = 40;
   double camera_elevation_deg = 40;  ///< perspective view: camera elevation above the ground plane (0, 89]
 };
 
@@ -82,8 +85,9 @@ struct ImagePoint {
 ///
 /// Top-down views (top view, heat map) are orthographic, north (row 0) up, the map extent scaled uniformly to
 /// fit the image inside margin_px and centred (projectTopView gives the exact mapping). The perspective view
-/// looks at the map centre from above the map's lower-left (origin) corner, at camera_elevation_deg, far
-/// enough for the map's bounding sphere (including the buildings and the highest trail) to fit.
+/// looks at the map centre from above the map's lower-left (origin) corner, at camera_elevation_deg, from the
+/// distance at which the bounding sphere of the scene (the map, its buildings and the highest trail point or
+/// vehicle) fills perspective_fov_deg; the frustum is then fitted to the scene's bounding box plus 4% per side.
 /// In the top view trails and markers are drawn over the buildings; in the perspective view they are
 /// depth-tested, so buildings hide them.
 ///
