@@ -95,6 +95,57 @@ void checkPoint(const Eigen::Vector3d& p, const char* what) {
   if (!p.allFinite()) throw std::invalid_argument(std::string("SceneRenderer: non-finite ") + what + " point");
 }
 
+/// Appends x y z (relative to `origin`) of the points of `line` a polyline needs to pass within about
+/// 2 `tolerance` [m] of every original point (Reumann-Witkam: a point is left out while it stays in the strip
+/// of half-width `tolerance` around the line from the last kept point along the current direction, without
+/// going back along it). Linear time. First and last points are always kept, so a simulator's trail,
+/// hundreds of points per straight leg, shrinks to about its corners.
+void simplifyPolyline(const std::vector<Eigen::Vector3d>& line, double tolerance, const Eigen::Vector3d& origin,
+                      std::vector<GLfloat>* out) {
+  auto emit = [&](std::size_t k) {
+    out->push_back(static_cast<GLfloat>(line[k].x() - origin.x()));
+    out->push_back(static_cast<GLfloat>(line[k].y() - origin.y()));
+    out->push_back(static_cast<GLfloat>(line[k].z() - origin.z()));
+  };
+  std::size_t anchor = 0, previous = 0;
+  bool has_direction = false;
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+  double reach = 0.0;  // furthest projection onto `direction` so far
+  auto aim = [&](std::size_t k) {
+    const Eigen::Vector3d v = line[k] - line[anchor];
+    reach = v.norm();
+    has_direction = reach > tolerance;
+    if (has_direction) direction = v / reach;
+  };
+  emit(0);
+  for (std::size_t k = 1; k < line.size(); ++k) {
+    if (!has_direction) {  // still within `tolerance` of the anchor: covered by it
+      aim(k);
+      previous = k;
+      continue;
+    }
+    const Eigen::Vector3d v = line[k] - line[anchor];
+    const double along = v.dot(direction);
+    if ((v - along * direction).norm() <= tolerance && along >= reach - tolerance) {
+      reach = std::max(reach, along);
+      previous = k;
+      continue;
+    }
+    anchor = previous;  // line[k] leaves the strip: the last point inside it becomes a corner
+    emit(anchor);
+    aim(k);
+    previous = k;
+  }
+  if (line.size() > 1 && anchor != line.size() - 1) emit(line.size() - 1);
+}
+
+void checkState(const SceneState& state) {
+  for (const std::vector<Eigen::Vector3d>& trail : state.trails) {
+    for (const Eigen::Vector3d& p : trail) checkPoint(p, "trail");
+  }
+  for (const Eigen::Vector3d& p : state.vehicles) checkPoint(p, "vehicle");
+}
+
 }  // namespace
 
 Rgb vehicleColour(int index) {
@@ -255,6 +306,10 @@ SceneRenderer::SceneRenderer(const GridMap& map, double building_height, const R
 
 SceneRenderer::~SceneRenderer() = default;
 
+bool SceneRenderer::drawsGrid() const {
+  return options_.draw_grid && pixels_per_metre_ * map_.cellSize() >= kMinGridCellPx;
+}
+
 ImagePoint SceneRenderer::projectTopView(double x, double y) const {
   ImagePoint p;
   p.u = 0.5 * options_.width + (x - centre_x_) * pixels_per_metre_;
@@ -324,20 +379,25 @@ void SceneRenderer::setTopViewProjection() {
 
 void SceneRenderer::drawTrails(const SceneState& state) {
   const GLfloat width = static_cast<GLfloat>(options_.trail_width_px);
+  // A quarter of a top-view pixel [m]: trail simplification within about half a pixel is invisible.
+  const double tolerance = 0.25 / pixels_per_metre_;
+  std::vector<GLfloat> vertices;
   for (std::size_t i = 0; i < state.trails.size(); ++i) {
     const std::vector<Eigen::Vector3d>& trail = state.trails[i];
     if (trail.empty()) continue;
+    vertices.clear();
+    simplifyPolyline(trail, tolerance, Eigen::Vector3d(centre_x_, centre_y_, 0.0), &vertices);
     const Rgb c = vehicleColour(static_cast<int>(i));
     glColor3ub(c.r, c.g, c.b);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, vertices.data());
+    const GLsizei count = static_cast<GLsizei>(vertices.size() / 3);
     glLineWidth(width);
-    glBegin(GL_LINE_STRIP);
-    for (const Eigen::Vector3d& p : trail) glVertex3d(p.x() - centre_x_, p.y() - centre_y_, p.z());
-    glEnd();
+    glDrawArrays(GL_LINE_STRIP, 0, count);
     // Square points of the line's width fill the notches thick lines leave at their joints.
     glPointSize(width);
-    glBegin(GL_POINTS);
-    for (const Eigen::Vector3d& p : trail) glVertex3d(p.x() - centre_x_, p.y() - centre_y_, p.z());
-    glEnd();
+    glDrawArrays(GL_POINTS, 0, count);
+    glDisableClientState(GL_VERTEX_ARRAY);
   }
   const GLfloat size = static_cast<GLfloat>(options_.vehicle_size_px);
   for (std::size_t i = 0; i < state.vehicles.size(); ++i) {
@@ -358,17 +418,6 @@ void SceneRenderer::drawTrails(const SceneState& state) {
   glPointSize(1.0f);
 }
 
-namespace {
-
-void checkState(const SceneState& state) {
-  for (const std::vector<Eigen::Vector3d>& trail : state.trails) {
-    for (const Eigen::Vector3d& p : trail) checkPoint(p, "trail");
-  }
-  for (const Eigen::Vector3d& p : state.vehicles) checkPoint(p, "vehicle");
-}
-
-}  // namespace
-
 RgbImage SceneRenderer::renderTopView(const SceneState& state) {
   checkState(state);
   beginFrame(kBackgroundColour);
@@ -377,7 +426,7 @@ RgbImage SceneRenderer::renderTopView(const SceneState& state) {
   // then trails and markers over everything.
   glDisable(GL_DEPTH_TEST);
   ground_->draw();
-  if (options_.draw_grid) grid_->draw();
+  if (drawsGrid()) grid_->draw();
   glEnable(GL_DEPTH_TEST);
   buildings_->draw();
   glDisable(GL_DEPTH_TEST);
@@ -477,7 +526,7 @@ RgbImage SceneRenderer::renderHeatMap(const std::vector<int>& visit_counts) {
   setTopViewProjection();
   glDisable(GL_DEPTH_TEST);
   cells.draw();
-  if (options_.draw_grid) grid_->draw();
+  if (drawsGrid()) grid_->draw();
   return finishFrame("heat map");
 }
 

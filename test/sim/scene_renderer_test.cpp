@@ -230,6 +230,49 @@ TEST(SceneRenderer, TopViewMarksVehiclesWithARim) {
   EXPECT_TRUE(hasColour(image, 100, 700, vehicleColour(1)));
 }
 
+/// Points every `step` [m] from a to b, without b.
+void appendDense(std::vector<Eigen::Vector3d>* trail, const Eigen::Vector3d& a, const Eigen::Vector3d& b, double step) {
+  const int n = static_cast<int>(std::round((b - a).norm() / step));
+  for (int k = 0; k < n; ++k) trail->push_back(a + (b - a) * (static_cast<double>(k) / n));
+}
+
+int countDifferentPixels(const RgbImage& a, const RgbImage& b) {
+  int n = 0;
+  for (int y = 0; y < a.height(); ++y) {
+    for (int x = 0; x < a.width(); ++x) n += a.at(x, y) != b.at(x, y) ? 1 : 0;
+  }
+  return n;
+}
+
+TEST(SceneRenderer, DenseTrailsLookLikeTheirCorners) {
+  // A simulator logs thousands of points per leg; the picture must be that of the corner polyline, with the
+  // corners and the turning point of a U-turn kept.
+  SceneRenderer renderer(tinyMap(), 10.0, noMargin());
+  const Eigen::Vector3d a(0.5, 0.5, 2.0), b(3.5, 0.5, 2.0), c(3.5, 3.5, 2.0), d(2.5, 3.5, 2.0);
+  SceneState sparse, dense;
+  sparse.trails.push_back({a, b, c, d});
+  dense.trails.emplace_back();
+  appendDense(&dense.trails[0], a, b, 0.001);
+  appendDense(&dense.trails[0], b, c, 0.001);
+  appendDense(&dense.trails[0], c, d, 0.001);
+  dense.trails[0].push_back(d);
+  const RgbImage sparse_image = renderer.renderTopView(sparse);
+  const RgbImage dense_image = renderer.renderTopView(dense);
+  EXPECT_LT(countDifferentPixels(sparse_image, dense_image), 20);
+  EXPECT_TRUE(hasColour(dense_image, 700, 700, vehicleColour(0)));  // corner b
+  EXPECT_TRUE(hasColour(dense_image, 700, 100, vehicleColour(0)));  // corner c
+
+  // Out along row 3 and back: the far end (x = 3.5 m -> u = 700) stays drawn.
+  SceneState u_turn;
+  u_turn.trails.emplace_back();
+  appendDense(&u_turn.trails[0], a, b, 0.001);
+  appendDense(&u_turn.trails[0], b, a, 0.001);
+  u_turn.trails[0].push_back(a);
+  const RgbImage u_image = renderer.renderTopView(u_turn);
+  EXPECT_TRUE(hasColour(u_image, 699, 700, vehicleColour(0)));
+  EXPECT_TRUE(hasColour(u_image, 500, 700, vehicleColour(0)));
+}
+
 TEST(SceneRenderer, TopViewFitsANonSquareMapCentredInsideTheMargin) {
   GridMap map(4, 2);  // 8 m x 4 m with 2 m cells, origin (10, -3)
   map.setCellSize(2.0);
@@ -259,7 +302,7 @@ TEST(SceneRenderer, TopViewFitsANonSquareMapCentredInsideTheMargin) {
   EXPECT_TRUE(hasColour(image, 385, 150, kBackgroundColour));
 }
 
-TEST(SceneRenderer, GridLinesCanBeSwitchedOff) {
+TEST(SceneRenderer, GridLinesCanBeSwitchedOffAndVanishOnTinyCells) {
   RenderOptions options = noMargin();
   options.draw_grid = false;
   SceneRenderer plain(tinyMap(), 10.0, options);
@@ -271,6 +314,15 @@ TEST(SceneRenderer, GridLinesCanBeSwitchedOff) {
   EXPECT_EQ(countPixels(without_grid, kGroundColour), 15 * 200 * 200);
   EXPECT_GT(countPixels(with_grid, kGridLineColour), 3 * 800);
   EXPECT_EQ(countPixels(with_grid, kBuildingColour), 200 * 200);  // roofs cover the grid
+
+  // 5 px cells are below kMinGridCellPx = 6: no grid; 8 px cells get one.
+  RenderOptions small = noMargin();
+  small.width = small.height = 200;
+  SceneRenderer fine(GridMap(40, 40), 10.0, small), coarse(GridMap(25, 25), 10.0, small);
+  EXPECT_EQ(countPixels(fine.renderTopView(SceneState()), kGridLineColour), 0);
+  EXPECT_EQ(countPixels(fine.renderHeatMap(std::vector<int>(1600, 0)), kGridLineColour), 0);
+  EXPECT_GT(countPixels(coarse.renderTopView(SceneState()), kGridLineColour), 2 * 200);
+  EXPECT_GT(countPixels(coarse.renderHeatMap(std::vector<int>(625, 0)), kGridLineColour), 2 * 200);
 }
 
 // ---- heat map --------------------------------------------------------------------------------------------

@@ -33,6 +33,9 @@ constexpr Rgb kVehicleOutlineColour{0, 0, 0};
 constexpr Rgb kHeatBlockedColour{40, 40, 40};
 constexpr Rgb kHeatUnvisitedColour{255, 255, 255};
 
+/// Smallest on-screen cell [px] for which RenderOptions::draw_grid draws cell borders.
+constexpr double kMinGridCellPx = 6.0;
+
 /// Number of distinct trail colours; vehicle i uses palette entry i mod kVehiclePaletteSize.
 constexpr int kVehiclePaletteSize = 10;
 
@@ -53,8 +56,10 @@ struct RenderOptions {
   double margin_px = 16.0;        ///< blank border around the map in the top-down views [px], >= 0
   double trail_width_px = 4.0;    ///< trail line width [px], in [1, 255]
   double vehicle_size_px = 14.0;  ///< side of a vehicle's square marker [px], in [1, 250]
-  bool draw_grid = true;          ///< thin cell borders on the ground (top view) and in the heat map
-  int heat_max_count = 0;         ///< visits mapped to the hottest colour; 0 = the largest count of a free cell
+  /// Thin cell borders on the ground (top view) and in the heat map; left out anyway when a cell is smaller
+  /// than kMinGridCellPx on screen, where lines would merge into a grey wash.
+  bool draw_grid = true;
+  int heat_max_count = 0;  ///< visits mapped to the hottest colour; 0 = the largest count of a free cell
   /// Perspective view, in (0, 120) deg: the camera stands where the scene's bounding sphere just fills a
   /// cone of this opening angle (smaller = farther away = flatter perspective); the picture is then framed
   /// tightly around the scene's bounding box.
@@ -148,6 +153,7 @@ class SceneRenderer {
   RgbImage finishFrame(const char* what);
   void setTopViewProjection();
   void drawTrails(const SceneState& state);
+  bool drawsGrid() const;
 
   GridMap map_;
   double building_height_;
