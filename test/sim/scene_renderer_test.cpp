@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "swarm_coverage/core/map_io.h"
 #include "swarm_coverage/sim/png_image.h"
 
 namespace swarm_coverage {
@@ -300,6 +301,22 @@ TEST(SceneRenderer, TopViewFitsANonSquareMapCentredInsideTheMargin) {
   EXPECT_TRUE(hasColour(image, 200, 270, kBackgroundColour));
   EXPECT_TRUE(hasColour(image, 10, 150, kBackgroundColour));  // the margin
   EXPECT_TRUE(hasColour(image, 385, 150, kBackgroundColour));
+}
+
+TEST(SceneRenderer, TopViewOfTheCityMapHasABuildingOnEveryBlockedCell) {
+  const GridMap city = loadMap(std::string(SWARM_COVERAGE_SOURCE_DIR) + "/maps/city_20x20.txt");
+  ASSERT_EQ(city.cellCount(), 400);
+  SceneRenderer renderer(city, 12.0);  // default 800x800, 16 px margin: 38.4 px cells
+  const RgbImage image = renderer.renderTopView(SceneState());
+  int buildings = 0;
+  for (VertexId id = 0; id < city.cellCount(); ++id) {
+    const ImagePoint p = renderer.projectTopView(city.cellCenterX(id), city.cellCenterY(id));
+    const int x = static_cast<int>(p.u), y = static_cast<int>(p.v);
+    EXPECT_TRUE(hasColour(image, x, y, city.isBlocked(id) ? kBuildingColour : kGroundColour)) << "cell " << id;
+    buildings += city.isBlocked(id) ? 1 : 0;
+  }
+  EXPECT_GT(buildings, 100);
+  EXPECT_TRUE(hasColour(image, 8, 400, kBackgroundColour));  // the margin
 }
 
 TEST(SceneRenderer, GridLinesCanBeSwitchedOffAndVanishOnTinyCells) {
