@@ -39,9 +39,11 @@ constexpr double kMinGridCellPx = 6.0;
 /// Number of distinct trail colours; vehicle i uses palette entry i mod kVehiclePaletteSize.
 constexpr int kVehiclePaletteSize = 10;
 
-/// Colour of vehicle `index`'s trail and marker: the Tableau-10 palette (blue, orange, green, red, purple,
-/// brown, pink, olive, cyan) with its grey replaced by dark indigo (57, 59, 121) so that no trail colour is
-/// close to the ground or building grey. @throw std::invalid_argument for a negative index.
+/// Colour of vehicle `index`'s trail and marker: the Tableau-10 palette with its grey replaced by dark indigo
+/// so that no trail colour is close to the ground or building grey. Entries 0..9: blue (31, 119, 180),
+/// orange (255, 127, 14), green (44, 160, 44), red (214, 39, 40), purple (148, 103, 189), brown (140, 86, 75),
+/// pink (227, 119, 194), indigo (57, 59, 121), olive (188, 189, 34), cyan (23, 190, 207).
+/// @throw std::invalid_argument for a negative index.
 Rgb vehicleColour(int index);
 
 /// The heat map's colour scale: fully saturated hues at value 0.95 from blue (hue 240 deg, t = 0, fewest
@@ -51,8 +53,8 @@ Rgb heatColour(double t);
 
 /// Image size and drawing parameters.
 struct RenderOptions {
-  int width = 800;                ///< image width [px], > 0
-  int height = 800;               ///< image height [px], > 0
+  int width = 800;                ///< image width [px], 1..16384
+  int height = 800;               ///< image height [px], 1..16384
   double margin_px = 16.0;        ///< blank border around the map in the top-down views [px], >= 0
   double trail_width_px = 4.0;    ///< trail line width [px], in [1, 255]
   double vehicle_size_px = 14.0;  ///< side of a vehicle's square marker [px], in [1, 250]
@@ -70,7 +72,9 @@ struct RenderOptions {
 /// What changes during a run: trails, current positions and visit counts. All positions are in the map frame
 /// of GridMap (x, y [m], see grid_map.h) with z [m] the altitude above the ground.
 struct SceneState {
-  /// trails[i]: the points vehicle i flew through, in order; drawn as a polyline in vehicleColour(i).
+  /// trails[i]: the points vehicle i flew through, in order; drawn as a polyline in vehicleColour(i). Dense
+  /// trails are fine (they are simplified to within about half a top-view pixel before drawing), but sampling
+  /// them every few centimetres rather than every physics step keeps memory small.
   std::vector<std::vector<Eigen::Vector3d>> trails;
   /// Optional current positions; vehicles[i] is drawn as a square marker in vehicleColour(i) with a black rim.
   std::vector<Eigen::Vector3d> vehicles;
