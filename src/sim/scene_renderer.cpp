@@ -91,6 +91,35 @@ bool makeDirectories(const std::string& folder, std::string* error) {
   return true;
 }
 
+/// Width of the heat map's colour bar strip in glyph units: gap 4, bar 6, gap 2, 7 digits of 4.
+constexpr int kColourBarStripUnits = 40;
+
+/// 3x5 pixel digits, one row per entry (bit 2 = left column).
+constexpr std::uint8_t kDigitRows[10][5] = {
+    {7, 5, 5, 5, 7}, {2, 6, 2, 2, 7}, {7, 1, 7, 4, 7}, {7, 1, 7, 1, 7}, {5, 5, 7, 1, 1},
+    {7, 4, 7, 1, 7}, {7, 4, 7, 5, 7}, {7, 1, 1, 1, 1}, {7, 5, 7, 5, 7}, {7, 5, 7, 1, 7},
+};
+
+/// Draws the digits of `text` (other characters are skipped) with their top-left corner at (x, y), each
+/// glyph pixel a unit x unit square, 4 units per character.
+void drawDigits(RgbImage* image, const std::string& text, int x, int y, int unit) {
+  for (char ch : text) {
+    if (ch < '0' || ch > '9') continue;
+    for (int row = 0; row < 5; ++row) {
+      for (int col = 0; col < 3; ++col) {
+        if (!(kDigitRows[ch - '0'][row] & (4 >> col))) continue;
+        for (int dy = 0; dy < unit; ++dy) {
+          for (int dx = 0; dx < unit; ++dx) {
+            const int px = x + col * unit + dx, py = y + row * unit + dy;
+            if (image->contains(px, py)) image->set(px, py, kLabelColour);
+          }
+        }
+      }
+    }
+    x += 4 * unit;
+  }
+}
+
 void checkPoint(const Eigen::Vector3d& p, const char* what) {
   if (!p.allFinite()) throw std::invalid_argument(std::string("SceneRenderer: non-finite ") + what + " point");
 }
@@ -255,7 +284,18 @@ SceneRenderer::SceneRenderer(const GridMap& map, double building_height, const R
   const double extent_y = map.height() * size;
   centre_x_ = map.originX() + 0.5 * extent_x;
   centre_y_ = map.originY() + 0.5 * extent_y;
-  pixels_per_metre_ = std::min((o.width - 2.0 * o.margin_px) / extent_x, (o.height - 2.0 * o.margin_px) / extent_y);
+  top_frame_.scale = std::min((o.width - 2.0 * o.margin_px) / extent_x, (o.height - 2.0 * o.margin_px) / extent_y);
+  top_frame_.u = 0.5 * o.width;
+  top_frame_.v = 0.5 * o.height;
+  heat_frame_ = top_frame_;
+  glyph_px_ = std::max(1, static_cast<int>(std::lround(std::min(o.width, o.height) / 400.0)));
+  const double strip = kColourBarStripUnits * glyph_px_;
+  const double heat_width = o.width - 2.0 * o.margin_px - strip;
+  heat_bar_ = o.heat_colour_bar && heat_width >= 0.5 * o.width;
+  if (heat_bar_) {
+    heat_frame_.scale = std::min(heat_width / extent_x, (o.height - 2.0 * o.margin_px) / extent_y);
+    heat_frame_.u = o.margin_px + 0.5 * heat_width;
+  }
 
   // Ground and buildings, relative to the map centre. A wall is built only where it faces a free cell or the
   // map border, so neighbouring buildings merge into blocks.
@@ -306,15 +346,56 @@ SceneRenderer::SceneRenderer(const GridMap& map, double building_height, const R
 
 SceneRenderer::~SceneRenderer() = default;
 
-bool SceneRenderer::drawsGrid() const {
-  return options_.draw_grid && pixels_per_metre_ * map_.cellSize() >= kMinGridCellPx;
+bool SceneRenderer::drawsGrid(const TopDownFrame& frame) const {
+  return options_.draw_grid && frame.scale * map_.cellSize() >= kMinGridCellPx;
 }
 
-ImagePoint SceneRenderer::projectTopView(double x, double y) const {
+ImagePoint SceneRenderer::project(const TopDownFrame& frame, double x, double y) const {
   ImagePoint p;
-  p.u = 0.5 * options_.width + (x - centre_x_) * pixels_per_metre_;
-  p.v = 0.5 * options_.height - (y - centre_y_) * pixels_per_metre_;
+  p.u = frame.u + (x - centre_x_) * frame.scale;
+  p.v = frame.v - (y - centre_y_) * frame.scale;
   return p;
+}
+
+ImagePoint SceneRenderer::projectTopView(double x, double y) const { return project(top_frame_, x, y); }
+
+ImagePoint SceneRenderer::projectHeatMap(double x, double y) const { return project(heat_frame_, x, y); }
+
+bool SceneRenderer::heatColourBar(int* left, int* right, int* top, int* bottom) const {
+  if (!heat_bar_) return false;
+  const double half_w = 0.5 * map_.width() * map_.cellSize() * heat_frame_.scale;
+  const double half_h = 0.5 * map_.height() * map_.cellSize() * heat_frame_.scale;
+  *left = static_cast<int>(std::lround(heat_frame_.u + half_w)) + 4 * glyph_px_;
+  *right = *left + 6 * glyph_px_;
+  *top = static_cast<int>(std::lround(heat_frame_.v - half_h));
+  *bottom = static_cast<int>(std::lround(heat_frame_.v + half_h));
+  return true;
+}
+
+void SceneRenderer::drawColourBar(RgbImage* image, int max_count) const {
+  int left = 0, right = 0, top = 0, bottom = 0;
+  if (!heatColourBar(&left, &right, &top, &bottom) || bottom - top < 2) return;
+  for (int y = top; y < bottom; ++y) {
+    const Rgb colour = heatColour((bottom - 1.0 - y) / (bottom - top - 1.0));  // 1 at the top row
+    for (int x = left; x < right; ++x) {
+      if (image->contains(x, y)) image->set(x, y, colour);
+    }
+  }
+  // A one-pixel frame, then the labels right of the bar, centred on its ends.
+  for (int x = left - 1; x <= right; ++x) {
+    for (int y : {top - 1, bottom}) {
+      if (image->contains(x, y)) image->set(x, y, kLabelColour);
+    }
+  }
+  for (int y = top - 1; y <= bottom; ++y) {
+    for (int x : {left - 1, right}) {
+      if (image->contains(x, y)) image->set(x, y, kLabelColour);
+    }
+  }
+  const int label_x = right + 2 * glyph_px_;
+  const int half_glyph = 5 * glyph_px_ / 2;
+  drawDigits(image, std::to_string(max_count), label_x, std::max(0, top - half_glyph), glyph_px_);
+  drawDigits(image, "0", label_x, std::min(image->height() - 5 * glyph_px_, bottom - half_glyph), glyph_px_);
 }
 
 void SceneRenderer::beginFrame(Rgb background) {
@@ -366,13 +447,13 @@ RgbImage SceneRenderer::finishFrame(const char* what) {
   return image;
 }
 
-void SceneRenderer::setTopViewProjection() {
-  const double half_w = 0.5 * options_.width / pixels_per_metre_;
-  const double half_h = 0.5 * options_.height / pixels_per_metre_;
+void SceneRenderer::setTopDownProjection(const TopDownFrame& frame) {
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
-  // Looking down -z: everything between z = -1 and just above the roofs is visible.
-  glOrtho(-half_w, half_w, -half_h, half_h, -(building_height_ + 1.0), 1.0);
+  // Image column u shows x = (u - frame.u) / scale relative to the map centre, row v (from the top) shows
+  // y = (frame.v - v) / scale. Looking down -z: everything between z = -1 and just above the roofs is visible.
+  glOrtho(-frame.u / frame.scale, (options_.width - frame.u) / frame.scale, -(options_.height - frame.v) / frame.scale,
+          frame.v / frame.scale, -(building_height_ + 1.0), 1.0);
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
 }
@@ -380,7 +461,7 @@ void SceneRenderer::setTopViewProjection() {
 void SceneRenderer::drawTrails(const SceneState& state) {
   const GLfloat width = static_cast<GLfloat>(options_.trail_width_px);
   // A quarter of a top-view pixel [m]: trail simplification within about half a pixel is invisible.
-  const double tolerance = 0.25 / pixels_per_metre_;
+  const double tolerance = 0.25 / top_frame_.scale;
   std::vector<GLfloat> vertices;
   for (std::size_t i = 0; i < state.trails.size(); ++i) {
     const std::vector<Eigen::Vector3d>& trail = state.trails[i];
@@ -421,12 +502,12 @@ void SceneRenderer::drawTrails(const SceneState& state) {
 RgbImage SceneRenderer::renderTopView(const SceneState& state) {
   checkState(state);
   beginFrame(kBackgroundColour);
-  setTopViewProjection();
+  setTopDownProjection(top_frame_);
   // Painter's order for the flat ground layers, depth-tested buildings (their walls are edge-on from above),
   // then trails and markers over everything.
   glDisable(GL_DEPTH_TEST);
   ground_->draw();
-  if (drawsGrid()) grid_->draw();
+  if (drawsGrid(top_frame_)) grid_->draw();
   glEnable(GL_DEPTH_TEST);
   buildings_->draw();
   glDisable(GL_DEPTH_TEST);
@@ -523,11 +604,13 @@ RgbImage SceneRenderer::renderHeatMap(const std::vector<int>& visit_counts) {
     cells.addQuad({w, s, 0}, {e, s, 0}, {e, n, 0}, {w, n, 0}, colour);
   }
   beginFrame(kBackgroundColour);
-  setTopViewProjection();
+  setTopDownProjection(heat_frame_);
   glDisable(GL_DEPTH_TEST);
   cells.draw();
-  if (drawsGrid()) grid_->draw();
-  return finishFrame("heat map");
+  if (drawsGrid(heat_frame_)) grid_->draw();
+  RgbImage image = finishFrame("heat map");
+  drawColourBar(&image, std::max(max_count, 1));
+  return image;
 }
 
 bool SceneRenderer::writeImages(const SceneState& state, const std::string& folder, std::vector<std::string>* written,

@@ -118,6 +118,13 @@ RenderOptions noMargin() {
   return options;
 }
 
+/// No margin and no colour bar: the heat map has the top view's 200x200 px cells.
+RenderOptions plainHeatMap() {
+  RenderOptions options = noMargin();
+  options.heat_colour_bar = false;
+  return options;
+}
+
 // ---- image and PNG ---------------------------------------------------------------------------------------
 
 TEST(RgbImage, PixelsAreAddressedFromTheTopLeft) {
@@ -333,7 +340,7 @@ TEST(SceneRenderer, GridLinesCanBeSwitchedOffAndVanishOnTinyCells) {
   EXPECT_EQ(countPixels(with_grid, kBuildingColour), 200 * 200);  // roofs cover the grid
 
   // 5 px cells are below kMinGridCellPx = 6: no grid; 8 px cells get one.
-  RenderOptions small = noMargin();
+  RenderOptions small = plainHeatMap();
   small.width = small.height = 200;
   SceneRenderer fine(GridMap(40, 40), 10.0, small), coarse(GridMap(25, 25), 10.0, small);
   EXPECT_EQ(countPixels(fine.renderTopView(SceneState()), kGridLineColour), 0);
@@ -346,7 +353,7 @@ TEST(SceneRenderer, GridLinesCanBeSwitchedOffAndVanishOnTinyCells) {
 
 TEST(SceneRenderer, HeatMapColoursCellsByVisitCount) {
   const GridMap map = tinyMap();
-  SceneRenderer renderer(map, 10.0, noMargin());
+  SceneRenderer renderer(map, 10.0, plainHeatMap());
   // Free cells get counts 0, 1, 2, ... in id order (cell 6 is blocked and gets a large count it must ignore).
   std::vector<int> counts(16, 0);
   int next = 0;
@@ -368,7 +375,7 @@ TEST(SceneRenderer, HeatMapColoursCellsByVisitCount) {
 }
 
 TEST(SceneRenderer, HeatMapScaleCanBeFixed) {
-  RenderOptions options = noMargin();
+  RenderOptions options = plainHeatMap();
   options.heat_max_count = 28;
   SceneRenderer renderer(tinyMap(), 10.0, options);
   std::vector<int> counts(16, 14);
@@ -381,6 +388,58 @@ TEST(SceneRenderer, HeatMapScaleCanBeFixed) {
   EXPECT_THROW(renderer.renderHeatMap(std::vector<int>(15, 1)), std::invalid_argument);
   counts[0] = -1;
   EXPECT_THROW(renderer.renderHeatMap(counts), std::invalid_argument);
+}
+
+/// Rightmost column in [x0, x1) x [y0, y1) with the label colour; -1 if none.
+int rightmostLabelColumn(const RgbImage& image, int x0, int x1, int y0, int y1) {
+  int rightmost = -1;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      if (image.at(x, y) == kLabelColour) rightmost = std::max(rightmost, x);
+    }
+  }
+  return rightmost;
+}
+
+TEST(SceneRenderer, HeatMapHasALabelledColourBar) {
+  const GridMap map = tinyMap();
+  SceneRenderer renderer(map, 10.0, noMargin());
+  // 800 px: glyph unit 2 px, strip 80 px, so the map gets 720 px: 180 px cells, centred at (360, 400).
+  const ImagePoint blocked = renderer.projectHeatMap(map.cellCenterX(6), map.cellCenterY(6));
+  EXPECT_DOUBLE_EQ(blocked.u, 450.0);
+  EXPECT_DOUBLE_EQ(blocked.v, 310.0);
+  int left = 0, right = 0, top = 0, bottom = 0;
+  ASSERT_TRUE(renderer.heatColourBar(&left, &right, &top, &bottom));
+  EXPECT_EQ(left, 728);  // map edge 720 + 4 units
+  EXPECT_EQ(right, 740);
+  EXPECT_EQ(top, 40);
+  EXPECT_EQ(bottom, 760);
+
+  std::vector<int> counts(16, 3);
+  counts[0] = 14;
+  const RgbImage image = renderer.renderHeatMap(counts);
+  EXPECT_TRUE(hasColour(image, 450, 310, kHeatBlockedColour));
+  EXPECT_TRUE(hasColour(image, 90, 130, heatColour(1.0)));        // cell 0
+  EXPECT_TRUE(hasColour(image, 724, 400, kBackgroundColour));     // between map and bar
+  EXPECT_TRUE(hasColour(image, 734, top, heatColour(1.0)));       // the bar: red at the top ...
+  EXPECT_TRUE(hasColour(image, 734, bottom - 1, heatColour(0)));  // ... blue at the bottom
+  EXPECT_TRUE(hasColour(image, left - 1, 400, kLabelColour));     // its frame
+  double previous_hue = -1.0;
+  for (int y = top; y < bottom; y += 40) {
+    const double hue = hueOf(image.at(734, y));
+    EXPECT_GT(hue, previous_hue) << "row " << y;
+    previous_hue = hue;
+  }
+  // Labels right of the bar: "14" at the top is wider than "0" at the bottom (4 units = 8 px per digit).
+  const int top_label = rightmostLabelColumn(image, right + 1, 800, top - 6, top + 6);
+  const int bottom_label = rightmostLabelColumn(image, right + 1, 800, bottom - 6, bottom + 6);
+  EXPECT_EQ(top_label, right + 4 + 8 + 5);  // second glyph's last column
+  EXPECT_EQ(bottom_label, right + 4 + 5);
+
+  SceneRenderer without_bar(map, 10.0, plainHeatMap());
+  EXPECT_FALSE(without_bar.heatColourBar(&left, &right, &top, &bottom));
+  EXPECT_DOUBLE_EQ(without_bar.projectHeatMap(1.0, 2.0).u, without_bar.projectTopView(1.0, 2.0).u);
+  EXPECT_EQ(countPixels(without_bar.renderHeatMap(counts), kLabelColour), 0);
 }
 
 // ---- perspective view ------------------------------------------------------------------------------------

@@ -29,9 +29,10 @@ constexpr Rgb kGroundColour{225, 225, 218};
 constexpr Rgb kGridLineColour{200, 200, 193};
 constexpr Rgb kBuildingColour{120, 124, 136};
 constexpr Rgb kVehicleOutlineColour{0, 0, 0};
-/// Heat map: blocked cells dark grey, never visited free cells white, others heatColour().
+/// Heat map: blocked cells dark grey, never visited free cells white, others heatColour(); black labels.
 constexpr Rgb kHeatBlockedColour{40, 40, 40};
 constexpr Rgb kHeatUnvisitedColour{255, 255, 255};
+constexpr Rgb kLabelColour{0, 0, 0};
 
 /// Smallest on-screen cell [px] for which RenderOptions::draw_grid draws cell borders.
 constexpr double kMinGridCellPx = 6.0;
@@ -62,6 +63,11 @@ struct RenderOptions {
   /// than kMinGridCellPx on screen, where lines would merge into a grey wash.
   bool draw_grid = true;
   int heat_max_count = 0;  ///< visits mapped to the hottest colour; 0 = the largest count of a free cell
+  /// Heat map: a vertical colour bar right of the map, heatColour(0) at the bottom labelled "0" and
+  /// heatColour(1) at the top labelled with the count it stands for (like the thesis's colour bars). It takes
+  /// a strip of 40 glyph units (a unit is max(1, round(min(width, height) / 400)) px) off the map's width and
+  /// is left out when that would leave the map less than half the image width.
+  bool heat_colour_bar = true;
   /// Perspective view, in (0, 120) deg: the camera stands where the scene's bounding sphere just fills a
   /// cone of this opening angle (smaller = farther away = flatter perspective); the picture is then framed
   /// tightly around the scene's bounding box.
@@ -93,7 +99,8 @@ struct ImagePoint {
 /// `building_height` tall) on a ground plane covering the map.
 ///
 /// Top-down views (top view, heat map) are orthographic, north (row 0) up, the map extent scaled uniformly to
-/// fit the image inside margin_px and centred (projectTopView gives the exact mapping). The perspective view
+/// fit the image inside margin_px and centred (in the heat map, centred in the part left of the colour bar;
+/// projectTopView and projectHeatMap give the exact mappings). The perspective view
 /// looks at the map centre from above the map's lower-left (origin) corner, at camera_elevation_deg, from the
 /// distance at which the bounding sphere of the scene (the map, its buildings and the highest trail point or
 /// vehicle) fills perspective_fov_deg; the frustum is then fitted to the scene's bounding box plus 4% per side.
@@ -124,8 +131,13 @@ class SceneRenderer {
   /// RenderError if OpenGL fails.
   RgbImage renderHeatMap(const std::vector<int>& visit_counts);
 
-  /// Where the map point (x, y) [m] lands in the top view and the heat map.
+  /// Where the map point (x, y) [m] lands in the top view.
   ImagePoint projectTopView(double x, double y) const;
+  /// Where the map point (x, y) [m] lands in the heat map (as in the top view unless a colour bar is drawn).
+  ImagePoint projectHeatMap(double x, double y) const;
+  /// Heat map colour bar, when drawn: its image columns [left, right) and rows [top, bottom) [px].
+  /// Returns false if the heat map has no colour bar.
+  bool heatColourBar(int* left, int* right, int* top, int* bottom) const;
 
   /// File names written by writeImages inside its folder.
   static constexpr const char* kTopViewFile = "top_view.png";
@@ -155,16 +167,28 @@ class SceneRenderer {
 
   void beginFrame(Rgb background);
   RgbImage finishFrame(const char* what);
-  void setTopViewProjection();
+  /// A top-down orthographic framing: `scale` [px/m], the map centre lands on image point (u, v).
+  struct TopDownFrame {
+    double scale = 1.0;
+    double u = 0.0;
+    double v = 0.0;
+  };
+
+  void setTopDownProjection(const TopDownFrame& frame);
   void drawTrails(const SceneState& state);
-  bool drawsGrid() const;
+  bool drawsGrid(const TopDownFrame& frame) const;
+  ImagePoint project(const TopDownFrame& frame, double x, double y) const;
+  void drawColourBar(RgbImage* image, int max_count) const;
 
   GridMap map_;
   double building_height_;
   RenderOptions options_;
   double centre_x_;  ///< map centre [m]; geometry is sent to OpenGL relative to it (float precision)
   double centre_y_;
-  double pixels_per_metre_;  ///< top-down views
+  TopDownFrame top_frame_;
+  TopDownFrame heat_frame_;
+  bool heat_bar_ = false;  ///< whether the heat map has a colour bar
+  int glyph_px_ = 1;       ///< colour bar label glyph unit [px]
   std::unique_ptr<Context> context_;
   std::unique_ptr<Mesh> ground_;
   std::unique_ptr<Mesh> buildings_;
