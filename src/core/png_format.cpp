@@ -6,6 +6,7 @@
 // parsePng, which calls them and turns a failure into a MapFormatError.
 #include <png.h>
 
+#include <algorithm>
 #include <csetjmp>
 #include <cstring>
 #include <sstream>
@@ -44,15 +45,17 @@ extern "C" void pngRead(png_structp png, png_bytep out, png_size_t length) {
 }
 
 // Header and transformations; returns false after a libpng error (message in the context).
-// Output: the size and number of 8-bit channels per pixel after the transformations.
+// Output: the size and number of 8-bit channels per pixel after the transformations, and the bits per
+// pixel as stored in the file.
 bool pngReadInfo(png_structp png, png_infop info, png_uint_32* width, png_uint_32* height, int* channels,
-                 std::size_t* row_bytes) {
+                 std::size_t* row_bytes, int* file_bits_per_pixel) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_read_info(png, info);
   const png_uint_32 w = png_get_image_width(png, info);
   const png_uint_32 h = png_get_image_height(png, info);
   const int color_type = png_get_color_type(png, info);
   const int bit_depth = png_get_bit_depth(png, info);
+  *file_bits_per_pixel = bit_depth * png_get_channels(png, info);
   if (color_type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
   if (color_type == PNG_COLOR_TYPE_GRAY && bit_depth < 8) png_set_expand_gray_1_2_4_to_8(png);
   if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
@@ -75,6 +78,30 @@ bool pngReadRows(png_structp png, png_infop info, png_bytepp rows) {
   return true;
 }
 
+// Walks the chunk list (without libpng) and returns the total length of the IDAT chunks, the
+// compressed pixel data. A chunk that claims more bytes than the file holds is refused here, because
+// libpng allocates a chunk's claimed length before reading it.
+std::size_t checkChunks(const std::string& bytes, const std::string& file) {
+  std::size_t total = 0;
+  std::size_t pos = 8;
+  while (pos + 8 <= bytes.size()) {
+    std::size_t length = 0;
+    for (int k = 0; k < 4; ++k) length = (length << 8) | static_cast<unsigned char>(bytes[pos + k]);
+    const bool idat = bytes.compare(pos + 4, 4, "IDAT") == 0;
+    const bool iend = bytes.compare(pos + 4, 4, "IEND") == 0;
+    if (length > bytes.size() - pos - 8) {
+      std::ostringstream why;
+      why << "truncated PNG: a chunk at byte " << pos << " claims " << length << " bytes, the file has "
+          << bytes.size() - pos - 8 << " more";
+      throw MapFormatError(file, 0, why.str());
+    }
+    if (idat) total += length;
+    if (iend) break;
+    pos += 12 + length;
+  }
+  return total;
+}
+
 // Frees the libpng structures however parsePng leaves.
 class PngReadGuard {
  public:
@@ -95,6 +122,7 @@ GrayImage parsePng(const std::string& bytes, const std::string& file) {
   if (bytes.size() < 8 || png_sig_cmp(context.data, 0, 8) != 0) {
     throw MapFormatError(file, 0, "not a PNG image (bad signature)");
   }
+  const std::size_t compressed = checkChunks(bytes, file);
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &context, pngError, pngWarning);
   if (png == nullptr) throw MapFormatError(file, 0, "cannot initialise libpng");
   png_infop info = png_create_info_struct(png);
@@ -109,10 +137,17 @@ GrayImage parsePng(const std::string& bytes, const std::string& file) {
   png_uint_32 height = 0;
   int channels = 0;
   std::size_t row_bytes = 0;
-  if (!pngReadInfo(png, info, &width, &height, &channels, &row_bytes)) {
+  int file_bits_per_pixel = 8;
+  if (!pngReadInfo(png, info, &width, &height, &channels, &row_bytes, &file_bits_per_pixel)) {
     throw MapFormatError(file, 0, std::string("bad PNG: ") + context.message);
   }
   map_io_text::checkMapSize(height, width, file, 0);
+  // Deflate expands at most ~1032:1, so a file whose IDAT chunks cannot hold the raw pixel data is
+  // truncated; refusing it here keeps a tiny hostile file from making us allocate a huge image.
+  const double raw_bytes = static_cast<double>(width) * height * file_bits_per_pixel / 8.0;
+  if (raw_bytes > 1100.0 * static_cast<double>(compressed) + 4096.0) {
+    throw MapFormatError(file, 0, "truncated PNG: too little compressed pixel data for the image size");
+  }
   if (channels < 1 || channels > 4 || row_bytes != static_cast<std::size_t>(width) * channels) {
     throw MapFormatError(file, 0, "unsupported PNG pixel layout");
   }

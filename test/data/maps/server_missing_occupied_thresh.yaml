@@ -1,0 +1,5 @@
+image: server_p5.pgm
+resolution: 0.05
+origin: [-1.5, 2.25, 0.0]
+negate: 0
+free_thresh: 0.196

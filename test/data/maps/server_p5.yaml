@@ -1,0 +1,9 @@
+# map_server map
+image: "server_p5.pgm"   # quoted, with a comment
+resolution: 0.05
+origin: [-1.5, 2.25, 0.0]
+negate: 0
+occupied_thresh: 0.65
+free_thresh: 0.196
+mode: trinary
+unknown_key: ignored
