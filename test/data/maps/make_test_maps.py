@@ -167,3 +167,6 @@ graph("graph_garbled_size_header", header="size 3")
 graph("graph_not_neighbours", adj=["0 1 1 0 1", "1 0 0 1 0", "1 0 0 1 0", "0 1 1 0 1", "1 0 0 1 0"])
 graph("graph_missing_edge", adj=["0 1 0 0 0", "1 0 0 1 0", "0 0 0 1 0", "0 1 1 0 1", "0 0 0 1 0"])
 graph("graph_missing_pos_file", pos=None)
+
+# --- for the check-map reachability tests: two components of 2 cells (ids 0,3 and 2,5), obstacles 1 and 4
+put("thesis_two_components.txt", "0 1 0\n0 1 0\n")
