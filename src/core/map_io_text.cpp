@@ -21,14 +21,12 @@ std::vector<Line> splitLines(const std::string& text) {
   if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) begin = 3;
   int number = 1;
   while (begin < text.size()) {
-    std::size_t end = text.find('\n', begin);
-    const bool last = end == std::string::npos;
-    if (last) end = text.size();
-    std::size_t stop = end;
-    if (stop > begin && text[stop - 1] == '\r') --stop;
-    lines.push_back(Line{text.substr(begin, stop - begin), number});
+    std::size_t end = text.find_first_of("\r\n", begin);
+    if (end == std::string::npos) end = text.size();
+    lines.push_back(Line{text.substr(begin, end - begin), number});
     ++number;
-    begin = end + 1;
+    // "\r\n" is one line end; a lone "\r" (old Mac files) is one too.
+    begin = end + (end + 1 < text.size() && text[end] == '\r' && text[end + 1] == '\n' ? 2 : 1);
   }
   while (!lines.empty() && isBlank(lines.back().text)) lines.pop_back();
   return lines;

@@ -12,7 +12,7 @@ namespace map_io_text {
 constexpr int kMaxSide = 10000;
 constexpr long long kMaxCells = 1LL << 26;
 
-/// One line of a text file: its text without the terminator ("\n", "\r\n" or a lone final "\r"),
+/// One line of a text file: its text without the terminator ("\n", "\r\n" or a lone "\r"),
 /// and its 1-based line number.
 struct Line {
   std::string text;

@@ -27,6 +27,14 @@ TEST(ThesisGridFormat, AcceptsTabsTrailingSpacesCrlfAndNoFinalNewline) {
   EXPECT_EQ(blockedCells(map), (std::vector<VertexId>{1, 3, 8}));
 }
 
+TEST(ThesisGridFormat, TreatsALoneCarriageReturnAsALineEnd) {
+  // Old Mac line ends must not merge the rows into one.
+  const GridMap map = parseThesisGrid("0 1\r1 0\r", "x.txt");
+  EXPECT_EQ(map.width(), 2);
+  EXPECT_EQ(map.height(), 2);
+  EXPECT_EQ(blockedCells(map), (std::vector<VertexId>{1, 2}));
+}
+
 TEST(ThesisGridFormat, AcceptsBlankTrailingLines) {
   const GridMap map = parseThesisGrid("1 0\n0 0\n\n  \n\r\n", "x.txt");
   EXPECT_EQ(map.height(), 2);

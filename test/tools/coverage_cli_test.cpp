@@ -106,7 +106,7 @@ const BadMap kBadMaps[] = {
     {"server_no_colon.yaml", "server_no_colon.yaml", 7},
     {"server_unterminated_list.yaml", "server_unterminated_list.yaml", 3},
     {"server_unterminated_quote.yaml", "server_unterminated_quote.yaml", 1},
-    {"server_random_bytes.yaml", "server_random_bytes.yaml", 1},
+    {"server_random_bytes.yaml", "server_random_bytes.yaml", 2},
     {"server_missing_image_file.yaml", "server_missing_image_file.yaml", 1},
     {"server_image_bad_header.yaml", "server_bad_header.pgm", 2},
     {"server_image_bad_maxval.yaml", "server_bad_maxval.pgm", 3},

@@ -10,11 +10,12 @@
 ///     map
 ///
 /// (the `height` and `width` lines may come in either order), then H rows of exactly W characters,
-/// row 0 first. Passable: `.` `G` `S`; blocked: `@` `O` `T` (trees) and `W` (water: blocked, since
-/// our drones treat every cell they must not fly over or land on as an obstacle). CRLF line ends, a
-/// missing final newline, trailing spaces/tabs on a row and blank lines after the last row are
-/// accepted. Sizes are limited to 10000 per side and H * W <= 2^26 cells. The format has no cell size
-/// or origin: loading gives 1 m and (0, 0); saving writes `type octile`, `.` and `@` only.
+/// row 0 first. Passable: `.` `G` `S`; blocked: `@` `O` `T` (trees) and `W` (water). W is blocked
+/// by our choice (the benchmark lets only water cells reach water; the search covers ground, so water
+/// stays out of the navigation graph). CRLF (and CR) line ends, a missing final newline, trailing
+/// spaces/tabs on a row and blank lines after the last row are accepted. Sizes are limited to 10000
+/// per side and H * W <= 2^26 cells. The format has no cell size or origin: loading gives 1 m and
+/// (0, 0); saving writes `type octile`, `.` and `@` only.
 #pragma once
 
 #include <string>

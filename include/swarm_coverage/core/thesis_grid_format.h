@@ -9,10 +9,10 @@
 ///     0 0 1 1
 ///     0 0 0 0
 ///
-/// Spaces and tabs may be mixed and may trail a row; CRLF line ends, a missing final newline and
-/// blank lines after the last row are accepted (blank lines between rows are not). Every row must
-/// have as many cells as the first. The format carries no cell size or origin: loading gives cell
-/// size 1 m and origin (0, 0), and saving drops them.
+/// Spaces and tabs may be mixed and may trail a row; CRLF (and old-Mac CR) line ends, a UTF-8 byte
+/// order mark, a missing final newline and blank lines after the last row are accepted (blank lines
+/// between rows are not). Every row must have as many cells as the first. The format carries no cell
+/// size or origin: loading gives cell size 1 m and origin (0, 0), and saving drops them.
 #pragma once
 
 #include <string>
