@@ -93,6 +93,7 @@ TEST(MapIo, LoadsEveryFormatFromFiles) {
   // gray: 255 0 / 206 100 -> blocked 1 and 3 (100 is unknown).
   EXPECT_EQ(blockedCells(loadMap(mapData("server_gray.yaml"))), (std::vector<VertexId>{1, 3}));
   EXPECT_DOUBLE_EQ(loadMap(mapData("server_gray.yaml")).cellSize(), 0.5);
+  EXPECT_EQ(blockedCells(loadMap(mapData("server_gray_interlaced.yaml"))), (std::vector<VertexId>{1, 3}));
   EXPECT_EQ(blockedCells(loadMap(mapData("server_gray16.yaml"))), (std::vector<VertexId>{1}));
   EXPECT_EQ(blockedCells(loadMap(mapData("server_gray_1bit.yaml"))), (std::vector<VertexId>{1, 4, 5, 6, 7}));
   EXPECT_EQ(blockedCells(loadMap(mapData("server_gray_alpha.yaml"))), (std::vector<VertexId>{1}));

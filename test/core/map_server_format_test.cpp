@@ -186,6 +186,11 @@ TEST(Png, DecodesGray) {
   EXPECT_EQ(image.pixels, (std::vector<std::uint8_t>{255, 0, 206, 100}));
 }
 
+TEST(Png, DecodesAdam7Interlaced) {
+  EXPECT_EQ(parsePng(readData("server_gray_interlaced.png"), "i.png").pixels,
+            (std::vector<std::uint8_t>{255, 0, 206, 100}));
+}
+
 TEST(Png, Decodes16BitGrayByItsHighByte) {
   EXPECT_EQ(parsePng(readData("server_gray16.png"), "g.png").pixels, (std::vector<std::uint8_t>{255, 0}));
 }
@@ -271,6 +276,9 @@ TEST(MapFromImage, ThresholdsLikeMapServerAndBlocksUnknown) {
   m.occupied_thresh = 155.0 / 255.0;    // v = 100 -> occ = 155/255, not > thresh
   m.free_thresh = 50.0 / 255.0 + 1e-9;  // v = 205 -> occ = 50/255 < thresh: free
   EXPECT_EQ(blockedCells(mapFromImage(image, m)), (std::vector<VertexId>{1, 4}));
+  // Exactly at free_thresh is not free (occ < free_thresh is required): v = 205 is unknown, so blocked.
+  m.free_thresh = (255 - 205) / 255.0;
+  EXPECT_EQ(blockedCells(mapFromImage(image, m)), (std::vector<VertexId>{1, 2, 4}));
 }
 
 TEST(MapFromImage, ModesScaleAndRawGiveTheSameBinaryMap) {

@@ -175,6 +175,20 @@ TEST(CoverageCli, CheckMapSummarisesTheReadmeMap) {
   EXPECT_EQ(run.err, "");
 }
 
+TEST(CoverageCli, CheckMapReportsTheMetricFrameOfMapServerMaps) {
+  const CliRun run = coverage({"check-map", data("server_p5.yaml")});
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_TRUE(contains(run.out, "format: ROS map_server\n")) << run.out;
+  EXPECT_TRUE(contains(run.out, "size: 2x3 (HxW)\n")) << run.out;
+  EXPECT_TRUE(contains(run.out, "cell size [m]: 0.05\n")) << run.out;
+  EXPECT_TRUE(contains(run.out, "origin [m]: -1.5 2.25\n")) << run.out;
+  // 254 0 205 / 206 100 255: free (0,0) (1,0) (1,2); one edge (0,0)-(1,0); (1,2) is isolated.
+  EXPECT_TRUE(contains(run.out, "free cells: 3\n")) << run.out;
+  EXPECT_TRUE(contains(run.out, "edges: 1\n")) << run.out;
+  EXPECT_TRUE(contains(run.out, "connected components: 2 (largest 2)\n")) << run.out;
+  EXPECT_TRUE(contains(run.out, "degree: min 0, max 1")) << run.out;
+}
+
 TEST(CoverageCli, CheckMapOnBerlinReportsTheFreeCellCount) {
   // 47540 = `tail -n +5 Berlin_1_256.map | grep -o '[.GS]' | wc -l`.
   // 17996 = 256 * 256 - 47540.

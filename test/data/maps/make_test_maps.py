@@ -77,6 +77,12 @@ put("server_rgb.png", png(2, 2, 2, 8, [[255, 255, 255, 0, 0, 0], [255, 0, 0, 200
 put("server_rgba.png", png(2, 1, 6, 8, [[255, 255, 255, 0, 0, 0, 0, 255]]))  # transparent white: free
 put("server_palette.png", png(2, 1, 3, 8, [[1, 0]], palette=[(0, 0, 0), (255, 255, 255)]))  # free, blocked
 put("server_gray_1bit.png", png(8, 1, 0, 1, [[0b10110000]]))  # free blocked free free blocked x4
+# Adam7-interlaced 2x2 gray [[255, 0], [206, 100]]: pass 1 holds (0,0), pass 6 (0,1), pass 7 row 1.
+adam7 = bytearray(png(2, 2, 0, 8, [[255], [0], [206, 100]]))
+adam7[28] = 1  # IHDR interlace method byte
+crc = zlib.crc32(bytes(adam7[12:29])) & 0xFFFFFFFF
+adam7[29:33] = struct.pack(">I", crc)
+put("server_gray_interlaced.png", bytes(adam7))
 put("server_truncated.png", png(2, 2, 0, 8, [[255, 0], [206, 100]])[:40])
 put("server_random_bytes.png", b"\x89PNG\r\n\x1a\n" + bytes((i * 91 + 7) % 256 for i in range(120)))
 bad_crc = bytearray(png(2, 2, 0, 8, [[255, 0], [206, 100]]))
@@ -99,7 +105,7 @@ put("server_p5.yaml",
 yaml("server_negate.yaml", negate="1")
 yaml("server_p2.yaml", image="server_p2.pgm", resolution="1", origin="[0, 0, 0]")
 yaml("server_p5_16bit.yaml", image="server_p5_16bit.pgm", extra="mode: scale\n")
-for n in ["gray", "gray16", "gray_alpha", "rgb", "rgba", "palette", "gray_1bit"]:
+for n in ["gray", "gray_interlaced", "gray16", "gray_alpha", "rgb", "rgba", "palette", "gray_1bit"]:
     yaml("server_%s.yaml" % n, image="server_%s.png" % n, resolution="0.5", origin="[0, 0, 0]",
          extra="mode: raw\n" if n == "rgb" else "")
 yaml("server_missing_image_key.yaml", drop=("image",))
