@@ -1,6 +1,5 @@
 #include "swarm_coverage/core/map_io.h"
 
-#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
