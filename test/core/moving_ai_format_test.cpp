@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/shared_maps.h"
 #include "format_test_helpers.h"
 
 namespace swarm_coverage {
@@ -112,8 +113,9 @@ TEST(MovingAiFormat, BenchmarkMapsHaveTheRightFreeCellCounts) {
       {"room-32-32-4.map", 32, 32, 682},
       {"warehouse-20-40-10-2-2.map", 164, 340, 38756},
   };
+  ASSERT_NE(testing_support::movingAiDir(), "") << "the Moving AI maps (../shared/maps/movingai) are missing";
   for (const Expected& e : expected) {
-    const std::string path = std::string(SWARM_COVERAGE_SOURCE_DIR) + "/../shared/maps/movingai/" + e.name;
+    const std::string path = testing_support::movingAiMap(e.name);
     const GridMap map = loadMap(path);
     EXPECT_EQ(map.height(), e.height) << e.name;
     EXPECT_EQ(map.width(), e.width) << e.name;

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "common/shared_maps.h"
+
 namespace {
 
 struct CliRun {
@@ -192,7 +194,8 @@ TEST(CoverageCli, CheckMapReportsTheMetricFrameOfMapServerMaps) {
 TEST(CoverageCli, CheckMapOnBerlinReportsTheFreeCellCount) {
   // 47540 = `tail -n +5 Berlin_1_256.map | grep -o '[.GS]' | wc -l`.
   // 17996 = 256 * 256 - 47540.
-  const std::string berlin = std::string(SWARM_COVERAGE_SOURCE_DIR) + "/../shared/maps/movingai/Berlin_1_256.map";
+  const std::string berlin = swarm_coverage::testing_support::movingAiMap("Berlin_1_256.map");
+  ASSERT_NE(berlin, "") << "the Moving AI maps (../shared/maps/movingai) are missing";
   const CliRun run = coverage({"check-map", berlin});
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_TRUE(contains(run.out, "format: Moving AI\n")) << run.out;
@@ -305,7 +308,8 @@ TEST(CoverageCli, ConvertRefusesUnsupportedOutputsAndWritesNothing) {
   EXPECT_TRUE(startsWith(run.err, "error: " + dir + "/refused.png:0: unknown map format '.png'")) << run.err;
   EXPECT_FALSE(exists(dir + "/refused.png"));
 
-  const std::string berlin = std::string(SWARM_COVERAGE_SOURCE_DIR) + "/../shared/maps/movingai/Berlin_1_256.map";
+  const std::string berlin = swarm_coverage::testing_support::movingAiMap("Berlin_1_256.map");
+  ASSERT_NE(berlin, "") << "the Moving AI maps (../shared/maps/movingai) are missing";
   run = coverage({"convert", berlin, dir + "/refused.adj"});
   EXPECT_EQ(run.code, 2);
   EXPECT_TRUE(contains(run.err, "47540 free cells")) << run.err;
