@@ -2,16 +2,30 @@
 /// Writing output files so that a failure never leaves a half-written file behind.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace swarm_coverage {
 
-/// Writes each (path, content) pair to a temporary file beside its target, then renames all of them
-/// into place once every temporary is complete. On failure the temporaries are removed and no target
-/// is touched (renames of several files are not one atomic step, but they run only after all writes
-/// succeeded). @throw std::runtime_error naming the file that could not be written.
+/// A file that could not be written; what() is "PATH: reason".
+class FileWriteError : public std::runtime_error {
+ public:
+  FileWriteError(const std::string& path, const std::string& reason)
+      : std::runtime_error(path + ": " + reason), path_(path), reason_(reason) {}
+  const std::string& path() const { return path_; }
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::string path_;
+  std::string reason_;
+};
+
+/// Writes each (path, content) pair to a temporary file beside its target (mode 0644), then renames all
+/// of them into place once every temporary is complete. On a write failure the temporaries are removed
+/// and no target is touched; if a later rename fails, the targets already renamed are removed again (the
+/// renames of several files are not one atomic step). @throw FileWriteError naming the file at fault.
 void writeFilesAtomically(const std::vector<std::pair<std::string, std::string>>& files);
 
 /// Single-file form of writeFilesAtomically.
