@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "map_io_text.h"
 #include "swarm_coverage/core/adjacency_graph_format.h"
 #include "swarm_coverage/core/atomic_file.h"
 #include "swarm_coverage/core/map_server_format.h"
@@ -22,11 +23,6 @@
 namespace swarm_coverage {
 
 namespace {
-
-// Larger files are refused before reading (a 10000 x 10000 thesis grid is 200 MB).
-constexpr long long kMaxFileBytes = 512LL << 20;
-
-std::string lineText(int line) { return line > 0 ? std::to_string(line) : std::string("0"); }
 
 std::string extensionOf(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
@@ -50,50 +46,10 @@ std::string baseNameOf(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-// Reads a whole file; false (with errno's text in *error) when it cannot be read.
-bool readFile(const std::string& path, std::string* content, std::string* error) {
-  struct stat info;
-  if (::stat(path.c_str(), &info) != 0) {
-    *error = std::strerror(errno);
-    return false;
-  }
-  if (S_ISDIR(info.st_mode)) {
-    *error = "is a directory";
-    return false;
-  }
-  if (S_ISREG(info.st_mode) && info.st_size > kMaxFileBytes) {
-    *error = "file too large (limit " + std::to_string(kMaxFileBytes >> 20) + " MB)";
-    return false;
-  }
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) {
-    *error = std::strerror(errno);
-    return false;
-  }
-  content->clear();
-  char buffer[1 << 16];
-  std::size_t got = 0;
-  bool ok = true;
-  while ((got = std::fread(buffer, 1, sizeof buffer, f)) > 0) {
-    content->append(buffer, got);
-    if (static_cast<long long>(content->size()) > kMaxFileBytes) {
-      *error = "file too large";
-      ok = false;
-      break;
-    }
-  }
-  if (ok && std::ferror(f)) {
-    *error = std::strerror(errno);
-    ok = false;
-  }
-  std::fclose(f);
-  return ok;
-}
-
 std::string readOrThrow(const std::string& path) {
   std::string content;
   std::string error;
-  if (!readFile(path, &content, &error)) throw MapFormatError(path, 0, "cannot read: " + error);
+  if (!map_io_text::readWholeFile(path, &content, &error)) throw MapFormatError(path, 0, "cannot read: " + error);
   return content;
 }
 
@@ -107,9 +63,6 @@ void writeFiles(const std::vector<std::pair<std::string, std::string>>& files) {
 }
 
 }  // namespace
-
-MapFormatError::MapFormatError(const std::string& file, int line, const std::string& reason)
-    : std::runtime_error(file + ":" + lineText(line) + ": " + reason), file_(file), line_(line), reason_(reason) {}
 
 MapFormat formatFromPath(const std::string& path) {
   const std::string ext = extensionOf(path);
@@ -151,7 +104,7 @@ GridMap loadMap(const std::string& path) {
       const std::string image = relative ? directoryOf(path) + "/" + metadata.image : metadata.image;
       std::string bytes;
       std::string error;
-      if (!readFile(image, &bytes, &error)) {
+      if (!map_io_text::readWholeFile(image, &bytes, &error)) {
         throw MapFormatError(path, metadata.image_line, "cannot read image '" + image + "': " + error);
       }
       return mapFromImage(parseMapImage(bytes, image), metadata);
@@ -161,7 +114,7 @@ GridMap loadMap(const std::string& path) {
       const std::string adjacency_text = readOrThrow(path);
       std::string position_text;
       std::string error;
-      if (!readFile(positions, &position_text, &error)) {
+      if (!map_io_text::readWholeFile(positions, &position_text, &error)) {
         throw MapFormatError(positions, 0, "cannot read the position file of '" + path + "': " + error);
       }
       return parseAdjacencyGraph(adjacency_text, position_text, path, positions);

@@ -1,9 +1,12 @@
 #include "map_io_text.h"
 
+#include <sys/stat.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <sstream>
 
 #include "swarm_coverage/core/map_io.h"
@@ -68,6 +71,46 @@ std::string quote(const std::string& token) {
   if (token.size() > kMaxShown) out += "...";
   out += "'";
   return out;
+}
+
+// Reads a whole file; false (with errno's text in *error) when it cannot be read.
+bool readWholeFile(const std::string& path, std::string* content, std::string* error) {
+  struct stat info;
+  if (::stat(path.c_str(), &info) != 0) {
+    *error = std::strerror(errno);
+    return false;
+  }
+  if (S_ISDIR(info.st_mode)) {
+    *error = "is a directory";
+    return false;
+  }
+  if (S_ISREG(info.st_mode) && info.st_size > kMaxFileBytes) {
+    *error = "file too large (limit " + std::to_string(kMaxFileBytes >> 20) + " MB)";
+    return false;
+  }
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) {
+    *error = std::strerror(errno);
+    return false;
+  }
+  content->clear();
+  char buffer[1 << 16];
+  std::size_t got = 0;
+  bool ok = true;
+  while ((got = std::fread(buffer, 1, sizeof buffer, f)) > 0) {
+    content->append(buffer, got);
+    if (static_cast<long long>(content->size()) > kMaxFileBytes) {
+      *error = "file too large";
+      ok = false;
+      break;
+    }
+  }
+  if (ok && std::ferror(f)) {
+    *error = std::strerror(errno);
+    ok = false;
+  }
+  std::fclose(f);
+  return ok;
 }
 
 bool parseInteger(const std::string& text, long long* out) {

@@ -45,6 +45,13 @@ bool parseReal(const std::string& text, double* out);
 /// Shortest decimal text (%.*g with 6..17 digits) that reads back as exactly `value`.
 std::string formatReal(double value);
 
+/// Input files larger than this are refused before reading (a 10000 x 10000 thesis grid is 200 MB).
+constexpr long long kMaxFileBytes = 512LL << 20;
+
+/// Reads a whole file into `*content`; false (with the reason in `*error`) when it cannot be read, is a
+/// directory or is larger than kMaxFileBytes.
+bool readWholeFile(const std::string& path, std::string* content, std::string* error);
+
 /// Throws MapFormatError unless 0 < height, width <= kMaxSide and height * width <= kMaxCells.
 void checkMapSize(long long height, long long width, const std::string& file, int line);
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "map_io_text.h"
+#include "swarm_coverage/core/flat_yaml.h"
 #include "swarm_coverage/core/map_io.h"
 
 namespace swarm_coverage {
@@ -14,143 +15,6 @@ using map_io_text::Line;
 using map_io_text::quote;
 
 namespace {
-
-// ---------------------------------------------------------------------------------------------
-// A minimal YAML reader: flat `key: value` lines, comments, quoted scalars, one-line flow lists.
-
-struct YamlValue {
-  std::vector<std::string> items;  // one item for a scalar, the elements of a [list]
-  bool is_list = false;
-  int line = 0;
-};
-
-std::string trim(const std::string& s) {
-  std::size_t begin = 0;
-  std::size_t end = s.size();
-  while (begin < end && (s[begin] == ' ' || s[begin] == '\t')) ++begin;
-  while (end > begin && (s[end - 1] == ' ' || s[end - 1] == '\t' || s[end - 1] == '\r')) --end;
-  return s.substr(begin, end - begin);
-}
-
-// Removes a `#` comment that is outside quotes and at the start or after whitespace.
-std::string stripComment(const std::string& line) {
-  char quote_char = 0;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quote_char != 0) {
-      if (c == quote_char) quote_char = 0;
-    } else if (c == '"' || c == '\'') {
-      quote_char = c;
-    } else if (c == '#' && (i == 0 || line[i - 1] == ' ' || line[i - 1] == '\t')) {
-      return line.substr(0, i);
-    }
-  }
-  return line;
-}
-
-// Unquotes one scalar ('single', "double" with \" \\ escapes, or plain).
-std::string scalar(const std::string& raw, const std::string& file, int line) {
-  const std::string s = trim(raw);
-  if (s.empty() || (s[0] != '"' && s[0] != '\'')) {
-    if (!s.empty() && (s[0] == '{' || s[0] == '&' || s[0] == '*' || s[0] == '!' || s[0] == '|' || s[0] == '>')) {
-      throw MapFormatError(file, line, "unsupported YAML value " + quote(s) + " (map_server files use plain values)");
-    }
-    return s;
-  }
-  const char q = s[0];
-  std::string out;
-  std::size_t i = 1;
-  for (; i < s.size(); ++i) {
-    const char c = s[i];
-    if (q == '\'' && c == '\'') {
-      if (i + 1 < s.size() && s[i + 1] == '\'') {
-        out += '\'';
-        ++i;
-        continue;
-      }
-      break;
-    }
-    if (q == '"' && c == '\\' && i + 1 < s.size()) {
-      out += s[++i];
-      continue;
-    }
-    if (q == '"' && c == '"') break;
-    out += c;
-  }
-  if (i >= s.size()) throw MapFormatError(file, line, "unterminated quoted string " + quote(s));
-  if (i + 1 != s.size()) throw MapFormatError(file, line, "text after the closing quote in " + quote(s));
-  return out;
-}
-
-std::vector<std::string> splitList(const std::string& body, const std::string& file, int line) {
-  std::vector<std::string> items;
-  std::string current;
-  char quote_char = 0;
-  for (char c : body) {
-    if (quote_char != 0) {
-      if (c == quote_char) quote_char = 0;
-      current += c;
-    } else if (c == '"' || c == '\'') {
-      quote_char = c;
-      current += c;
-    } else if (c == ',') {
-      items.push_back(scalar(current, file, line));
-      current.clear();
-    } else if (c == '[' || c == ']' || c == '{' || c == '}') {
-      throw MapFormatError(file, line, "nested YAML lists or mappings are not supported");
-    } else {
-      current += c;
-    }
-  }
-  if (quote_char != 0) throw MapFormatError(file, line, "unterminated quoted string in a list");
-  if (!trim(current).empty() || !items.empty()) items.push_back(scalar(current, file, line));
-  return items;
-}
-
-std::map<std::string, YamlValue> readFlatYaml(const std::string& text, const std::string& file) {
-  std::map<std::string, YamlValue> values;
-  for (const Line& line : map_io_text::splitLines(text)) {
-    const std::string content = stripComment(line.text);
-    if (map_io_text::isBlank(content)) continue;
-    const std::string trimmed = trim(content);
-    if (trimmed == "---" || trimmed == "...") continue;
-    if (content[0] == ' ' || content[0] == '\t') {
-      throw MapFormatError(file, line.number,
-                           "indented line: nested YAML is not supported (map_server files are flat)");
-    }
-    if (content[0] == '-') throw MapFormatError(file, line.number, "YAML sequences are not supported at top level");
-    std::size_t colon = std::string::npos;
-    for (std::size_t i = 0; i < content.size(); ++i) {
-      if (content[i] == ':' && (i + 1 == content.size() || content[i + 1] == ' ' || content[i + 1] == '\t')) {
-        colon = i;
-        break;
-      }
-    }
-    if (colon == std::string::npos) {
-      throw MapFormatError(file, line.number, "expected 'key: value', found " + quote(trimmed));
-    }
-    const std::string key = scalar(content.substr(0, colon), file, line.number);
-    if (key.empty()) throw MapFormatError(file, line.number, "empty YAML key");
-    const std::string raw = trim(content.substr(colon + 1));
-    YamlValue value;
-    value.line = line.number;
-    if (raw.empty()) {
-      throw MapFormatError(file, line.number,
-                           "key '" + key + "' has no value (nested mappings and multi-line values are not supported)");
-    }
-    if (raw[0] == '[') {
-      if (raw.back() != ']') throw MapFormatError(file, line.number, "unterminated list for key '" + key + "'");
-      value.is_list = true;
-      value.items = splitList(raw.substr(1, raw.size() - 2), file, line.number);
-    } else {
-      value.items.push_back(scalar(raw, file, line.number));
-    }
-    if (!values.emplace(key, value).second) {
-      throw MapFormatError(file, line.number, "duplicate key '" + key + "'");
-    }
-  }
-  return values;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Typed access to the map_server keys.
@@ -263,7 +127,12 @@ std::uint8_t scaleTo255(long long value, long long maxval) {
 }  // namespace
 
 MapServerMetadata parseMapServerYaml(const std::string& text, const std::string& file) {
-  const std::map<std::string, YamlValue> values = readFlatYaml(text, file);
+  std::map<std::string, YamlValue> values;
+  try {
+    values = parseYamlMapping(text, file);
+  } catch (const FileFormatError& e) {
+    throw MapFormatError(e.file(), e.line(), e.reason());
+  }
   MapServerMetadata m;
 
   const YamlValue& image = required(values, "image", file);

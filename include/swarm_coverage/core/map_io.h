@@ -5,23 +5,16 @@
 #include <stdexcept>
 #include <string>
 
+#include "swarm_coverage/core/file_format_error.h"
 #include "swarm_coverage/core/grid_map.h"
 
 namespace swarm_coverage {
 
 /// A map file that cannot be read: names the file and the 1-based line (0 when no line applies).
 /// what() is "FILE:LINE: reason" (the CLI prints "error: " + what()).
-class MapFormatError : public std::runtime_error {
+class MapFormatError : public FileFormatError {
  public:
-  MapFormatError(const std::string& file, int line, const std::string& reason);
-  const std::string& file() const { return file_; }
-  int line() const { return line_; }
-  const std::string& reason() const { return reason_; }
-
- private:
-  std::string file_;
-  int line_;
-  std::string reason_;
+  using FileFormatError::FileFormatError;
 };
 
 /// Supported formats and the extensions that select them.

@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "swarm_coverage/sim/flat_yaml.h"
+#include "swarm_coverage/core/flat_yaml.h"
 
 namespace swarm_coverage {
 
