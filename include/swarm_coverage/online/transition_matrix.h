@@ -1,0 +1,94 @@
+/// @file transition_matrix.h
+/// PatrolGRAPH*'s transition matrix P and its offline phase (thesis §3.4, eqs. 3.1-3.10): the stationary
+/// visit frequencies lambda(P) and the search for a P whose lambda(P) matches a prescribed lambda*.
+#pragma once
+
+#include <Eigen/Dense>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "swarm_coverage/core/navigation_graph.h"
+#include "swarm_coverage/online/count_map.h"
+
+namespace swarm_coverage {
+
+/// A row-stochastic matrix supported on the directed edges of a navigation graph (eqs. 3.1, 3.2, 3.4):
+/// p_ij > 0 only for neighbours, sum_j p_ij = 1 for every vertex with a neighbour. Stored sparsely, one
+/// probability per directed edge in EdgeIndex numbering.
+class TransitionMatrix {
+ public:
+  /// The uniform matrix of eq. 3.3, p_ij = 1 / |E_i|.
+  static TransitionMatrix uniform(const NavigationGraph& graph);
+
+  /// @param probabilities one per directed edge of `index`.
+  /// @throw std::invalid_argument if the size is wrong, an entry is negative or not finite, or a row of a
+  /// vertex with neighbours does not sum to 1 within 1e-9.
+  TransitionMatrix(std::shared_ptr<const EdgeIndex> index, std::vector<double> probabilities);
+
+  /// p of directed edge `edge_id`.
+  double probability(int edge_id) const { return p_[edge_id]; }
+  /// p_ij, 0 for non-adjacent vertices.
+  double probability(VertexId from, VertexId to) const;
+  const std::vector<double>& probabilities() const { return p_; }
+  const EdgeIndex& edgeIndex() const { return *index_; }
+  std::shared_ptr<const EdgeIndex> sharedEdgeIndex() const { return index_; }
+  /// The smallest entry on an edge (the epsilon of eq. 3.9 that P satisfies); 1 for an edgeless graph.
+  double minEdgeProbability() const;
+
+ private:
+  std::shared_ptr<const EdgeIndex> index_;
+  std::vector<double> p_;
+};
+
+/// Stationary distribution lambda(P) of eq. 3.5 with C = 1, indexed like graph.vertices() (dense index).
+/// Dense LU of I - P + 1 1^T, O(|V|^3).
+/// @throw std::invalid_argument if the graph is not connected (P not irreducible) or P is not of `graph`.
+Eigen::VectorXd stationaryDistribution(const NavigationGraph& graph, const TransitionMatrix& p);
+
+/// Options of the offline phase.
+struct TransitionOptimizerOptions {
+  double epsilon = 1e-3;       ///< floor on every edge probability (eq. 3.9); needs epsilon * Delta(G) <= 1
+  int max_iterations = 20000;  ///< iteration budget
+  double tolerance = 1e-10;    ///< stop when ||lambda* - lambda(P)||_2 falls below this
+  int max_vertices = 2500;     ///< refuse larger graphs (dense O(|V|^3) per iteration, see below)
+};
+
+/// Outcome of the offline phase.
+struct TransitionOptimizationResult {
+  TransitionMatrix p;             ///< the optimised matrix (feasible: rows stochastic, edges >= epsilon)
+  double residual = 0.0;          ///< ||lambda* - lambda(P)||_2 at the result
+  double uniform_residual = 0.0;  ///< the same for the uniform P of eq. 3.3 (the starting point)
+  int iterations = 0;             ///< gradient iterations made
+  bool converged = false;         ///< residual < tolerance, or no feasible descent left (a stationary point)
+};
+
+/// PatrolGRAPH*'s offline phase (thesis §3.4.1): minimises (lambda* - lambda(P))^T (lambda* - lambda(P))
+/// (eq. 3.7) over row-stochastic P with p_ij >= epsilon on edges and 0 elsewhere (eqs. 3.8-3.10).
+///
+/// Method: spectral projected gradient (Birgin, Martinez, Raydan 2000; Barzilai-Borwein steps with a
+/// non-monotone Armijo search) on the exact gradient. With A = I - P + 1 1^T, lambda^T = 1^T A^-1, and a
+/// stochastic perturbation dP gives d lambda^T = lambda^T dP A^-1, so with g = A^-1 (lambda - lambda*) the
+/// gradient is d f / d p_ij = 2 lambda_i g_j. Each row is projected onto {x : sum x = 1, x_j >= epsilon on
+/// its edges}, the simplex of its edges shifted by epsilon. Cost: one dense LU of A per evaluation,
+/// O(|V|^3): about 10 ms per iteration at 400 vertices; hence max_vertices.
+///
+/// @param target lambda* per vertex (dense index, graph.vertices() order), positive weights that are
+/// normalised to sum 1; empty = uniform 1/|V| (MRUFC). Larger weights give a region priority.
+/// @throw std::invalid_argument if the graph is empty, not connected, larger than max_vertices, the target
+/// has the wrong size or a non-positive entry, or epsilon is outside (0, 1/Delta(G)].
+TransitionOptimizationResult optimizeTransitionMatrix(const NavigationGraph& graph,
+                                                      const std::vector<double>& target = {},
+                                                      const TransitionOptimizerOptions& options = {});
+
+/// Writes P as text: a header "swarm_coverage-transition-matrix 1", "grid W H", "edges M", then one line
+/// "FROM TO P" per directed edge (cell ids, P with 17 significant digits). Written atomically.
+/// @throw std::runtime_error if the file cannot be written.
+void saveTransitionMatrix(const TransitionMatrix& p, const NavigationGraph& graph, const std::string& path);
+
+/// Reads a file written by saveTransitionMatrix for `graph`.
+/// @throw std::invalid_argument naming "FILE:LINE" if the file is malformed, is for another grid, misses or
+/// repeats an edge, or is not row-stochastic; std::runtime_error if it cannot be opened.
+TransitionMatrix loadTransitionMatrix(const NavigationGraph& graph, const std::string& path);
+
+}  // namespace swarm_coverage
