@@ -1,5 +1,6 @@
 #include "swarm_coverage/online/transition_matrix.h"
 
+#include <Eigen/SparseLU>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -53,48 +54,82 @@ void projectRow(double* x, int n, double eps) {
   for (int j = 0; j < n; ++j) x[j] = eps + std::max(x[j] - eps - theta, 0.0);
 }
 
-/// Dense matrix A = I - P + 1 1^T over the graph's vertices (dense index).
-Eigen::MatrixXd systemMatrix(const NavigationGraph& graph, const EdgeIndex& index, const std::vector<double>& p) {
-  const int n = graph.vertexCount();
-  Eigen::MatrixXd a = Eigen::MatrixXd::Ones(n, n);
-  for (int i = 0; i < n; ++i) {
-    const VertexId v = graph.vertices()[i];
-    a(i, i) += 1.0;
-    for (int e = index.offset(v); e < rowEnd(index, v); ++e) a(i, graph.denseIndex(index.target(e))) -= p[e];
+/// The stationary distribution and the exact gradient of f(P) = ||lambda(P) - target||^2.
+///
+/// lambda solves M lambda = e_k, where M is (I - P)^T with its row k (the last vertex) replaced by 1^T
+/// (eq. 3.5 with C = 1, one redundant balance equation dropped): sparse, factorised by SparseLU with the
+/// pattern analysed once. For a stochastic perturbation dP, M d lambda = (dP^T lambda with entry k set to 0),
+/// so with h = M^-T (lambda - target): d f / d p_ij = 2 lambda_i h_j (j != k), 0 (j = k). This differs from
+/// the symmetric form 2 lambda_i g_j, g = (I - P + 1 1^T)^-1 (lambda - target), by a constant per row, which
+/// the row-simplex projection and the zero row sums of every feasible step ignore.
+class StationaryModel {
+ public:
+  StationaryModel(const NavigationGraph& graph, const EdgeIndex& index, Eigen::VectorXd target)
+      : graph_(graph), index_(index), target_(std::move(target)), n_(graph.vertexCount()) {
+    std::vector<Eigen::Triplet<double>> triplets;
+    for (int i = 0; i < n_; ++i) {
+      const VertexId v = graph.vertices()[i];
+      if (i != last()) triplets.emplace_back(i, i, 1.0);
+      for (int e = index.offset(v); e < rowEnd(index, v); ++e) {
+        const int j = graph.denseIndex(index.target(e));
+        if (j != last()) triplets.emplace_back(j, i, -1.0);  // placeholder value, set per evaluation
+      }
+      triplets.emplace_back(last(), i, 1.0);
+    }
+    m_.resize(n_, n_);
+    m_.setFromTriplets(triplets.begin(), triplets.end());  // duplicates (i, i) from an edge cannot occur
+    m_.makeCompressed();
+    lu_.analyzePattern(m_);
   }
-  return a;
-}
+
+  /// Factorises M(P) and computes lambda(P) and f; false if M is numerically singular.
+  bool evaluate(const std::vector<double>& p, double* f) {
+    for (int i = 0; i < n_; ++i) {
+      const VertexId v = graph_.vertices()[i];
+      for (int e = index_.offset(v); e < rowEnd(index_, v); ++e) {
+        const int j = graph_.denseIndex(index_.target(e));
+        if (j != last()) m_.coeffRef(j, i) = -p[e];
+      }
+    }
+    lu_.factorize(m_);
+    if (lu_.info() != Eigen::Success) return false;
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n_);
+    rhs(last()) = 1.0;
+    lambda_ = lu_.solve(rhs);
+    *f = (lambda_ - target_).squaredNorm();
+    return std::isfinite(*f);
+  }
+
+  /// Gradient at the point of the last successful evaluate().
+  void gradient(std::vector<double>* grad) {
+    const Eigen::VectorXd h = lu_.transpose().solve(Eigen::VectorXd(lambda_ - target_));
+    grad->assign(index_.directedEdgeCount(), 0.0);
+    for (int i = 0; i < n_; ++i) {
+      const VertexId v = graph_.vertices()[i];
+      for (int e = index_.offset(v); e < rowEnd(index_, v); ++e) {
+        const int j = graph_.denseIndex(index_.target(e));
+        (*grad)[e] = j == last() ? 0.0 : 2.0 * lambda_(i) * h(j);
+      }
+    }
+  }
+
+  const Eigen::VectorXd& lambda() const { return lambda_; }
+
+ private:
+  int last() const { return n_ - 1; }
+  const NavigationGraph& graph_;
+  const EdgeIndex& index_;
+  Eigen::VectorXd target_;
+  int n_;
+  Eigen::SparseMatrix<double> m_;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu_;
+  Eigen::VectorXd lambda_;
+};
 
 void requireConnected(const NavigationGraph& graph) {
   if (graph.vertexCount() == 0) throw std::invalid_argument("transition matrix: the graph has no vertex");
   if (graph.components().count() != 1)
     throw std::invalid_argument("transition matrix: the graph is not connected, so P is not irreducible");
-}
-
-/// f(P) = ||lambda(P) - target||^2 with the LU needed for the gradient.
-struct Evaluation {
-  double f = 0.0;
-  Eigen::VectorXd lambda;
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
-};
-
-void evaluate(const NavigationGraph& graph, const EdgeIndex& index, const std::vector<double>& p,
-              const Eigen::VectorXd& target, Evaluation* out) {
-  out->lu.compute(systemMatrix(graph, index, p));
-  out->lambda = out->lu.transpose().solve(Eigen::VectorXd::Ones(graph.vertexCount()));
-  out->f = (out->lambda - target).squaredNorm();
-}
-
-/// d f / d p_e = 2 lambda_i g_j for edge e = (i, j), g = A^-1 (lambda - target).
-void gradient(const NavigationGraph& graph, const EdgeIndex& index, const Evaluation& ev, const Eigen::VectorXd& target,
-              std::vector<double>* grad) {
-  const Eigen::VectorXd g = ev.lu.solve(Eigen::VectorXd(ev.lambda - target));
-  grad->assign(index.directedEdgeCount(), 0.0);
-  for (int i = 0; i < graph.vertexCount(); ++i) {
-    const VertexId v = graph.vertices()[i];
-    for (int e = index.offset(v); e < rowEnd(index, v); ++e)
-      (*grad)[e] = 2.0 * ev.lambda(i) * g(graph.denseIndex(index.target(e)));
-  }
 }
 
 void projectAll(const NavigationGraph& graph, const EdgeIndex& index, double eps, std::vector<double>* p) {
@@ -145,12 +180,121 @@ Eigen::VectorXd stationaryDistribution(const NavigationGraph& graph, const Trans
   requireConnected(graph);
   if (p.edgeIndex() != EdgeIndex(graph))
     throw std::invalid_argument("stationaryDistribution: the transition matrix belongs to another graph");
-  Evaluation ev;
-  evaluate(graph, p.edgeIndex(), p.probabilities(), Eigen::VectorXd::Zero(graph.vertexCount()), &ev);
-  return ev.lambda;
+  StationaryModel model(graph, p.edgeIndex(), Eigen::VectorXd::Zero(graph.vertexCount()));
+  double f = 0.0;
+  if (!model.evaluate(p.probabilities(), &f))
+    throw std::invalid_argument("stationaryDistribution: P is not irreducible");
+  return model.lambda();
 }
 
 // ---- the offline phase ----
+
+namespace {
+
+/// The linear balance residual of a target: s = P^T lambda* - lambda*, q(P) = ||s||^2 (a convex quadratic;
+/// q = 0 exactly when lambda* is stationary for P). d q / d p_ij = 2 lambda*_i s_j. O(|E|) per evaluation.
+class BalanceModel {
+ public:
+  BalanceModel(const NavigationGraph& graph, const EdgeIndex& index, const Eigen::VectorXd& target)
+      : graph_(graph), index_(index), target_(target), s_(target.size()) {}
+  bool evaluate(const std::vector<double>& p, double* f) {
+    s_ = -target_;
+    for (int i = 0; i < graph_.vertexCount(); ++i) {
+      const VertexId v = graph_.vertices()[i];
+      for (int e = index_.offset(v); e < rowEnd(index_, v); ++e)
+        s_(graph_.denseIndex(index_.target(e))) += target_(i) * p[e];
+    }
+    *f = s_.squaredNorm();
+    return true;
+  }
+  void gradient(std::vector<double>* grad) {
+    grad->assign(index_.directedEdgeCount(), 0.0);
+    for (int i = 0; i < graph_.vertexCount(); ++i) {
+      const VertexId v = graph_.vertices()[i];
+      for (int e = index_.offset(v); e < rowEnd(index_, v); ++e)
+        (*grad)[e] = 2.0 * target_(i) * s_(graph_.denseIndex(index_.target(e)));
+    }
+  }
+
+ private:
+  const NavigationGraph& graph_;
+  const EdgeIndex& index_;
+  const Eigen::VectorXd& target_;
+  Eigen::VectorXd s_;
+};
+
+/// Spectral projected gradient (Birgin, Martinez, Raydan 2000, SPG2): Barzilai-Borwein step lengths, a
+/// non-monotone Armijo search along the projected direction, every iterate feasible. `model` provides
+/// evaluate(x, &f) (false = outside its domain) and gradient(&g) at the last evaluated point. Stops when
+/// f < f_stop, when no feasible descent is left, or after max_iterations. Returns the iterations made.
+template <typename Model>
+int spectralProjectedGradient(Model& model, const NavigationGraph& graph, const EdgeIndex& index, double eps,
+                              double f_stop, int max_iterations, std::vector<double>* x, double* f, bool* converged) {
+  const double kAlphaMin = 1e-30, kAlphaMax = 1e30, kArmijo = 1e-4;
+  const std::size_t kMemory = 10;
+  std::vector<double> grad, grad_new, trial(x->size()), d(x->size());
+  if (!model.evaluate(*x, f)) throw std::logic_error("offline phase: the starting point is not irreducible");
+  model.gradient(&grad);
+  std::deque<double> recent{*f};
+  double alpha = 1.0;
+  {  // first step: alpha = 1 / ||Proj(x - g) - x||_inf
+    for (std::size_t e = 0; e < x->size(); ++e) trial[e] = (*x)[e] - grad[e];
+    projectAll(graph, index, eps, &trial);
+    double m = 0.0;
+    for (std::size_t e = 0; e < x->size(); ++e) m = std::max(m, std::fabs(trial[e] - (*x)[e]));
+    alpha = m > 0.0 ? std::min(kAlphaMax, std::max(kAlphaMin, 1.0 / m)) : kAlphaMax;
+  }
+  *converged = *f < f_stop;
+  int iteration = 0;
+  while (!*converged && iteration < max_iterations) {
+    ++iteration;
+    for (std::size_t e = 0; e < x->size(); ++e) trial[e] = (*x)[e] - alpha * grad[e];
+    projectAll(graph, index, eps, &trial);
+    double dmax = 0.0, gd = 0.0;
+    for (std::size_t e = 0; e < x->size(); ++e) {
+      d[e] = trial[e] - (*x)[e];
+      dmax = std::max(dmax, std::fabs(d[e]));
+      gd += grad[e] * d[e];
+    }
+    if (dmax < 1e-15 || gd >= 0.0) {  // no feasible descent direction: a stationary point
+      *converged = true;
+      break;
+    }
+    const double f_max = *std::max_element(recent.begin(), recent.end());
+    double t = 1.0, f_trial = 0.0;
+    bool accepted = false;
+    while (t > 1e-12) {
+      for (std::size_t e = 0; e < x->size(); ++e) trial[e] = (*x)[e] + t * d[e];
+      if (model.evaluate(trial, &f_trial) && f_trial <= f_max + kArmijo * t * gd) {
+        accepted = true;
+        break;
+      }
+      t *= 0.5;
+    }
+    if (!accepted) {  // the step vanished: numerically stationary
+      model.evaluate(*x, f);
+      *converged = true;
+      break;
+    }
+    model.gradient(&grad_new);
+    double ss = 0.0, sy = 0.0;
+    for (std::size_t e = 0; e < x->size(); ++e) {
+      const double step = trial[e] - (*x)[e];
+      ss += step * step;
+      sy += step * (grad_new[e] - grad[e]);
+    }
+    alpha = sy > 0.0 ? std::min(kAlphaMax, std::max(kAlphaMin, ss / sy)) : kAlphaMax;
+    x->swap(trial);
+    grad.swap(grad_new);
+    *f = f_trial;
+    recent.push_back(*f);
+    if (recent.size() > kMemory) recent.pop_front();
+    if (*f < f_stop) *converged = true;
+  }
+  return iteration;
+}
+
+}  // namespace
 
 TransitionOptimizationResult optimizeTransitionMatrix(const NavigationGraph& graph, const std::vector<double>& target,
                                                       const TransitionOptimizerOptions& options) {
@@ -158,7 +302,7 @@ TransitionOptimizationResult optimizeTransitionMatrix(const NavigationGraph& gra
   const int n = graph.vertexCount();
   if (n > options.max_vertices)
     throw std::invalid_argument("optimizeTransitionMatrix: " + std::to_string(n) + " vertices, above the limit of " +
-                                std::to_string(options.max_vertices) + " of the dense method");
+                                std::to_string(options.max_vertices));
   if (graph.maxDegree() > kMaxRowLength) throw std::invalid_argument("optimizeTransitionMatrix: vertex degree above 4");
   if (!(options.epsilon > 0.0) || options.epsilon * graph.maxDegree() > 1.0)
     throw std::invalid_argument("optimizeTransitionMatrix: epsilon must be in (0, 1/max degree]");
@@ -176,90 +320,35 @@ TransitionOptimizationResult optimizeTransitionMatrix(const NavigationGraph& gra
     for (int i = 0; i < n; ++i) lambda_star(i) = target[i] / sum;
   }
 
-  TransitionMatrix start = TransitionMatrix::uniform(graph);
+  const TransitionMatrix start = TransitionMatrix::uniform(graph);
   const std::shared_ptr<const EdgeIndex> index = start.sharedEdgeIndex();
   std::vector<double> x = start.probabilities();
   projectAll(graph, *index, options.epsilon, &x);
 
-  Evaluation ev;
-  evaluate(graph, *index, x, lambda_star, &ev);
-  TransitionOptimizationResult result{start, 0.0, std::sqrt(ev.f), 0, false};
-  std::vector<double> grad, grad_new, trial(x.size()), d(x.size());
-  gradient(graph, *index, ev, lambda_star, &grad);
+  StationaryModel exact(graph, *index, lambda_star);
+  double f = 0.0;
+  if (!exact.evaluate(start.probabilities(), &f)) throw std::logic_error("offline phase: singular uniform P");
+  const double uniform_residual = std::sqrt(f);
 
-  const double kAlphaMin = 1e-30, kAlphaMax = 1e30, kArmijo = 1e-4;
-  const std::size_t kMemory = 10;  // non-monotone line search memory
-  std::deque<double> recent{ev.f};
-  // First step: alpha = 1 / ||P(x - g) - x||_inf (Birgin-Martinez-Raydan).
-  double alpha = 1.0;
-  {
-    for (std::size_t e = 0; e < x.size(); ++e) trial[e] = x[e] - grad[e];
-    projectAll(graph, *index, options.epsilon, &trial);
-    double m = 0.0;
-    for (std::size_t e = 0; e < x.size(); ++e) m = std::max(m, std::fabs(trial[e] - x[e]));
-    alpha = m > 0.0 ? std::min(kAlphaMax, std::max(kAlphaMin, 1.0 / m)) : kAlphaMax;
-  }
-
-  int iteration = 0;
-  bool converged = std::sqrt(ev.f) < options.tolerance;
-  Evaluation ev_new;
-  while (!converged && iteration < options.max_iterations) {
-    ++iteration;
-    for (std::size_t e = 0; e < x.size(); ++e) trial[e] = x[e] - alpha * grad[e];
-    projectAll(graph, *index, options.epsilon, &trial);
-    double dmax = 0.0, gd = 0.0;
-    for (std::size_t e = 0; e < x.size(); ++e) {
-      d[e] = trial[e] - x[e];
-      dmax = std::max(dmax, std::fabs(d[e]));
-      gd += grad[e] * d[e];
-    }
-    if (dmax < 1e-15 || gd >= 0.0) {  // no feasible descent direction: a stationary point
-      converged = true;
-      break;
-    }
-    const double f_max = *std::max_element(recent.begin(), recent.end());
-    double t = 1.0;
-    bool accepted = false;
-    while (t > 1e-12) {
-      for (std::size_t e = 0; e < x.size(); ++e) trial[e] = x[e] + t * d[e];
-      evaluate(graph, *index, trial, lambda_star, &ev_new);
-      if (ev_new.f <= f_max + kArmijo * t * gd) {
-        accepted = true;
-        break;
-      }
-      t *= 0.5;
-    }
-    if (!accepted) {
-      converged = true;  // the step vanished: numerically stationary
-      break;
-    }
-    gradient(graph, *index, ev_new, lambda_star, &grad_new);
-    double ss = 0.0, sy = 0.0;
-    for (std::size_t e = 0; e < x.size(); ++e) {
-      const double s = trial[e] - x[e];
-      ss += s * s;
-      sy += s * (grad_new[e] - grad[e]);
-    }
-    alpha = sy > 0.0 ? std::min(kAlphaMax, std::max(kAlphaMin, ss / sy)) : kAlphaMax;
-    x.swap(trial);
-    grad.swap(grad_new);
-    std::swap(ev, ev_new);
-    recent.push_back(ev.f);
-    if (recent.size() > kMemory) recent.pop_front();
-    if (std::sqrt(ev.f) < options.tolerance) converged = true;
-  }
+  // Phase 1: the convex balance problem min ||P^T lambda* - lambda*||^2 (cheap iterations); where lambda* is
+  // attainable it reaches it, elsewhere it is a good start for phase 2.
+  BalanceModel balance(graph, *index, lambda_star);
+  bool converged = false;
+  const double tol2 = options.tolerance * options.tolerance;
+  int iterations = spectralProjectedGradient(balance, graph, *index, options.epsilon, 1e-4 * tol2,
+                                             options.max_iterations, &x, &f, &converged);
+  // Phase 2: eq. 3.7 itself, min ||lambda* - lambda(P)||^2 on its exact gradient.
+  iterations += spectralProjectedGradient(exact, graph, *index, options.epsilon, tol2, options.max_iterations, &x, &f,
+                                          &converged);
   // Rows are exact simplex projections; renormalise away rounding before validating.
   for (VertexId v : graph.vertices()) {
     double sum = 0.0;
     for (int e = index->offset(v); e < rowEnd(*index, v); ++e) sum += x[e];
     for (int e = index->offset(v); e < rowEnd(*index, v); ++e) x[e] /= sum;
   }
-  result.p = TransitionMatrix(index, x);
-  Evaluation final_ev;
-  evaluate(graph, *index, x, lambda_star, &final_ev);
-  result.residual = std::sqrt(final_ev.f);
-  result.iterations = iteration;
-  result.converged = converged;
+  if (!exact.evaluate(x, &f)) throw std::logic_error("offline phase: singular result");
+  TransitionOptimizationResult result{TransitionMatrix(index, x), std::sqrt(f), uniform_residual, iterations,
+                                      converged};
   return result;
 }
 

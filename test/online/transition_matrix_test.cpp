@@ -1,0 +1,185 @@
+// PatrolGRAPH*'s offline phase (thesis §3.4.1, eqs. 3.5-3.10).
+#include "swarm_coverage/online/transition_matrix.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+namespace swarm_coverage {
+namespace {
+
+NavigationGraph ring8() {  // 3x3 with the centre blocked: a cycle of 8
+  GridMap map(3, 3);
+  map.setBlocked(1, 1, true);
+  return NavigationGraph(map);
+}
+
+/// 5x4 map with dead ends (delta = 1):
+///   . . . . .
+///   . # . # .
+///   . # . # .
+///   # # . # #
+NavigationGraph deadEnds() {
+  GridMap map(5, 4);
+  for (int c : {1, 3}) {
+    map.setBlocked(1, c, true);
+    map.setBlocked(2, c, true);
+  }
+  for (int c : {0, 1, 3, 4}) map.setBlocked(3, c, true);
+  return NavigationGraph(map);
+}
+
+void expectFeasible(const NavigationGraph& g, const TransitionMatrix& p, double eps) {
+  for (VertexId v : g.vertices()) {
+    double sum = 0.0;
+    for (VertexId w : g.neighbours(v)) {
+      EXPECT_GE(p.probability(v, w), eps - 1e-15) << v << "->" << w;
+      sum += p.probability(v, w);
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-12) << v;
+  }
+}
+
+TEST(StationaryDistribution, UniformPOnAPathIsProportionalToDegree) {
+  // Path 0-1-2: degrees 1, 2, 1, so lambda = (1/4, 1/2, 1/4) for the simple random walk (eq. 3.3).
+  const NavigationGraph g{GridMap(3, 1)};
+  const Eigen::VectorXd lambda = stationaryDistribution(g, TransitionMatrix::uniform(g));
+  ASSERT_EQ(lambda.size(), 3);
+  EXPECT_NEAR(lambda(0), 0.25, 1e-12);
+  EXPECT_NEAR(lambda(1), 0.5, 1e-12);
+  EXPECT_NEAR(lambda(2), 0.25, 1e-12);
+}
+
+TEST(StationaryDistribution, RejectsDisconnectedGraphs) {
+  GridMap map(3, 1);
+  map.setBlocked(0, 1, true);
+  const NavigationGraph g(map);
+  EXPECT_THROW(stationaryDistribution(g, TransitionMatrix::uniform(g)), std::invalid_argument);
+  EXPECT_THROW(optimizeTransitionMatrix(g), std::invalid_argument);
+}
+
+TEST(TransitionMatrix, ValidatesRows) {
+  const NavigationGraph g{GridMap(3, 1)};
+  auto index = std::make_shared<const EdgeIndex>(g);
+  EXPECT_THROW(TransitionMatrix(index, std::vector<double>(4, 0.5)), std::invalid_argument);  // row of 0 sums 0.5
+  EXPECT_THROW(TransitionMatrix(index, std::vector<double>(3, 1.0)), std::invalid_argument);  // wrong size
+  EXPECT_NO_THROW(TransitionMatrix(index, {1.0, 0.5, 0.5, 1.0}));
+}
+
+TEST(OfflinePhase, CycleIsExactAlready) {
+  const NavigationGraph g = ring8();
+  const TransitionOptimizationResult r = optimizeTransitionMatrix(g);
+  EXPECT_LT(r.uniform_residual, 1e-12);  // uniform P on a cycle is doubly stochastic
+  EXPECT_LT(r.residual, 1e-6);
+  EXPECT_TRUE(r.converged);
+}
+
+class ExactGrid : public ::testing::TestWithParam<int> {};
+
+TEST_P(ExactGrid, ObstacleFreeGridReachesUniformFrequencies) {
+  const int n = GetParam();
+  const NavigationGraph g{GridMap(n, n)};
+  TransitionOptimizerOptions options;
+  options.epsilon = 1e-3;
+  const TransitionOptimizationResult r = optimizeTransitionMatrix(g, {}, options);
+  EXPECT_GT(r.uniform_residual, 1e-2);  // uniform P favours high-degree cells
+  EXPECT_LT(r.residual, 1e-6) << "after " << r.iterations << " iterations";
+  EXPECT_TRUE(r.converged);
+  expectFeasible(g, r.p, options.epsilon);
+  // Cross-check the reported residual with an independent stationary-distribution solve.
+  const Eigen::VectorXd lambda = stationaryDistribution(g, r.p);
+  EXPECT_NEAR((lambda - Eigen::VectorXd::Constant(n * n, 1.0 / (n * n))).norm(), r.residual, 1e-9);
+}
+
+INSTANTIATE_TEST_CASE_P(FourAndSix, ExactGrid, ::testing::Values(4, 6));
+
+TEST(OfflinePhase, DeadEndsFarBetterThanUniform) {
+  const NavigationGraph g = deadEnds();
+  ASSERT_EQ(g.minDegree(), 1);
+  TransitionOptimizerOptions options;
+  options.epsilon = 1e-3;
+  const TransitionOptimizationResult r = optimizeTransitionMatrix(g, {}, options);
+  expectFeasible(g, r.p, options.epsilon);
+  EXPECT_GT(r.uniform_residual, 0.05);
+  EXPECT_LT(r.residual, r.uniform_residual / 20.0) << r.residual << " vs uniform " << r.uniform_residual;
+}
+
+TEST(OfflinePhase, WeightsGiveARegionPriority) {
+  // 4x4 grid, the left half weighted 3: its cells must get about 3 times the visit frequency.
+  const NavigationGraph g{GridMap(4, 4)};
+  std::vector<double> weights(16, 1.0);
+  for (int i = 0; i < 16; ++i)
+    if (g.map().colOf(g.vertices()[i]) < 2) weights[i] = 3.0;
+  const TransitionOptimizationResult r = optimizeTransitionMatrix(g, weights);
+  const Eigen::VectorXd lambda = stationaryDistribution(g, r.p);
+  EXPECT_LT(r.residual, 1e-3);
+  EXPECT_NEAR(lambda(0) / lambda(3), 3.0, 0.05);
+  EXPECT_THROW(optimizeTransitionMatrix(g, std::vector<double>(15, 1.0)), std::invalid_argument);
+  EXPECT_THROW(optimizeTransitionMatrix(g, std::vector<double>(16, 0.0)), std::invalid_argument);
+}
+
+TEST(OfflinePhase, RejectsBadEpsilonAndLargeGraphs) {
+  const NavigationGraph g{GridMap(4, 4)};
+  TransitionOptimizerOptions options;
+  options.epsilon = 0.3;  // 4 * 0.3 > 1
+  EXPECT_THROW(optimizeTransitionMatrix(g, {}, options), std::invalid_argument);
+  options.epsilon = 1e-3;
+  options.max_vertices = 10;
+  EXPECT_THROW(optimizeTransitionMatrix(g, {}, options), std::invalid_argument);
+}
+
+std::string tmpPath(const std::string& name) {
+  const std::string dir = SWARM_COVERAGE_TEST_TMP;
+  std::system(("mkdir -p '" + dir + "'").c_str());
+  return dir + "/" + name;
+}
+
+TEST(TransitionMatrixFile, RoundTripsExactly) {
+  const NavigationGraph g = deadEnds();
+  const TransitionOptimizationResult r = optimizeTransitionMatrix(g);
+  const std::string path = tmpPath("dead_ends.ptm");
+  saveTransitionMatrix(r.p, g, path);
+  const TransitionMatrix back = loadTransitionMatrix(g, path);
+  EXPECT_EQ(back.probabilities(), r.p.probabilities());
+}
+
+TEST(TransitionMatrixFile, RejectsOtherMapsAndBrokenFiles) {
+  const NavigationGraph g = ring8();
+  const std::string path = tmpPath("ring.ptm");
+  saveTransitionMatrix(TransitionMatrix::uniform(g), g, path);
+  EXPECT_THROW(loadTransitionMatrix(NavigationGraph(GridMap(3, 3)), path), std::invalid_argument);
+  {
+    std::ofstream out(path);
+    out << "swarm_coverage-transition-matrix 1\ngrid 3 3\nedges 16\n0 1 0.5\n0 1 0.5\n";
+  }
+  try {
+    loadTransitionMatrix(g, path);
+    FAIL() << "repeated edge accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(":5:"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(loadTransitionMatrix(g, tmpPath("missing.ptm")), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace swarm_coverage
+
+#include "swarm_coverage/online/online_algorithm.h"
+
+namespace swarm_coverage {
+namespace {
+
+TEST(PatrolGraphStar, UsesTheGivenMatrixAndRejectsAnotherGraphs) {
+  const NavigationGraph g = deadEnds();
+  const TransitionOptimizationResult r = optimizeTransitionMatrix(g);
+  const PatrolGraphStar pg(g, r.p);
+  EXPECT_EQ(pg.transitionMatrix().probabilities(), r.p.probabilities());
+  const NavigationGraph other = ring8();
+  EXPECT_THROW(PatrolGraphStar(other, r.p), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace swarm_coverage
