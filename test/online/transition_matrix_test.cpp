@@ -8,6 +8,8 @@
 #include <fstream>
 #include <string>
 
+#include "swarm_coverage/online/online_algorithm.h"
+
 namespace swarm_coverage {
 namespace {
 
@@ -163,14 +165,6 @@ TEST(TransitionMatrixFile, RejectsOtherMapsAndBrokenFiles) {
   }
   EXPECT_THROW(loadTransitionMatrix(g, tmpPath("missing.ptm")), std::runtime_error);
 }
-
-}  // namespace
-}  // namespace swarm_coverage
-
-#include "swarm_coverage/online/online_algorithm.h"
-
-namespace swarm_coverage {
-namespace {
 
 TEST(PatrolGraphStar, UsesTheGivenMatrixAndRejectsAnotherGraphs) {
   const NavigationGraph g = deadEnds();

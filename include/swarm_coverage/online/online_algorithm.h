@@ -156,7 +156,9 @@ class EdgeCounting : public OnlineCoverageAlgorithm {
 /// "/c(v_c)", the only reading that makes k/c a relative frequency.
 ///
 /// When the counts change: on CHOOSING (lines 1 and 6): departure_increment = 1 for v, edge_increment = 1.
-/// P comes from the offline phase (optimizeTransitionMatrix) or is uniform, eq. 3.3.
+/// P comes from the offline phase (optimizeTransitionMatrix) or is uniform, eq. 3.3. Note: with the uniform
+/// P all p_vj of a vertex are equal and c(v) is common to its edges, so argmin Delta p = argmin k_vj and the
+/// algorithm makes exactly Edge Counting's choices; only the offline phase makes PatrolGRAPH* different.
 class PatrolGraphStar : public OnlineCoverageAlgorithm {
  public:
   /// Uses the uniform transition matrix of eq. 3.3.
