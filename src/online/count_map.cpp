@@ -10,8 +10,15 @@ EdgeIndex::EdgeIndex(const NavigationGraph& graph) {
   offsets_.assign(cells + 1, 0);
   for (VertexId v = 0; v < cells; ++v) offsets_[v + 1] = offsets_[v] + graph.degree(v);
   targets_.reserve(offsets_.back());
-  for (VertexId v = 0; v < cells; ++v)
-    for (VertexId w : graph.neighbours(v)) targets_.push_back(w);
+  slots_.assign(4 * static_cast<std::size_t>(cells), -1);
+  for (VertexId v = 0; v < cells; ++v) {
+    const VertexRange nbrs = graph.neighbours(v);
+    if (nbrs.size() > 4) throw std::invalid_argument("EdgeIndex: vertex degree above 4");
+    for (int i = 0; i < nbrs.size(); ++i) {
+      targets_.push_back(nbrs[i]);
+      slots_[4 * static_cast<std::size_t>(v) + i] = nbrs[i];
+    }
+  }
 }
 
 int EdgeIndex::offset(VertexId v) const {

@@ -16,7 +16,7 @@ bool OnlineCoverageAlgorithm::decide(const CountMap& counts, VertexId current, i
                                      TieBreaker& ties, CountUpdate* update) const {
   if (!graph_.isVertex(current))
     throw std::invalid_argument("online coverage: robot position " + std::to_string(current) + " is not a vertex");
-  if (graph_.neighbours(current).empty()) return false;
+  if (index_->slots(current)[0] < 0) return false;
   CountUpdate u;
   u.robot = robot;
   u.seq = seq;

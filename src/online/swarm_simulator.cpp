@@ -84,6 +84,7 @@ void runSharedSynchronous(const OnlineCoverageAlgorithm& algorithm, const std::v
       if (!algorithm.decide(shared, position[r], r, seq[r], ties[r], &u)) continue;
       ++seq[r];
       shared.apply(u);
+      algorithm.prefetch(shared, u.to);  // for this robot's next choice, one round ahead
       position[r] = u.to;
       result->paths[r].push_back(u.to);
       ++result->moves;

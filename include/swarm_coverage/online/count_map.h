@@ -28,6 +28,11 @@ class EdgeIndex {
   int edgeId(VertexId from, VertexId to) const;
   /// Number of cells of the indexed graph's grid.
   int cellCount() const { return static_cast<int>(offsets_.size()) - 1; }
+  /// The neighbours of cell `v` (no range check) in 4 slots, increasing id, padded with -1: one cache line
+  /// per vertex for the simulator's hot loop.
+  const VertexId* slots(VertexId v) const { return &slots_[4 * static_cast<std::size_t>(v)]; }
+  /// Hints the CPU to fetch the neighbour slots of `v` (no range check).
+  void prefetch(VertexId v) const { __builtin_prefetch(slots(v)); }
   /// Target vertex of directed edge `edge_id`.
   VertexId target(int edge_id) const { return targets_[edge_id]; }
   /// True when both index the same graph structure.
@@ -37,6 +42,7 @@ class EdgeIndex {
  private:
   std::vector<int> offsets_;  // per cell, plus one sentinel
   std::vector<VertexId> targets_;
+  std::vector<VertexId> slots_;  // 4 per cell
 };
 
 /// One change of the shared state, published by a robot each time it chooses its next vertex and applied
@@ -99,6 +105,17 @@ class CountMap {
   int departures(VertexId v) const { return departures_.empty() ? 0 : departures_[v]; }
   /// Edge count k of directed edge `edge_id` (EdgeIndex numbering; 0 when not kept).
   int edgeCount(int edge_id) const { return edges_.empty() ? 0 : edges_[edge_id]; }
+
+  /// Hints the CPU to fetch the counts a choice at `v` reads (cells v - width, v, v + width of a grid of
+  /// that width: the 4-neighbourhood). No effect on the values; ids outside the grid are ignored.
+  void prefetch(VertexId v, int width) const {
+    const int cells = static_cast<int>(visits_.size());
+    for (VertexId c : {v - width, v, v + width}) {
+      if (c < 0 || c >= cells) continue;
+      __builtin_prefetch(&visits_[c]);
+      if (!lrta_.empty()) __builtin_prefetch(&lrta_[c]);
+    }
+  }
 
   /// Whole arrays (per cell id / per directed edge id), e.g. for count-map pictures.
   const std::vector<int>& visitCounts() const { return visits_; }

@@ -72,6 +72,13 @@ class OnlineCoverageAlgorithm {
   bool decide(const CountMap& counts, VertexId current, int robot, std::uint32_t seq, TieBreaker& ties,
               CountUpdate* update) const;
 
+  /// Hints the CPU to fetch what a choice at `v` with `counts` will read (used by the simulator one round
+  /// ahead; no effect on results).
+  void prefetch(const CountMap& counts, VertexId v) const {
+    index_->prefetch(v);
+    counts.prefetch(v, graph_.map().width());
+  }
+
   const NavigationGraph& graph() const { return graph_; }
   const EdgeIndex& edgeIndex() const { return *index_; }
   std::shared_ptr<const EdgeIndex> sharedEdgeIndex() const { return index_; }
@@ -222,12 +229,12 @@ class CoverageAgent {
 
 template <typename Key>
 VertexId OnlineCoverageAlgorithm::argminNeighbour(VertexId current, TieBreaker& ties, Key key) const {
-  const VertexRange nbrs = graph_.neighbours(current);
+  const VertexId* nbrs = index_->slots(current);  // decide() checked current and that nbrs[0] >= 0
   std::array<VertexId, kMaxOnlineDegree> tied;
-  int n = 0;
+  int n = 1;
+  tied[0] = nbrs[0];
   auto best = key(0, nbrs[0]);
-  tied[n++] = nbrs[0];
-  for (int i = 1; i < nbrs.size(); ++i) {
+  for (int i = 1; i < kMaxOnlineDegree && nbrs[i] >= 0; ++i) {
     const auto k = key(i, nbrs[i]);
     if (k < best) {
       best = k;
