@@ -20,6 +20,8 @@ const Subcommand kSubcommands[] = {
      swarm_coverage::tools::convertCommand},
     {"generate-map", "--omega W --size N [--seed S] OUT       random map of thesis ch. 5",
      swarm_coverage::tools::generateMapCommand},
+    {"online", "--map MAP --robots N --algorithm nc|lrta|ec|pg --out RUN.json  online coverage run",
+     swarm_coverage::tools::onlineCommand},
 };
 
 void printUsage(std::ostream& out) {

@@ -98,6 +98,19 @@ TEST_P(ExactGrid, ObstacleFreeGridReachesUniformFrequencies) {
 
 INSTANTIATE_TEST_CASE_P(FourAndSix, ExactGrid, ::testing::Values(4, 6));
 
+TEST(OfflinePhase, OddGridsReachTheBipartiteBound) {
+  // A walk alternates the checkerboard classes X (|X| = (n^2+1)/2) and Y, so lambda(X) = 1/2 for every P;
+  // the best residual spreads 1/2 evenly inside each class.
+  for (int n : {3, 5, 7}) {
+    const NavigationGraph g{GridMap(n, n)};
+    const double cells = n * n, x = (n * n + 1) / 2, y = n * n / 2;
+    const double bound = std::sqrt(x * std::pow(0.5 / x - 1 / cells, 2) + y * std::pow(0.5 / y - 1 / cells, 2));
+    const TransitionOptimizationResult r = optimizeTransitionMatrix(g);
+    EXPECT_NEAR(r.residual, bound, 1e-6) << n << "x" << n;
+    EXPECT_GE(r.residual, bound - 1e-12);
+  }
+}
+
 TEST(OfflinePhase, DeadEndsFarBetterThanUniform) {
   const NavigationGraph g = deadEnds();
   ASSERT_EQ(g.minDegree(), 1);

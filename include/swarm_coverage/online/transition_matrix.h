@@ -48,7 +48,11 @@ Eigen::VectorXd stationaryDistribution(const NavigationGraph& graph, const Trans
 
 /// Options of the offline phase.
 struct TransitionOptimizerOptions {
-  double epsilon = 1e-3;      ///< floor on every edge probability (eq. 3.9); needs epsilon * Delta(G) <= 1
+  /// Floor on every edge probability (eq. 3.9; the thesis gives no value); needs epsilon * Delta(G) <= 1.
+  /// 0.1 because a small floor lets P become nearly reducible where lambda* is unattainable (dead ends,
+  /// unequal colour classes): measured on 6x6/8x8 omega 1-3 maps with 3 robots, single coverage took 10-70x
+  /// longer than uniform P at 1e-3, 1.1-2.3x at 0.1, for residuals only 2-30% higher.
+  double epsilon = 0.1;
   int max_iterations = 2000;  ///< iteration budget of each of the two phases
   double tolerance = 1e-10;   ///< stop when ||lambda* - lambda(P)||_2 falls below this
   int max_vertices = 2500;    ///< refuse larger graphs (each exact iteration is a sparse LU, see below)
@@ -74,6 +78,10 @@ struct TransitionOptimizationResult {
 ///    system (I - P)^T lambda = 0, 1^T lambda = 1, a stochastic perturbation dP moves lambda by
 ///    d lambda = M^-1 (dP^T lambda) (M the system matrix), so d f / d p_ij = 2 lambda_i h_j with
 ///    h = M^-T (lambda - lambda*) (the fundamental-matrix form of the derivative).
+/// Where lambda* is unattainable the residual stays positive. Grid graphs are bipartite (checkerboard classes
+/// X, Y) and a walk alternates classes, so lambda(X) = lambda(Y) = 1/2 for every P: uniform lambda* needs
+/// |X| = |Y|; otherwise ||lambda* - lambda||^2 >= sum over classes K of |K| (1/(2|K|) - 1/|V|)^2, a bound the
+/// optimiser reaches on odd free grids (tested).
 /// Each row is projected onto {x : sum x = 1, x_j >= epsilon on its edges}, the simplex of its edges shifted
 /// by epsilon. Cost (measured, one core): obstacle-free 20x20 grid (400 vertices) solved to 1e-14 in ~0.1 s;
 /// a 400-vertex random map with 10 dead ends reaches 6.6e-4 (uniform P: 1.2e-2) in the default budget, ~6 s,

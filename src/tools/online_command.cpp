@@ -1,0 +1,323 @@
+// `coverage online`: runs an online coverage algorithm (thesis ch. 3) in the discrete swarm simulator and
+// writes the result JSON of interfaces.md.
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli_args.h"
+#include "commands.h"
+#include "swarm_coverage/core/atomic_file.h"
+#include "swarm_coverage/core/coverage_report.h"
+#include "swarm_coverage/core/json_writer.h"
+#include "swarm_coverage/core/map_io.h"
+#include "swarm_coverage/online/online_lower_bound.h"
+#include "swarm_coverage/online/swarm_simulator.h"
+#include "swarm_coverage/online/transition_matrix.h"
+
+namespace swarm_coverage {
+namespace tools {
+
+namespace {
+
+/// Graphs up to this many vertices get PatrolGRAPH*'s offline phase by default (seconds at this size).
+constexpr int kOfflinePhaseVertexLimit = 400;
+
+const char* const kUsage =
+    "usage: coverage online --map MAP --robots N --algorithm nc|lrta|ec|pg --out RUN.json\n"
+    "                       [--min-visits C] [--start V | --starts V1,V2,..] [--seed S] [--allow-unreachable]\n"
+    "                       [--max-steps S] [--async] [--loss P] [--duplicates P] [--delay D] [--jitter J]\n"
+    "                       [--fail ROBOT:AT]... [--transition-matrix FILE | --uniform-p] [--epsilon E]\n"
+    "\n"
+    "Simulates N robots running Node Counting (nc), LRTA* (lrta), Edge Counting (ec) or PatrolGRAPH* (pg) on\n"
+    "the 4-connected graph of MAP until every free cell has been visited C times (thesis eq. 5.1), and writes\n"
+    "the result JSON (paths, metrics, a lower bound for open walks) to RUN.json.\n"
+    "\n"
+    "  --min-visits C       visits every free cell needs (default 1)\n"
+    "  --start V            every robot starts at vertex V (id row*width+col); default: the first free cell\n"
+    "  --starts V1,V2,..    one start per robot\n"
+    "  --seed S             seed of tie-breaking and channel faults (default 1)\n"
+    "  --allow-unreachable  cover only the cells reachable from the starts instead of failing\n"
+    "  --max-steps S        budget: synchronous steps, or time units with --async (default 10000000)\n"
+    "  --async              asynchronous simulation (continuous time, delayed deliveries)\n"
+    "  --loss P             probability that a message to another robot is lost (default 0)\n"
+    "  --duplicates P       probability that a delivered message arrives twice (default 0)\n"
+    "  --delay D            --async: mean message delay [moves] (default 0)\n"
+    "  --jitter J           --async: a move takes 1 +- J time units, 0 <= J < 1 (default 0)\n"
+    "  --fail ROBOT:AT      robot ROBOT stops at step (time) AT; may be repeated\n"
+    "  --transition-matrix FILE  pg: use this P (written by the offline phase) instead of computing it\n"
+    "  --uniform-p          pg: skip the offline phase, use the uniform P of eq. 3.3\n"
+    "  --epsilon E          pg: floor on every edge probability in the offline phase (default 0.1)\n"
+    "  --help               this text\n"
+    "\n"
+    "pg runs the offline phase (thesis 3.4.1) on maps of up to 400 free cells; larger maps use the uniform P\n"
+    "unless --transition-matrix is given. An incomplete run (budget used up) is still written, with\n"
+    "\"complete\": false, and a warning on stderr.\n"
+    "Exit codes: 0 ok, 2 bad map / bad start / unreachable cells / bad arguments (nothing written), 1 internal\n"
+    "error.\n";
+
+long long parseCount(const std::string& option, const std::string& text, long long min, long long max) {
+  char* end = nullptr;
+  errno = 0;
+  const long long value = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno != 0 || value < min || value > max)
+    throw UsageError(option + " '" + text + "' must be an integer in " + std::to_string(min) + ".." +
+                     std::to_string(max));
+  return value;
+}
+
+double parseReal(const std::string& option, const std::string& text, double min, double max, bool max_open) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(value) || value < min || value > max ||
+      (max_open && value == max)) {
+    std::ostringstream range;
+    range << "[" << min << ", " << max << (max_open ? ")" : "]");
+    throw UsageError(option + " '" + text + "' must be a number in " + range.str());
+  }
+  return value;
+}
+
+struct Options {
+  std::string map;
+  std::string out;
+  std::string algorithm;
+  int robots = 0;
+  int min_visits = 1;
+  std::vector<VertexId> starts;  // empty: default start
+  bool allow_unreachable = false;
+  SimulationOptions sim;
+  std::string transition_matrix;
+  bool uniform_p = false;
+  TransitionOptimizerOptions offline;
+};
+
+Options parse(const ParsedArguments& parsed) {
+  Options o;
+  for (const char* required : {"--map", "--robots", "--algorithm", "--out"})
+    if (!parsed.has(required)) throw UsageError(std::string(required) + " is required");
+  requireOperands(parsed, 0, 0, "");
+  o.map = parsed.value("--map");
+  o.out = parsed.value("--out");
+  o.algorithm = parsed.value("--algorithm");
+  bool known = false;
+  for (const std::string& name : onlineAlgorithmNames()) known = known || name == o.algorithm;
+  if (!known) throw UsageError("--algorithm '" + o.algorithm + "' is not one of nc, lrta, ec, pg");
+  o.robots = static_cast<int>(parseCount("--robots", parsed.value("--robots"), 1, 100000));
+  if (parsed.has("--min-visits"))
+    o.min_visits = static_cast<int>(parseCount("--min-visits", parsed.value("--min-visits"), 1, 1000000));
+  o.sim.min_visits = o.min_visits;
+  if (parsed.has("--start") && parsed.has("--starts")) throw UsageError("give --start or --starts, not both");
+  if (parsed.has("--start")) o.starts.assign(o.robots, parseVertexId("--start", parsed.value("--start")));
+  if (parsed.has("--starts")) {
+    o.starts = parseVertexList("--starts", parsed.value("--starts"));
+    if (static_cast<int>(o.starts.size()) != o.robots)
+      throw UsageError("--starts lists " + std::to_string(o.starts.size()) + " vertices for " +
+                       std::to_string(o.robots) + " robots");
+  }
+  if (parsed.has("--seed"))
+    o.sim.seed = static_cast<std::uint64_t>(parseCount("--seed", parsed.value("--seed"), 0, 9223372036854775807LL));
+  o.allow_unreachable = parsed.has("--allow-unreachable");
+  if (parsed.has("--max-steps"))
+    o.sim.max_steps = parseCount("--max-steps", parsed.value("--max-steps"), 0, 1000000000000LL);
+  if (parsed.has("--async")) o.sim.mode = SimulationOptions::Mode::kAsynchronous;
+  if (parsed.has("--loss")) o.sim.loss_probability = parseReal("--loss", parsed.value("--loss"), 0.0, 1.0, false);
+  if (parsed.has("--duplicates"))
+    o.sim.duplicate_probability = parseReal("--duplicates", parsed.value("--duplicates"), 0.0, 1.0, false);
+  const bool async = o.sim.mode == SimulationOptions::Mode::kAsynchronous;
+  if ((parsed.has("--delay") || parsed.has("--jitter")) && !async)
+    throw UsageError("--delay and --jitter need --async");
+  if (parsed.has("--delay")) o.sim.message_delay = parseReal("--delay", parsed.value("--delay"), 0.0, 1e9, false);
+  if (parsed.has("--jitter")) o.sim.move_time_jitter = parseReal("--jitter", parsed.value("--jitter"), 0.0, 1.0, true);
+  for (const std::string& f : parsed.values("--fail")) {
+    const std::size_t colon = f.find(':');
+    if (colon == std::string::npos) throw UsageError("--fail '" + f + "' must be ROBOT:AT");
+    RobotFailure failure;
+    failure.robot = static_cast<int>(parseCount("--fail", f.substr(0, colon), 0, o.robots - 1));
+    failure.at = parseReal("--fail", f.substr(colon + 1), 0.0, 1e15, false);
+    o.sim.failures.push_back(failure);
+  }
+  if (parsed.has("--transition-matrix") && parsed.has("--uniform-p"))
+    throw UsageError("give --transition-matrix or --uniform-p, not both");
+  if ((parsed.has("--transition-matrix") || parsed.has("--uniform-p")) && o.algorithm != "pg")
+    throw UsageError("--transition-matrix and --uniform-p apply to --algorithm pg only");
+  o.transition_matrix = parsed.value("--transition-matrix");
+  o.uniform_p = parsed.has("--uniform-p");
+  if (parsed.has("--epsilon")) {
+    if (o.algorithm != "pg" || o.uniform_p || parsed.has("--transition-matrix"))
+      throw UsageError("--epsilon applies to the offline phase of --algorithm pg only");
+    o.offline.epsilon = parseReal("--epsilon", parsed.value("--epsilon"), 0.0, 0.25, false);
+    if (o.offline.epsilon == 0.0) throw UsageError("--epsilon must be positive");
+  }
+  return o;
+}
+
+}  // namespace
+
+int onlineCommand(const Arguments& args) {
+  Options o;
+  try {
+    const ParsedArguments parsed = parseArguments(args, {{"--map", true, false},
+                                                         {"--robots", true, false},
+                                                         {"--algorithm", true, false},
+                                                         {"--out", true, false},
+                                                         {"--min-visits", true, false},
+                                                         {"--start", true, false},
+                                                         {"--starts", true, false},
+                                                         {"--seed", true, false},
+                                                         {"--allow-unreachable", false, false},
+                                                         {"--max-steps", true, false},
+                                                         {"--async", false, false},
+                                                         {"--loss", true, false},
+                                                         {"--duplicates", true, false},
+                                                         {"--delay", true, false},
+                                                         {"--jitter", true, false},
+                                                         {"--fail", true, true},
+                                                         {"--transition-matrix", true, false},
+                                                         {"--uniform-p", false, false},
+                                                         {"--epsilon", true, false}});
+    if (parsed.help) {
+      std::cout << kUsage;
+      return kExitOk;
+    }
+    o = parse(parsed);
+  } catch (const UsageError& e) {
+    return reportUsageError(std::cerr, "online", e.what(), kUsage);
+  }
+
+  GridMap map;
+  try {
+    map = loadMap(o.map);
+  } catch (const MapFormatError& e) {
+    return reportBadInput(std::cerr, e.what());
+  }
+  NavigationGraph graph(map);
+  if (graph.vertexCount() == 0) return reportBadInput(std::cerr, o.map + ": the map has no free cell");
+  if (o.starts.empty()) o.starts.assign(o.robots, graph.vertices().front());
+  int unreachable = 0;
+  const std::string why = validateStarts(graph, o.starts, &unreachable);
+  if (!why.empty()) return reportBadInput(std::cerr, o.map + ": " + why);
+  if (unreachable > 0) {
+    if (!o.allow_unreachable) {
+      std::ostringstream message;
+      message << o.map << ": " << unreachable << " of " << graph.vertexCount()
+              << " free cells are unreachable from the starts (pass --allow-unreachable to cover only the "
+                 "reachable part)";
+      return reportBadInput(std::cerr, message.str());
+    }
+    graph = NavigationGraph(blockUnreachable(graph, o.starts));
+  }
+
+  const auto t0 = std::chrono::steady_clock::now();
+  std::unique_ptr<OnlineCoverageAlgorithm> algorithm;
+  std::string transition_json;
+  if (o.algorithm == "pg") {
+    JsonWriter w;
+    w.beginObject();
+    if (!o.transition_matrix.empty()) {
+      try {
+        algorithm.reset(new PatrolGraphStar(graph, loadTransitionMatrix(graph, o.transition_matrix)));
+      } catch (const std::invalid_argument& e) {
+        return reportBadInput(std::cerr, e.what());
+      } catch (const std::runtime_error& e) {
+        return reportBadInput(std::cerr, e.what());
+      }
+      w.key("kind");
+      w.value("file");
+      w.key("file");
+      w.value(o.transition_matrix);
+    } else if (o.uniform_p || graph.vertexCount() > kOfflinePhaseVertexLimit || graph.components().count() != 1) {
+      algorithm.reset(new PatrolGraphStar(graph));
+      w.key("kind");
+      w.value("uniform");
+      if (!o.uniform_p) {
+        w.key("reason");
+        w.value(graph.components().count() != 1 ? "graph not connected: no irreducible P"
+                                                : "more than 400 free cells: offline phase skipped");
+      }
+    } else {
+      const TransitionOptimizationResult r = optimizeTransitionMatrix(graph, {}, o.offline);
+      algorithm.reset(new PatrolGraphStar(graph, r.p));
+      w.key("kind");
+      w.value("optimised");
+      w.key("epsilon");
+      w.value(o.offline.epsilon);
+      w.key("residual");
+      w.value(r.residual);
+      w.key("uniform_residual");
+      w.value(r.uniform_residual);
+      w.key("iterations");
+      w.value(r.iterations);
+      w.key("converged");
+      w.value(r.converged);
+    }
+    w.endObject();
+    transition_json = w.str();
+  } else {
+    algorithm = makeOnlineAlgorithm(o.algorithm, graph);
+  }
+  const SimulationResult result = simulateSwarm(*algorithm, o.starts, o.sim);
+  const double runtime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  std::vector<RobotResult> robots;
+  for (int r = 0; r < o.robots; ++r) robots.push_back(RobotResult{r, o.starts[r], result.paths[r]});
+  CoverageReport report = makeCoverageReport(graph, o.map, o.algorithm, std::move(robots), o.min_visits);
+  report.lower_bound = onlineLowerBound(graph, o.starts, o.min_visits);
+  report.lower_bound_kind = kOnlineLowerBoundKind;
+  report.runtime_s = runtime;
+  if (o.allow_unreachable) report.unreachable_cells = unreachable;
+  {
+    JsonWriter w;
+    w.beginObject();
+    w.key("mode");
+    w.value(o.sim.mode == SimulationOptions::Mode::kAsynchronous ? "asynchronous" : "synchronous");
+    w.key("seed");
+    w.value(static_cast<long long>(o.sim.seed));
+    w.key("steps");
+    w.value(result.steps);
+    w.key("time");
+    w.value(result.time);
+    w.key("max_steps");
+    w.value(o.sim.max_steps);
+    w.key("messages_sent");
+    w.value(result.messages_sent);
+    w.key("deliveries");
+    w.value(result.deliveries);
+    w.key("lost");
+    w.value(result.lost);
+    w.key("duplicates_ignored");
+    w.value(result.duplicates_ignored);
+    w.endObject();
+    report.extra.emplace_back("simulation", w.str());
+  }
+  if (!transition_json.empty()) report.extra.emplace_back("transition_matrix", transition_json);
+  if (!o.sim.failures.empty()) {
+    JsonWriter w;
+    w.beginArray();
+    for (const RobotFailure& f : o.sim.failures) {
+      w.beginObject();
+      w.key("robot");
+      w.value(f.robot);
+      w.key("at");
+      w.value(f.at);
+      w.endObject();
+    }
+    w.endArray();
+    report.extra.emplace_back("failures", w.str());
+  }
+  try {
+    writeFileAtomically(o.out, toJson(report));
+  } catch (const std::runtime_error& e) {
+    return reportBadInput(std::cerr, e.what());
+  }
+  if (!report.complete)
+    std::cerr << "warning: coverage incomplete after " << result.steps << " steps (budget --max-steps "
+              << o.sim.max_steps << "); result written with \"complete\": false\n";
+  return kExitOk;
+}
+
+}  // namespace tools
+}  // namespace swarm_coverage
