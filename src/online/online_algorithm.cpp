@@ -98,7 +98,12 @@ std::vector<std::string> onlineAlgorithmNames() { return {"nc", "lrta", "ec", "p
 // ---- CoverageAgent ----
 
 CoverageAgent::CoverageAgent(const OnlineCoverageAlgorithm& algorithm, int robot, int robot_count, std::uint64_t seed)
-    : algorithm_(algorithm), robot_(robot), ties_(seed), counts_(algorithm.makeCountMap()), filter_(robot_count) {
+    : algorithm_(algorithm),
+      robot_(robot),
+      seed_(seed),
+      ties_(seed),
+      counts_(algorithm.makeCountMap()),
+      filter_(robot_count) {
   if (robot < 0 || robot >= robot_count)
     throw std::invalid_argument("CoverageAgent: robot id " + std::to_string(robot) + " outside 0.." +
                                 std::to_string(robot_count - 1));
@@ -108,6 +113,7 @@ void CoverageAgent::reset(const std::vector<VertexId>& starts) {
   counts_ = algorithm_.makeCountMap();
   filter_ = UpdateFilter(filter_.robotCount());
   next_seq_ = 1;
+  ties_.random().reseed(seed_);
   counts_.countStarts(starts);
 }
 

@@ -258,6 +258,25 @@ TEST(CoverageAgent, IgnoresItsOwnEchoAndDuplicates) {
   EXPECT_THROW(CoverageAgent(nc, 2, 2, 1), std::invalid_argument);
 }
 
+TEST(CoverageAgent, ResetRestartsTheSameRun) {
+  const NavigationGraph g = free4x4();
+  Lrta lrta(g);
+  CoverageAgent agent(lrta, 0, 1, 77);
+  std::vector<VertexId> first, second;
+  for (std::vector<VertexId>* walk : {&first, &second}) {
+    agent.reset({0});
+    VertexId v = 0;
+    for (int t = 0; t < 30; ++t) {
+      CountUpdate u;
+      ASSERT_TRUE(agent.chooseNext(v, &u));
+      EXPECT_EQ(u.seq, static_cast<std::uint32_t>(t + 1));
+      v = u.to;
+      walk->push_back(v);
+    }
+  }
+  EXPECT_EQ(first, second);
+}
+
 TEST(OnlineCoverageAlgorithm, IsolatedVertexHasNoMove) {
   GridMap map(3, 1);
   map.setBlocked(0, 1, true);

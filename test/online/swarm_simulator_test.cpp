@@ -153,6 +153,41 @@ TEST_P(EveryAlgorithm, SameSeedSamePathsDifferentSeedDifferentPaths) {
 
 INSTANTIATE_TEST_CASE_P(AllFour, EveryAlgorithm, ::testing::Values("nc", "lrta", "ec", "pg"));
 
+TEST(SwarmSimulator, LostMessagesLeaveCopiesBelowTheTrueCounts) {
+  // Synchronous, 30% loss: a robot's copy counts its own moves and the received ones, never more.
+  const NavigationGraph g(generateRandomMap(2, 8, 8, 9));
+  NodeCounting nc(g);
+  SimulationOptions o;
+  o.loss_probability = 0.3;
+  o.seed = 2;
+  const SimulationResult r = simulateSwarm(nc, firstFree(g, 3), o);
+  ASSERT_TRUE(r.complete);
+  int below = 0;
+  for (VertexId v : g.vertices()) {
+    EXPECT_LE(r.robot_view_visits[v], r.visits[v]) << v;
+    below += r.robot_view_visits[v] < r.visits[v];
+  }
+  EXPECT_GT(below, 0);
+}
+
+TEST(SwarmSimulator, WithoutDeliveriesEachRobotSeesOnlyItsOwnMoves) {
+  // Asynchronous with a delay far beyond the run: robot 0's copy = all starts + its own moves.
+  const NavigationGraph g(generateRandomMap(1, 6, 6, 2));
+  NodeCounting nc(g);
+  SimulationOptions o;
+  o.mode = Mode::kAsynchronous;
+  o.message_delay = 1e9;
+  o.max_steps = 20;
+  o.min_visits = 100;
+  const SimulationResult r = simulateSwarm(nc, firstFree(g, 2), o);
+  int seen = 0;
+  for (int c : r.robot_view_visits) seen += c;
+  // Each robot has chosen one move more than it completed (the one in progress at the end).
+  EXPECT_EQ(seen, 2 + pathLength(r.paths[0]) + 1);
+  EXPECT_EQ(r.deliveries, 0);
+  EXPECT_EQ(pathLength(r.paths[1]), 20);  // one move per time unit until the budget
+}
+
 TEST(SwarmSimulator, NodeCountingSpreadsRobotsLrtaDoesNot) {
   // Thesis §3.2: NC counts the target when choosing, so a second robot on the same vertex avoids it; LRTA*
   // updates only the vertex it stands on, so two robots on the same vertex may pick the same next vertex.

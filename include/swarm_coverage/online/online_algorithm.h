@@ -202,7 +202,8 @@ class CoverageAgent {
   /// @throw std::invalid_argument if robot is outside 0..robot_count-1.
   CoverageAgent(const OnlineCoverageAlgorithm& algorithm, int robot, int robot_count, std::uint64_t seed);
 
-  /// Clears the counts and counts the robots' starts (all robots know all starts, as the launch gives them).
+  /// Clears the counts, the filter, the message counter and restarts the tie-breaking stream of the seed, then
+  /// counts the robots' starts (all robots know all starts, as the launch gives them).
   void reset(const std::vector<VertexId>& starts);
   /// Decides at `current` with the own copy, applies the update to the own copy and returns it in `update`
   /// for publishing. False when `current` has no neighbour.
@@ -220,6 +221,7 @@ class CoverageAgent {
   const OnlineCoverageAlgorithm& algorithm_;
   int robot_;
   std::uint32_t next_seq_ = 1;
+  std::uint64_t seed_;
   RandomTieBreaker ties_;
   CountMap counts_;
   UpdateFilter filter_;
