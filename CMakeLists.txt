@@ -55,9 +55,10 @@ file(GLOB tool_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tools/*.cpp)
 add_executable(coverage ${tool_sources})
 target_link_libraries(coverage ${SWARM_COVERAGE_LIBRARIES})
 
-# Benchmark of the online swarm simulator (not a test): build/devel/lib/swarm_coverage/online_bench.
-add_executable(online_bench bench/online_bench.cpp)
-target_link_libraries(online_bench ${SWARM_COVERAGE_LIBRARIES})
+# Robot-steps/s benchmark of the online swarm simulator (issue 3), not a test:
+# `online_benchmark [--map MAP] [--robots N] [--algorithm nc] [--min-visits C] [--repeat K]`.
+add_executable(online_benchmark src/benchmarks/online_benchmark.cpp)
+target_link_libraries(online_benchmark ${SWARM_COVERAGE_LIBRARIES})
 
 install(TARGETS ${SWARM_COVERAGE_LIBRARIES} coverage
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -1,5 +1,5 @@
 // Throughput of the online swarm simulator in robot-steps per second (issue 3, "Speed").
-// Usage: online_bench [--map MAP] [--robots N] [--algorithm nc|lrta|ec|pg] [--steps S] [--min-visits C]
+// Usage: online_benchmark [--map MAP] [--robots N] [--algorithm nc|lrta|ec|pg] [--steps S] [--min-visits C]
 //                     [--seed S] [--per-robot-copies] [--repeat K]
 // Robots start at distinct random vertices of the largest connected component (the rest of the map is
 // blocked, as `--allow-unreachable` does); the run lasts S synchronous steps, or ends earlier if coverage with
@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
     else if (a == "--repeat")
       repeat = std::atoi(next().c_str());
     else {
-      std::cerr << "usage: online_bench [--map MAP] [--robots N] [--algorithm nc|lrta|ec|pg] [--steps S]"
+      std::cerr << "usage: online_benchmark [--map MAP] [--robots N] [--algorithm nc|lrta|ec|pg] [--steps S]"
                    " [--min-visits C] [--seed S] [--per-robot-copies] [--repeat K]\n";
       return 2;
     }
