@@ -296,6 +296,39 @@ int spectralProjectedGradient(Model& model, const NavigationGraph& graph, const 
 
 }  // namespace
 
+namespace {
+
+Eigen::VectorXd normalisedTarget(const NavigationGraph& graph, const std::vector<double>& target) {
+  const int n = graph.vertexCount();
+  Eigen::VectorXd lambda_star = Eigen::VectorXd::Constant(n, 1.0 / n);
+  if (target.empty()) return lambda_star;
+  if (static_cast<int>(target.size()) != n)
+    throw std::invalid_argument("offline phase: target has " + std::to_string(target.size()) + " weights for " +
+                                std::to_string(n) + " vertices");
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    if (!(target[i] > 0.0) || !std::isfinite(target[i]))
+      throw std::invalid_argument("offline phase: target weights must be positive");
+    sum += target[i];
+  }
+  for (int i = 0; i < n; ++i) lambda_star(i) = target[i] / sum;
+  return lambda_star;
+}
+
+}  // namespace
+
+double offlineObjective(const NavigationGraph& graph, const TransitionMatrix& p, const std::vector<double>& target,
+                        std::vector<double>* gradient) {
+  requireConnected(graph);
+  if (p.edgeIndex() != EdgeIndex(graph))
+    throw std::invalid_argument("offlineObjective: the transition matrix belongs to another graph");
+  StationaryModel model(graph, p.edgeIndex(), normalisedTarget(graph, target));
+  double f = 0.0;
+  if (!model.evaluate(p.probabilities(), &f)) throw std::invalid_argument("offlineObjective: P is not irreducible");
+  if (gradient != nullptr) model.gradient(gradient);
+  return f;
+}
+
 TransitionOptimizationResult optimizeTransitionMatrix(const NavigationGraph& graph, const std::vector<double>& target,
                                                       const TransitionOptimizerOptions& options) {
   requireConnected(graph);
@@ -306,19 +339,7 @@ TransitionOptimizationResult optimizeTransitionMatrix(const NavigationGraph& gra
   if (graph.maxDegree() > kMaxRowLength) throw std::invalid_argument("optimizeTransitionMatrix: vertex degree above 4");
   if (!(options.epsilon > 0.0) || options.epsilon * graph.maxDegree() > 1.0)
     throw std::invalid_argument("optimizeTransitionMatrix: epsilon must be in (0, 1/max degree]");
-  Eigen::VectorXd lambda_star = Eigen::VectorXd::Constant(n, 1.0 / n);
-  if (!target.empty()) {
-    if (static_cast<int>(target.size()) != n)
-      throw std::invalid_argument("optimizeTransitionMatrix: target has " + std::to_string(target.size()) +
-                                  " weights for " + std::to_string(n) + " vertices");
-    double sum = 0.0;
-    for (int i = 0; i < n; ++i) {
-      if (!(target[i] > 0.0) || !std::isfinite(target[i]))
-        throw std::invalid_argument("optimizeTransitionMatrix: target weights must be positive");
-      sum += target[i];
-    }
-    for (int i = 0; i < n; ++i) lambda_star(i) = target[i] / sum;
-  }
+  const Eigen::VectorXd lambda_star = normalisedTarget(graph, target);
 
   const TransitionMatrix start = TransitionMatrix::uniform(graph);
   const std::shared_ptr<const EdgeIndex> index = start.sharedEdgeIndex();

@@ -71,6 +71,48 @@ TEST(TransitionMatrix, ValidatesRows) {
   EXPECT_NO_THROW(TransitionMatrix(index, {1.0, 0.5, 0.5, 1.0}));
 }
 
+TEST(OfflineObjective, GradientMatchesFiniteDifferencesAlongStochasticDirections) {
+  const NavigationGraph g = deadEnds();
+  const EdgeIndex index(g);
+  // A P away from uniform: p proportional to 1 + (edge id mod 3).
+  std::vector<double> p(index.directedEdgeCount());
+  for (VertexId v : g.vertices()) {
+    const int begin = index.offset(v), end = begin + g.degree(v);
+    double sum = 0.0;
+    for (int e = begin; e < end; ++e) sum += p[e] = 1.0 + e % 3;
+    for (int e = begin; e < end; ++e) p[e] /= sum;
+  }
+  auto shared = std::make_shared<const EdgeIndex>(g);
+  const TransitionMatrix base(shared, p);
+  std::vector<double> weights(g.vertexCount(), 1.0);
+  weights[0] = 4.0;  // a non-uniform target too
+  std::vector<double> gradient;
+  offlineObjective(g, base, weights, &gradient);
+  for (int trial = 0; trial < 5; ++trial) {
+    // Direction: in each row of degree >= 2, +1 on one edge and -1 on the next (keeps rows stochastic).
+    std::vector<double> d(p.size(), 0.0);
+    for (VertexId v : g.vertices()) {
+      if (g.degree(v) < 2) continue;
+      const int k = (v + trial) % g.degree(v);
+      d[index.offset(v) + k] += 1.0;
+      d[index.offset(v) + (k + 1) % g.degree(v)] -= 1.0;
+    }
+    const double h = 1e-6;
+    std::vector<double> plus(p), minus(p);
+    for (std::size_t e = 0; e < p.size(); ++e) {
+      plus[e] += h * d[e];
+      minus[e] -= h * d[e];
+    }
+    const double numeric = (offlineObjective(g, TransitionMatrix(shared, plus), weights, nullptr) -
+                            offlineObjective(g, TransitionMatrix(shared, minus), weights, nullptr)) /
+                           (2 * h);
+    double analytic = 0.0;
+    for (std::size_t e = 0; e < p.size(); ++e) analytic += gradient[e] * d[e];
+    EXPECT_NEAR(analytic, numeric, 1e-6 * std::max(1.0, std::fabs(numeric))) << "trial " << trial;
+    EXPECT_GT(std::fabs(numeric), 1e-6);  // the direction matters
+  }
+}
+
 TEST(OfflinePhase, CycleIsExactAlready) {
   const NavigationGraph g = ring8();
   const TransitionOptimizationResult r = optimizeTransitionMatrix(g);

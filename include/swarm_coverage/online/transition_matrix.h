@@ -46,6 +46,13 @@ class TransitionMatrix {
 /// @throw std::invalid_argument if the graph is not connected (P not irreducible) or P is not of `graph`.
 Eigen::VectorXd stationaryDistribution(const NavigationGraph& graph, const TransitionMatrix& p);
 
+/// The objective of eq. 3.7, f(P) = ||lambda* - lambda(P)||^2, and (if `gradient` is not null) its exact
+/// gradient d f / d p_e per directed edge e (see optimizeTransitionMatrix for the formula; defined up to a
+/// constant per row, which no stochastic perturbation sees). `target` as in optimizeTransitionMatrix.
+/// @throw std::invalid_argument as stationaryDistribution, or for a bad target.
+double offlineObjective(const NavigationGraph& graph, const TransitionMatrix& p, const std::vector<double>& target,
+                        std::vector<double>* gradient);
+
 /// Options of the offline phase.
 struct TransitionOptimizerOptions {
   /// Floor on every edge probability (eq. 3.9; the thesis gives no value); needs epsilon * Delta(G) <= 1.
