@@ -375,9 +375,9 @@ TransitionOptimizationResult optimizeTransitionMatrix(const NavigationGraph& gra
 
 // ---- files ----
 
-void saveTransitionMatrix(const TransitionMatrix& p, const NavigationGraph& graph, const std::string& path) {
+std::string formatTransitionMatrix(const TransitionMatrix& p, const NavigationGraph& graph) {
   if (p.edgeIndex() != EdgeIndex(graph))
-    throw std::invalid_argument("saveTransitionMatrix: the transition matrix belongs to another graph");
+    throw std::invalid_argument("formatTransitionMatrix: the transition matrix belongs to another graph");
   std::string out = "swarm_coverage-transition-matrix 1\n";
   out += "grid " + std::to_string(graph.map().width()) + " " + std::to_string(graph.map().height()) + "\n";
   out += "edges " + std::to_string(p.edgeIndex().directedEdgeCount()) + "\n";
@@ -388,7 +388,11 @@ void saveTransitionMatrix(const TransitionMatrix& p, const NavigationGraph& grap
       out += std::to_string(v) + " " + std::to_string(p.edgeIndex().target(e)) + buffer;
     }
   }
-  writeFileAtomically(path, out);
+  return out;
+}
+
+void saveTransitionMatrix(const TransitionMatrix& p, const NavigationGraph& graph, const std::string& path) {
+  writeFileAtomically(path, formatTransitionMatrix(p, graph));
 }
 
 TransitionMatrix loadTransitionMatrix(const NavigationGraph& graph, const std::string& path) {

@@ -31,6 +31,7 @@ const char* const kUsage =
     "                       [--min-visits C] [--start V | --starts V1,V2,..] [--seed S] [--allow-unreachable]\n"
     "                       [--max-steps S] [--async] [--loss P] [--duplicates P] [--delay D] [--jitter J]\n"
     "                       [--fail ROBOT:AT]... [--transition-matrix FILE | --uniform-p] [--epsilon E]\n"
+    "                       [--save-transition-matrix FILE]\n"
     "\n"
     "Simulates N robots running Node Counting (nc), LRTA* (lrta), Edge Counting (ec) or PatrolGRAPH* (pg) on\n"
     "the 4-connected graph of MAP until every free cell has been visited C times (thesis eq. 5.1), and writes\n"
@@ -51,6 +52,7 @@ const char* const kUsage =
     "  --transition-matrix FILE  pg: use this P (written by the offline phase) instead of computing it\n"
     "  --uniform-p          pg: skip the offline phase, use the uniform P of eq. 3.3\n"
     "  --epsilon E          pg: floor on every edge probability in the offline phase (default 0.1)\n"
+    "  --save-transition-matrix FILE  pg: also write the P used (text, see --transition-matrix)\n"
     "  --help               this text\n"
     "\n"
     "pg runs the offline phase (thesis 3.4.1) on maps of up to 400 free cells; larger maps use the uniform P\n"
@@ -91,6 +93,7 @@ struct Options {
   bool allow_unreachable = false;
   SimulationOptions sim;
   std::string transition_matrix;
+  std::string save_transition_matrix;
   bool uniform_p = false;
   TransitionOptimizerOptions offline;
 };
@@ -146,6 +149,9 @@ Options parse(const ParsedArguments& parsed) {
     throw UsageError("--transition-matrix and --uniform-p apply to --algorithm pg only");
   o.transition_matrix = parsed.value("--transition-matrix");
   o.uniform_p = parsed.has("--uniform-p");
+  if (parsed.has("--save-transition-matrix") && o.algorithm != "pg")
+    throw UsageError("--save-transition-matrix applies to --algorithm pg only");
+  o.save_transition_matrix = parsed.value("--save-transition-matrix");
   if (parsed.has("--epsilon")) {
     if (o.algorithm != "pg" || o.uniform_p || parsed.has("--transition-matrix"))
       throw UsageError("--epsilon applies to the offline phase of --algorithm pg only");
@@ -178,7 +184,8 @@ int onlineCommand(const Arguments& args) {
                                                          {"--fail", true, true},
                                                          {"--transition-matrix", true, false},
                                                          {"--uniform-p", false, false},
-                                                         {"--epsilon", true, false}});
+                                                         {"--epsilon", true, false},
+                                                         {"--save-transition-matrix", true, false}});
     if (parsed.help) {
       std::cout << kUsage;
       return kExitOk;
@@ -309,7 +316,12 @@ int onlineCommand(const Arguments& args) {
     report.extra.emplace_back("failures", w.str());
   }
   try {
-    writeFileAtomically(o.out, toJson(report));
+    std::vector<std::pair<std::string, std::string>> files = {{o.out, toJson(report)}};
+    if (!o.save_transition_matrix.empty()) {
+      const auto& pg = static_cast<const PatrolGraphStar&>(*algorithm);
+      files.emplace_back(o.save_transition_matrix, formatTransitionMatrix(pg.transitionMatrix(), graph));
+    }
+    writeFilesAtomically(files);
   } catch (const std::runtime_error& e) {
     return reportBadInput(std::cerr, e.what());
   }

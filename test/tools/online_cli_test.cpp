@@ -179,6 +179,15 @@ TEST(OnlineCommand, UsesAGivenTransitionMatrix) {
   const NavigationGraph graph(loadMap(map_path));
   const std::string matrix = tmpPath("p.ptm"), out = tmpPath("pg_file.json");
   saveTransitionMatrix(TransitionMatrix::uniform(graph), graph, matrix);
+  // The optimised P written by one run is read back by another.
+  const std::string saved = tmpPath("saved.ptm");
+  std::remove(saved.c_str());
+  const CommandResult optimise = online("--map '" + map_path + "' --robots 2 --algorithm pg --epsilon 0.05 " +
+                                        "--save-transition-matrix '" + saved + "' --out '" + out + "'");
+  ASSERT_EQ(optimise.exit_code, 0) << optimise.err;
+  const TransitionMatrix p = loadTransitionMatrix(graph, saved);
+  EXPECT_NEAR(p.minEdgeProbability(), 0.05, 1e-9);  // lambda* is unattainable here: some edges sit on the floor
+  EXPECT_NE(p.probabilities(), TransitionMatrix::uniform(graph).probabilities());
   const CommandResult run = online("--map '" + map_path + "' --robots 2 --algorithm pg --transition-matrix '" + matrix +
                                    "' --out '" + out + "'");
   ASSERT_EQ(run.exit_code, 0) << run.err;

@@ -102,6 +102,9 @@ TransitionOptimizationResult optimizeTransitionMatrix(const NavigationGraph& gra
                                                       const std::vector<double>& target = {},
                                                       const TransitionOptimizerOptions& options = {});
 
+/// The text saveTransitionMatrix writes. @throw std::invalid_argument if P is not of `graph`.
+std::string formatTransitionMatrix(const TransitionMatrix& p, const NavigationGraph& graph);
+
 /// Writes P as text: a header "swarm_coverage-transition-matrix 1", "grid W H", "edges M", then one line
 /// "FROM TO P" per directed edge (cell ids, P with 17 significant digits). Written atomically.
 /// @throw std::runtime_error if the file cannot be written.
