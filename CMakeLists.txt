@@ -65,7 +65,11 @@ install(TARGETS ${SWARM_COVERAGE_LIBRARIES} coverage
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY maps launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+foreach(share_dir maps launch config)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${share_dir})
+    install(DIRECTORY ${share_dir} DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+  endif()
+endforeach()
 
 if(CATKIN_ENABLE_TESTING)
   # One gtest executable per source area: test/<area>/*_test.cpp. Tests of a ROS-free layer link that
