@@ -1,0 +1,41 @@
+/// @file lower_bound.h
+/// A proven lower bound on the optimum of the min-max closed-walk coverage problem (thesis eqs. 4.1–4.3).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "swarm_coverage/core/navigation_graph.h"
+#include "swarm_coverage/offline/shortest_path_source.h"
+
+namespace swarm_coverage {
+
+/// The parts of the lower bound and their maximum.
+struct CoverageLowerBound {
+  int value = 0;     ///< max(counting, distance) [moves]
+  int counting = 0;  ///< even ceil((|V| - k) / N) + 1, 0 when |V| = k
+  int distance = 0;  ///< 2 max_v min_i d(s_i, v)
+  std::string kind;  ///< a one-line statement of the bound (for the result JSON)
+};
+
+/// Lower bound on L* = min over feasible plans of max_i l(P_i), for closed walks on a 4-connected grid.
+///
+/// Let |V| be the number of vertices reachable from the starts, k the number of distinct starts, N robots.
+/// Proof.
+/// (a) Counting. A closed walk v_0 v_1 ... v_l = v_0 of length l >= 1 visits at most l distinct vertices
+///     (v_0..v_{l-1}), one of which is its start; a walk of length 0 visits only its start. So robot i
+///     visits at most max(l_i - 1, 0) vertices that are not its own start, hence at most that many of the
+///     |V| - k vertices that are no robot's start. They must all be visited: |V| - k <= sum_i max(l_i - 1, 0)
+///     <= N (L - 1) when L >= 1, so L >= ceil((|V| - k) / N) + 1 whenever |V| > k.
+/// (b) Parity. The grid graph is bipartite (colour (row + col) mod 2; every edge joins the two colours),
+///     so every step of a walk changes colour and a closed walk has even length; in particular the longest
+///     tour L* is even, and the bound of (a) may be rounded up to the next even number.
+/// (c) Distance. Every vertex v is visited by some robot i whose closed walk goes s_i -> v -> s_i, so its
+///     length is >= 2 d(s_i, v) >= 2 min_j d(s_j, v); hence L* >= 2 max_v min_j d(s_j, v).
+/// Both hold for every feasible plan, so their maximum is a lower bound.
+/// Vertices not reachable from any start are ignored (they cannot be covered).
+/// @throw std::invalid_argument if there are no starts or a start is not a vertex.
+CoverageLowerBound closedWalkLowerBound(const NavigationGraph& graph, const std::vector<VertexId>& starts,
+                                        const ShortestPathSource& paths);
+
+}  // namespace swarm_coverage

@@ -1,0 +1,92 @@
+/// @file vrp_greedy.h
+/// The greedy planners for the min-max Vehicle Routing Problem of thesis chapter 4 (§4.2–§4.5).
+///
+/// Problem (eqs. 4.1–4.3): N robots, robot i starts at s_i; find closed walks P_i (from s_i back to s_i) on
+/// the navigation graph that together visit every free vertex and minimise L = max_i l(P_i) [moves].
+///
+/// All planners follow Algorithm 6: U holds the vertices still to insert (every vertex except the starts);
+/// each tour starts as (s_i, s_i); at each iteration every triple <v, i, p> (v in U, robot i, position p
+/// between the start and the end of P_i) is tested, l_i^tent = l(P_i^<v,i,p>), and the triple with the
+/// smallest increment delta = l_i^min - L (eq. 4.4), L the current longest tour, is applied.
+///
+/// Tie-breaking (deterministic): Algorithm 6 updates its choice only on a strict improvement while looping
+/// v in increasing vertex id, then i in increasing robot index, then p in increasing position, so among equal
+/// increments the smallest v wins, then the smallest i, then the smallest p. Every planner here, the fast one
+/// included, returns exactly that triple.
+#pragma once
+
+#include <vector>
+
+#include "swarm_coverage/core/metrics.h"
+#include "swarm_coverage/core/navigation_graph.h"
+#include "swarm_coverage/offline/shortest_path_source.h"
+
+namespace swarm_coverage {
+
+/// How a planner ended.
+enum class PlanStatus {
+  kComplete,  ///< every vertex of U was inserted
+  kStuck,     ///< no admissible insertion was left while U was not empty (the paths are still valid closed walks)
+};
+
+/// The result of an offline planner.
+struct OfflinePlan {
+  PlanStatus status = PlanStatus::kComplete;
+  std::vector<VertexId> starts;  ///< s_i, one per robot
+  /// Per robot, the planner's own closed sequence: the inserted vertices only for the Floyd–Warshall
+  /// planners (post-insertion), the full walk for the contextual planners (NN, A*).
+  std::vector<Path> tours;
+  /// Per robot, the full closed walk on the graph (start first and last; {s_i} for an empty tour).
+  std::vector<Path> walks;
+  int unvisited = 0;  ///< vertices never reached (0 when complete)
+};
+
+/// VRP Greedy Nearest Neighbour (thesis §4.3).
+///
+/// The tour P_i is always a full closed walk of the graph (contextual insertion). The thesis prints the
+/// admissibility condition as "e(P(p-1), v) = 1 and e(P(p-1), v) = 1". Requiring also e(v, P(p)) = 1 cannot
+/// be the intended reading: a 4-connected grid is bipartite, so two consecutive walk vertices never share a
+/// neighbour and the planner would stop after its first insertion even for one robot, against the text
+/// ("with a single robot there always exists a neighbour unvisited vertex"). We therefore read the condition
+/// as printed: v must be a neighbour of P(p-1) (the step there is one edge); the way back from v to P(p) is
+/// the shortest walk found by A* (as in §4.4). Vertices on inserted walks leave U. The planner reports
+/// kStuck when no vertex of U neighbours any tour (e.g. a start's component is exhausted).
+/// @throw std::invalid_argument if there are no starts or a start is not a vertex.
+OfflinePlan planGreedyNearestNeighbour(const NavigationGraph& graph, const std::vector<VertexId>& starts);
+
+/// VRP Greedy A* (thesis §4.4): as Nearest Neighbour, but any v in U may be inserted at any position p; the
+/// inserted walk is "way there + v + way back" (eq. 4.5), both found by the optimal A* of findPathAStar.
+/// Contextual insertion: the tours are full walks and every vertex on an inserted walk leaves U.
+/// Intended for small maps (it runs A* for every tested triple, as the thesis did; results are memoised).
+/// @throw std::invalid_argument if there are no starts or a start is not a vertex.
+OfflinePlan planGreedyAStar(const NavigationGraph& graph, const std::vector<VertexId>& starts);
+
+/// VRP Greedy with Floyd–Warshall and post-insertion of shortest paths (thesis §4.5), faithful version.
+///
+/// Tours hold only the inserted vertices; l(P_i) is the sum of d over consecutive tour vertices, d taken
+/// from `paths` (Algorithm 7's matrix); only the chosen v leaves U; the shortest walks between consecutive
+/// tour vertices are inserted once at the end (post-insertion). This is the plain triple loop of Algorithm 6,
+/// O(|V|^3 N) overall (l^tent is evaluated in O(1) as l_i - d(a,b) + d(a,v) + d(v,b), the same value the
+/// thesis obtained by re-measuring the tentative path).
+/// @throw std::invalid_argument if there are no starts or a start is not a vertex.
+OfflinePlan planGreedyFloydWarshall(const NavigationGraph& graph, const std::vector<VertexId>& starts,
+                                    const ShortestPathSource& paths);
+
+/// The same planner as planGreedyFloydWarshall, same result (same tie-breaking), made incremental: for every
+/// vertex of U and every tour it keeps the cheapest insertion (cost, position); after an insertion into tour
+/// i only tour i's entries are updated, in O(1) per vertex unless that vertex's best position was the split
+/// edge (then O(|P_i|)). Typically O(|V|^2 N) overall.
+/// @throw std::invalid_argument if there are no starts or a start is not a vertex.
+OfflinePlan planGreedyFloydWarshallFast(const NavigationGraph& graph, const std::vector<VertexId>& starts,
+                                        const ShortestPathSource& paths);
+
+/// Expands a closed tour of inserted vertices into the full walk by concatenating shortest walks between
+/// consecutive vertices (the post-insertion of §4.5). A tour (s, s) becomes {s}.
+/// @throw std::invalid_argument if the tour is empty or two consecutive vertices are not connected.
+Path expandTour(const Path& tour, const ShortestPathSource& paths);
+
+/// Length of a tour of inserted vertices: sum of d over consecutive vertices [moves].
+/// @throw std::invalid_argument if two consecutive vertices are not connected.
+long tourLength(const Path& tour, const ShortestPathSource& paths);
+
+}  // namespace swarm_coverage

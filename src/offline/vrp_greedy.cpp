@@ -1,0 +1,334 @@
+#include "swarm_coverage/offline/vrp_greedy.h"
+
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "swarm_coverage/offline/astar.h"
+
+namespace swarm_coverage {
+namespace {
+
+constexpr long kInfinity = std::numeric_limits<long>::max() / 4;
+
+void checkStarts(const NavigationGraph& graph, const std::vector<VertexId>& starts, const char* who) {
+  if (starts.empty()) throw std::invalid_argument(std::string(who) + ": no robots");
+  for (VertexId s : starts) {
+    if (!graph.isVertex(s))
+      throw std::invalid_argument(std::string(who) + ": start " + std::to_string(s) + " is not a free cell");
+  }
+}
+
+/// U of Algorithm 6 line 1: every vertex except the starts, as a per-cell flag.
+std::vector<char> initialUnvisited(const NavigationGraph& graph, const std::vector<VertexId>& starts, int* count) {
+  std::vector<char> in_u(graph.cellCount(), 0);
+  for (VertexId v : graph.vertices()) in_u[v] = 1;
+  for (VertexId s : starts) in_u[s] = 0;
+  *count = 0;
+  for (VertexId v : graph.vertices()) *count += in_u[v];
+  return in_u;
+}
+
+/// Memoised A* walks (the contextual planners test the same pairs many times).
+class AStarCache {
+ public:
+  explicit AStarCache(const NavigationGraph& graph) : graph_(graph) {}
+  const Path& walk(VertexId from, VertexId to) {
+    const long key = static_cast<long>(from) * graph_.cellCount() + to;
+    auto it = cache_.find(key);
+    if (it == cache_.end()) it = cache_.emplace(key, findPathAStar(graph_, from, to)).first;
+    return it->second;
+  }
+
+ private:
+  const NavigationGraph& graph_;
+  std::map<long, Path> cache_;
+};
+
+/// Algorithm 6 with contextual insertion (NN of §4.3 when `neighbours_only`, A* of §4.4 otherwise).
+OfflinePlan planContextual(const NavigationGraph& graph, const std::vector<VertexId>& starts, bool neighbours_only) {
+  const int robots = static_cast<int>(starts.size());
+  int remaining = 0;
+  std::vector<char> in_u = initialUnvisited(graph, starts, &remaining);
+  AStarCache astar(graph);
+  std::vector<Path> walks;
+  std::vector<long> lengths(robots, 0);
+  for (VertexId s : starts) walks.push_back({s, s});
+
+  OfflinePlan plan;
+  plan.starts = starts;
+  while (remaining > 0) {
+    const long longest = *std::max_element(lengths.begin(), lengths.end());
+    long best_delta = kInfinity;
+    int best_robot = -1;
+    int best_position = -1;
+    VertexId best_vertex = -1;
+    for (VertexId v : graph.vertices()) {
+      if (!in_u[v]) continue;
+      for (int i = 0; i < robots; ++i) {
+        const Path& walk = walks[i];
+        long min_length = kInfinity;
+        for (std::size_t p = 1; p < walk.size(); ++p) {
+          const VertexId a = walk[p - 1];
+          const VertexId b = walk[p];
+          const bool there_is_edge = graph.adjacent(a, v);
+          if (neighbours_only && !there_is_edge) continue;
+          const int there = there_is_edge ? 1 : pathLength(astar.walk(a, v));
+          const int back = graph.adjacent(v, b) ? 1 : pathLength(astar.walk(v, b));
+          if (there <= 0 || back <= 0) continue;  // unreachable (v != a, b since v is in U)
+          const long tentative = lengths[i] - (a == b ? 0 : 1) + there + back;
+          if (tentative < min_length) {
+            min_length = tentative;
+            const long delta = min_length - longest;  // eq. 4.4
+            if (delta < best_delta) {
+              best_delta = delta;
+              best_vertex = v;
+              best_robot = i;
+              best_position = static_cast<int>(p);
+            }
+          }
+        }
+      }
+    }
+    if (best_robot < 0) break;
+    Path& walk = walks[best_robot];
+    const VertexId a = walk[best_position - 1];
+    const VertexId b = walk[best_position];
+    Path piece = astar.walk(a, best_vertex);  // a .. v
+    const Path& back = astar.walk(best_vertex, b);
+    piece.insert(piece.end(), back.begin() + 1, back.end());  // a .. v .. b
+    for (VertexId u : piece) {
+      if (in_u[u]) {
+        in_u[u] = 0;
+        --remaining;
+      }
+    }
+    lengths[best_robot] += pathLength(piece) - (a == b ? 0 : 1);
+    walk.insert(walk.begin() + best_position, piece.begin() + 1, piece.end() - 1);
+  }
+  plan.status = remaining == 0 ? PlanStatus::kComplete : PlanStatus::kStuck;
+  plan.unvisited = remaining;
+  for (Path& walk : walks) {
+    if (walk.size() == 2 && walk[0] == walk[1]) walk.pop_back();  // (s, s): the robot stays
+  }
+  plan.tours = walks;
+  plan.walks = walks;
+  return plan;
+}
+
+int checkedDistance(const ShortestPathSource& paths, VertexId from, VertexId to) {
+  const int d = paths.distance(from, to);
+  if (d < 0)
+    throw std::invalid_argument("tour vertices " + std::to_string(from) + " and " + std::to_string(to) +
+                                " are not connected");
+  return d;
+}
+
+void finishPostInsertion(OfflinePlan* plan, std::vector<Path> tours, int remaining, const ShortestPathSource& paths) {
+  plan->status = remaining == 0 ? PlanStatus::kComplete : PlanStatus::kStuck;
+  plan->unvisited = remaining;
+  plan->walks.clear();
+  for (const Path& tour : tours) plan->walks.push_back(expandTour(tour, paths));
+  plan->tours = std::move(tours);
+}
+
+}  // namespace
+
+OfflinePlan planGreedyNearestNeighbour(const NavigationGraph& graph, const std::vector<VertexId>& starts) {
+  checkStarts(graph, starts, "planGreedyNearestNeighbour");
+  return planContextual(graph, starts, true);
+}
+
+OfflinePlan planGreedyAStar(const NavigationGraph& graph, const std::vector<VertexId>& starts) {
+  checkStarts(graph, starts, "planGreedyAStar");
+  return planContextual(graph, starts, false);
+}
+
+OfflinePlan planGreedyFloydWarshall(const NavigationGraph& graph, const std::vector<VertexId>& starts,
+                                    const ShortestPathSource& paths) {
+  checkStarts(graph, starts, "planGreedyFloydWarshall");
+  const int robots = static_cast<int>(starts.size());
+  int remaining = 0;
+  std::vector<char> in_u = initialUnvisited(graph, starts, &remaining);
+  std::vector<Path> tours;
+  std::vector<long> lengths(robots, 0);
+  for (VertexId s : starts) tours.push_back({s, s});
+
+  while (remaining > 0) {
+    const long longest = *std::max_element(lengths.begin(), lengths.end());  // line 7
+    long best_delta = kInfinity;                                             // line 6
+    int best_robot = -1;                                                     // line 8
+    int best_position = -1;
+    VertexId best_vertex = -1;
+    for (VertexId v : graph.vertices()) {  // line 9
+      if (!in_u[v]) continue;
+      for (int i = 0; i < robots; ++i) {  // line 10
+        const Path& tour = tours[i];
+        long min_length = kInfinity;                     // line 11
+        for (std::size_t p = 1; p < tour.size(); ++p) {  // line 12: between the start and the end
+          const int there = paths.distance(tour[p - 1], v);
+          const int back = paths.distance(v, tour[p]);
+          if (there < 0 || back < 0) continue;
+          const long tentative = lengths[i] - paths.distance(tour[p - 1], tour[p]) + there + back;  // line 13
+          if (tentative < min_length) {                                                             // line 14
+            min_length = tentative;                                                                 // line 15
+            const long delta = min_length - longest;                                                // line 16
+            if (delta < best_delta) {                                                               // line 17
+              best_delta = delta;
+              best_vertex = v;
+              best_robot = i;
+              best_position = static_cast<int>(p);
+            }
+          }
+        }
+      }
+    }
+    if (best_robot < 0) break;  // nothing reachable is left
+    Path& tour = tours[best_robot];
+    lengths[best_robot] = longest + best_delta;              // l_i^min
+    tour.insert(tour.begin() + best_position, best_vertex);  // line 25
+    in_u[best_vertex] = 0;                                   // line 26
+    --remaining;
+  }
+  OfflinePlan plan;
+  plan.starts = starts;
+  finishPostInsertion(&plan, std::move(tours), remaining, paths);
+  return plan;
+}
+
+OfflinePlan planGreedyFloydWarshallFast(const NavigationGraph& graph, const std::vector<VertexId>& starts,
+                                        const ShortestPathSource& paths) {
+  checkStarts(graph, starts, "planGreedyFloydWarshallFast");
+  const int robots = static_cast<int>(starts.size());
+  int remaining = 0;
+  const std::vector<char> in_u_cells = initialUnvisited(graph, starts, &remaining);
+  // Candidates: the vertices of U in increasing id order, compacted as they leave U.
+  std::vector<VertexId> candidates;
+  for (VertexId v : graph.vertices()) {
+    if (in_u_cells[v]) candidates.push_back(v);
+  }
+  const int n = static_cast<int>(candidates.size());
+  // best_cost[i * n + k], best_position[i * n + k]: cheapest insertion of candidates[k] into tour i, smallest
+  // position among equal costs; kInfinity when unreachable.
+  std::vector<long> best_cost(static_cast<std::size_t>(robots) * n, kInfinity);
+  std::vector<int> best_position(static_cast<std::size_t>(robots) * n, 1);
+  std::vector<Path> tours;
+  std::vector<long> lengths(robots, 0);
+  for (int i = 0; i < robots; ++i) {
+    tours.push_back({starts[i], starts[i]});
+    for (int k = 0; k < n; ++k) {
+      const int d = paths.distance(starts[i], candidates[k]);
+      if (d >= 0) best_cost[static_cast<std::size_t>(i) * n + k] = 2L * d;
+    }
+  }
+  std::vector<int> alive(n);  // indices into candidates still in U, increasing
+  for (int k = 0; k < n; ++k) alive[k] = k;
+
+  while (!alive.empty()) {
+    long best_value = kInfinity;
+    int best_slot = -1;
+    int best_robot = -1;
+    for (std::size_t slot = 0; slot < alive.size(); ++slot) {
+      const int k = alive[slot];
+      for (int i = 0; i < robots; ++i) {
+        const long c = best_cost[static_cast<std::size_t>(i) * n + k];
+        if (c >= kInfinity) continue;
+        if (lengths[i] + c < best_value) {
+          best_value = lengths[i] + c;
+          best_slot = static_cast<int>(slot);
+          best_robot = i;
+        }
+      }
+    }
+    if (best_robot < 0) break;
+    const int chosen = alive[best_slot];
+    const VertexId w = candidates[chosen];
+    const std::size_t row = static_cast<std::size_t>(best_robot) * n;
+    const int p = best_position[row + chosen];
+    Path& tour = tours[best_robot];
+    const VertexId a = tour[p - 1];
+    const VertexId b = tour[p];
+    lengths[best_robot] = best_value;
+    tour.insert(tour.begin() + p, w);
+    alive.erase(alive.begin() + best_slot);
+
+    // Update tour best_robot's entries: edge (a, b) at position p became (a, w) at p and (w, b) at p + 1.
+    const long d_aw = checkedDistance(paths, a, w);
+    const long d_wb = checkedDistance(paths, w, b);
+    for (int k : alive) {
+      long& cost = best_cost[row + k];
+      int& position = best_position[row + k];
+      if (cost >= kInfinity) continue;  // unreachable from this robot's component
+      const VertexId v = candidates[k];
+      if (position == p) {  // the best edge was split: rescan the tour
+        cost = kInfinity;
+        for (std::size_t q = 1; q < tour.size(); ++q) {
+          const long c = static_cast<long>(paths.distance(tour[q - 1], v)) + paths.distance(v, tour[q]) -
+                         paths.distance(tour[q - 1], tour[q]);
+          if (c < cost) {
+            cost = c;
+            position = static_cast<int>(q);
+          }
+        }
+        continue;
+      }
+      if (position > p) ++position;
+      const long d_av = paths.distance(a, v);
+      const long d_vw = paths.distance(v, w);
+      const long d_vb = paths.distance(v, b);
+      const long c1 = d_av + d_vw - d_aw;  // at position p
+      const long c2 = d_vw + d_vb - d_wb;  // at position p + 1
+      // Lexicographic (cost, position): p < p + 1, and the old position is either < p or > p + 1.
+      if (position < p) {
+        if (c1 < cost) {
+          cost = c1;
+          position = p;
+        }
+        if (c2 < cost) {
+          cost = c2;
+          position = p + 1;
+        }
+      } else {
+        const long old_cost = cost;
+        const int old_position = position;
+        cost = c1;
+        position = p;
+        if (c2 < cost) {
+          cost = c2;
+          position = p + 1;
+        }
+        if (old_cost < cost) {
+          cost = old_cost;
+          position = old_position;
+        }
+      }
+    }
+  }
+  OfflinePlan plan;
+  plan.starts = starts;
+  finishPostInsertion(&plan, std::move(tours), static_cast<int>(alive.size()), paths);
+  return plan;
+}
+
+Path expandTour(const Path& tour, const ShortestPathSource& paths) {
+  if (tour.empty()) throw std::invalid_argument("expandTour: empty tour");
+  Path walk{tour.front()};
+  for (std::size_t k = 1; k < tour.size(); ++k) {
+    if (tour[k] == tour[k - 1]) continue;
+    checkedDistance(paths, tour[k - 1], tour[k]);
+    const Path piece = paths.shortestPath(tour[k - 1], tour[k]);
+    walk.insert(walk.end(), piece.begin() + 1, piece.end());
+  }
+  return walk;
+}
+
+long tourLength(const Path& tour, const ShortestPathSource& paths) {
+  long length = 0;
+  for (std::size_t k = 1; k < tour.size(); ++k) length += checkedDistance(paths, tour[k - 1], tour[k]);
+  return length;
+}
+
+}  // namespace swarm_coverage
