@@ -263,7 +263,22 @@ OfflinePlan planGreedyFloydWarshallFast(const NavigationGraph& graph, const std:
       int& position = best_position[row + k];
       if (cost >= kInfinity) continue;  // unreachable from this robot's component
       const VertexId v = candidates[k];
-      if (position == p) {  // the best edge was split: rescan the tour
+      const long d_vw = paths.distance(v, w);
+      if (position == p) {
+        // The best edge (a, b) was split. (cost, p) was the first minimum, so every position before p costs
+        // more than `cost` and every later one at least `cost`: if a new edge costs <= `cost` it is the new
+        // best (the earlier of the two on a tie); otherwise rescan the tour.
+        const long c1 = paths.distance(a, v) + d_vw - d_aw;
+        const long c2 = d_vw + paths.distance(v, b) - d_wb;
+        if (c1 <= cost || c2 <= cost) {
+          if (c1 <= c2) {
+            cost = c1;
+          } else {
+            cost = c2;
+            position = p + 1;
+          }
+          continue;
+        }
         cost = kInfinity;
         for (std::size_t q = 1; q < tour.size(); ++q) {
           const long c = static_cast<long>(paths.distance(tour[q - 1], v)) + paths.distance(v, tour[q]) -
@@ -277,7 +292,6 @@ OfflinePlan planGreedyFloydWarshallFast(const NavigationGraph& graph, const std:
       }
       if (position > p) ++position;
       const long d_av = paths.distance(a, v);
-      const long d_vw = paths.distance(v, w);
       const long d_vb = paths.distance(v, b);
       const long c1 = d_av + d_vw - d_aw;  // at position p
       const long c2 = d_vw + d_vb - d_wb;  // at position p + 1
