@@ -3,13 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "offline/plan_checker.h"
-#include "offline/reference_distances.h"
+#include "swarm_coverage/offline/shortest_path_source.h"
 
 namespace swarm_coverage {
 namespace {
 
 using testing_support::gridFromRows;
-using testing_support::ReferenceDistances;
 
 TEST(AStar, FindsShortestWalksAroundObstacles) {
   const NavigationGraph graph(gridFromRows({
@@ -19,7 +18,7 @@ TEST(AStar, FindsShortestWalksAroundObstacles) {
       "#.##.",
       ".....",
   }));
-  const ReferenceDistances bfs(graph);
+  const AllPairsPaths bfs(graph);
   for (VertexId from : graph.vertices()) {
     for (VertexId to : graph.vertices()) {
       const Path path = findPathAStar(graph, from, to);

@@ -4,16 +4,15 @@
 
 #include "offline/exact_solver.h"
 #include "offline/plan_checker.h"
-#include "offline/reference_distances.h"
+#include "swarm_coverage/offline/shortest_path_source.h"
 
 namespace swarm_coverage {
 namespace {
 
 using testing_support::gridFromRows;
-using testing_support::ReferenceDistances;
 
 CoverageLowerBound boundOf(const NavigationGraph& graph, const std::vector<VertexId>& starts) {
-  const ReferenceDistances d(graph);
+  const AllPairsPaths d(graph);
   return closedWalkLowerBound(graph, starts, d);
 }
 

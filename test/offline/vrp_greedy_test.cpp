@@ -4,21 +4,20 @@
 
 #include "offline/exact_solver.h"
 #include "offline/plan_checker.h"
-#include "offline/reference_distances.h"
+#include "swarm_coverage/offline/shortest_path_source.h"
 
 namespace swarm_coverage {
 namespace {
 
 using testing_support::gridFromRows;
 using testing_support::isValidClosedCoverage;
-using testing_support::ReferenceDistances;
 
 int maxLength(const OfflinePlan& plan) { return computePathMetrics(plan.walks).max_length; }
 
 TEST(VrpGreedyFloydWarshall, CorridorByHand) {
   // 0 1 2, start 0: insert 1 (cost 2), then 2 at p = 1 (cost 2, ties with p = 2, smallest p wins).
   const NavigationGraph graph(gridFromRows({"..."}));
-  const ReferenceDistances d(graph);
+  const AllPairsPaths d(graph);
   const OfflinePlan plan = planGreedyFloydWarshall(graph, {0}, d);
   EXPECT_EQ(plan.status, PlanStatus::kComplete);
   ASSERT_EQ(plan.tours.size(), 1u);
@@ -30,7 +29,7 @@ TEST(VrpGreedyFloydWarshall, TwoByTwoByHand) {
   // ids 0 1 / 2 3. Iteration 1: v=1 (cost 2; v=2 ties, larger id). Iteration 2: v=2 and v=3 both cost 2,
   // v=2 wins, at p=1. Iteration 3: v=3 between 2 and 1 costs 0.
   const NavigationGraph graph(gridFromRows({"..", ".."}));
-  const ReferenceDistances d(graph);
+  const AllPairsPaths d(graph);
   const OfflinePlan plan = planGreedyFloydWarshall(graph, {0}, d);
   EXPECT_EQ(plan.tours[0], Path({0, 2, 3, 1, 0}));
   EXPECT_EQ(plan.walks[0], Path({0, 2, 3, 1, 0}));
@@ -41,7 +40,7 @@ TEST(VrpGreedyFloydWarshall, SharedStartSplitsWorkByMinMaxIncrement) {
   // Both robots at the middle of "...": robot 0 takes 0 (first of the ties); then for vertex 2 robot 1's
   // tour gives 2 - L = 0 < robot 0's 4 - 2, so robot 1 takes it.
   const NavigationGraph graph(gridFromRows({"..."}));
-  const ReferenceDistances d(graph);
+  const AllPairsPaths d(graph);
   const OfflinePlan plan = planGreedyFloydWarshall(graph, {1, 1}, d);
   EXPECT_EQ(plan.tours, std::vector<Path>({{1, 0, 1}, {1, 2, 1}}));
   EXPECT_TRUE(isValidClosedCoverage(graph, plan.starts, plan.walks));
@@ -50,7 +49,7 @@ TEST(VrpGreedyFloydWarshall, SharedStartSplitsWorkByMinMaxIncrement) {
 
 TEST(VrpGreedyFloydWarshall, RobotWithNothingToDoStaysAtItsStart) {
   const NavigationGraph graph(gridFromRows({".."}));
-  const ReferenceDistances d(graph);
+  const AllPairsPaths d(graph);
   const OfflinePlan plan = planGreedyFloydWarshall(graph, {0, 0, 0}, d);
   EXPECT_EQ(plan.walks, std::vector<Path>({{0, 1, 0}, {0}, {0}}));
   EXPECT_TRUE(isValidClosedCoverage(graph, plan.starts, plan.walks));
@@ -77,7 +76,7 @@ std::vector<VertexId> firstFreeCells(const NavigationGraph& graph, int robots, b
 TEST(VrpGreedyFloydWarshall, FastGivesTheFaithfulResult) {
   for (const GridMap& map : sampleMaps()) {
     const NavigationGraph graph(map);
-    const ReferenceDistances d(graph);
+    const AllPairsPaths d(graph);
     for (int robots : {1, 2, 3, 5}) {
       for (bool spread : {false, true}) {
         const std::vector<VertexId> starts = firstFreeCells(graph, robots, spread);
@@ -113,7 +112,7 @@ TEST(VrpGreedyContextual, TwoByTwoByHand) {
 TEST(VrpGreedyAllPlanners, ValidClosedCoverageOnSampleMaps) {
   for (const GridMap& map : sampleMaps()) {
     const NavigationGraph graph(map);
-    const ReferenceDistances d(graph);
+    const AllPairsPaths d(graph);
     for (int robots : {1, 2, 4}) {
       const std::vector<VertexId> starts = firstFreeCells(graph, robots, true);
       for (const OfflinePlan& plan : {planGreedyNearestNeighbour(graph, starts), planGreedyAStar(graph, starts),
@@ -129,7 +128,7 @@ TEST(VrpGreedyAllPlanners, ValidClosedCoverageOnSampleMaps) {
 TEST(VrpGreedyAllPlanners, ReportStuckWhenPartOfTheMapIsUnreachable) {
   // The right cell cannot be reached from the start: a status, closed walks, one vertex unvisited.
   const NavigationGraph graph(gridFromRows({"..#."}));
-  const ReferenceDistances d(graph);
+  const AllPairsPaths d(graph);
   for (const OfflinePlan& plan : {planGreedyNearestNeighbour(graph, {0}), planGreedyAStar(graph, {0}),
                                   planGreedyFloydWarshall(graph, {0}, d), planGreedyFloydWarshallFast(graph, {0}, d)}) {
     EXPECT_EQ(plan.status, PlanStatus::kStuck);
@@ -144,7 +143,7 @@ TEST(VrpGreedyAllPlanners, NeverBetterThanTheOptimum) {
                                      gridFromRows({"..#", "...", "#.."})};
   for (const GridMap& map : maps) {
     const NavigationGraph graph(map);
-    const ReferenceDistances d(graph);
+    const AllPairsPaths d(graph);
     for (int robots : {1, 2}) {
       const std::vector<VertexId> starts = firstFreeCells(graph, robots, true);
       const int optimum = testing_support::exactMinMaxCoverage(graph, starts);
@@ -157,7 +156,7 @@ TEST(VrpGreedyAllPlanners, NeverBetterThanTheOptimum) {
 
 TEST(VrpGreedyAllPlanners, RejectBadStarts) {
   const NavigationGraph graph(gridFromRows({".#"}));
-  const ReferenceDistances d(graph);
+  const AllPairsPaths d(graph);
   EXPECT_THROW(planGreedyFloydWarshall(graph, {}, d), std::invalid_argument);
   EXPECT_THROW(planGreedyFloydWarshallFast(graph, {1}, d), std::invalid_argument);
   EXPECT_THROW(planGreedyAStar(graph, {5}), std::invalid_argument);

@@ -2,7 +2,13 @@
 /// The distances and shortest paths the offline planners consume (thesis §4.5: d_vw and the parent matrix).
 #pragma once
 
+#include <cstddef>
+#include <vector>
+
+#include "swarm_coverage/core/distance_oracle.h"
+#include "swarm_coverage/core/floyd_warshall.h"
 #include "swarm_coverage/core/metrics.h"
+#include "swarm_coverage/core/navigation_graph.h"
 
 namespace swarm_coverage {
 
@@ -19,6 +25,51 @@ class ShortestPathSource {
   /// One shortest walk from `from` to `to`, both included ({from} when equal).
   /// @throw std::invalid_argument when `to` cannot be reached; std::out_of_range when an id is not a vertex.
   virtual Path shortestPath(VertexId from, VertexId to) const = 0;
+};
+
+/// The Floyd–Warshall matrix and parent matrix of thesis Algorithm 7 (§4.5), as the thesis's planner used them.
+/// O(|V|^3) to build, two dense |V| x |V| matrices; at most FloydWarshall::kMaxVertices vertices.
+/// Keeps a reference to `graph`.
+class FloydWarshallPaths : public ShortestPathSource {
+ public:
+  /// @throw std::invalid_argument when the graph has more than FloydWarshall::kMaxVertices vertices.
+  explicit FloydWarshallPaths(const NavigationGraph& graph);
+  int distance(VertexId from, VertexId to) const override;
+  Path shortestPath(VertexId from, VertexId to) const override;
+
+ private:
+  const NavigationGraph& graph_;
+  FloydWarshall all_pairs_;
+};
+
+/// All-pairs distances by one BFS per vertex in one dense int matrix (O(|V| |E|) to build, 4 |V|^2 bytes);
+/// a shortest walk steps each time to the smallest-id neighbour one move closer to the target.
+/// At most FloydWarshall::kMaxVertices vertices. Keeps a reference to `graph`.
+class AllPairsPaths : public ShortestPathSource {
+ public:
+  /// @throw std::invalid_argument when the graph has more than FloydWarshall::kMaxVertices vertices.
+  explicit AllPairsPaths(const NavigationGraph& graph);
+  int distance(VertexId from, VertexId to) const override;
+  Path shortestPath(VertexId from, VertexId to) const override;
+  /// d between dense indices (NavigationGraph::denseIndex), unchecked.
+  int denseDistance(int from, int to) const { return dist_[static_cast<std::size_t>(from) * n_ + to]; }
+
+ private:
+  const NavigationGraph& graph_;
+  std::size_t n_;
+  std::vector<int> dist_;
+};
+
+/// Distances from BFS rows computed on demand and kept in a bounded LRU cache (core DistanceOracle), for maps
+/// too large for a matrix. Not thread-safe (queries fill the cache). Keeps a reference to `graph`.
+class OraclePaths : public ShortestPathSource {
+ public:
+  explicit OraclePaths(const NavigationGraph& graph, std::size_t cache_bytes = DistanceOracle::kDefaultCacheBytes);
+  int distance(VertexId from, VertexId to) const override;
+  Path shortestPath(VertexId from, VertexId to) const override;
+
+ private:
+  mutable DistanceOracle oracle_;
 };
 
 }  // namespace swarm_coverage
