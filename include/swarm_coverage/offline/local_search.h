@@ -1,0 +1,48 @@
+/// @file local_search.h
+/// Local search on the min-max objective (thesis eq. 4.1) after a greedy construction: the heuristic
+/// post-optimisation the thesis does without (§5.1.7).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "swarm_coverage/core/metrics.h"
+#include "swarm_coverage/offline/shortest_path_source.h"
+
+namespace swarm_coverage {
+
+/// Bounds of the local search.
+struct LocalSearchOptions {
+  double time_limit_s = 1.0;  ///< wall-clock budget [s]; the search stops at the first check after it
+  int max_segment = 3;        ///< longest chain moved by or-opt and relocate [vertices]
+  bool perturb = true;        ///< after convergence, ruin-and-recreate around the longest tour until the budget ends
+  int max_rounds = -1;        ///< cap on perturbation rounds (-1: until the time limit); with a cap and a
+                              ///< budget that is not reached, the result depends only on the seed
+  std::uint32_t seed = 1;     ///< seed of the perturbation
+};
+
+/// What the search did.
+struct LocalSearchStats {
+  long initial_max = 0;    ///< longest tour before [moves]
+  long final_max = 0;      ///< longest tour after [moves]
+  long moves = 0;          ///< improving moves applied
+  int rounds = 0;          ///< perturbation rounds tried
+  bool converged = false;  ///< the descent reached a local optimum before the time limit
+};
+
+/// Improves closed tours in place. Each tour is a sequence of vertices to visit (start first and last, as
+/// OfflinePlan::tours of the Floyd–Warshall planners), its length the sum of d over consecutive vertices; the
+/// set of tour vertices is preserved, so coverage after expandTour() is preserved.
+///
+/// Moves: intra-tour 2-opt (segment reversal) and or-opt (a chain of 1..max_segment vertices moved, possibly
+/// reversed); inter-tour relocate (a chain moved to the best position of another tour) and exchange (two
+/// vertices swapped between tours), tried from the longest tour first. A move is applied only when it improves
+/// the sorted vector of tour lengths lexicographically from the largest (leximax): the longest tour never
+/// grows and the total never grows while the longest stays. With `perturb`, at a local optimum a region of
+/// the longest tours is removed and reinserted by cheapest min-max insertion, descended again and kept only
+/// when leximax-better than the best so far; the best tours are returned.
+/// @throw std::invalid_argument if a tour is empty or not closed, or two of its vertices are not connected.
+LocalSearchStats improveTours(std::vector<Path>* tours, const ShortestPathSource& paths,
+                              const LocalSearchOptions& options = LocalSearchOptions());
+
+}  // namespace swarm_coverage
