@@ -1,0 +1,48 @@
+/// @file partition_planner.h
+/// Partition-first planning for large maps (~50k free cells, tens of robots) without all-pairs matrices:
+/// balanced connected regions grown from the starts, one closed tour per region (an extension of thesis ch. 4).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "swarm_coverage/core/navigation_graph.h"
+#include "swarm_coverage/offline/local_search.h"
+#include "swarm_coverage/offline/vrp_greedy.h"
+
+namespace swarm_coverage {
+
+/// Grows one connected region per robot from the starts, breadth-first, always extending the region with the
+/// smallest size / weight (ties: smaller robot index), until every vertex reachable from a start is claimed.
+/// Robots sharing a start share that vertex: it is listed in each of their regions. Region i is connected and
+/// contains starts[i]. Returns the vertices of each region (increasing id order).
+/// @throw std::invalid_argument if there are no starts, a start is not a vertex, or the weights are not one
+/// positive value per start.
+std::vector<std::vector<VertexId>> growBalancedRegions(const NavigationGraph& graph,
+                                                       const std::vector<VertexId>& starts,
+                                                       const std::vector<double>& weights);
+
+/// `count` well-spread start vertices by farthest-point sampling: the first vertex of the largest
+/// connected component (smallest id), then repeatedly the vertex farthest (BFS)
+/// from those chosen, ties to the smaller id. Only vertices reachable from the first one are considered.
+/// @throw std::invalid_argument if count < 1 or the graph has no vertex.
+std::vector<VertexId> farthestPointStarts(const NavigationGraph& graph, int count);
+
+/// Options of planPartitioned.
+struct PartitionOptions {
+  double time_limit_s = 30.0;  ///< overall budget [s] (regions, tours and their local search)
+  int balance_iterations = 4;  ///< regrowths with weights corrected by the measured tour lengths
+  std::uint32_t seed = 1;      ///< seed of the per-region local search
+};
+
+/// Partition-first planner: grows balanced regions (growBalancedRegions), plans each region's tour on the
+/// subgraph induced by the region with the incremental Floyd–Warshall greedy (one robot, BFS distances of the
+/// region only: O(sum |R_i|^2) memory instead of |V|^2) and improves it by intra-tour local search; then
+/// regrows the regions with weight_i *= mean_length / length_i and keeps the partition whose longest tour is
+/// shortest. Regions larger than FloydWarshall::kMaxVertices use cached BFS rows instead of a matrix.
+/// Vertices no start reaches are left out (status kStuck, `unvisited` counts them).
+/// @throw std::invalid_argument if there are no starts or a start is not a vertex.
+OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<VertexId>& starts,
+                            const PartitionOptions& options = PartitionOptions());
+
+}  // namespace swarm_coverage

@@ -1,0 +1,85 @@
+#include "swarm_coverage/offline/partition_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "offline/plan_checker.h"
+#include "swarm_coverage/offline/lower_bound.h"
+
+namespace swarm_coverage {
+namespace {
+
+using testing_support::gridFromRows;
+using testing_support::isValidClosedCoverage;
+
+TEST(GrowBalancedRegions, SplitsACorridorByWeight) {
+  const NavigationGraph graph(gridFromRows({"......"}));
+  EXPECT_EQ(growBalancedRegions(graph, {0, 5}, {1.0, 1.0}), std::vector<std::vector<VertexId>>({{0, 1, 2}, {3, 4, 5}}));
+  EXPECT_EQ(growBalancedRegions(graph, {0, 5}, {2.0, 1.0}), std::vector<std::vector<VertexId>>({{0, 1, 2, 3}, {4, 5}}));
+}
+
+TEST(GrowBalancedRegions, SharedStartIsInEveryRegionAndRegionsAreConnected) {
+  const NavigationGraph graph(gridFromRows({"....."}));
+  EXPECT_EQ(growBalancedRegions(graph, {2, 2}, {1.0, 1.0}), std::vector<std::vector<VertexId>>({{2, 3, 4}, {0, 1, 2}}));
+  const NavigationGraph maze(gridFromRows({"......", ".##.#.", "...#..", "#.....", "..##.#"}));
+  const std::vector<VertexId> starts = {0, 5, 25};
+  const auto regions = growBalancedRegions(maze, starts, {1.0, 1.0, 1.0});
+  std::vector<int> owners(maze.cellCount(), 0);
+  for (std::size_t i = 0; i < regions.size(); ++i) {
+    GridMap map(maze.map().width(), maze.map().height(), true);
+    for (VertexId v : regions[i]) {
+      map.setBlocked(v, false);
+      ++owners[v];
+    }
+    EXPECT_EQ(NavigationGraph(map).components().count(), 1) << "region " << i;
+    EXPECT_TRUE(std::binary_search(regions[i].begin(), regions[i].end(), starts[i]));
+  }
+  for (VertexId v : maze.vertices()) EXPECT_EQ(owners[v], 1) << v;
+}
+
+TEST(GrowBalancedRegions, RejectsBadArguments) {
+  const NavigationGraph graph(gridFromRows({"..#"}));
+  EXPECT_THROW(growBalancedRegions(graph, {0}, {1.0, 1.0}), std::invalid_argument);
+  EXPECT_THROW(growBalancedRegions(graph, {0}, {0.0}), std::invalid_argument);
+  EXPECT_THROW(growBalancedRegions(graph, {2}, {1.0}), std::invalid_argument);
+}
+
+TEST(FarthestPointStarts, SpreadsAlongACorridor) {
+  const NavigationGraph graph(gridFromRows({"#....."}));
+  EXPECT_EQ(farthestPointStarts(graph, 3), std::vector<VertexId>({1, 5, 3}));
+  EXPECT_THROW(farthestPointStarts(graph, 0), std::invalid_argument);
+}
+
+TEST(PlanPartitioned, ValidClosedCoverageNotBelowTheBound) {
+  const std::vector<GridMap> maps = {
+      GridMap(12, 10),
+      gridFromRows({".....#..", ".##.....", "..#.###.", "........", "###.#...", "....#.#."}),
+  };
+  for (const GridMap& map : maps) {
+    const NavigationGraph graph(map);
+    const AllPairsPaths d(graph);
+    for (int robots : {1, 3, 5}) {
+      for (const std::vector<VertexId>& starts :
+           {farthestPointStarts(graph, robots), std::vector<VertexId>(robots, graph.vertices()[0])}) {
+        PartitionOptions options;
+        options.time_limit_s = 0.05;
+        const OfflinePlan plan = planPartitioned(graph, starts, options);
+        EXPECT_EQ(plan.status, PlanStatus::kComplete);
+        EXPECT_TRUE(isValidClosedCoverage(graph, starts, plan.walks));
+        EXPECT_GE(computePathMetrics(plan.walks).max_length, closedWalkLowerBound(graph, starts, d).value);
+      }
+    }
+  }
+}
+
+TEST(PlanPartitioned, ReportsUnreachableCells) {
+  const NavigationGraph graph(gridFromRows({"..#."}));
+  const OfflinePlan plan = planPartitioned(graph, {0});
+  EXPECT_EQ(plan.status, PlanStatus::kStuck);
+  EXPECT_EQ(plan.unvisited, 1);
+  EXPECT_EQ(plan.walks, std::vector<Path>({{0, 1, 0}}));
+}
+
+}  // namespace
+}  // namespace swarm_coverage
