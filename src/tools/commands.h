@@ -15,6 +15,7 @@ using Arguments = std::vector<std::string>;
 int checkMapCommand(const Arguments& args);
 int convertCommand(const Arguments& args);
 int generateMapCommand(const Arguments& args);
+int planCommand(const Arguments& args);
 
 }  // namespace tools
 }  // namespace swarm_coverage

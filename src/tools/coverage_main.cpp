@@ -20,6 +20,8 @@ const Subcommand kSubcommands[] = {
      swarm_coverage::tools::convertCommand},
     {"generate-map", "--omega W --size N [--seed S] OUT       random map of thesis ch. 5",
      swarm_coverage::tools::generateMapCommand},
+    {"plan", "--map MAP --robots N [--start V | --starts ..] [--algorithm NAME] --out PLAN.json  offline plan",
+     swarm_coverage::tools::planCommand},
 };
 
 void printUsage(std::ostream& out) {

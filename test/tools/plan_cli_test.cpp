@@ -1,0 +1,171 @@
+// Tests of `coverage plan` through the built executable (interfaces.md: result JSON, exit codes).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "swarm_coverage/core/metrics.h"
+#include "swarm_coverage/core/navigation_graph.h"
+
+namespace swarm_coverage {
+namespace {
+
+std::string planTmpDir() {
+  const std::string dir = std::string(SWARM_COVERAGE_TEST_TMP) + "/plan_cli";
+  EXPECT_EQ(std::system(("mkdir -p '" + dir + "'").c_str()), 0);
+  return dir;
+}
+
+std::string writePlanMap(const std::string& name, const std::vector<std::string>& rows) {
+  const std::string path = planTmpDir() + "/" + name;
+  std::ofstream out(path);
+  for (const std::string& row : rows) {
+    for (std::size_t c = 0; c < row.size(); ++c) out << (c ? " " : "") << (row[c] == '#' ? '1' : '0');
+    out << "\n";
+  }
+  return path;
+}
+
+struct PlanRun {
+  int exit_code = -1;
+  std::string err;
+};
+
+PlanRun runPlan(const std::string& arguments) {
+  const std::string err_file = planTmpDir() + "/stderr.txt";
+  const std::string command =
+      std::string("'") + COVERAGE_EXECUTABLE + "' plan " + arguments + " >/dev/null 2>'" + err_file + "'";
+  const int status = std::system(command.c_str());
+  PlanRun run;
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err_file);
+  std::stringstream text;
+  text << in.rdbuf();
+  run.err = text.str();
+  return run;
+}
+
+std::string readPlanFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// The "path" arrays of the result JSON, in order (a minimal reader for our own compact output).
+std::vector<Path> pathsOf(const std::string& json) {
+  std::vector<Path> paths;
+  std::size_t at = 0;
+  while ((at = json.find("\"path\":[", at)) != std::string::npos) {
+    at += 8;
+    const std::size_t end = json.find(']', at);
+    Path path;
+    std::stringstream items(json.substr(at, end - at));
+    std::string item;
+    while (std::getline(items, item, ',')) path.push_back(std::stoi(item));
+    paths.push_back(path);
+    at = end;
+  }
+  return paths;
+}
+
+/// The number after "key": in the JSON text (first occurrence).
+double numberOf(const std::string& json, const std::string& key) {
+  const std::size_t at = json.find("\"" + key + "\":");
+  if (at == std::string::npos) return -1.0;
+  return std::stod(json.substr(at + key.size() + 3));
+}
+
+TEST(PlanCli, WritesClosedCoveringWalksWithBoundAndGap) {
+  const std::vector<std::string> rows = {"....", "..##", "..##", "...."};
+  const std::string map = writePlanMap("readme.txt", rows);
+  const std::string out = planTmpDir() + "/readme_plan.json";
+  std::remove(out.c_str());
+  const PlanRun run = runPlan("--map '" + map + "' --robots 2 --starts 0,12 --time-limit 0.2 --out '" + out + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string json = readPlanFile(out);
+  GridMap grid(4, 4);
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) grid.setBlocked(r, c, rows[r][c] == '#');
+  }
+  const NavigationGraph graph(grid);
+  const std::vector<Path> paths = pathsOf(json);
+  ASSERT_EQ(paths.size(), 2u);
+  EXPECT_EQ(paths[0].front(), 0);
+  EXPECT_EQ(paths[0].back(), 0);
+  EXPECT_EQ(paths[1].front(), 12);
+  EXPECT_EQ(paths[1].back(), 12);
+  for (const Path& p : paths) EXPECT_EQ(describeWalkDefect(graph, p), "");
+  EXPECT_TRUE(isCoverageComplete(graph, countVisits(graph, paths), 1));
+  const double max_length = numberOf(json, "max_length");
+  EXPECT_EQ(max_length, std::max(pathLength(paths[0]), pathLength(paths[1])));
+  // 12 free cells, 2 distinct starts, 2 robots: counting bound ceil(10 / 2) + 1 = 6; distance bound
+  // 2 * max_v min_i d = 2 * 3 (cell (0,3) is 3 from start 0) = 6.
+  EXPECT_EQ(numberOf(json, "lower_bound"), 6.0);
+  EXPECT_NEAR(numberOf(json, "gap"), max_length / 6.0, 1e-9);
+  EXPECT_NE(json.find("\"algorithm\":\"improved\""), std::string::npos);
+  EXPECT_NE(json.find("\"complete\":true"), std::string::npos);
+  EXPECT_NE(json.find("\"free_cells\":12"), std::string::npos);
+}
+
+TEST(PlanCli, EveryAlgorithmByNameAndTheDefaultStart) {
+  const std::string map = writePlanMap("small.txt", {"....", ".#..", "...."});
+  for (const std::string name : {"greedy-nn", "greedy-astar", "greedy-fw", "greedy-fw-fast", "improved", "partition"}) {
+    const std::string out = planTmpDir() + "/small_" + name + ".json";
+    const PlanRun run =
+        runPlan("--map '" + map + "' --robots 3 --algorithm " + name + " --time-limit 0.1 --out '" + out + "'");
+    ASSERT_EQ(run.exit_code, 0) << name << ": " << run.err;
+    const std::string json = readPlanFile(out);
+    EXPECT_NE(json.find("\"algorithm\":\"" + name + "\""), std::string::npos);
+    const std::vector<Path> paths = pathsOf(json);
+    ASSERT_EQ(paths.size(), 3u);
+    for (const Path& p : paths) EXPECT_EQ(p.front(), 0) << "default start is the first free cell";
+  }
+}
+
+TEST(PlanCli, UnreachableCellsNeedTheFlag) {
+  const std::string map = writePlanMap("split.txt", {"..#."});
+  const std::string out = planTmpDir() + "/split_plan.json";
+  std::remove(out.c_str());
+  PlanRun run = runPlan("--map '" + map + "' --robots 1 --out '" + out + "'");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("1 of 3 free cells are unreachable"), std::string::npos) << run.err;
+  EXPECT_FALSE(std::ifstream(out).good());
+  run = runPlan("--map '" + map + "' --robots 1 --allow-unreachable --out '" + out + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string json = readPlanFile(out);
+  EXPECT_NE(json.find("\"unreachable_cells\":1"), std::string::npos);
+  EXPECT_NE(json.find("\"complete\":true"), std::string::npos);
+  EXPECT_EQ(pathsOf(json), std::vector<Path>({{0, 1, 0}}));
+}
+
+TEST(PlanCli, BadInputExitsTwoAndWritesNothing) {
+  const std::string map = writePlanMap("bad.txt", {"..", "#."});
+  const std::string out = planTmpDir() + "/bad_plan.json";
+  std::remove(out.c_str());
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--map '" + map + "' --robots 2 --starts 0 --out '" + out + "'", "--starts lists 1 vertices for 2 robots"},
+      {"--map '" + map + "' --robots 1 --start 2 --out '" + out + "'", "2"},
+      {"--map '" + map + "' --robots 1 --algorithm fastest --out '" + out + "'", "unknown --algorithm"},
+      {"--map '" + map + "' --robots 0 --out '" + out + "'", "--robots"},
+      {"--map '" + map + "' --robots 1", "--out is required"},
+      {"--map '" + planTmpDir() + "/missing.txt' --robots 1 --out '" + out + "'", "missing.txt"},
+      {"--map '" + map + "' --robots 1 --start 0 --starts 0 --out '" + out + "'", "not both"},
+      {"--map '" + map + "' --robots 1 --time-limit -1 --out '" + out + "'", "--time-limit"},
+  };
+  for (const auto& c : cases) {
+    const PlanRun run = runPlan(c.first);
+    EXPECT_EQ(run.exit_code, 2) << c.first;
+    EXPECT_NE(run.err.find(c.second), std::string::npos) << c.first << "\n" << run.err;
+    EXPECT_NE(run.err.find("error"), std::string::npos);
+  }
+  EXPECT_FALSE(std::ifstream(out).good());
+  EXPECT_EQ(runPlan("--help").exit_code, 0);
+}
+
+}  // namespace
+}  // namespace swarm_coverage
