@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <numeric>
@@ -19,6 +20,9 @@ namespace swarm_coverage {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+/// Regrowths per balancing iteration (each O(|V| log N)).
+constexpr int kBalancingRounds = 24;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
@@ -149,26 +153,44 @@ OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<Vert
   std::vector<RegionTour> best;
   std::vector<std::vector<VertexId>> best_regions;
   long best_max = -1;
+  // Tour length per region vertex, measured on the last planned partition (1 before any).
+  std::vector<double> ratio(robots, 1.0);
   for (int iteration = 0; iteration < iterations; ++iteration) {
     if (iteration > 0 && secondsSince(begin) > 0.5 * options.time_limit_s) break;
-    const std::vector<std::vector<VertexId>> regions = growBalancedRegions(graph, starts, weights);
+    // Cheap inner balancing: regrow with weights corrected until the predicted lengths ratio_i * |R_i| are
+    // as even as the growth allows; keep the partition with the smallest predicted maximum.
+    std::vector<std::vector<VertexId>> regions;
+    double best_predicted = -1.0;
+    for (int inner = 0; inner < kBalancingRounds; ++inner) {
+      std::vector<std::vector<VertexId>> candidate = growBalancedRegions(graph, starts, weights);
+      std::vector<double> predicted(robots);
+      double predicted_max = 0.0;
+      double predicted_sum = 0.0;
+      for (int i = 0; i < robots; ++i) {
+        predicted[i] = ratio[i] * static_cast<double>(candidate[i].size());
+        predicted_max = std::max(predicted_max, predicted[i]);
+        predicted_sum += predicted[i];
+      }
+      if (best_predicted < 0.0 || predicted_max < best_predicted) {
+        best_predicted = predicted_max;
+        regions = std::move(candidate);
+      }
+      const double mean = predicted_sum / robots;
+      for (int i = 0; i < robots; ++i) {
+        if (predicted[i] > 0.0) weights[i] *= std::max(0.5, std::min(2.0, std::pow(mean / predicted[i], 0.7)));
+      }
+    }
     std::vector<RegionTour> tours;
     long longest = 0;
-    double total = 0.0;
     for (int i = 0; i < robots; ++i) {
       tours.push_back(planRegion(graph, regions[i], starts[i], 0.0, options.seed));
       longest = std::max(longest, tours.back().length);
-      total += tours.back().length;
+      if (tours.back().length > 0) ratio[i] = static_cast<double>(tours.back().length) / regions[i].size();
     }
     if (best_max < 0 || longest < best_max) {
       best_max = longest;
       best = tours;
       best_regions = regions;
-    }
-    // Regions whose tour is longer than the mean get less weight (and the others more) on the next growth.
-    const double mean = total / robots;
-    for (int i = 0; i < robots; ++i) {
-      if (tours[i].length > 0) weights[i] *= std::max(0.25, std::min(4.0, mean / tours[i].length));
     }
   }
   // Spend what is left of the budget on the longest tours first (ruin-and-recreate within each region).

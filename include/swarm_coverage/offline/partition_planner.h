@@ -37,9 +37,11 @@ struct PartitionOptions {
 
 /// Partition-first planner: grows balanced regions (growBalancedRegions), plans each region's tour on the
 /// subgraph induced by the region with the incremental Floyd–Warshall greedy (one robot, BFS distances of the
-/// region only: O(sum |R_i|^2) memory instead of |V|^2) and improves it by intra-tour local search; then
-/// regrows the regions with weight_i *= mean_length / length_i and keeps the partition whose longest tour is
-/// shortest. Regions larger than FloydWarshall::kMaxVertices use cached BFS rows instead of a matrix.
+/// region only: O(sum |R_i|^2) memory instead of |V|^2), and balances: each iteration regrows the regions a
+/// few dozen times, correcting the weights until the predicted lengths ratio_i |R_i| (ratio_i = tour length
+/// per vertex measured on the previous iteration's tours) are even, then plans the tours; the partition with
+/// the shortest longest tour is kept and what is left of the budget goes to ruin-and-recreate local search
+/// inside each region, longest first. Regions larger than FloydWarshall::kMaxVertices use cached BFS rows.
 /// Vertices no start reaches are left out (status kStuck, `unvisited` counts them).
 /// @throw std::invalid_argument if there are no starts or a start is not a vertex.
 OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<VertexId>& starts,
