@@ -1,4 +1,5 @@
-// `coverage plan --map MAP --robots N [--start V | --starts V1,..] [--algorithm NAME] [--time-limit S]
+// `coverage plan --map MAP --robots N [--start V | --starts V1,.. | --spread-starts] [--algorithm NAME] [--time-limit
+// S]
 //  [--seed S] [--allow-unreachable] --out PLAN.json`: offline coverage planning (thesis ch. 4).
 #include <chrono>
 #include <cmath>
@@ -15,6 +16,7 @@
 #include "swarm_coverage/core/map_io.h"
 #include "swarm_coverage/core/navigation_graph.h"
 #include "swarm_coverage/offline/coverage_planner.h"
+#include "swarm_coverage/offline/partition_planner.h"
 
 namespace swarm_coverage {
 namespace tools {
@@ -23,8 +25,9 @@ namespace {
 
 std::string usage() {
   std::ostringstream text;
-  text << "usage: coverage plan --map MAP --robots N [--start V | --starts V1,V2,..] [--algorithm NAME]\n"
-          "                     [--time-limit S] [--seed S] [--allow-unreachable] --out PLAN.json\n"
+  text << "usage: coverage plan --map MAP --robots N [--start V | --starts V1,V2,.. | --spread-starts]\n"
+          "                     [--algorithm NAME]"
+          " [--time-limit S] [--seed S] [--allow-unreachable] --out PLAN.json\n"
           "\n"
           "Plans closed coverage walks (each robot returns to its start; thesis ch. 4, min-max VRP) and writes\n"
           "the result JSON with max_length, a proven lower_bound and gap = max_length / lower_bound.\n"
@@ -33,6 +36,8 @@ std::string usage() {
           "  --robots N           number of robots (>= 1)\n"
           "  --start V            every robot starts at vertex V (id row*width+col)\n"
           "  --starts V1,..       one start per robot (N values)\n"
+          "  --spread-starts      robots start at N well-spread vertices (farthest-point sampling from the\n"
+          "                       first cell of the largest component)\n"
           "                       default: every robot at the first free cell in id order\n"
           "  --algorithm NAME     one of:";
   for (const std::string& name : algorithmNames()) text << " " << name;
@@ -90,6 +95,7 @@ int planCommand(const Arguments& args) {
                                    {"--robots", true, false},
                                    {"--start", true, false},
                                    {"--starts", true, false},
+                                   {"--spread-starts", false, false},
                                    {"--algorithm", true, false},
                                    {"--time-limit", true, false},
                                    {"--seed", true, false},
@@ -104,7 +110,9 @@ int planCommand(const Arguments& args) {
     if (!parsed.has("--robots")) throw UsageError("--robots is required");
     if (!parsed.has("--out")) throw UsageError("--out is required");
     robots = parsePositiveInt("--robots", parsed.value("--robots"));
-    if (parsed.has("--start") && parsed.has("--starts")) throw UsageError("give --start or --starts, not both");
+    if (parsed.has("--start") + parsed.has("--starts") + parsed.has("--spread-starts") > 1) {
+      throw UsageError("give one of --start, --starts and --spread-starts, not both");
+    }
     if (parsed.has("--start")) starts.assign(robots, parseVertexId("--start", parsed.value("--start")));
     if (parsed.has("--starts")) {
       starts = parseVertexList("--starts", parsed.value("--starts"));
@@ -137,6 +145,7 @@ int planCommand(const Arguments& args) {
   }
   const NavigationGraph full_graph(map);
   if (full_graph.vertexCount() == 0) return reportBadInput(std::cerr, map_path + ": the map has no free cell");
+  if (parsed.has("--spread-starts")) starts = farthestPointStarts(full_graph, robots);
   if (starts.empty()) starts.assign(robots, full_graph.vertices().front());
   int unreachable = 0;
   const std::string why = validateStarts(full_graph, starts, &unreachable);

@@ -127,6 +127,18 @@ TEST(PlanCli, EveryAlgorithmByNameAndTheDefaultStart) {
   }
 }
 
+TEST(PlanCli, SpreadStartsByFarthestPointSampling) {
+  const std::string map = writePlanMap("corridor.txt", {"#....."});
+  const std::string out = planTmpDir() + "/corridor_plan.json";
+  const PlanRun run = runPlan("--map '" + map + "' --robots 3 --spread-starts --out '" + out + "'");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::vector<Path> paths = pathsOf(readPlanFile(out));
+  ASSERT_EQ(paths.size(), 3u);
+  EXPECT_EQ(paths[0].front(), 1);
+  EXPECT_EQ(paths[1].front(), 5);
+  EXPECT_EQ(paths[2].front(), 3);
+}
+
 TEST(PlanCli, UnreachableCellsNeedTheFlag) {
   const std::string map = writePlanMap("split.txt", {"..#."});
   const std::string out = planTmpDir() + "/split_plan.json";
