@@ -1,5 +1,6 @@
 #include "swarm_coverage/offline/coverage_planner.h"
 
+#include <chrono>
 #include <memory>
 #include <stdexcept>
 #include <utility>
@@ -63,9 +64,27 @@ PlannerAlgorithm defaultAlgorithm(int vertex_count) {
 
 CoveragePlanResult planCoverage(const NavigationGraph& graph, const std::vector<VertexId>& starts,
                                 PlannerAlgorithm algorithm, const PlannerOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
   CoveragePlanResult result;
   result.algorithm = algorithm;
   std::unique_ptr<ShortestPathSource> paths;
+  Clock::time_point start = Clock::now();
+  switch (algorithm) {
+    case PlannerAlgorithm::kGreedyFloydWarshall:
+      requireMatrixSize(graph, algorithm);
+      paths.reset(new FloydWarshallPaths(graph));
+      break;
+    case PlannerAlgorithm::kGreedyFloydWarshallFast:
+    case PlannerAlgorithm::kImproved:
+      requireMatrixSize(graph, algorithm);
+      paths.reset(new AllPairsPaths(graph));
+      break;
+    default:
+      break;
+  }
+  result.distances_s = since(start);
+  start = Clock::now();
   switch (algorithm) {
     case PlannerAlgorithm::kGreedyNearestNeighbour:
       result.plan = planGreedyNearestNeighbour(graph, starts);
@@ -74,18 +93,12 @@ CoveragePlanResult planCoverage(const NavigationGraph& graph, const std::vector<
       result.plan = planGreedyAStar(graph, starts);
       break;
     case PlannerAlgorithm::kGreedyFloydWarshall:
-      requireMatrixSize(graph, algorithm);
-      paths.reset(new FloydWarshallPaths(graph));
       result.plan = planGreedyFloydWarshall(graph, starts, *paths);
       break;
     case PlannerAlgorithm::kGreedyFloydWarshallFast:
-      requireMatrixSize(graph, algorithm);
-      paths.reset(new AllPairsPaths(graph));
       result.plan = planGreedyFloydWarshallFast(graph, starts, *paths);
       break;
     case PlannerAlgorithm::kImproved: {
-      requireMatrixSize(graph, algorithm);
-      paths.reset(new AllPairsPaths(graph));
       result.plan = planGreedyFloydWarshallFast(graph, starts, *paths);
       LocalSearchOptions search;
       search.time_limit_s = options.time_limit_s;
@@ -104,6 +117,8 @@ CoveragePlanResult planCoverage(const NavigationGraph& graph, const std::vector<
       break;
     }
   }
+  result.planner_s = since(start);
+  start = Clock::now();
   if (!paths) {
     if (graph.vertexCount() <= kMaxAllPairsVertices && algorithm != PlannerAlgorithm::kPartition) {
       paths.reset(new AllPairsPaths(graph));
@@ -112,6 +127,7 @@ CoveragePlanResult planCoverage(const NavigationGraph& graph, const std::vector<
     }
   }
   result.lower_bound = closedWalkLowerBound(graph, starts, *paths);
+  result.lower_bound_s = since(start);
   return result;
 }
 

@@ -203,6 +203,18 @@ int planCommand(const Arguments& args) {
                                        ? number(static_cast<double>(report.metrics.max_length) / report.lower_bound)
                                        : std::string("null"));
   report.extra.emplace_back("time_limit_s", number(options.time_limit_s));
+  {
+    JsonWriter w;
+    w.beginObject();
+    w.key("distances_s");
+    w.value(result.distances_s);
+    w.key("planner_s");
+    w.value(result.planner_s);
+    w.key("lower_bound_s");
+    w.value(result.lower_bound_s);
+    w.endObject();
+    report.extra.emplace_back("timing", w.str());
+  }
   try {
     writeFileAtomically(out_path, toJson(report));
   } catch (const std::runtime_error& e) {

@@ -48,6 +48,9 @@ struct CoveragePlanResult {
   PlannerAlgorithm algorithm = PlannerAlgorithm::kImproved;
   OfflinePlan plan;
   CoverageLowerBound lower_bound;  ///< closedWalkLowerBound of the same instance
+  double distances_s = 0.0;        ///< wall time building the distance source the planner uses [s]
+  double planner_s = 0.0;          ///< wall time of the planner itself (greedy + local search) [s]
+  double lower_bound_s = 0.0;      ///< wall time of the lower bound (and its distances when not shared) [s]
 };
 
 /// Plans closed coverage walks for robots at `starts` with `algorithm` and computes the lower bound.
