@@ -135,6 +135,142 @@ void finishPostInsertion(OfflinePlan* plan, std::vector<Path> tours, int remaini
   plan->tours = std::move(tours);
 }
 
+/// The incremental greedy over any distance callable `dist(u, v)` (a template so that the matrix lookup of
+/// AllPairsPaths inlines); `paths` gives the walks of the post-insertion.
+template <class Distance>
+OfflinePlan fastGreedy(const NavigationGraph& graph, const std::vector<VertexId>& starts, const Distance& dist,
+                       const ShortestPathSource& paths) {
+  const int robots = static_cast<int>(starts.size());
+  int remaining = 0;
+  const std::vector<char> in_u_cells = initialUnvisited(graph, starts, &remaining);
+  // Candidates: the vertices of U in increasing id order, compacted as they leave U.
+  std::vector<VertexId> candidates;
+  for (VertexId v : graph.vertices()) {
+    if (in_u_cells[v]) candidates.push_back(v);
+  }
+  const int n = static_cast<int>(candidates.size());
+  // best_cost[i * n + k], best_position[i * n + k]: cheapest insertion of candidates[k] into tour i, smallest
+  // position among equal costs; kInfinity when unreachable.
+  std::vector<long> best_cost(static_cast<std::size_t>(robots) * n, kInfinity);
+  std::vector<int> best_position(static_cast<std::size_t>(robots) * n, 1);
+  std::vector<Path> tours;
+  std::vector<long> lengths(robots, 0);
+  for (int i = 0; i < robots; ++i) {
+    tours.push_back({starts[i], starts[i]});
+    for (int k = 0; k < n; ++k) {
+      const int d = dist(starts[i], candidates[k]);
+      if (d >= 0) best_cost[static_cast<std::size_t>(i) * n + k] = 2L * d;
+    }
+  }
+  std::vector<int> alive(n);  // indices into candidates still in U, increasing
+  for (int k = 0; k < n; ++k) alive[k] = k;
+
+  while (!alive.empty()) {
+    long best_value = kInfinity;
+    int best_slot = -1;
+    int best_robot = -1;
+    for (std::size_t slot = 0; slot < alive.size(); ++slot) {
+      const int k = alive[slot];
+      for (int i = 0; i < robots; ++i) {
+        const long c = best_cost[static_cast<std::size_t>(i) * n + k];
+        if (c >= kInfinity) continue;
+        if (lengths[i] + c < best_value) {
+          best_value = lengths[i] + c;
+          best_slot = static_cast<int>(slot);
+          best_robot = i;
+        }
+      }
+    }
+    if (best_robot < 0) break;
+    const int chosen = alive[best_slot];
+    const VertexId w = candidates[chosen];
+    const std::size_t row = static_cast<std::size_t>(best_robot) * n;
+    const int p = best_position[row + chosen];
+    Path& tour = tours[best_robot];
+    const VertexId a = tour[p - 1];
+    const VertexId b = tour[p];
+    lengths[best_robot] = best_value;
+    tour.insert(tour.begin() + p, w);
+    alive.erase(alive.begin() + best_slot);
+
+    // Update tour best_robot's entries: edge (a, b) at position p became (a, w) at p and (w, b) at p + 1.
+    const long d_aw = dist(a, w);
+    const long d_wb = dist(w, b);
+    for (int k : alive) {
+      long& cost = best_cost[row + k];
+      int& position = best_position[row + k];
+      if (cost >= kInfinity) continue;  // unreachable from this robot's component
+      const VertexId v = candidates[k];
+      const long d_vw = dist(v, w);
+      if (position == p) {
+        // The best edge (a, b) was split. (cost, p) was the first minimum, so every position before p costs
+        // more than `cost` and every later one at least `cost`: if a new edge costs <= `cost` it is the new
+        // best (the earlier of the two on a tie); otherwise rescan the tour.
+        const long c1 = dist(a, v) + d_vw - d_aw;
+        const long c2 = d_vw + dist(v, b) - d_wb;
+        if (c1 <= cost || c2 <= cost) {
+          if (c1 <= c2) {
+            cost = c1;
+          } else {
+            cost = c2;
+            position = p + 1;
+          }
+          continue;
+        }
+        cost = kInfinity;
+        for (std::size_t q = 1; q < tour.size(); ++q) {
+          const long c = static_cast<long>(dist(tour[q - 1], v)) + dist(v, tour[q]) - dist(tour[q - 1], tour[q]);
+          if (c < cost) {
+            cost = c;
+            position = static_cast<int>(q);
+          }
+        }
+        continue;
+      }
+      if (position > p) ++position;
+      const long d_av = dist(a, v);
+      const long d_vb = dist(v, b);
+      const long c1 = d_av + d_vw - d_aw;  // at position p
+      const long c2 = d_vw + d_vb - d_wb;  // at position p + 1
+      // Lexicographic (cost, position): p < p + 1, and the old position is either < p or > p + 1.
+      if (position < p) {
+        if (c1 < cost) {
+          cost = c1;
+          position = p;
+        }
+        if (c2 < cost) {
+          cost = c2;
+          position = p + 1;
+        }
+      } else {
+        const long old_cost = cost;
+        const int old_position = position;
+        cost = c1;
+        position = p;
+        if (c2 < cost) {
+          cost = c2;
+          position = p + 1;
+        }
+        if (old_cost < cost) {
+          cost = old_cost;
+          position = old_position;
+        }
+      }
+    }
+  }
+  OfflinePlan plan;
+  plan.starts = starts;
+  finishPostInsertion(&plan, std::move(tours), static_cast<int>(alive.size()), paths);
+  return plan;
+}
+
+/// Dense index per cell id (-1 for blocked cells), for unchecked matrix lookups.
+std::vector<int> denseIndexTable(const NavigationGraph& graph) {
+  std::vector<int> dense(graph.cellCount(), -1);
+  for (VertexId v : graph.vertices()) dense[v] = graph.denseIndex(v);
+  return dense;
+}
+
 }  // namespace
 
 OfflinePlan planGreedyNearestNeighbour(const NavigationGraph& graph, const std::vector<VertexId>& starts) {
@@ -202,129 +338,13 @@ OfflinePlan planGreedyFloydWarshall(const NavigationGraph& graph, const std::vec
 OfflinePlan planGreedyFloydWarshallFast(const NavigationGraph& graph, const std::vector<VertexId>& starts,
                                         const ShortestPathSource& paths) {
   checkStarts(graph, starts, "planGreedyFloydWarshallFast");
-  const int robots = static_cast<int>(starts.size());
-  int remaining = 0;
-  const std::vector<char> in_u_cells = initialUnvisited(graph, starts, &remaining);
-  // Candidates: the vertices of U in increasing id order, compacted as they leave U.
-  std::vector<VertexId> candidates;
-  for (VertexId v : graph.vertices()) {
-    if (in_u_cells[v]) candidates.push_back(v);
+  if (const AllPairsPaths* matrix = dynamic_cast<const AllPairsPaths*>(&paths)) {
+    const std::vector<int> dense = denseIndexTable(graph);
+    auto dist = [matrix, &dense](VertexId u, VertexId v) -> long { return matrix->denseDistance(dense[u], dense[v]); };
+    return fastGreedy(graph, starts, dist, paths);
   }
-  const int n = static_cast<int>(candidates.size());
-  // best_cost[i * n + k], best_position[i * n + k]: cheapest insertion of candidates[k] into tour i, smallest
-  // position among equal costs; kInfinity when unreachable.
-  std::vector<long> best_cost(static_cast<std::size_t>(robots) * n, kInfinity);
-  std::vector<int> best_position(static_cast<std::size_t>(robots) * n, 1);
-  std::vector<Path> tours;
-  std::vector<long> lengths(robots, 0);
-  for (int i = 0; i < robots; ++i) {
-    tours.push_back({starts[i], starts[i]});
-    for (int k = 0; k < n; ++k) {
-      const int d = paths.distance(starts[i], candidates[k]);
-      if (d >= 0) best_cost[static_cast<std::size_t>(i) * n + k] = 2L * d;
-    }
-  }
-  std::vector<int> alive(n);  // indices into candidates still in U, increasing
-  for (int k = 0; k < n; ++k) alive[k] = k;
-
-  while (!alive.empty()) {
-    long best_value = kInfinity;
-    int best_slot = -1;
-    int best_robot = -1;
-    for (std::size_t slot = 0; slot < alive.size(); ++slot) {
-      const int k = alive[slot];
-      for (int i = 0; i < robots; ++i) {
-        const long c = best_cost[static_cast<std::size_t>(i) * n + k];
-        if (c >= kInfinity) continue;
-        if (lengths[i] + c < best_value) {
-          best_value = lengths[i] + c;
-          best_slot = static_cast<int>(slot);
-          best_robot = i;
-        }
-      }
-    }
-    if (best_robot < 0) break;
-    const int chosen = alive[best_slot];
-    const VertexId w = candidates[chosen];
-    const std::size_t row = static_cast<std::size_t>(best_robot) * n;
-    const int p = best_position[row + chosen];
-    Path& tour = tours[best_robot];
-    const VertexId a = tour[p - 1];
-    const VertexId b = tour[p];
-    lengths[best_robot] = best_value;
-    tour.insert(tour.begin() + p, w);
-    alive.erase(alive.begin() + best_slot);
-
-    // Update tour best_robot's entries: edge (a, b) at position p became (a, w) at p and (w, b) at p + 1.
-    const long d_aw = checkedDistance(paths, a, w);
-    const long d_wb = checkedDistance(paths, w, b);
-    for (int k : alive) {
-      long& cost = best_cost[row + k];
-      int& position = best_position[row + k];
-      if (cost >= kInfinity) continue;  // unreachable from this robot's component
-      const VertexId v = candidates[k];
-      const long d_vw = paths.distance(v, w);
-      if (position == p) {
-        // The best edge (a, b) was split. (cost, p) was the first minimum, so every position before p costs
-        // more than `cost` and every later one at least `cost`: if a new edge costs <= `cost` it is the new
-        // best (the earlier of the two on a tie); otherwise rescan the tour.
-        const long c1 = paths.distance(a, v) + d_vw - d_aw;
-        const long c2 = d_vw + paths.distance(v, b) - d_wb;
-        if (c1 <= cost || c2 <= cost) {
-          if (c1 <= c2) {
-            cost = c1;
-          } else {
-            cost = c2;
-            position = p + 1;
-          }
-          continue;
-        }
-        cost = kInfinity;
-        for (std::size_t q = 1; q < tour.size(); ++q) {
-          const long c = static_cast<long>(paths.distance(tour[q - 1], v)) + paths.distance(v, tour[q]) -
-                         paths.distance(tour[q - 1], tour[q]);
-          if (c < cost) {
-            cost = c;
-            position = static_cast<int>(q);
-          }
-        }
-        continue;
-      }
-      if (position > p) ++position;
-      const long d_av = paths.distance(a, v);
-      const long d_vb = paths.distance(v, b);
-      const long c1 = d_av + d_vw - d_aw;  // at position p
-      const long c2 = d_vw + d_vb - d_wb;  // at position p + 1
-      // Lexicographic (cost, position): p < p + 1, and the old position is either < p or > p + 1.
-      if (position < p) {
-        if (c1 < cost) {
-          cost = c1;
-          position = p;
-        }
-        if (c2 < cost) {
-          cost = c2;
-          position = p + 1;
-        }
-      } else {
-        const long old_cost = cost;
-        const int old_position = position;
-        cost = c1;
-        position = p;
-        if (c2 < cost) {
-          cost = c2;
-          position = p + 1;
-        }
-        if (old_cost < cost) {
-          cost = old_cost;
-          position = old_position;
-        }
-      }
-    }
-  }
-  OfflinePlan plan;
-  plan.starts = starts;
-  finishPostInsertion(&plan, std::move(tours), static_cast<int>(alive.size()), paths);
-  return plan;
+  auto dist = [&paths](VertexId u, VertexId v) -> long { return paths.distance(u, v); };
+  return fastGreedy(graph, starts, dist, paths);
 }
 
 Path expandTour(const Path& tour, const ShortestPathSource& paths) {

@@ -77,12 +77,15 @@ TEST(VrpGreedyFloydWarshall, FastGivesTheFaithfulResult) {
   for (const GridMap& map : sampleMaps()) {
     const NavigationGraph graph(map);
     const AllPairsPaths d(graph);
+    const OraclePaths oracle(graph, 1);
     for (int robots : {1, 2, 3, 5}) {
       for (bool spread : {false, true}) {
         const std::vector<VertexId> starts = firstFreeCells(graph, robots, spread);
         const OfflinePlan faithful = planGreedyFloydWarshall(graph, starts, d);
         const OfflinePlan fast = planGreedyFloydWarshallFast(graph, starts, d);
         EXPECT_EQ(faithful.tours, fast.tours) << robots << " robots, spread " << spread;
+        // The generic (non-matrix) distance path of the fast planner too.
+        EXPECT_EQ(planGreedyFloydWarshallFast(graph, starts, oracle).tours, fast.tours);
         EXPECT_EQ(faithful.walks, fast.walks);
         EXPECT_TRUE(isValidClosedCoverage(graph, starts, fast.walks));
         EXPECT_EQ(fast.status, PlanStatus::kComplete);
