@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <limits>
-#include <map>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <utility>
 
 #include "swarm_coverage/offline/astar.h"
@@ -32,20 +32,33 @@ std::vector<char> initialUnvisited(const NavigationGraph& graph, const std::vect
   return in_u;
 }
 
-/// Memoised A* walks (the contextual planners test the same pairs many times).
+/// Memoised A* walk lengths (the contextual planners test the same pairs many times); walks themselves are
+/// searched again only for the chosen insertion.
 class AStarCache {
  public:
-  explicit AStarCache(const NavigationGraph& graph) : graph_(graph) {}
-  const Path& walk(VertexId from, VertexId to) {
-    const long key = static_cast<long>(from) * graph_.cellCount() + to;
-    auto it = cache_.find(key);
-    if (it == cache_.end()) it = cache_.emplace(key, findPathAStar(graph_, from, to)).first;
+  explicit AStarCache(const NavigationGraph& graph) : graph_(graph), cells_(graph.cellCount()) {
+    if (cells_ * cells_ <= kDenseLimit) dense_.assign(cells_ * cells_, kUnknown);
+  }
+  /// Moves of the A* walk from -> to; 0 when unreachable (from != to always holds here).
+  int length(VertexId from, VertexId to) {
+    const std::size_t key = static_cast<std::size_t>(from) * cells_ + to;
+    if (!dense_.empty()) {
+      if (dense_[key] == kUnknown) dense_[key] = pathLength(findPathAStar(graph_, from, to));
+      return dense_[key];
+    }
+    auto it = sparse_.find(key);
+    if (it == sparse_.end()) it = sparse_.emplace(key, pathLength(findPathAStar(graph_, from, to))).first;
     return it->second;
   }
+  Path walk(VertexId from, VertexId to) const { return findPathAStar(graph_, from, to); }
 
  private:
+  static constexpr std::size_t kDenseLimit = std::size_t{1} << 24;
+  static constexpr int kUnknown = -1;
   const NavigationGraph& graph_;
-  std::map<long, Path> cache_;
+  std::size_t cells_;
+  std::vector<int> dense_;
+  std::unordered_map<std::size_t, int> sparse_;
 };
 
 /// Algorithm 6 with contextual insertion (NN of §4.3 when `neighbours_only`, A* of §4.4 otherwise).
@@ -76,8 +89,8 @@ OfflinePlan planContextual(const NavigationGraph& graph, const std::vector<Verte
           const VertexId b = walk[p];
           const bool there_is_edge = graph.adjacent(a, v);
           if (neighbours_only && !there_is_edge) continue;
-          const int there = there_is_edge ? 1 : pathLength(astar.walk(a, v));
-          const int back = graph.adjacent(v, b) ? 1 : pathLength(astar.walk(v, b));
+          const int there = there_is_edge ? 1 : astar.length(a, v);
+          const int back = graph.adjacent(v, b) ? 1 : astar.length(v, b);
           if (there <= 0 || back <= 0) continue;  // unreachable (v != a, b since v is in U)
           const long tentative = lengths[i] - (a == b ? 0 : 1) + there + back;
           if (tentative < min_length) {
@@ -98,7 +111,7 @@ OfflinePlan planContextual(const NavigationGraph& graph, const std::vector<Verte
     const VertexId a = walk[best_position - 1];
     const VertexId b = walk[best_position];
     Path piece = astar.walk(a, best_vertex);  // a .. v
-    const Path& back = astar.walk(best_vertex, b);
+    const Path back = astar.walk(best_vertex, b);
     piece.insert(piece.end(), back.begin() + 1, back.end());  // a .. v .. b
     for (VertexId u : piece) {
       if (in_u[u]) {
