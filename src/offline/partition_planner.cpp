@@ -42,28 +42,53 @@ struct RegionTour {
   long length = 0;
 };
 
-RegionTour planRegion(const NavigationGraph& graph, const std::vector<VertexId>& region, VertexId start,
-                      double search_seconds, std::uint32_t seed) {
+NavigationGraph inducedGraph(const NavigationGraph& graph, const std::vector<VertexId>& region) {
   GridMap map(graph.map().width(), graph.map().height(), true);
   map.setCellSize(graph.map().cellSize());
   for (VertexId v : region) map.setBlocked(v, false);
-  const NavigationGraph sub(map);
-  std::unique_ptr<ShortestPathSource> paths;
-  if (sub.vertexCount() <= FloydWarshall::kMaxVertices) {
-    paths.reset(new AllPairsPaths(sub));
-  } else {
-    paths.reset(new OraclePaths(sub));
+  return NavigationGraph(map);
+}
+
+RegionTour planRegion(const NavigationGraph& graph, const std::vector<VertexId>& region, VertexId start,
+                      double search_seconds, std::uint32_t seed) {
+  const NavigationGraph sub = inducedGraph(graph, region);
+  if (sub.vertexCount() > kMaxRegionMatrixVertices) {
+    // Too large for one matrix: split into sub-regions seeded at the start and at farthest points, and chain
+    // their closed tours through the start.
+    const int parts = (sub.vertexCount() + kMaxRegionMatrixVertices - 1) / kMaxRegionMatrixVertices + 1;
+    const std::vector<VertexId> seeds = farthestPointStarts(sub, parts, start);
+    const std::vector<std::vector<VertexId>> pieces = growBalancedRegions(sub, seeds, std::vector<double>(parts, 1.0));
+    const ShortestPathTree from_start = bfsTree(sub, start);
+    RegionTour result;
+    for (int j = 0; j < parts; ++j) {
+      const RegionTour piece = planRegion(sub, pieces[j], seeds[j], search_seconds / parts, seed + j);
+      const Path there = from_start.pathTo(seeds[j]);  // start .. seed
+      Path walk = there;
+      walk.insert(walk.end(), piece.walk.begin() + 1, piece.walk.end());
+      walk.insert(walk.end(), there.rbegin() + 1, there.rend());  // seed .. start
+      if (result.walk.empty()) {
+        result.walk = walk;
+        result.tour = piece.tour;
+      } else {
+        result.walk.insert(result.walk.end(), walk.begin() + 1, walk.end());
+        result.tour.insert(result.tour.end(), piece.tour.begin(), piece.tour.end());
+        result.tour.push_back(start);
+      }
+    }
+    result.length = pathLength(result.walk);
+    return result;
   }
-  OfflinePlan plan = planGreedyFloydWarshallFast(sub, {start}, *paths);
+  const AllPairsPaths paths(sub);
+  OfflinePlan plan = planGreedyFloydWarshallFast(sub, {start}, paths);
   LocalSearchOptions options;
   options.time_limit_s = search_seconds;
   options.seed = seed;
   options.perturb = search_seconds > 0.0;
   options.max_rounds = 200 + 20 * sub.vertexCount();  // small regions stop long before the budget
-  improveTours(&plan.tours, *paths, options);
+  improveTours(&plan.tours, paths, options);
   RegionTour result;
   result.tour = plan.tours[0];
-  result.walk = expandTour(result.tour, *paths);
+  result.walk = expandTour(result.tour, paths);
   result.length = pathLength(result.walk);
   return result;
 }
@@ -114,17 +139,19 @@ std::vector<std::vector<VertexId>> growBalancedRegions(const NavigationGraph& gr
   return regions;
 }
 
-std::vector<VertexId> farthestPointStarts(const NavigationGraph& graph, int count) {
+std::vector<VertexId> farthestPointStarts(const NavigationGraph& graph, int count, VertexId first) {
   if (count < 1) throw std::invalid_argument("farthestPointStarts: count must be >= 1");
   if (graph.vertexCount() == 0) throw std::invalid_argument("farthestPointStarts: the graph has no vertex");
-  const Components components = graph.components();
-  const int largest =
-      static_cast<int>(std::max_element(components.size.begin(), components.size.end()) - components.size.begin());
-  VertexId first = -1;
-  for (VertexId v : graph.vertices()) {
-    if (components.label[v] == largest) {
-      first = v;
-      break;
+  if (first >= 0 && !graph.isVertex(first)) throw std::invalid_argument("farthestPointStarts: first is not a vertex");
+  if (first < 0) {
+    const Components components = graph.components();
+    const int largest =
+        static_cast<int>(std::max_element(components.size.begin(), components.size.end()) - components.size.begin());
+    for (VertexId v : graph.vertices()) {
+      if (components.label[v] == largest) {
+        first = v;
+        break;
+      }
     }
   }
   std::vector<VertexId> chosen{first};

@@ -73,6 +73,23 @@ TEST(PlanPartitioned, ValidClosedCoverageNotBelowTheBound) {
   }
 }
 
+TEST(PlanPartitioned, SplitsARegionTooLargeForOneMatrix) {
+  // One robot on 4900 free cells > kMaxRegionMatrixVertices: the region is planned in pieces chained
+  // through the start; still one valid closed walk covering everything.
+  const NavigationGraph graph(GridMap(70, 70));
+  ASSERT_GT(graph.vertexCount(), kMaxRegionMatrixVertices);
+  PartitionOptions options;
+  options.time_limit_s = 0.1;
+  options.balance_iterations = 1;
+  const OfflinePlan plan = planPartitioned(graph, {35 * 70 + 35}, options);
+  EXPECT_EQ(plan.status, PlanStatus::kComplete);
+  EXPECT_TRUE(isValidClosedCoverage(graph, {35 * 70 + 35}, plan.walks));
+  EXPECT_GE(pathLength(plan.walks[0]), 4900);
+  EXPECT_LT(pathLength(plan.walks[0]), 2 * 4900);  // better than a depth-first tree walk
+  EXPECT_EQ(farthestPointStarts(graph, 2, 35 * 70 + 35)[0], 35 * 70 + 35);
+  EXPECT_THROW(farthestPointStarts(NavigationGraph(gridFromRows({".#"})), 1, 1), std::invalid_argument);
+}
+
 TEST(PlanPartitioned, ReportsUnreachableCells) {
   const NavigationGraph graph(gridFromRows({"..#."}));
   const OfflinePlan plan = planPartitioned(graph, {0});

@@ -26,7 +26,12 @@ std::vector<std::vector<VertexId>> growBalancedRegions(const NavigationGraph& gr
 /// connected component (smallest id), then repeatedly the vertex farthest (BFS)
 /// from those chosen, ties to the smaller id. Only vertices reachable from the first one are considered.
 /// @throw std::invalid_argument if count < 1 or the graph has no vertex.
-std::vector<VertexId> farthestPointStarts(const NavigationGraph& graph, int count);
+/// With `first` >= 0 the sampling starts there instead (then only vertices reachable from `first` count).
+/// @throw std::invalid_argument also if `first` >= 0 is not a vertex.
+std::vector<VertexId> farthestPointStarts(const NavigationGraph& graph, int count, VertexId first = -1);
+
+/// Largest region planned with one dense distance matrix (4 bytes per pair: 64 MB).
+constexpr int kMaxRegionMatrixVertices = 4000;
 
 /// Options of planPartitioned.
 struct PartitionOptions {
@@ -41,7 +46,10 @@ struct PartitionOptions {
 /// few dozen times, correcting the weights until the predicted lengths ratio_i |R_i| (ratio_i = tour length
 /// per vertex measured on the previous iteration's tours) are even, then plans the tours; the partition with
 /// the shortest longest tour is kept and what is left of the budget goes to ruin-and-recreate local search
-/// inside each region, longest first. Regions larger than FloydWarshall::kMaxVertices use cached BFS rows.
+/// inside each region, longest first. A region larger than kMaxRegionMatrixVertices is split the same way
+/// into sub-regions seeded at its start and at farthest points; its tour is the closed tour of the start's
+/// sub-region followed, for each other sub-region, by the shortest walk from the start to its seed, its closed
+/// tour and the walk back.
 /// Vertices no start reaches are left out (status kStuck, `unvisited` counts them).
 /// @throw std::invalid_argument if there are no starts or a start is not a vertex.
 OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<VertexId>& starts,
