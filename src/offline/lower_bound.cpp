@@ -15,6 +15,7 @@ CoverageLowerBound closedWalkLowerBound(const NavigationGraph& graph, const std:
   const std::set<VertexId> distinct(starts.begin(), starts.end());
   const long robots = static_cast<long>(starts.size());
   long reachable = 0;
+  long colour_count[2] = {0, 0};
   int farthest = 0;
   for (VertexId v : graph.vertices()) {
     int nearest = -1;
@@ -24,6 +25,7 @@ CoverageLowerBound closedWalkLowerBound(const NavigationGraph& graph, const std:
     }
     if (nearest < 0) continue;
     ++reachable;
+    if (!distinct.count(v)) ++colour_count[(graph.map().rowOf(v) + graph.map().colOf(v)) % 2];
     farthest = std::max(farthest, nearest);
   }
   CoverageLowerBound bound;
@@ -33,9 +35,11 @@ CoverageLowerBound closedWalkLowerBound(const NavigationGraph& graph, const std:
     if (counting % 2 != 0) ++counting;
     bound.counting = static_cast<int>(counting);
   }
+  const long larger_colour = std::max(colour_count[0], colour_count[1]);
+  bound.colour = static_cast<int>(2 * ((larger_colour + robots - 1) / robots));
   bound.distance = 2 * farthest;
-  bound.value = std::max(bound.counting, bound.distance);
-  bound.kind = "closed-walk: max(even ceil((|V|-k)/N) + 1, 2 max_v min_i d(s_i, v))";
+  bound.value = std::max({bound.counting, bound.colour, bound.distance});
+  bound.kind = "closed-walk: max(even ceil((|V|-k)/N) + 1, 2 ceil(max(|B-S|,|W-S|)/N), 2 max_v min_i d(s_i, v))";
   return bound;
 }
 

@@ -24,10 +24,12 @@ TEST(LowerBound, HandValues) {
   EXPECT_EQ(b.distance, 4);
   EXPECT_EQ(b.value, 4);
   EXPECT_EQ(testing_support::exactMinMaxCoverage(square, {0}), 4);
-  // Corridor of 5 from its end: counting 4 + 1 = 5 -> 6 (parity), distance 2 * 4 = 8.
+  EXPECT_EQ(b.colour, 4);  // 1 black cell besides the start, 2 white
+  // Corridor of 5 from its end: counting 4 + 1 = 5 -> 6 (parity), colour 2 * 2 = 4, distance 2 * 4 = 8.
   const NavigationGraph corridor(gridFromRows({"....."}));
   b = boundOf(corridor, {0});
   EXPECT_EQ(b.counting, 6);
+  EXPECT_EQ(b.colour, 4);
   EXPECT_EQ(b.distance, 8);
   EXPECT_EQ(b.value, 8);
   // 3x3, two robots at the centre: counting ceil(8 / 2) + 1 = 5 -> 6; distance 2 * 2 = 4.
@@ -38,6 +40,14 @@ TEST(LowerBound, HandValues) {
   EXPECT_EQ(b.value, 6);
   // Two distinct starts count as covered: 7 others over 2 robots -> 4 + 1 = 5 -> 6.
   EXPECT_EQ(boundOf(grid, {0, 8}).counting, 6);
+  // A plus shape from its centre, one robot: 4 white arms around 1 black centre; counting 4 + 1 = 5 -> 6,
+  // distance 2, colour 2 * 4 = 8: the robot must come back through the centre between arms (optimum 8).
+  const NavigationGraph plus(gridFromRows({"#.#", "...", "#.#"}));
+  b = boundOf(plus, {4});
+  EXPECT_EQ(b.counting, 6);
+  EXPECT_EQ(b.colour, 8);
+  EXPECT_EQ(b.value, 8);
+  EXPECT_EQ(testing_support::exactMinMaxCoverage(plus, {4}), 8);
   // Only starts: nothing to count.
   EXPECT_EQ(boundOf(NavigationGraph(gridFromRows({".."})), {0, 1}).value, 0);
 }

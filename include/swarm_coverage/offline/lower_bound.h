@@ -12,8 +12,9 @@ namespace swarm_coverage {
 
 /// The parts of the lower bound and their maximum.
 struct CoverageLowerBound {
-  int value = 0;     ///< max(counting, distance) [moves]
+  int value = 0;     ///< max(counting, colour, distance) [moves]
   int counting = 0;  ///< even ceil((|V| - k) / N) + 1, 0 when |V| = k
+  int colour = 0;    ///< 2 ceil(max(|B - S|, |W - S|) / N): colour classes B, W without the starts S
   int distance = 0;  ///< 2 max_v min_i d(s_i, v)
   std::string kind;  ///< a one-line statement of the bound (for the result JSON)
 };
@@ -30,9 +31,13 @@ struct CoverageLowerBound {
 /// (b) Parity. The grid graph is bipartite (colour (row + col) mod 2; every edge joins the two colours),
 ///     so every step of a walk changes colour and a closed walk has even length; in particular the longest
 ///     tour L* is even, and the bound of (a) may be rounded up to the next even number.
-/// (c) Distance. Every vertex v is visited by some robot i whose closed walk goes s_i -> v -> s_i, so its
+/// (c) Colour. Along a closed walk v_0 ... v_{l-1} v_l = v_0 of length l >= 2 the colours alternate, so
+///     exactly l/2 of the slots v_0..v_{l-1} hold black vertices and l/2 white ones (a walk of length 0 has
+///     no slot and covers only its start). Every black vertex that is no start therefore occupies a slot of a
+///     robot with l_i >= 2: |B \ S| <= sum_i l_i / 2 <= N L / 2, so L >= 2 ceil(|B \ S| / N); the same for W.
+/// (d) Distance. Every vertex v is visited by some robot i whose closed walk goes s_i -> v -> s_i, so its
 ///     length is >= 2 d(s_i, v) >= 2 min_j d(s_j, v); hence L* >= 2 max_v min_j d(s_j, v).
-/// Both hold for every feasible plan, so their maximum is a lower bound.
+/// All hold for every feasible plan, so their maximum is a lower bound.
 /// Vertices not reachable from any start are ignored (they cannot be covered).
 /// @throw std::invalid_argument if there are no starts or a start is not a vertex.
 CoverageLowerBound closedWalkLowerBound(const NavigationGraph& graph, const std::vector<VertexId>& starts,
