@@ -1,6 +1,8 @@
 #include "swarm_coverage/offline/coverage_planner.h"
 
+#include <algorithm>
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <utility>
@@ -31,6 +33,37 @@ void requireMatrixSize(const NavigationGraph& graph, PlannerAlgorithm algorithm)
                                 std::to_string(kMaxAllPairsVertices) + " free cells (this map has " +
                                 std::to_string(graph.vertexCount()) + "); use 'partition'");
   }
+}
+
+/// Sorted tour lengths, longest first (the leximax key of local_search.h).
+std::vector<long> leximaxKey(const std::vector<Path>& tours, const ShortestPathSource& paths) {
+  std::vector<long> key;
+  for (const Path& tour : tours) key.push_back(tourLength(tour, paths));
+  std::sort(key.begin(), key.end(), std::greater<long>());
+  return key;
+}
+
+/// Greedy + local search; with several robots also partition-first + local search, keeping the better.
+OfflinePlan planImproved(const NavigationGraph& graph, const std::vector<VertexId>& starts,
+                         const ShortestPathSource& paths, const PlannerOptions& options) {
+  OfflinePlan greedy = planGreedyFloydWarshallFast(graph, starts, paths);
+  LocalSearchOptions search;
+  search.seed = options.seed;
+  search.max_rounds = 100 + 10 * graph.vertexCount();  // small maps finish well before the budget
+  search.time_limit_s = starts.size() > 1 ? 0.4 * options.time_limit_s : options.time_limit_s;
+  improveTours(&greedy.tours, paths, search);
+  if (starts.size() > 1 && greedy.status == PlanStatus::kComplete) {
+    PartitionOptions partition;
+    partition.time_limit_s = 0.2 * options.time_limit_s;
+    partition.balance_iterations = 2;
+    partition.seed = options.seed;
+    OfflinePlan regions = planPartitioned(graph, starts, partition);
+    improveTours(&regions.tours, paths, search);
+    if (leximaxKey(regions.tours, paths) < leximaxKey(greedy.tours, paths)) greedy.tours = regions.tours;
+  }
+  greedy.walks.clear();
+  for (const Path& tour : greedy.tours) greedy.walks.push_back(expandTour(tour, paths));
+  return greedy;
 }
 
 }  // namespace
@@ -98,17 +131,9 @@ CoveragePlanResult planCoverage(const NavigationGraph& graph, const std::vector<
     case PlannerAlgorithm::kGreedyFloydWarshallFast:
       result.plan = planGreedyFloydWarshallFast(graph, starts, *paths);
       break;
-    case PlannerAlgorithm::kImproved: {
-      result.plan = planGreedyFloydWarshallFast(graph, starts, *paths);
-      LocalSearchOptions search;
-      search.time_limit_s = options.time_limit_s;
-      search.seed = options.seed;
-      search.max_rounds = 100 + 10 * graph.vertexCount();  // small maps finish well before the budget
-      improveTours(&result.plan.tours, *paths, search);
-      result.plan.walks.clear();
-      for (const Path& tour : result.plan.tours) result.plan.walks.push_back(expandTour(tour, *paths));
+    case PlannerAlgorithm::kImproved:
+      result.plan = planImproved(graph, starts, *paths, options);
       break;
-    }
     case PlannerAlgorithm::kPartition: {
       PartitionOptions partition;
       partition.time_limit_s = options.time_limit_s;

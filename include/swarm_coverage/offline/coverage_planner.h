@@ -18,7 +18,8 @@ enum class PlannerAlgorithm {
   kGreedyAStar,              ///< "greedy-astar": VRP Greedy A* (§4.4)
   kGreedyFloydWarshall,      ///< "greedy-fw": VRP Greedy with Floyd–Warshall, faithful (§4.5)
   kGreedyFloydWarshallFast,  ///< "greedy-fw-fast": the same result, incremental
-  kImproved,                 ///< "improved": greedy-fw-fast + local search (local_search.h)
+  kImproved,                 ///< "improved": local search (local_search.h) from greedy-fw-fast and, for
+                             ///< several robots, also from a partition-first plan; the better one is kept
   kPartition,                ///< "partition": partition-first for large maps (partition_planner.h)
 };
 
