@@ -16,6 +16,7 @@ int checkMapCommand(const Arguments& args);
 int convertCommand(const Arguments& args);
 int generateMapCommand(const Arguments& args);
 int planCommand(const Arguments& args);
+int robotsCommand(const Arguments& args);
 
 }  // namespace tools
 }  // namespace swarm_coverage

@@ -22,6 +22,8 @@ const Subcommand kSubcommands[] = {
      swarm_coverage::tools::generateMapCommand},
     {"plan", "--map MAP --robots N [--start V | --starts ..] [--algorithm NAME] --out PLAN.json  offline plan",
      swarm_coverage::tools::planCommand},
+    {"robots", "--map MAP --max-robots N [--start V] [--weights L1,L2,L3]  optimal robot count (eqs. 5.2-5.3)",
+     swarm_coverage::tools::robotsCommand},
 };
 
 void printUsage(std::ostream& out) {

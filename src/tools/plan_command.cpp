@@ -17,6 +17,7 @@
 #include "swarm_coverage/core/navigation_graph.h"
 #include "swarm_coverage/offline/coverage_planner.h"
 #include "swarm_coverage/offline/partition_planner.h"
+#include "swarm_coverage/offline/robot_count.h"
 
 namespace swarm_coverage {
 namespace tools {
@@ -66,7 +67,7 @@ int parsePositiveInt(const std::string& option, const std::string& text) {
   return value;
 }
 
-double parseSeconds(const std::string& option, const std::string& text) {
+double parseNonNegative(const std::string& option, const std::string& text, const std::string& what) {
   std::size_t used = 0;
   double value = 0.0;
   try {
@@ -75,7 +76,7 @@ double parseSeconds(const std::string& option, const std::string& text) {
     used = 0;
   }
   if (used != text.size() || !std::isfinite(value) || value < 0.0) {
-    throw UsageError(option + " needs a non-negative number of seconds, got '" + text + "'");
+    throw UsageError(option + " needs " + what + ", got '" + text + "'");
   }
   return value;
 }
@@ -127,7 +128,9 @@ int planCommand(const Arguments& args) {
         throw UsageError("unknown --algorithm '" + parsed.value("--algorithm") + "'");
       }
     }
-    if (parsed.has("--time-limit")) options.time_limit_s = parseSeconds("--time-limit", parsed.value("--time-limit"));
+    if (parsed.has("--time-limit"))
+      options.time_limit_s =
+          parseNonNegative("--time-limit", parsed.value("--time-limit"), "a non-negative number of seconds");
     if (parsed.has("--seed")) {
       options.seed = static_cast<std::uint32_t>(parsePositiveInt("--seed", parsed.value("--seed")));
     }
@@ -222,6 +225,122 @@ int planCommand(const Arguments& args) {
   }
   std::cout << algorithmName(algorithm) << ": " << robots << " robots, max_length " << report.metrics.max_length
             << ", lower_bound " << report.lower_bound << ", runtime " << runtime << " s -> " << out_path << "\n";
+  return kExitOk;
+}
+
+namespace {
+
+const char* const kRobotsUsage =
+    "usage: coverage robots --map MAP --max-robots N [--start V] [--algorithm NAME] [--time-limit S]\n"
+    "                       [--weights L1,L2,L3] [--allow-unreachable]\n"
+    "\n"
+    "Plans with 1..N robots sharing one start and prints, per count, max(l_i), sum(l_i), sigma(l_i), the lower\n"
+    "bound and the loss L_R = L1 max_N + L2 sum_N + L3 sigma_N of thesis eq. 5.2 (each index divided by its\n"
+    "maximum over the sweep), then R_best = argmin L_R (eq. 5.3) and the weights used.\n"
+    "\n"
+    "  --map MAP            map file\n"
+    "  --max-robots N       largest robot count (>= 1)\n"
+    "  --start V            the shared start (default: the first free cell in id order)\n"
+    "  --algorithm NAME     planner (default: improved up to 5000 free cells, partition above)\n"
+    "  --time-limit S       budget per plan of improved/partition [s] (default 1)\n"
+    "  --weights L1,L2,L3   lambda weights (default 1,0.5,0.1; the thesis gives only their order)\n"
+    "  --allow-unreachable  cover only the free cells reachable from the start\n"
+    "\n"
+    "Exit codes: 0 ok, 2 bad input, 1 internal error.\n";
+
+std::vector<double> parseWeights(const std::string& text) {
+  std::vector<double> values;
+  std::stringstream items(text);
+  std::string item;
+  while (std::getline(items, item, ',')) values.push_back(parseNonNegative("--weights", item, "non-negative numbers"));
+  if (values.size() != 3) throw UsageError("--weights needs three non-negative numbers L1,L2,L3");
+  return values;
+}
+
+}  // namespace
+
+int robotsCommand(const Arguments& args) {
+  ParsedArguments parsed;
+  int max_robots = 0;
+  PlannerOptions options;
+  options.time_limit_s = 1.0;
+  RobotCountWeights weights;
+  PlannerAlgorithm algorithm = PlannerAlgorithm::kImproved;
+  bool algorithm_given = false;
+  VertexId start = -1;
+  try {
+    parsed = parseArguments(args, {{"--map", true, false},
+                                   {"--max-robots", true, false},
+                                   {"--start", true, false},
+                                   {"--algorithm", true, false},
+                                   {"--time-limit", true, false},
+                                   {"--weights", true, false},
+                                   {"--allow-unreachable", false, false}});
+    if (parsed.help) {
+      std::cout << kRobotsUsage;
+      return kExitOk;
+    }
+    requireOperands(parsed, 0, 0, "operands (everything is an option)");
+    if (!parsed.has("--map")) throw UsageError("--map is required");
+    if (!parsed.has("--max-robots")) throw UsageError("--max-robots is required");
+    max_robots = parsePositiveInt("--max-robots", parsed.value("--max-robots"));
+    if (parsed.has("--start")) start = parseVertexId("--start", parsed.value("--start"));
+    if (parsed.has("--algorithm")) {
+      algorithm_given = true;
+      if (!parseAlgorithm(parsed.value("--algorithm"), &algorithm)) {
+        throw UsageError("unknown --algorithm '" + parsed.value("--algorithm") + "'");
+      }
+    }
+    if (parsed.has("--time-limit"))
+      options.time_limit_s =
+          parseNonNegative("--time-limit", parsed.value("--time-limit"), "a non-negative number of seconds");
+    if (parsed.has("--weights")) {
+      const std::vector<double> w = parseWeights(parsed.value("--weights"));
+      weights.max_length = w[0];
+      weights.total_length = w[1];
+      weights.std_length = w[2];
+    }
+  } catch (const UsageError& e) {
+    return reportUsageError(std::cerr, "robots", e.what(), kRobotsUsage);
+  }
+  const std::string map_path = parsed.value("--map");
+  GridMap map;
+  try {
+    map = loadMap(map_path);
+  } catch (const MapFormatError& e) {
+    return reportBadInput(std::cerr, e.what());
+  }
+  const NavigationGraph full_graph(map);
+  if (full_graph.vertexCount() == 0) return reportBadInput(std::cerr, map_path + ": the map has no free cell");
+  if (start < 0) start = full_graph.vertices().front();
+  int unreachable = 0;
+  const std::string why = validateStarts(full_graph, {start}, &unreachable);
+  if (!why.empty()) return reportBadInput(std::cerr, map_path + ": " + why);
+  if (unreachable > 0 && !parsed.has("--allow-unreachable")) {
+    std::ostringstream message;
+    message << map_path << ": " << unreachable << " of " << full_graph.vertexCount()
+            << " free cells are unreachable from the start (pass --allow-unreachable to cover only the "
+               "reachable part)";
+    return reportBadInput(std::cerr, message.str());
+  }
+  const NavigationGraph graph = unreachable > 0 ? NavigationGraph(blockUnreachable(full_graph, {start})) : full_graph;
+  if (!algorithm_given) algorithm = defaultAlgorithm(graph.vertexCount());
+  RobotCountResult result;
+  try {
+    result = sweepRobotCount(graph, start, max_robots, algorithm, options, weights);
+  } catch (const std::invalid_argument& e) {
+    return reportBadInput(std::cerr, map_path + ": " + e.what());
+  }
+  std::ostringstream out;
+  out << "algorithm: " << algorithmName(algorithm) << ", start " << start << "\n"
+      << "robots max_length total_length std_length lower_bound loss\n";
+  for (const RobotCountRow& row : result.rows) {
+    out << row.robots << " " << row.metrics.max_length << " " << row.metrics.total_length << " "
+        << row.metrics.std_length << " " << row.lower_bound << " " << row.loss << "\n";
+  }
+  out << "weights: " << weights.max_length << " " << weights.total_length << " " << weights.std_length << "\n"
+      << "R_best: " << result.best_robots << "\n";
+  std::cout << out.str();
   return kExitOk;
 }
 

@@ -35,10 +35,11 @@ struct PlanRun {
   std::string err;
 };
 
-PlanRun runPlan(const std::string& arguments) {
+PlanRun runCoverage(const std::string& subcommand, const std::string& arguments, std::string* out_text = nullptr) {
   const std::string err_file = planTmpDir() + "/stderr.txt";
-  const std::string command =
-      std::string("'") + COVERAGE_EXECUTABLE + "' plan " + arguments + " >/dev/null 2>'" + err_file + "'";
+  const std::string out_file = planTmpDir() + "/stdout.txt";
+  const std::string command = std::string("'") + COVERAGE_EXECUTABLE + "' " + subcommand + " " + arguments + " >'" +
+                              out_file + "' 2>'" + err_file + "'";
   const int status = std::system(command.c_str());
   PlanRun run;
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -46,8 +47,16 @@ PlanRun runPlan(const std::string& arguments) {
   std::stringstream text;
   text << in.rdbuf();
   run.err = text.str();
+  if (out_text != nullptr) {
+    std::ifstream out(out_file);
+    std::stringstream out_stream;
+    out_stream << out.rdbuf();
+    *out_text = out_stream.str();
+  }
   return run;
 }
+
+PlanRun runPlan(const std::string& arguments) { return runCoverage("plan", arguments); }
 
 std::string readPlanFile(const std::string& path) {
   std::ifstream in(path);
@@ -177,6 +186,32 @@ TEST(PlanCli, BadInputExitsTwoAndWritesNothing) {
   }
   EXPECT_FALSE(std::ifstream(out).good());
   EXPECT_EQ(runPlan("--help").exit_code, 0);
+}
+
+TEST(RobotsCli, SweepsRobotCountsAndPrintsTheBest) {
+  const std::string map = writePlanMap("free5.txt", {".....", ".....", ".....", ".....", "....."});
+  std::string out;
+  const PlanRun run = runCoverage("robots", "--map '" + map + "' --max-robots 4 --algorithm greedy-fw-fast", &out);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  std::stringstream lines(out);
+  std::string line;
+  int rows = 0;
+  int best = 0;
+  while (std::getline(lines, line)) {
+    if (!line.empty() && line[0] >= '1' && line[0] <= '9') ++rows;
+    if (line.compare(0, 8, "R_best: ") == 0) best = std::stoi(line.substr(8));
+  }
+  EXPECT_EQ(rows, 4);
+  EXPECT_GE(best, 1);
+  EXPECT_LE(best, 4);
+  EXPECT_NE(out.find("weights: 1 0.5 0.1"), std::string::npos) << out;
+  // With lambda_1 only, R_best has the shortest longest tour of the sweep.
+  EXPECT_EQ(runCoverage("robots", "--map '" + map + "' --max-robots 2 --weights 1,0,0", &out).exit_code, 0);
+  EXPECT_NE(out.find("R_best: 2"), std::string::npos) << out;
+  const PlanRun bad = runCoverage("robots", "--map '" + map + "' --max-robots 2 --weights 1,x,0");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--weights"), std::string::npos);
+  EXPECT_EQ(runCoverage("robots", "--map '" + map + "'").exit_code, 2);
 }
 
 }  // namespace
