@@ -32,18 +32,21 @@ std::vector<char> initialUnvisited(const NavigationGraph& graph, const std::vect
   return in_u;
 }
 
+constexpr std::size_t kDenseAStarEntries = std::size_t{1} << 22;  // 16 MB of lengths: grids up to 2048 cells
+constexpr int kUnknownLength = -1;
+
 /// Memoised A* walk lengths (the contextual planners test the same pairs many times); walks themselves are
 /// searched again only for the chosen insertion.
 class AStarCache {
  public:
   explicit AStarCache(const NavigationGraph& graph) : graph_(graph), cells_(graph.cellCount()) {
-    if (cells_ * cells_ <= kDenseLimit) dense_.assign(cells_ * cells_, kUnknown);
+    if (cells_ * cells_ <= kDenseAStarEntries) dense_.assign(cells_ * cells_, kUnknownLength);
   }
   /// Moves of the A* walk from -> to; 0 when unreachable (from != to always holds here).
   int length(VertexId from, VertexId to) {
     const std::size_t key = static_cast<std::size_t>(from) * cells_ + to;
     if (!dense_.empty()) {
-      if (dense_[key] == kUnknown) dense_[key] = pathLength(findPathAStar(graph_, from, to));
+      if (dense_[key] == kUnknownLength) dense_[key] = pathLength(findPathAStar(graph_, from, to));
       return dense_[key];
     }
     auto it = sparse_.find(key);
@@ -53,8 +56,6 @@ class AStarCache {
   Path walk(VertexId from, VertexId to) const { return findPathAStar(graph_, from, to); }
 
  private:
-  static constexpr std::size_t kDenseLimit = std::size_t{1} << 24;
-  static constexpr int kUnknown = -1;
   const NavigationGraph& graph_;
   std::size_t cells_;
   std::vector<int> dense_;
