@@ -44,15 +44,17 @@ std::vector<long> leximaxKey(const std::vector<Path>& tours, const ShortestPathS
 }
 
 /// Greedy + local search; with several robots also partition-first + local search, keeping the better.
+/// Stops searching once the longest tour meets `bound` (it cannot get shorter).
 OfflinePlan planImproved(const NavigationGraph& graph, const std::vector<VertexId>& starts,
-                         const ShortestPathSource& paths, const PlannerOptions& options) {
+                         const ShortestPathSource& paths, const PlannerOptions& options, int bound) {
   OfflinePlan greedy = planGreedyFloydWarshallFast(graph, starts, paths);
   LocalSearchOptions search;
   search.seed = options.seed;
+  search.target_max = bound;
   search.max_rounds = 100 + 10 * graph.vertexCount();  // small maps finish well before the budget
   search.time_limit_s = starts.size() > 1 ? 0.4 * options.time_limit_s : options.time_limit_s;
   improveTours(&greedy.tours, paths, search);
-  if (starts.size() > 1 && greedy.status == PlanStatus::kComplete) {
+  if (starts.size() > 1 && greedy.status == PlanStatus::kComplete && leximaxKey(greedy.tours, paths)[0] > bound) {
     PartitionOptions partition;
     partition.time_limit_s = 0.2 * options.time_limit_s;
     partition.balance_iterations = 2;
@@ -132,7 +134,7 @@ CoveragePlanResult planCoverage(const NavigationGraph& graph, const std::vector<
       result.plan = planGreedyFloydWarshallFast(graph, starts, *paths);
       break;
     case PlannerAlgorithm::kImproved:
-      result.plan = planImproved(graph, starts, *paths, options);
+      result.plan = planImproved(graph, starts, *paths, options, closedWalkLowerBound(graph, starts, *paths).value);
       break;
     case PlannerAlgorithm::kPartition: {
       PartitionOptions partition;

@@ -245,7 +245,8 @@ class Search {
     std::size_t total = 0;
     for (const Path& t : tours_) total += t.size() - 2;
     if (total == 0) return;
-    while (!timeUp() && (options_.max_rounds < 0 || stats->rounds < options_.max_rounds)) {
+    while (!timeUp() && (options_.max_rounds < 0 || stats->rounds < options_.max_rounds) &&
+           (options_.target_max <= 0 || maxLength() > options_.target_max)) {
       ++stats->rounds;
       // A random movable vertex of a longest tour.
       const long longest = maxLength();

@@ -96,6 +96,12 @@ TEST(LocalSearch, ReachesTheBoundOnAnEvenFreeGrid) {
   EXPECT_EQ(closedWalkLowerBound(graph, {0}, d).value, 36);
   EXPECT_EQ(stats.final_max, 36);
   EXPECT_EQ(stats.rounds, 300);
+  // With the bound as target the search stops as soon as it is met, long before the round cap.
+  OfflinePlan again = planGreedyFloydWarshallFast(graph, {0}, d);
+  options.target_max = 36;
+  const LocalSearchStats early = improveTours(&again.tours, d, options);
+  EXPECT_EQ(early.final_max, 36);
+  EXPECT_LT(early.rounds, 300);
 }
 
 TEST(LocalSearch, RejectsOpenTours) {

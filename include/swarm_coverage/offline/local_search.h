@@ -18,6 +18,7 @@ struct LocalSearchOptions {
   bool perturb = true;        ///< after convergence, ruin-and-recreate around the longest tour until the budget ends
   int max_rounds = -1;        ///< cap on perturbation rounds (-1: until the time limit); with a cap and a
                               ///< budget that is not reached, the result depends only on the seed
+  long target_max = 0;        ///< stop perturbing once the longest tour is <= this (e.g. a lower bound); 0: never
   std::uint32_t seed = 1;     ///< seed of the perturbation
 };
 
