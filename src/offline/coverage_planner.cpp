@@ -57,7 +57,7 @@ OfflinePlan planImproved(const NavigationGraph& graph, const std::vector<VertexI
   if (starts.size() > 1 && greedy.status == PlanStatus::kComplete && leximaxKey(greedy.tours, paths)[0] > bound) {
     PartitionOptions partition;
     partition.time_limit_s = 0.2 * options.time_limit_s;
-    partition.balance_iterations = 2;
+    partition.balance_iterations = 8;
     partition.seed = options.seed;
     OfflinePlan regions = planPartitioned(graph, starts, partition);
     improveTours(&regions.tours, paths, search);

@@ -21,8 +21,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// Regrowths per balancing iteration (each O(|V| log N)).
-constexpr int kBalancingRounds = 24;
+/// Regions up to this factor above the mean size are left as grown (cell moves make ragged regions).
+constexpr double kRebalanceTolerance = 1.03;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
@@ -91,6 +91,117 @@ RegionTour planRegion(const NavigationGraph& graph, const std::vector<VertexId>&
   result.walk = expandTour(result.tour, paths);
   result.length = pathLength(result.walk);
   return result;
+}
+
+/// True when removing `v` from the region `inside` describes keeps the region connected, by the local test
+/// of digital topology: the region's 4-neighbours of v all lie on one run of region cells around v's 3x3 ring
+/// (consecutive ring cells are 4-adjacent, so a path through v can go round it instead). Sufficient, not
+/// necessary.
+template <class Inside>
+bool isSimplePoint(const GridMap& map, VertexId v, const Inside& inside) {
+  static const int kRing[8][2] = {{-1, -1}, {-1, 0}, {-1, 1}, {0, 1}, {1, 1}, {1, 0}, {1, -1}, {0, -1}};
+  const int r = map.rowOf(v);
+  const int c = map.colOf(v);
+  bool in[8];
+  int count = 0;
+  for (int k = 0; k < 8; ++k) {
+    const int rr = r + kRing[k][0];
+    const int cc = c + kRing[k][1];
+    in[k] = map.contains(rr, cc) && inside(map.idOf(rr, cc));
+    count += in[k] ? 1 : 0;
+  }
+  if (count == 8) return true;
+  // Label runs of consecutive region cells, starting after a gap so that no run wraps around.
+  int first_gap = 0;
+  while (in[first_gap]) ++first_gap;
+  int run_of[8];
+  int run = -1;
+  for (int step = 1; step <= 8; ++step) {
+    const int k = (first_gap + step) % 8;
+    if (in[k] && !in[(k + 7) % 8]) ++run;
+    run_of[k] = in[k] ? run : -1;
+  }
+  int neighbour_run = -1;
+  for (int k = 1; k < 8; k += 2) {  // the 4-neighbours: up, right, down, left
+    if (!in[k]) continue;
+    if (neighbour_run >= 0 && run_of[k] != neighbour_run) return false;
+    neighbour_run = run_of[k];
+  }
+  return true;
+}
+
+/// Moves boundary cells from the region with the largest load (ratio_i * |R_i|) to its least loaded
+/// neighbouring region while that load exceeds `tolerance` times the mean, the move lowers the pair's maximum
+/// and both regions stay connected (isSimplePoint); starts never move. Fixes what growth cannot: a region sealed in by
+/// its neighbours early.
+void rebalanceRegions(const NavigationGraph& graph, const std::vector<VertexId>& starts,
+                      const std::vector<double>& ratio, double tolerance, std::vector<std::vector<VertexId>>* regions,
+                      long max_moves) {
+  const int robots = static_cast<int>(starts.size());
+  const GridMap& map = graph.map();
+  std::vector<int> owner(graph.cellCount(), -1);
+  std::vector<char> is_start(graph.cellCount(), 0);
+  for (VertexId s : starts) is_start[s] = 1;
+  std::vector<std::vector<VertexId>> members(robots);  // lazily deleted: check owner
+  std::vector<long> size(robots, 0);
+  for (int i = robots - 1; i >= 0; --i) {
+    for (VertexId v : (*regions)[i]) {
+      if (owner[v] >= 0) --size[owner[v]];
+      owner[v] = i;  // shared starts end with the smallest robot index
+      ++size[i];
+      members[i].push_back(v);
+    }
+  }
+  auto load = [&](int i) { return ratio[i] * static_cast<double>(size[i]); };
+  double mean = 0.0;
+  for (int i = 0; i < robots; ++i) mean += load(i) / robots;
+  std::vector<char> stuck(robots, 0);
+  for (long move = 0; move < max_moves; ++move) {
+    int a = -1;
+    for (int i = 0; i < robots; ++i) {
+      if (!stuck[i] && (a < 0 || load(i) > load(a))) a = i;
+    }
+    if (a < 0 || load(a) <= tolerance * mean) break;  // cell moves make ragged regions: only fix outliers
+    VertexId best_v = -1;
+    int best_b = -1;
+    auto inside_a = [&](VertexId u) { return owner[u] == a || u == starts[a]; };
+    std::vector<VertexId> kept;
+    for (VertexId v : members[a]) {
+      if (owner[v] != a) continue;
+      kept.push_back(v);
+      if (is_start[v]) continue;
+      int b = -1;
+      for (VertexId w : graph.neighbours(v)) {
+        const int o = owner[w];
+        if (o >= 0 && o != a && (b < 0 || load(o) < load(b))) b = o;
+      }
+      if (b < 0 || load(b) + ratio[b] >= load(a)) continue;
+      if (best_b >= 0 && load(b) >= load(best_b)) continue;
+      if (!isSimplePoint(map, v, inside_a)) continue;
+      best_v = v;
+      best_b = b;
+    }
+    members[a] = std::move(kept);
+    if (best_v < 0) {
+      stuck[a] = 1;  // nothing can leave the most loaded region; try the next one
+      continue;
+    }
+    owner[best_v] = best_b;
+    --size[a];
+    ++size[best_b];
+    members[best_b].push_back(best_v);
+    std::fill(stuck.begin(), stuck.end(), 0);
+  }
+  for (int i = 0; i < robots; ++i) {
+    std::vector<VertexId> region;
+    for (VertexId v : members[i]) {
+      if (owner[v] == i) region.push_back(v);
+    }
+    region.push_back(starts[i]);
+    std::sort(region.begin(), region.end());
+    region.erase(std::unique(region.begin(), region.end()), region.end());
+    (*regions)[i] = std::move(region);
+  }
 }
 
 }  // namespace
@@ -175,51 +286,38 @@ OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<Vert
   checkStarts(graph, starts, "planPartitioned");
   const Clock::time_point begin = Clock::now();
   const int robots = static_cast<int>(starts.size());
-  const int iterations = std::max(1, options.balance_iterations);
+  // Balance region sizes: regrow with weights corrected towards the mean size and keep the most even
+  // partition (its weights are the next round's start, so stuck regions cannot drive the weights away).
   std::vector<double> weights(robots, 1.0);
-  std::vector<RegionTour> best;
+  std::vector<double> best_weights = weights;
   std::vector<std::vector<VertexId>> best_regions;
-  long best_max = -1;
-  // Tour length per region vertex, measured on the last planned partition (1 before any).
-  std::vector<double> ratio(robots, 1.0);
-  for (int iteration = 0; iteration < iterations; ++iteration) {
-    if (iteration > 0 && secondsSince(begin) > 0.5 * options.time_limit_s) break;
-    // Cheap inner balancing: regrow with weights corrected until the predicted lengths ratio_i * |R_i| are
-    // as even as the growth allows; keep the partition with the smallest predicted maximum.
-    std::vector<std::vector<VertexId>> regions;
-    double best_predicted = -1.0;
-    for (int inner = 0; inner < kBalancingRounds; ++inner) {
-      std::vector<std::vector<VertexId>> candidate = growBalancedRegions(graph, starts, weights);
-      std::vector<double> predicted(robots);
-      double predicted_max = 0.0;
-      double predicted_sum = 0.0;
-      for (int i = 0; i < robots; ++i) {
-        predicted[i] = ratio[i] * static_cast<double>(candidate[i].size());
-        predicted_max = std::max(predicted_max, predicted[i]);
-        predicted_sum += predicted[i];
-      }
-      if (best_predicted < 0.0 || predicted_max < best_predicted) {
-        best_predicted = predicted_max;
-        regions = std::move(candidate);
-      }
-      const double mean = predicted_sum / robots;
-      for (int i = 0; i < robots; ++i) {
-        if (predicted[i] > 0.0) weights[i] *= std::max(0.5, std::min(2.0, std::pow(mean / predicted[i], 0.7)));
-      }
+  long best_largest = -1;
+  for (int round = 0; round < std::max(1, options.balance_iterations); ++round) {
+    std::vector<std::vector<VertexId>> regions = growBalancedRegions(graph, starts, weights);
+    long largest = 0;
+    long total = 0;
+    for (const std::vector<VertexId>& region : regions) {
+      largest = std::max<long>(largest, static_cast<long>(region.size()));
+      total += static_cast<long>(region.size());
     }
-    std::vector<RegionTour> tours;
-    long longest = 0;
+    if (best_largest < 0 || largest < best_largest) {
+      best_largest = largest;
+      best_regions = std::move(regions);
+      best_weights = weights;
+    } else {
+      weights = best_weights;
+    }
+    const double mean = static_cast<double>(total) / robots;
     for (int i = 0; i < robots; ++i) {
-      tours.push_back(planRegion(graph, regions[i], starts[i], 0.0, options.seed));
-      longest = std::max(longest, tours.back().length);
-      if (tours.back().length > 0) ratio[i] = static_cast<double>(tours.back().length) / regions[i].size();
-    }
-    if (best_max < 0 || longest < best_max) {
-      best_max = longest;
-      best = tours;
-      best_regions = regions;
+      const double size = static_cast<double>(best_regions[i].size());
+      weights[i] *= std::max(0.5, std::min(2.0, std::pow(mean / size, 0.7)));
     }
   }
+  // Growth cannot shrink a region that sealed others in: move boundary cells towards the smaller neighbours.
+  rebalanceRegions(graph, starts, std::vector<double>(robots, 1.0), kRebalanceTolerance, &best_regions,
+                   graph.vertexCount());
+  std::vector<RegionTour> best;
+  for (int i = 0; i < robots; ++i) best.push_back(planRegion(graph, best_regions[i], starts[i], 0.0, options.seed));
   // Spend what is left of the budget on the longest tours first (ruin-and-recreate within each region).
   std::vector<int> by_length(robots);
   std::iota(by_length.begin(), by_length.end(), 0);

@@ -35,21 +35,22 @@ constexpr int kMaxRegionMatrixVertices = 4000;
 
 /// Options of planPartitioned.
 struct PartitionOptions {
-  double time_limit_s = 30.0;  ///< overall budget [s] (regions, tours and their local search)
-  int balance_iterations = 4;  ///< regrowths with weights corrected by the measured tour lengths
-  std::uint32_t seed = 1;      ///< seed of the per-region local search
+  double time_limit_s = 30.0;   ///< overall budget [s] (regions, tours and their local search)
+  int balance_iterations = 24;  ///< regrowths with weights corrected towards equal region sizes
+  std::uint32_t seed = 1;       ///< seed of the per-region local search
 };
 
-/// Partition-first planner: grows balanced regions (growBalancedRegions), plans each region's tour on the
-/// subgraph induced by the region with the incremental Floyd–Warshall greedy (one robot, BFS distances of the
-/// region only: O(sum |R_i|^2) memory instead of |V|^2), and balances: each iteration regrows the regions a
-/// few dozen times, correcting the weights until the predicted lengths ratio_i |R_i| (ratio_i = tour length
-/// per vertex measured on the previous iteration's tours) are even, then plans the tours; the partition with
-/// the shortest longest tour is kept and what is left of the budget goes to ruin-and-recreate local search
-/// inside each region, longest first. A region larger than kMaxRegionMatrixVertices is split the same way
-/// into sub-regions seeded at its start and at farthest points; its tour is the closed tour of the start's
-/// sub-region followed, for each other sub-region, by the shortest walk from the start to its seed, its closed
-/// tour and the walk back.
+/// Partition-first planner: grows regions (growBalancedRegions), regrowing `balance_iterations` times with
+/// the weights corrected towards equal sizes and keeping the most even partition; then moves boundary cells
+/// from the largest regions to smaller neighbours while both stay connected (regions sealed in by others
+/// cannot be fixed by growth alone). Each region's tour is planned on the subgraph induced by the region with
+/// the incremental Floyd–Warshall greedy (one robot, BFS distances of the region only: O(sum |R_i|^2) memory
+/// instead of |V|^2); the rest of the budget goes to ruin-and-recreate local search inside each region,
+/// longest tour first. (Balancing by measured tour length per cell instead was tried and did worse: the
+/// greedy's ratios are noisy and the local search changes them.) A region larger than
+/// kMaxRegionMatrixVertices is split the same way into sub-regions seeded at its start and at farthest
+/// points; its tour is the closed tour of the start's sub-region followed, for each other sub-region, by the
+/// shortest walk from the start to its seed, its closed tour and the walk back.
 /// Vertices no start reaches are left out (status kStuck, `unvisited` counts them).
 /// @throw std::invalid_argument if there are no starts or a start is not a vertex.
 OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<VertexId>& starts,
