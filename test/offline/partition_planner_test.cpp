@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <set>
 
 #include "offline/plan_checker.h"
 #include "swarm_coverage/offline/lower_bound.h"
@@ -71,6 +72,30 @@ TEST(PlanPartitioned, ValidClosedCoverageNotBelowTheBound) {
       }
     }
   }
+}
+
+TEST(PlanPartitioned, MovesCellsIntoARegionSealedInByGrowth) {
+  // Robot 1 starts at the far end of a corridor, robot 0 just inside the room: growth seals robot 1 into
+  // the corridor (robot 0 claims the corridor's mouth early); boundary moves then hand room cells to robot 1
+  // until robot 0 holds at most 3% more than the mean of 16 cells.
+  const NavigationGraph graph(gridFromRows({
+      "#######.....",
+      "#######.....",
+      "............",
+      "#######.....",
+      "#######.....",
+  }));
+  const std::vector<VertexId> starts = {2 * 12 + 8, 2 * 12 + 0};
+  const auto grown = growBalancedRegions(graph, starts, {1.0, 1.0});
+  EXPECT_LE(grown[1].size(), 7u);
+  EXPECT_GE(grown[0].size(), 25u);
+  PartitionOptions options;
+  options.time_limit_s = 0.05;
+  const OfflinePlan plan = planPartitioned(graph, starts, options);
+  EXPECT_EQ(plan.status, PlanStatus::kComplete);
+  EXPECT_TRUE(isValidClosedCoverage(graph, starts, plan.walks));
+  const std::set<VertexId> robot1(plan.walks[1].begin(), plan.walks[1].end());
+  EXPECT_GE(robot1.size(), 15u);
 }
 
 TEST(PlanPartitioned, SplitsARegionTooLargeForOneMatrix) {
