@@ -73,9 +73,11 @@ OfflinePlan planGreedyFloydWarshall(const NavigationGraph& graph, const std::vec
                                     const ShortestPathSource& paths);
 
 /// The same planner as planGreedyFloydWarshall, same result (same tie-breaking), made incremental: for every
-/// vertex of U and every tour it keeps the cheapest insertion (cost, position); after an insertion into tour
-/// i only tour i's entries are updated, in O(1) per vertex unless that vertex's best position was the split
-/// edge (then O(|P_i|)). Typically O(|V|^2 N) overall.
+/// vertex of U and every tour it keeps the cheapest insertion (cost, smallest position); after an insertion
+/// into tour i only tour i's entries change: O(1) per vertex (compare with the two new edges, shift the
+/// position), and a rescan of P_i only when the vertex's best edge was the one split and neither new edge is
+/// as cheap. Each iteration then scans |U| x N entries for the global choice: typically O(|V|^2 N) overall.
+/// With an AllPairsPaths source the distance lookups are inlined.
 /// @throw std::invalid_argument if there are no starts or a start is not a vertex.
 OfflinePlan planGreedyFloydWarshallFast(const NavigationGraph& graph, const std::vector<VertexId>& starts,
                                         const ShortestPathSource& paths);
