@@ -46,7 +46,8 @@ std::string usage() {
           "                       default: improved up to "
        << kMaxAllPairsVertices
        << " free cells, partition above\n"
-          "  --time-limit S       budget of improved/partition [s] (default 5)\n"
+          "  --time-limit S       search budget of improved/partition [s] (default 5); building the distances\n"
+          "                       and the greedy start come on top (see \"timing\" in the result)\n"
           "  --seed S             seed of the local search (default 1)\n"
           "  --allow-unreachable  cover only the free cells reachable from the starts\n"
           "  --out PLAN.json      output file (written only on success)\n"
