@@ -9,28 +9,30 @@ namespace {
 
 struct Subcommand {
   const char* name;
+  const char* arguments;
   const char* summary;
   int (*run)(const swarm_coverage::tools::Arguments&);
 };
 
 const Subcommand kSubcommands[] = {
-    {"check-map", "MAP [--start V]... [--allow-unreachable]  validate a map and print a summary",
+    {"check-map", "MAP [--start V]... [--allow-unreachable]", "validate a map and print a summary",
      swarm_coverage::tools::checkMapCommand},
-    {"convert", "IN OUT                                   convert between map formats (by extension)",
-     swarm_coverage::tools::convertCommand},
-    {"generate-map", "--omega W --size N [--seed S] OUT       random map of thesis ch. 5",
+    {"convert", "IN OUT", "convert between map formats (chosen by extension)", swarm_coverage::tools::convertCommand},
+    {"generate-map", "--omega W --size N [--seed S] OUT", "random map with obstacle index omega (thesis ch. 5)",
      swarm_coverage::tools::generateMapCommand},
-    {"plan", "--map MAP --robots N [--start V | --starts ..] [--algorithm NAME] --out PLAN.json  offline plan",
-     swarm_coverage::tools::planCommand},
-    {"robots", "--map MAP --max-robots N [--start V] [--weights L1,L2,L3]  optimal robot count (eqs. 5.2-5.3)",
-     swarm_coverage::tools::robotsCommand},
-    {"online", "--map MAP --robots N --algorithm nc|lrta|ec|pg --out RUN.json  online coverage run",
-     swarm_coverage::tools::onlineCommand},
+    {"online", "--map MAP --robots N --algorithm nc|lrta|ec|pg [--min-visits C] --out RUN.json",
+     "online coverage run in the swarm simulator (thesis ch. 3)", swarm_coverage::tools::onlineCommand},
+    {"plan", "--map MAP --robots N [--starts ..] [--algorithm NAME] [--time-limit S] --out PLAN.json",
+     "offline closed min-max tours (thesis ch. 4)", swarm_coverage::tools::planCommand},
+    {"robots", "--map MAP --max-robots N [--start V] [--weights L1,L2,L3]",
+     "best number of robots for the offline planner (thesis eqs. 5.2-5.3)", swarm_coverage::tools::robotsCommand},
 };
 
 void printUsage(std::ostream& out) {
   out << "usage: coverage SUBCOMMAND [ARGS...]\n\nsubcommands:\n";
-  for (const Subcommand& s : kSubcommands) out << "  " << s.name << " " << s.summary << "\n";
+  for (const Subcommand& s : kSubcommands) {
+    out << "  " << s.name << " " << s.arguments << "\n      " << s.summary << "\n";
+  }
   out << "\n`coverage SUBCOMMAND --help` describes one subcommand. Exit codes: 0 ok, 2 bad input, 1 internal error.\n";
 }
 
