@@ -9,7 +9,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
-find_package(catkin REQUIRED)
+# The ROS layer (src/ros) is the only one that uses these; the ROS-free layers never link them.
+set(SWARM_COVERAGE_ROS_DEPENDENCIES roscpp std_msgs geometry_msgs nav_msgs rosgraph_msgs)
+find_package(catkin REQUIRED COMPONENTS ${SWARM_COVERAGE_ROS_DEPENDENCIES} message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Bullet REQUIRED)
@@ -33,9 +35,14 @@ foreach(layer ${SWARM_COVERAGE_LAYERS})
   endif()
 endforeach()
 
+# Messages of the coverage network (msg/README.md).
+add_message_files(FILES CountUpdateStamped.msg QuadCtrlSignal.msg PathCompleted.msg)
+generate_messages(DEPENDENCIES std_msgs)
+
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${SWARM_COVERAGE_LIBRARIES}
+  CATKIN_DEPENDS message_runtime ${SWARM_COVERAGE_ROS_DEPENDENCIES}
 )
 
 set(lower_layers "")
@@ -55,7 +62,31 @@ file(GLOB tool_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tools/*.cpp)
 add_executable(coverage ${tool_sources})
 target_link_libraries(coverage ${SWARM_COVERAGE_LIBRARIES})
 
-install(TARGETS ${SWARM_COVERAGE_LIBRARIES} coverage
+# The ROS layer: conversions and node classes in swarm_coverage_ros (every src/ros/*.cpp except the
+# *_main.cpp files), one executable per node main. Only these targets see ROS headers.
+file(GLOB ros_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/ros/*.cpp)
+list(FILTER ros_sources EXCLUDE REGEX "_main\\.cpp$")
+add_library(swarm_coverage_ros ${ros_sources})
+target_include_directories(swarm_coverage_ros PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(swarm_coverage_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
+target_link_libraries(swarm_coverage_ros ${SWARM_COVERAGE_LIBRARIES} ${catkin_LIBRARIES})
+add_dependencies(swarm_coverage_ros ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
+# executable name -> main file (thesis ch. 7 names for the quad nodes)
+set(ros_nodes
+  quadNodeCount:quad_node_count_main quadLRTA:quad_lrta_main quadEdgeCount:quad_edge_count_main
+  quadPatrolGRAPH:quad_patrol_graph_main kinematic_vehicle:kinematic_vehicle_main sim_clock:sim_clock_main
+  coverage_monitor:coverage_monitor_main)
+set(ros_node_targets "")
+foreach(entry ${ros_nodes})
+  string(REPLACE ":" ";" entry ${entry})
+  list(GET entry 0 node_name)
+  list(GET entry 1 node_main)
+  add_executable(${node_name} ${PROJECT_SOURCE_DIR}/src/ros/${node_main}.cpp)
+  target_link_libraries(${node_name} swarm_coverage_ros)
+  list(APPEND ros_node_targets ${node_name})
+endforeach()
+
+install(TARGETS ${SWARM_COVERAGE_LIBRARIES} coverage swarm_coverage_ros ${ros_node_targets}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -65,7 +96,7 @@ install(DIRECTORY maps launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
   # One gtest executable per source area: test/<area>/*_test.cpp. Tests of a ROS-free layer link that
   # layer only, so no ROS symbol can creep into the core.
-  foreach(area ${SWARM_COVERAGE_LAYERS} tools)
+  foreach(area ${SWARM_COVERAGE_LAYERS} tools ros)
     file(GLOB area_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/${area}/*_test.cpp)
     file(GLOB area_helpers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/${area}/*_checker.cpp
          ${PROJECT_SOURCE_DIR}/test/common/*.cpp)
@@ -84,6 +115,13 @@ if(CATKIN_ENABLE_TESTING)
         target_link_libraries(${area}_test swarm_coverage_${area})
       endif()
     endif()
+  endforeach()
+
+  # rostests (test/ros/*.test): launch the nodes under their own master; the checkers are python scripts there.
+  find_package(rostest REQUIRED)
+  file(GLOB ros_launch_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/ros/*.test)
+  foreach(launch_test ${ros_launch_tests})
+    add_rostest(${launch_test} DEPENDENCIES ${ros_node_targets})
   endforeach()
 endif()
 

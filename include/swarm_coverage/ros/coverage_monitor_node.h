@@ -1,0 +1,96 @@
+/// @file coverage_monitor_node.h
+/// The observer of an online run: true counts, live coverage for rviz, the result JSON at the end, and the
+/// end of the run (the robots never stop the launch themselves).
+#pragma once
+
+#include <geometry_msgs/PoseStamped.h>
+#include <ros/ros.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "swarm_coverage/CountUpdateStamped.h"
+#include "swarm_coverage/core/coverage_report.h"
+#include "swarm_coverage/ros/coverage_tracker.h"
+#include "swarm_coverage/ros/node_params.h"
+
+namespace swarm_coverage {
+
+/// Exit code of a monitor whose run hit ~timeout before complete coverage.
+constexpr int kExitTimeout = 3;
+/// Exit code when the report cannot be written.
+constexpr int kExitReportFailed = 1;
+
+/// Parameters: ~map, ~robots, ~report (the result JSON path) required; ~starts (as the quad nodes),
+/// ~min_visits (1), ~algorithm (name written to the report, default "online"), ~timeout [s of ROS time]
+/// (default 600; 0 = none), ~arrival_tolerance [m] (0.3: a robot has arrived at its last vertex when its pose is
+/// this close in x/y), ~publish_rate [Hz of ROS time] (2: coverage, count_map and trails), ~sim_kind (written
+/// as "sim"."kind", default "kinematic"), ~frame_id ("map"), ~allow_unreachable (false).
+struct CoverageMonitorParams {
+  std::string map_file;
+  int robots = 1;
+  std::string report_file;
+  std::string starts_text;
+  int min_visits = 1;
+  std::string algorithm = "online";
+  double timeout = 600.0;
+  double arrival_tolerance = 0.3;
+  double publish_rate = 2.0;
+  std::string sim_kind = "kinematic";
+  std::string frame_id = "map";
+  bool allow_unreachable = false;
+
+  /// @throw ParameterError for a missing or bad parameter.
+  static CoverageMonitorParams read(const ParameterReader& params);
+};
+
+/// Subscribes `updateLRTACount` and every `quad_<i>/pose`; publishes (latched) `coverage` (std_msgs/Float32,
+/// the fraction of free cells visited >= min_visits times), `count_map` (nav_msgs/OccupancyGrid of the true
+/// visit counts, full scale = min_visits) and `quad_<i>/trail` (nav_msgs/Path of robot i's walk).
+///
+/// The true counts come from the updates (CoverageTracker): robot i's path is its start, then the `to` of each
+/// of its updates. The run is over when every free cell has >= min_visits visits AND every robot's pose has
+/// reached its path's last vertex (so sim_time_s is the physical coverage time). Then the monitor writes the
+/// result JSON (interfaces.md; lower_bound = onlineLowerBound, "sim": {kind, sim_time_s, wall_time_s,
+/// real_time_factor, collisions: 0}, "ended_by": "coverage") atomically to ~report and shuts down (exit 0): with
+/// required="true" in the launch file this ends the whole run. After ~timeout it writes the report anyway
+/// ("ended_by": "timeout", coverage.complete false unless the cells were covered) and exits kExitTimeout.
+class CoverageMonitorNode {
+ public:
+  /// @throw ParameterError for a bad parameter, map or start.
+  explicit CoverageMonitorNode(ros::NodeHandle private_node);
+  int exitCode() const { return exit_code_; }
+
+ private:
+  void onUpdate(const CountUpdateStamped& message);
+  void onPose(int robot, const geometry_msgs::PoseStamped& pose);
+  void onTimer(const ros::TimerEvent& event);
+  void publishState();
+  bool allArrived() const;
+  void checkDone();
+  void finish(bool timed_out);
+  /// Sim seconds since the first valid ROS time seen (0 before).
+  double elapsed();
+
+  CoverageMonitorParams params_;
+  CoverageProblem problem_;
+  std::unique_ptr<CoverageTracker> tracker_;
+  std::vector<bool> has_pose_;
+  std::vector<geometry_msgs::PoseStamped> poses_;
+  ros::Time start_time_;
+  ros::WallTime wall_start_;
+  bool dirty_ = true;
+  bool done_ = false;
+  int exit_code_ = 0;
+
+  ros::NodeHandle node_;
+  ros::Subscriber update_sub_;
+  std::vector<ros::Subscriber> pose_subs_;
+  ros::Publisher coverage_pub_;
+  ros::Publisher count_map_pub_;
+  std::vector<ros::Publisher> trail_pubs_;
+  ros::Timer timer_;
+};
+
+}  // namespace swarm_coverage

@@ -1,0 +1,72 @@
+/// @file kinematic_vehicle_node.h
+/// The fast vehicle stand-in (`sim:=kinematic`): flies straight at a set speed to the last target received
+/// and publishes its pose. No dynamics, no collisions; the Bullet simulator speaks the same two topics.
+#pragma once
+
+#include <geometry_msgs/PoseStamped.h>
+#include <ros/ros.h>
+
+#include <Eigen/Core>
+#include <string>
+
+#include "swarm_coverage/ros/node_params.h"
+
+namespace swarm_coverage {
+
+/// Straight-line flight at constant speed, without ROS: setTarget(), then update(dt) per step.
+class KinematicVehicle {
+ public:
+  /// @throw std::invalid_argument unless speed > 0 and finite.
+  KinematicVehicle(const Eigen::Vector3d& position, double speed);
+
+  void setTarget(const Eigen::Vector3d& target) { target_ = target; }
+  /// Moves min(speed * dt, distance to target) towards the target [m]; dt [s] <= 0 does nothing.
+  void update(double dt);
+
+  const Eigen::Vector3d& position() const { return position_; }
+  const Eigen::Vector3d& target() const { return target_; }
+  double speed() const { return speed_; }
+
+ private:
+  Eigen::Vector3d position_;
+  Eigen::Vector3d target_;
+  double speed_;
+};
+
+/// Parameters: ~robot_id (required), ~map and ~starts (as the quad nodes: the vehicle starts on the ground,
+/// z = ~start_z [m] default 0, at the centre of starts[robot_id]), ~speed [m/s] (default 2.0), ~rate [Hz]
+/// (pose publishing rate in ROS time, default 20; sim time when /use_sim_time is set), ~frame_id ("map").
+struct KinematicVehicleParams {
+  int robot_id = 0;
+  std::string map_file;
+  std::string starts_text;
+  double start_z = 0.0;
+  double speed = 2.0;
+  double rate = 20.0;
+  std::string frame_id = "map";
+
+  /// @throw ParameterError for a missing or bad parameter.
+  static KinematicVehicleParams read(const ParameterReader& params);
+};
+
+/// Vehicle `robot_id`: subscribes `quad_<i>/target`, publishes `quad_<i>/pose` at ~rate.
+class KinematicVehicleNode {
+ public:
+  /// @throw ParameterError (see KinematicVehicleParams; also a robot id without a start in ~starts).
+  explicit KinematicVehicleNode(ros::NodeHandle private_node);
+  int exitCode() const { return 0; }
+
+ private:
+  void onTarget(const geometry_msgs::PoseStamped& target);
+  void onTimer(const ros::TimerEvent& event);
+
+  KinematicVehicleParams params_;
+  KinematicVehicle vehicle_;
+  ros::Time last_update_;
+  ros::NodeHandle node_;
+  ros::Publisher pose_pub_;
+  ros::Subscriber target_sub_;
+  ros::Timer timer_;
+};
+
+}  // namespace swarm_coverage

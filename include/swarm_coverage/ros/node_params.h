@@ -1,0 +1,99 @@
+/// @file node_params.h
+/// Reading and checking the private parameters of the coverage nodes, once, into their Params structs; and
+/// the tiny runner every node main() uses. A missing or bad parameter is a ParameterError: the runner logs it
+/// with ROS_FATAL and the node exits with kExitBadParameter, before it publishes anything.
+#pragma once
+
+#include <ros/node_handle.h>
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "swarm_coverage/core/grid_map.h"
+#include "swarm_coverage/core/navigation_graph.h"
+#include "swarm_coverage/sim/waypoint_planner.h"
+
+namespace swarm_coverage {
+
+/// Exit code of a node whose parameters are missing or wrong (as the `coverage` CLI's "bad input").
+constexpr int kExitBadParameter = 2;
+
+/// A missing or malformed node parameter; what() names it and says what is wrong.
+class ParameterError : public std::runtime_error {
+ public:
+  explicit ParameterError(const std::string& what) : std::runtime_error(what) {}
+};
+
+/// Typed access to a node's private parameters (`~name`). Messages name the parameter with its `~`.
+class ParameterReader {
+ public:
+  explicit ParameterReader(const ros::NodeHandle& private_node) : node_(private_node) {}
+
+  bool has(const std::string& name) const { return node_.hasParam(name); }
+
+  /// @throw ParameterError when missing or not of the type (a double also accepts an integer value, a
+  /// string also an integer or a double, which roslaunch infers from text such as "0").
+  int requiredInt(const std::string& name) const;
+  double requiredDouble(const std::string& name) const;
+  std::string requiredString(const std::string& name) const;
+
+  /// The value, or `fallback` when missing. @throw ParameterError when present with the wrong type.
+  int optionalInt(const std::string& name, int fallback) const;
+  double optionalDouble(const std::string& name, double fallback) const;
+  std::string optionalString(const std::string& name, const std::string& fallback) const;
+  bool optionalBool(const std::string& name, bool fallback) const;
+
+ private:
+  const ros::NodeHandle& node_;
+};
+
+/// Parses a comma list of vertex ids ("3,10,17"; spaces allowed). `name` names the parameter in errors.
+/// @throw ParameterError for an element that is not a non-negative integer.
+std::vector<VertexId> parseVertexList(const std::string& name, const std::string& text);
+
+/// The start vertex of each of `robots` robots from the text of `~starts`: empty -> every robot at the first
+/// free cell in id order (interfaces.md's default); one id -> every robot there; otherwise exactly `robots` ids.
+/// @throw ParameterError for a wrong count, or a start outside the grid or on an obstacle (says which).
+std::vector<VertexId> resolveStarts(const NavigationGraph& graph, const std::string& starts_text, int robots);
+
+/// The map, graph and starts every coverage node of one run agrees on.
+struct CoverageProblem {
+  NavigationGraph graph;         ///< over the map, minus unreachable cells when allowed (see loadCoverageProblem)
+  std::vector<VertexId> starts;  ///< one per robot
+  int unreachable_cells = 0;     ///< free cells of the map file no start reaches (blocked in `graph`)
+};
+
+/// Loads `map_file`, resolves the starts (resolveStarts) and checks that every free cell is reachable from them.
+/// With `allow_unreachable` the unreachable cells are blocked (interfaces.md, "Unreachable cells"), else refused.
+/// @throw ParameterError for a bad map, bad starts, robots < 1, or unreachable cells when not allowed.
+CoverageProblem loadCoverageProblem(const std::string& map_file, const std::string& starts_text, int robots,
+                                    bool allow_unreachable);
+
+/// loadMap(path) with a MapFormatError turned into ParameterError("~map: FILE:LINE: reason").
+GridMap loadMapParameter(const std::string& path);
+
+/// "sim" -> ControlMode::kSim, "field" -> ControlMode::kField. @throw ParameterError otherwise.
+ControlMode parseControlMode(const std::string& text);
+
+/// The program arguments after ros::init() (which removes the `name:=value` remappings), without argv[0].
+std::vector<std::string> positionalArguments(int argc, char** argv);
+
+/// Builds a Node from the private NodeHandle `~` (plus `args`) and spins until ros::shutdown().
+/// Returns kExitBadParameter after ROS_FATAL(what()) when the constructor throws ParameterError, and
+/// node.exitCode() after spinning. Every node main() is `ros::init(...); return runNode<FooNode>(...);`.
+template <class Node, class... Args>
+int runNode(Args&&... args) {
+  std::unique_ptr<Node> node;
+  try {
+    node = std::make_unique<Node>(ros::NodeHandle("~"), std::forward<Args>(args)...);
+  } catch (const ParameterError& e) {
+    ROS_FATAL("%s", e.what());
+    return kExitBadParameter;
+  }
+  ros::spin();
+  return node->exitCode();
+}
+
+}  // namespace swarm_coverage

@@ -1,0 +1,105 @@
+/// @file online_quad_node.h
+/// One robot of the online coverage network (thesis ch. 3, Fig. 3.1; executables quadNodeCount, quadLRTA,
+/// quadEdgeCount, quadPatrolGRAPH of ch. 7): a thin ROS layer over CoverageAgent and WaypointPlanner.
+#pragma once
+
+#include <geometry_msgs/PoseStamped.h>
+#include <ros/ros.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "swarm_coverage/CountUpdateStamped.h"
+#include "swarm_coverage/online/online_algorithm.h"
+#include "swarm_coverage/ros/node_params.h"
+#include "swarm_coverage/sim/waypoint_planner.h"
+
+namespace swarm_coverage {
+
+/// The parameters of an online quad node, read once.
+///
+/// Private parameters: ~robot_id, ~robots (both required), ~map (required), ~z [m] (flight height, default 1.0),
+/// ~control_mode (sim|field, default sim), ~starts (every robot's start, comma list; see resolveStarts),
+/// ~start (this robot's start; default starts[robot_id]; must agree with ~starts when both are given),
+/// ~min_visits (default 1), ~seed (run seed, default 0; the robot's tie-breaking stream is robotSeed(seed, id)),
+/// ~frame_id (default "map"), ~allow_unreachable (default false), ~wait_for_monitor (default true: the first
+/// decision waits until the coverage monitor listens too), ~crit_dist, ~reach_threshold [m] (WaypointPlannerParams).
+/// The thesis's positional arguments (Table 7.1) override the same parameters when given:
+/// `ROBOT_ID MAP Z CONTROL_MODE START_VERTEX MIN_VISITS` (any leading part of that list).
+struct OnlineQuadParams {
+  int robot_id = 0;
+  int robots = 1;
+  std::string map_file;
+  double z = 1.0;
+  ControlMode control_mode = ControlMode::kSim;
+  std::string starts_text;
+  int start = -1;  ///< -1: starts[robot_id]
+  int min_visits = 1;
+  int seed = 0;
+  std::string frame_id = "map";
+  bool allow_unreachable = false;
+  bool wait_for_monitor = true;
+  WaypointPlannerParams planner;
+
+  /// Reads and checks the parameters (not yet against the map).
+  /// @throw ParameterError for a missing or malformed one.
+  static OnlineQuadParams read(const ParameterReader& params, const std::vector<std::string>& positional);
+};
+
+/// Robot `robot_id` of the online network.
+///
+/// Topics: subscribes `quad_<i>/pose` (geometry_msgs/PoseStamped) and the global `updateLRTACount`
+/// (CountUpdateStamped); publishes `quad_<i>/target` (PoseStamped, WaypointPlanner::command(), once per pose
+/// received) and its own decisions on `updateLRTACount`.
+///
+/// Behaviour (thesis Algorithm 1): it first flies to its start vertex at height z (take-off). Each time the
+/// current target vertex is reached it checks U (CoverageAgent::believesCoverageComplete(min_visits)): if
+/// empty it hovers there for good; otherwise it chooses the next vertex, publishes the update and heads for it.
+/// Every received update goes through CoverageAgent::receive (its own echo is a duplicate).
+///
+/// No message lost at start or end: the first decision waits until `updateLRTACount` has every robot (and the
+/// monitor, ~wait_for_monitor) as subscriber; TCPROS then delivers every update in order. The node never exits
+/// by itself (the thesis code published and shut down in the same tick): it hovers, and the coverage monitor
+/// ends the run.
+class OnlineQuadNode {
+ public:
+  /// @param algorithm "nc", "lrta", "ec" or "pg" (fixed per executable)
+  /// @throw ParameterError for missing/bad parameters: bad map (MapFormatError text), robot id out of range,
+  /// start on an obstacle or outside the map, unreachable cells, bad control mode.
+  OnlineQuadNode(ros::NodeHandle private_node, const std::string& algorithm,
+                 const std::vector<std::string>& positional);
+
+  /// 0: the node only ends by ros::shutdown().
+  int exitCode() const { return 0; }
+
+  const OnlineQuadParams& params() const { return params_; }
+
+ private:
+  void onPose(const geometry_msgs::PoseStamped& pose);
+  void onUpdate(const CountUpdateStamped& message);
+  /// True when every expected subscriber listens on updateLRTACount.
+  bool networkReady();
+  /// Called at a reached vertex: Algorithm 1's loop body.
+  void decideAt(VertexId current, const Eigen::Vector3d& position);
+
+  OnlineQuadParams params_;
+  CoverageProblem problem_;
+  std::unique_ptr<OnlineCoverageAlgorithm> algorithm_;
+  std::unique_ptr<CoverageAgent> agent_;
+  std::unique_ptr<WaypointPlanner> planner_;
+  VertexId start_ = -1;
+  bool finished_ = false;
+  int expected_subscribers_ = 1;
+
+  ros::NodeHandle node_;
+  ros::Publisher target_pub_;
+  ros::Publisher update_pub_;
+  ros::Subscriber pose_sub_;
+  ros::Subscriber update_sub_;
+};
+
+/// The main() of one quad executable: ros::init has run; builds and spins an OnlineQuadNode.
+int runOnlineQuadNode(const std::string& algorithm, int argc, char** argv);
+
+}  // namespace swarm_coverage

@@ -1,0 +1,23 @@
+/// @file topic_names.h
+/// The topic names of the coverage network (interfaces.md, "ROS names"; thesis Figs. 3.1, 4.1). Names are
+/// relative, so a whole swarm can be pushed into a namespace; the launch files start every node in the root one.
+#pragma once
+
+#include <string>
+
+namespace swarm_coverage {
+
+/// The count updates shared by every online robot (thesis Fig. 3.1).
+constexpr const char* kUpdateTopic = "updateLRTACount";
+/// The coverage monitor's outputs.
+constexpr const char* kCoverageTopic = "coverage";
+constexpr const char* kCountMapTopic = "count_map";
+
+/// `quad_<i>/target`: the point vehicle i flies to (the thesis's manipulating sphere).
+inline std::string targetTopic(int robot) { return "quad_" + std::to_string(robot) + "/target"; }
+/// `quad_<i>/pose`: where vehicle i is.
+inline std::string poseTopic(int robot) { return "quad_" + std::to_string(robot) + "/pose"; }
+/// `quad_<i>/trail`: robot i's walk so far (coverage monitor).
+inline std::string trailTopic(int robot) { return "quad_" + std::to_string(robot) + "/trail"; }
+
+}  // namespace swarm_coverage

@@ -1,0 +1,60 @@
+<!-- Online coverage (thesis ch. 3, Fig. 3.1): one quad node per robot (NC, LRTA*, EC or PatrolGRAPH*) sharing
+     the global topic updateLRTACount, one vehicle stand-in per robot, and the coverage monitor, which writes
+     the result JSON to `report` and ends the run when every free cell is visited `min_visits` times.
+     Headless; topics for rviz: coverage, count_map, quad_<i>/trail, quad_<i>/pose, quad_<i>/target.
+     Example: scripts/ros roslaunch swarm_coverage online.launch map:=$PWD/maps/city_20x20.txt robots:=6 -->
+<launch>
+  <arg name="map" default="$(find swarm_coverage)/maps/omega2_6x6.txt" doc="map file (any format of map_io)"/>
+  <arg name="robots" default="3" doc="number of robots"/>
+  <arg name="algorithm" default="nc" doc="nc | lrta | ec | pg"/>
+  <arg name="min_visits" default="1" doc="visits every free cell needs (thesis eq. 5.1)"/>
+  <arg name="starts" default="" doc="comma list of start vertices (one per robot, or one for all); empty: the first free cell"/>
+  <arg name="sim" default="kinematic" doc="vehicle stand-in: kinematic"/>
+  <arg name="report" default="$(optenv ROS_HOME /tmp)/online_report.json" doc="result JSON path"/>
+  <arg name="seed" default="0" doc="tie-breaking seed of the run"/>
+  <arg name="z" default="1.0" doc="flight height of robot 0 [m]"/>
+  <arg name="z_step" default="0.5" doc="robot i flies at z + i * z_step [m]"/>
+  <arg name="control_mode" default="sim" doc="sim | field (waypoint planner, thesis 2.1)"/>
+  <arg name="speed" default="2.0" doc="kinematic vehicle speed [m/s]"/>
+  <arg name="use_sim_time" default="true" doc="run on sim_clock's /clock"/>
+  <arg name="rate_factor" default="20" doc="sim seconds per wall second (use_sim_time)"/>
+  <arg name="timeout" default="600" doc="the monitor gives up after this many sim seconds"/>
+  <arg name="allow_unreachable" default="false" doc="cover only the part the starts reach"/>
+  <arg name="required" default="true" doc="the monitor's exit ends the launch (rostests set false)"/>
+  <arg name="output" default="log" doc="screen | log"/>
+
+  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
+  <node if="$(arg use_sim_time)" pkg="swarm_coverage" type="sim_clock" name="sim_clock" output="$(arg output)">
+    <param name="rate_factor" value="$(arg rate_factor)"/>
+  </node>
+
+  <node pkg="swarm_coverage" type="coverage_monitor" name="coverage_monitor" required="$(arg required)" output="screen">
+    <param name="map" value="$(arg map)"/>
+    <param name="robots" value="$(arg robots)"/>
+    <param name="starts" type="str" value="$(arg starts)"/>
+    <param name="min_visits" value="$(arg min_visits)"/>
+    <param name="algorithm" value="$(arg algorithm)"/>
+    <param name="report" value="$(arg report)"/>
+    <param name="timeout" value="$(arg timeout)"/>
+    <param name="sim_kind" value="$(arg sim)"/>
+    <param name="allow_unreachable" value="$(arg allow_unreachable)"/>
+  </node>
+
+  <!-- robots robots-1 .. 0: robot.launch includes itself with i - 1 -->
+  <include file="$(dirname)/include/robot.launch">
+    <arg name="i" value="$(eval int(arg('robots')) - 1)"/>
+    <arg name="executable" value="$(eval {'nc': 'quadNodeCount', 'lrta': 'quadLRTA', 'ec': 'quadEdgeCount', 'pg': 'quadPatrolGRAPH'}[arg('algorithm')])"/>
+    <arg name="map" value="$(arg map)"/>
+    <arg name="robots" value="$(arg robots)"/>
+    <arg name="min_visits" value="$(arg min_visits)"/>
+    <arg name="starts" value="$(arg starts)"/>
+    <arg name="sim" value="$(arg sim)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="z" value="$(arg z)"/>
+    <arg name="z_step" value="$(arg z_step)"/>
+    <arg name="control_mode" value="$(arg control_mode)"/>
+    <arg name="speed" value="$(arg speed)"/>
+    <arg name="allow_unreachable" value="$(arg allow_unreachable)"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
+</launch>

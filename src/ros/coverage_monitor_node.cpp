@@ -1,0 +1,173 @@
+#include "swarm_coverage/ros/coverage_monitor_node.h"
+
+#include <std_msgs/Float32.h>
+
+#include <cmath>
+
+#include "swarm_coverage/core/atomic_file.h"
+#include "swarm_coverage/core/json_writer.h"
+#include "swarm_coverage/ros/conversions.h"
+#include "swarm_coverage/ros/topic_names.h"
+
+namespace swarm_coverage {
+
+CoverageMonitorParams CoverageMonitorParams::read(const ParameterReader& params) {
+  CoverageMonitorParams p;
+  p.map_file = params.requiredString("map");
+  p.robots = params.requiredInt("robots");
+  p.report_file = params.requiredString("report");
+  p.starts_text = params.optionalString("starts", "");
+  p.min_visits = params.optionalInt("min_visits", p.min_visits);
+  p.algorithm = params.optionalString("algorithm", p.algorithm);
+  p.timeout = params.optionalDouble("timeout", p.timeout);
+  p.arrival_tolerance = params.optionalDouble("arrival_tolerance", p.arrival_tolerance);
+  p.publish_rate = params.optionalDouble("publish_rate", p.publish_rate);
+  p.sim_kind = params.optionalString("sim_kind", p.sim_kind);
+  p.frame_id = params.optionalString("frame_id", p.frame_id);
+  p.allow_unreachable = params.optionalBool("allow_unreachable", p.allow_unreachable);
+  if (p.report_file.empty()) throw ParameterError("parameter ~report must name the result JSON file");
+  if (p.min_visits < 1) throw ParameterError("parameter ~min_visits must be at least 1");
+  if (!(p.timeout >= 0.0)) throw ParameterError("parameter ~timeout must be >= 0 [s] (0: none)");
+  if (!(p.arrival_tolerance > 0.0)) throw ParameterError("parameter ~arrival_tolerance must be positive [m]");
+  if (!(p.publish_rate > 0.0)) throw ParameterError("parameter ~publish_rate must be positive [Hz]");
+  return p;
+}
+
+CoverageMonitorNode::CoverageMonitorNode(ros::NodeHandle private_node)
+    : params_(CoverageMonitorParams::read(ParameterReader(private_node))),
+      problem_(loadCoverageProblem(params_.map_file, params_.starts_text, params_.robots, params_.allow_unreachable)),
+      tracker_(std::make_unique<CoverageTracker>(problem_.graph, problem_.starts, params_.min_visits)),
+      has_pose_(static_cast<std::size_t>(params_.robots), false),
+      poses_(static_cast<std::size_t>(params_.robots)),
+      wall_start_(ros::WallTime::now()) {
+  const bool latch = true;
+  coverage_pub_ = node_.advertise<std_msgs::Float32>(kCoverageTopic, 1, latch);
+  count_map_pub_ = node_.advertise<nav_msgs::OccupancyGrid>(kCountMapTopic, 1, latch);
+  for (int i = 0; i < params_.robots; ++i) {
+    trail_pubs_.push_back(node_.advertise<nav_msgs::Path>(trailTopic(i), 1, latch));
+    pose_subs_.push_back(node_.subscribe<geometry_msgs::PoseStamped>(
+        poseTopic(i), 10, [this, i](const geometry_msgs::PoseStamped::ConstPtr& pose) { onPose(i, *pose); }));
+  }
+  update_sub_ =
+      node_.subscribe(kUpdateTopic, 10000, &CoverageMonitorNode::onUpdate, this, ros::TransportHints().tcpNoDelay());
+  timer_ = node_.createTimer(ros::Duration(1.0 / params_.publish_rate), &CoverageMonitorNode::onTimer, this);
+  publishState();
+  ROS_INFO("coverage_monitor: %d robots on %s (%d free cells), min visits %d, report %s", params_.robots,
+           params_.map_file.c_str(), problem_.graph.vertexCount(), params_.min_visits, params_.report_file.c_str());
+}
+
+double CoverageMonitorNode::elapsed() {
+  const ros::Time now = ros::Time::now();
+  if (now.isZero()) return 0.0;
+  if (start_time_.isZero()) start_time_ = now;
+  return (now - start_time_).toSec();
+}
+
+void CoverageMonitorNode::onUpdate(const CountUpdateStamped& message) {
+  if (done_) return;
+  elapsed();
+  std::string why;
+  if (tracker_->add(fromMessage(message), &why) == CoverageTracker::Outcome::kRejected)
+    ROS_WARN("coverage_monitor: rejected an update: %s", why.c_str());
+  dirty_ = true;
+  checkDone();
+}
+
+void CoverageMonitorNode::onPose(int robot, const geometry_msgs::PoseStamped& pose) {
+  if (done_) return;
+  poses_[static_cast<std::size_t>(robot)] = pose;
+  has_pose_[static_cast<std::size_t>(robot)] = true;
+  if (tracker_->complete()) checkDone();
+}
+
+void CoverageMonitorNode::onTimer(const ros::TimerEvent& /*event*/) {
+  if (done_) return;
+  if (dirty_) publishState();
+  if (params_.timeout > 0.0 && elapsed() > params_.timeout) {
+    ROS_ERROR("coverage_monitor: timeout after %.1f s with %d of %d cells covered", params_.timeout,
+              tracker_->coveredCount(), problem_.graph.vertexCount());
+    finish(true);
+  }
+}
+
+void CoverageMonitorNode::publishState() {
+  const ros::Time now = ros::Time::now();
+  std_msgs::Float32 coverage;
+  coverage.data = static_cast<float>(tracker_->coverageFraction());
+  coverage_pub_.publish(coverage);
+  count_map_pub_.publish(
+      countsToOccupancyGrid(problem_.graph.map(), tracker_->visits(), params_.min_visits, params_.frame_id, now));
+  for (int i = 0; i < params_.robots; ++i) {
+    const auto r = static_cast<std::size_t>(i);
+    const double z = has_pose_[r] ? poses_[r].pose.position.z : 0.0;
+    trail_pubs_[r].publish(toPathMessage(problem_.graph.map(), tracker_->paths()[r], z, params_.frame_id, now));
+  }
+  dirty_ = false;
+}
+
+bool CoverageMonitorNode::allArrived() const {
+  const GridMap& map = problem_.graph.map();
+  for (int i = 0; i < params_.robots; ++i) {
+    const auto r = static_cast<std::size_t>(i);
+    if (!has_pose_[r]) return false;
+    const VertexId last = tracker_->paths()[r].back();
+    const double dx = poses_[r].pose.position.x - map.cellCenterX(last);
+    const double dy = poses_[r].pose.position.y - map.cellCenterY(last);
+    if (std::hypot(dx, dy) >= params_.arrival_tolerance) return false;
+  }
+  return true;
+}
+
+void CoverageMonitorNode::checkDone() {
+  if (!done_ && tracker_->complete() && allArrived()) finish(false);
+}
+
+void CoverageMonitorNode::finish(bool timed_out) {
+  done_ = true;
+  const double sim_time = elapsed();
+  const double wall_time = (ros::WallTime::now() - wall_start_).toSec();
+  std::vector<RobotResult> robots;
+  for (int i = 0; i < params_.robots; ++i) {
+    const auto r = static_cast<std::size_t>(i);
+    robots.push_back(RobotResult{i, problem_.starts[r], tracker_->paths()[r]});
+  }
+  CoverageReport report =
+      makeCoverageReport(problem_.graph, params_.map_file, params_.algorithm, std::move(robots), params_.min_visits);
+  report.lower_bound = onlineLowerBound(problem_.graph, problem_.starts, params_.min_visits);
+  report.lower_bound_kind = kOnlineLowerBoundKind;
+  report.runtime_s = wall_time;
+  if (params_.allow_unreachable) report.unreachable_cells = problem_.unreachable_cells;
+  JsonWriter sim;
+  sim.beginObject();
+  sim.key("kind");
+  sim.value(params_.sim_kind);
+  sim.key("sim_time_s");
+  sim.value(sim_time);
+  sim.key("wall_time_s");
+  sim.value(wall_time);
+  sim.key("real_time_factor");
+  sim.value(wall_time > 0.0 ? sim_time / wall_time : 0.0);
+  sim.key("collisions");
+  sim.value(0);
+  sim.endObject();
+  report.extra.emplace_back("sim", sim.str());
+  report.extra.emplace_back("ended_by", jsonQuote(timed_out ? "timeout" : "coverage"));
+  report.extra.emplace_back("rejected_updates", std::to_string(tracker_->rejectedCount()));
+  report.extra.emplace_back("duplicate_updates", std::to_string(tracker_->duplicateCount()));
+  publishState();
+  exit_code_ = timed_out ? kExitTimeout : 0;
+  try {
+    writeFileAtomically(params_.report_file, toJson(report));
+    ROS_INFO(
+        "coverage_monitor: %s after %.1f s sim (%.2f s wall): max length %d, total %ld, lower bound %d; "
+        "report %s",
+        timed_out ? "timeout" : "coverage complete", sim_time, wall_time, report.metrics.max_length,
+        report.metrics.total_length, report.lower_bound, params_.report_file.c_str());
+  } catch (const std::exception& e) {
+    ROS_ERROR("coverage_monitor: cannot write the report: %s", e.what());
+    exit_code_ = kExitReportFailed;
+  }
+  ros::shutdown();
+}
+
+}  // namespace swarm_coverage

@@ -1,0 +1,76 @@
+#include "swarm_coverage/ros/kinematic_vehicle_node.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "swarm_coverage/ros/conversions.h"
+#include "swarm_coverage/ros/topic_names.h"
+
+namespace swarm_coverage {
+
+KinematicVehicle::KinematicVehicle(const Eigen::Vector3d& position, double speed)
+    : position_(position), target_(position), speed_(speed) {
+  if (!(speed > 0.0) || !std::isfinite(speed)) throw std::invalid_argument("KinematicVehicle: speed must be positive");
+}
+
+void KinematicVehicle::update(double dt) {
+  if (!(dt > 0.0)) return;
+  const Eigen::Vector3d to_target = target_ - position_;
+  const double distance = to_target.norm();
+  const double step = speed_ * dt;
+  position_ = step >= distance ? target_ : Eigen::Vector3d(position_ + to_target * (step / distance));
+}
+
+KinematicVehicleParams KinematicVehicleParams::read(const ParameterReader& params) {
+  KinematicVehicleParams p;
+  p.robot_id = params.requiredInt("robot_id");
+  p.map_file = params.requiredString("map");
+  p.starts_text = params.optionalString("starts", "");
+  p.start_z = params.optionalDouble("start_z", p.start_z);
+  p.speed = params.optionalDouble("speed", p.speed);
+  p.rate = params.optionalDouble("rate", p.rate);
+  p.frame_id = params.optionalString("frame_id", p.frame_id);
+  if (p.robot_id < 0) throw ParameterError("parameter ~robot_id must be non-negative");
+  if (!(p.speed > 0.0) || !std::isfinite(p.speed)) throw ParameterError("parameter ~speed must be positive [m/s]");
+  if (!(p.rate > 0.0) || !std::isfinite(p.rate)) throw ParameterError("parameter ~rate must be positive [Hz]");
+  if (!std::isfinite(p.start_z)) throw ParameterError("parameter ~start_z must be finite");
+  return p;
+}
+
+namespace {
+
+Eigen::Vector3d startPosition(const KinematicVehicleParams& p) {
+  const NavigationGraph graph(loadMapParameter(p.map_file));
+  const std::vector<VertexId> listed = parseVertexList("starts", p.starts_text);
+  // One listed start (or none) serves every robot, as for the quad nodes.
+  const int robots = listed.size() > 1 ? static_cast<int>(listed.size()) : p.robot_id + 1;
+  if (p.robot_id >= robots)
+    throw ParameterError("robot id " + std::to_string(p.robot_id) + " is out of range: ~starts lists " +
+                         std::to_string(listed.size()) + " starts");
+  const VertexId start = resolveStarts(graph, p.starts_text, robots)[static_cast<std::size_t>(p.robot_id)];
+  return Eigen::Vector3d(graph.map().cellCenterX(start), graph.map().cellCenterY(start), p.start_z);
+}
+
+}  // namespace
+
+KinematicVehicleNode::KinematicVehicleNode(ros::NodeHandle private_node)
+    : params_(KinematicVehicleParams::read(ParameterReader(private_node))),
+      vehicle_(startPosition(params_), params_.speed) {
+  pose_pub_ = node_.advertise<geometry_msgs::PoseStamped>(poseTopic(params_.robot_id), 10);
+  target_sub_ = node_.subscribe(targetTopic(params_.robot_id), 10, &KinematicVehicleNode::onTarget, this,
+                                ros::TransportHints().tcpNoDelay());
+  timer_ = node_.createTimer(ros::Duration(1.0 / params_.rate), &KinematicVehicleNode::onTimer, this);
+}
+
+void KinematicVehicleNode::onTarget(const geometry_msgs::PoseStamped& target) {
+  vehicle_.setTarget(positionOf(target));
+}
+
+void KinematicVehicleNode::onTimer(const ros::TimerEvent& event) {
+  const ros::Time now = event.current_real;
+  if (!last_update_.isZero()) vehicle_.update((now - last_update_).toSec());
+  last_update_ = now;
+  pose_pub_.publish(toPoseStamped(vehicle_.position(), params_.frame_id, now));
+}
+
+}  // namespace swarm_coverage

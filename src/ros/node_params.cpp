@@ -1,0 +1,172 @@
+#include "swarm_coverage/ros/node_params.h"
+
+#include <XmlRpcValue.h>
+
+#include <cctype>
+#include <sstream>
+
+#include "swarm_coverage/core/map_io.h"
+
+namespace swarm_coverage {
+
+namespace {
+
+XmlRpc::XmlRpcValue fetch(const ros::NodeHandle& node, const std::string& name) {
+  XmlRpc::XmlRpcValue value;
+  if (!node.getParam(name, value)) throw ParameterError("missing required parameter ~" + name);
+  return value;
+}
+
+[[noreturn]] void wrongType(const std::string& name, const char* expected) {
+  throw ParameterError("parameter ~" + name + " must be " + expected);
+}
+
+int asInt(XmlRpc::XmlRpcValue& value, const std::string& name) {
+  if (value.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<int>(value);
+  if (value.getType() == XmlRpc::XmlRpcValue::TypeString) {  // e.g. type="str" in a launch file
+    const std::string text = static_cast<std::string>(value);
+    std::size_t used = 0;
+    try {
+      const int parsed = std::stoi(text, &used);
+      if (used == text.size()) return parsed;
+    } catch (const std::exception&) {
+    }
+  }
+  wrongType(name, "an integer");
+}
+
+double asDouble(XmlRpc::XmlRpcValue& value, const std::string& name) {
+  if (value.getType() == XmlRpc::XmlRpcValue::TypeDouble) return static_cast<double>(value);
+  if (value.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<int>(value);
+  wrongType(name, "a number");
+}
+
+std::string asString(XmlRpc::XmlRpcValue& value, const std::string& name) {
+  switch (value.getType()) {
+    case XmlRpc::XmlRpcValue::TypeString:
+      return static_cast<std::string>(value);
+    case XmlRpc::XmlRpcValue::TypeInt:
+      return std::to_string(static_cast<int>(value));
+    case XmlRpc::XmlRpcValue::TypeDouble: {
+      std::ostringstream out;
+      out << static_cast<double>(value);
+      return out.str();
+    }
+    default:
+      wrongType(name, "a string");
+  }
+}
+
+}  // namespace
+
+int ParameterReader::requiredInt(const std::string& name) const {
+  XmlRpc::XmlRpcValue value = fetch(node_, name);
+  return asInt(value, name);
+}
+
+double ParameterReader::requiredDouble(const std::string& name) const {
+  XmlRpc::XmlRpcValue value = fetch(node_, name);
+  return asDouble(value, name);
+}
+
+std::string ParameterReader::requiredString(const std::string& name) const {
+  XmlRpc::XmlRpcValue value = fetch(node_, name);
+  return asString(value, name);
+}
+
+int ParameterReader::optionalInt(const std::string& name, int fallback) const {
+  return has(name) ? requiredInt(name) : fallback;
+}
+
+double ParameterReader::optionalDouble(const std::string& name, double fallback) const {
+  return has(name) ? requiredDouble(name) : fallback;
+}
+
+std::string ParameterReader::optionalString(const std::string& name, const std::string& fallback) const {
+  return has(name) ? requiredString(name) : fallback;
+}
+
+bool ParameterReader::optionalBool(const std::string& name, bool fallback) const {
+  if (!has(name)) return fallback;
+  XmlRpc::XmlRpcValue value = fetch(node_, name);
+  if (value.getType() != XmlRpc::XmlRpcValue::TypeBoolean) wrongType(name, "true or false");
+  return static_cast<bool>(value);
+}
+
+std::vector<VertexId> parseVertexList(const std::string& name, const std::string& text) {
+  std::vector<VertexId> ids;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const auto first = item.find_first_not_of(" \t");
+    const auto last = item.find_last_not_of(" \t");
+    const std::string trimmed = first == std::string::npos ? std::string() : item.substr(first, last - first + 1);
+    bool digits = !trimmed.empty() && trimmed.size() <= 9;
+    for (char ch : trimmed) digits = digits && std::isdigit(static_cast<unsigned char>(ch));
+    if (!digits)
+      throw ParameterError("parameter ~" + name + ": '" + trimmed + "' in '" + text +
+                           "' is not a vertex id (a non-negative integer)");
+    ids.push_back(std::stoi(trimmed));
+  }
+  if (!text.empty() && text.back() == ',')
+    throw ParameterError("parameter ~" + name + ": '" + text + "' ends with a comma");
+  return ids;
+}
+
+std::vector<VertexId> resolveStarts(const NavigationGraph& graph, const std::string& starts_text, int robots) {
+  std::vector<VertexId> starts = parseVertexList("starts", starts_text);
+  if (starts.empty()) {
+    if (graph.vertices().empty()) throw ParameterError("the map has no free cell to start on");
+    starts.assign(static_cast<std::size_t>(robots), graph.vertices().front());
+  } else if (starts.size() == 1) {
+    starts.assign(static_cast<std::size_t>(robots), starts.front());
+  } else if (static_cast<int>(starts.size()) != robots) {
+    throw ParameterError("parameter ~starts: " + std::to_string(starts.size()) + " starts for " +
+                         std::to_string(robots) + " robots");
+  }
+  int unreachable = 0;
+  const std::string defect = validateStarts(graph, starts, &unreachable);
+  if (!defect.empty()) throw ParameterError("bad start vertex: " + defect);
+  return starts;
+}
+
+GridMap loadMapParameter(const std::string& path) {
+  try {
+    return loadMap(path);
+  } catch (const MapFormatError& e) {
+    throw ParameterError(std::string("parameter ~map: ") + e.what());
+  }
+}
+
+CoverageProblem loadCoverageProblem(const std::string& map_file, const std::string& starts_text, int robots,
+                                    bool allow_unreachable) {
+  if (robots < 1) throw ParameterError("parameter ~robots must be at least 1, not " + std::to_string(robots));
+  CoverageProblem problem;
+  problem.graph = NavigationGraph(loadMapParameter(map_file));
+  problem.starts = resolveStarts(problem.graph, starts_text, robots);
+  validateStarts(problem.graph, problem.starts, &problem.unreachable_cells);
+  if (problem.unreachable_cells > 0) {
+    if (!allow_unreachable)
+      throw ParameterError(std::to_string(problem.unreachable_cells) + " free cells of " + map_file +
+                           " are unreachable from the starts (set ~allow_unreachable to cover the rest)");
+    problem.graph = NavigationGraph(blockUnreachable(problem.graph, problem.starts));
+  }
+  return problem;
+}
+
+ControlMode parseControlMode(const std::string& text) {
+  if (text == "sim") return ControlMode::kSim;
+  if (text == "field") return ControlMode::kField;
+  throw ParameterError("control mode '" + text + "' is neither 'sim' nor 'field'");
+}
+
+std::vector<std::string> positionalArguments(int argc, char** argv) {
+  std::vector<std::string> args;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.find(":=") == std::string::npos) args.push_back(arg);
+  }
+  return args;
+}
+
+}  // namespace swarm_coverage

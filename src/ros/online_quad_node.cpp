@@ -1,0 +1,156 @@
+#include "swarm_coverage/ros/online_quad_node.h"
+
+#include <cmath>
+
+#include "swarm_coverage/online/seeded_random.h"
+#include "swarm_coverage/ros/conversions.h"
+#include "swarm_coverage/ros/topic_names.h"
+
+namespace swarm_coverage {
+
+namespace {
+
+int parsePositionalInt(const std::string& what, const std::string& text) {
+  std::size_t used = 0;
+  try {
+    const int value = std::stoi(text, &used);
+    if (used == text.size()) return value;
+  } catch (const std::exception&) {
+  }
+  throw ParameterError("positional argument " + what + ": '" + text + "' is not an integer");
+}
+
+double parsePositionalDouble(const std::string& what, const std::string& text) {
+  std::size_t used = 0;
+  try {
+    const double value = std::stod(text, &used);
+    if (used == text.size()) return value;
+  } catch (const std::exception&) {
+  }
+  throw ParameterError("positional argument " + what + ": '" + text + "' is not a number");
+}
+
+}  // namespace
+
+OnlineQuadParams OnlineQuadParams::read(const ParameterReader& params, const std::vector<std::string>& positional) {
+  if (positional.size() > 6)
+    throw ParameterError("too many positional arguments (" + std::to_string(positional.size()) +
+                         "); thesis Table 7.1: ROBOT_ID MAP Z CONTROL_MODE START_VERTEX MIN_VISITS");
+  OnlineQuadParams p;
+  const auto given = [&](std::size_t i) { return positional.size() > i; };
+  p.robot_id = given(0) ? parsePositionalInt("1 (robot id)", positional[0]) : params.requiredInt("robot_id");
+  p.robots = params.requiredInt("robots");
+  p.map_file = given(1) ? positional[1] : params.requiredString("map");
+  p.z = given(2) ? parsePositionalDouble("3 (flight height z)", positional[2]) : params.optionalDouble("z", p.z);
+  p.control_mode = parseControlMode(given(3) ? positional[3] : params.optionalString("control_mode", "sim"));
+  p.starts_text = params.optionalString("starts", "");
+  p.start = given(4) ? parsePositionalInt("5 (start vertex)", positional[4]) : params.optionalInt("start", -1);
+  p.min_visits =
+      given(5) ? parsePositionalInt("6 (min visits)", positional[5]) : params.optionalInt("min_visits", p.min_visits);
+  p.seed = params.optionalInt("seed", p.seed);
+  p.frame_id = params.optionalString("frame_id", p.frame_id);
+  p.allow_unreachable = params.optionalBool("allow_unreachable", p.allow_unreachable);
+  p.wait_for_monitor = params.optionalBool("wait_for_monitor", p.wait_for_monitor);
+  p.planner.crit_dist = params.optionalDouble("crit_dist", p.planner.crit_dist);
+  p.planner.reach_threshold = params.optionalDouble("reach_threshold", p.planner.reach_threshold);
+  p.planner.mode = p.control_mode;
+
+  if (p.robots < 1) throw ParameterError("parameter ~robots must be at least 1, not " + std::to_string(p.robots));
+  if (p.robot_id < 0 || p.robot_id >= p.robots)
+    throw ParameterError("robot id " + std::to_string(p.robot_id) + " is out of range 0.." +
+                         std::to_string(p.robots - 1) + " (~robots is " + std::to_string(p.robots) + ")");
+  if (p.min_visits < 1) throw ParameterError("min visits must be at least 1, not " + std::to_string(p.min_visits));
+  if (!std::isfinite(p.z)) throw ParameterError("flight height z must be a finite number");
+  if (p.seed < 0) throw ParameterError("parameter ~seed must be non-negative");
+  return p;
+}
+
+OnlineQuadNode::OnlineQuadNode(ros::NodeHandle private_node, const std::string& algorithm,
+                               const std::vector<std::string>& positional)
+    : params_(OnlineQuadParams::read(ParameterReader(private_node), positional)) {
+  // All robots count all starts: with only this robot's start (thesis positional use) the starts list is it.
+  std::string starts_text = params_.starts_text;
+  if (starts_text.empty() && params_.start >= 0) {
+    if (params_.robots > 1)
+      ROS_WARN("robot %d: ~starts not given; only this robot's start %d is counted as visited", params_.robot_id,
+               params_.start);
+    starts_text = std::to_string(params_.start);
+  }
+  problem_ = loadCoverageProblem(params_.map_file, starts_text, params_.robots, params_.allow_unreachable);
+  start_ = problem_.starts[static_cast<std::size_t>(params_.robot_id)];
+  if (params_.start >= 0 && params_.start != start_)
+    throw ParameterError("start vertex " + std::to_string(params_.start) + " of robot " +
+                         std::to_string(params_.robot_id) + " disagrees with ~starts (" + params_.starts_text + ")");
+  std::vector<VertexId> counted = problem_.starts;
+  if (params_.starts_text.empty() && params_.start >= 0) counted = {start_};
+
+  try {
+    algorithm_ = makeOnlineAlgorithm(algorithm, problem_.graph);
+    agent_ = std::make_unique<CoverageAgent>(*algorithm_, params_.robot_id, params_.robots,
+                                             robotSeed(static_cast<std::uint64_t>(params_.seed), params_.robot_id));
+    planner_ = std::make_unique<WaypointPlanner>(problem_.graph.map(), params_.z, params_.planner);
+  } catch (const std::invalid_argument& e) {
+    throw ParameterError(e.what());
+  }
+  agent_->reset(counted);
+  expected_subscribers_ = params_.robots + (params_.wait_for_monitor ? 1 : 0);
+
+  const int queue = 1000;  // never drop an update because a callback was slow
+  update_pub_ = node_.advertise<CountUpdateStamped>(kUpdateTopic, queue);
+  update_sub_ =
+      node_.subscribe(kUpdateTopic, queue, &OnlineQuadNode::onUpdate, this, ros::TransportHints().tcpNoDelay());
+  target_pub_ = node_.advertise<geometry_msgs::PoseStamped>(targetTopic(params_.robot_id), 10);
+  pose_sub_ = node_.subscribe(poseTopic(params_.robot_id), 10, &OnlineQuadNode::onPose, this,
+                              ros::TransportHints().tcpNoDelay());
+  ROS_INFO("robot %d/%d (%s) on %s: start %d, z %.2f m, %s mode, min visits %d", params_.robot_id, params_.robots,
+           algorithm_->name().c_str(), params_.map_file.c_str(), start_, params_.z,
+           params_.control_mode == ControlMode::kSim ? "sim" : "field", params_.min_visits);
+}
+
+bool OnlineQuadNode::networkReady() {
+  const int n = static_cast<int>(update_pub_.getNumSubscribers());
+  if (n >= expected_subscribers_) return true;
+  ROS_INFO_THROTTLE(5.0, "robot %d: waiting for %d subscribers on %s (%d so far)", params_.robot_id,
+                    expected_subscribers_, update_pub_.getTopic().c_str(), n);
+  return false;
+}
+
+void OnlineQuadNode::onPose(const geometry_msgs::PoseStamped& pose) {
+  const Eigen::Vector3d position = positionOf(pose);
+  if (!planner_->hasTarget()) planner_->setTargetVertex(start_, position);  // take off to the start
+  if (planner_->update(position) && !finished_) decideAt(planner_->targetVertex(), position);
+  target_pub_.publish(toPoseStamped(planner_->command(), params_.frame_id, ros::Time::now()));
+}
+
+void OnlineQuadNode::decideAt(VertexId current, const Eigen::Vector3d& position) {
+  if (!networkReady()) return;  // hover at `current` until every robot and the monitor listen
+  if (agent_->believesCoverageComplete(params_.min_visits)) {
+    finished_ = true;
+    ROS_INFO("robot %d: coverage complete (every vertex visited >= %d times); hovering at %d", params_.robot_id,
+             params_.min_visits, current);
+    return;
+  }
+  CountUpdate update;
+  if (!agent_->chooseNext(current, &update)) {
+    finished_ = true;
+    ROS_WARN("robot %d: vertex %d has no neighbour; hovering", params_.robot_id, current);
+    return;
+  }
+  update_pub_.publish(toMessage(update, ros::Time::now()));
+  planner_->setTargetVertex(update.to, position);
+}
+
+void OnlineQuadNode::onUpdate(const CountUpdateStamped& message) {
+  try {
+    agent_->receive(fromMessage(message));
+  } catch (const std::exception& e) {  // a malformed message from elsewhere must not stop this robot
+    ROS_WARN_THROTTLE(1.0, "robot %d: ignoring update %u of robot %d: %s", params_.robot_id, message.seq, message.robot,
+                      e.what());
+  }
+}
+
+int runOnlineQuadNode(const std::string& algorithm, int argc, char** argv) {
+  return runNode<OnlineQuadNode>(algorithm, positionalArguments(argc, argv));
+}
+
+}  // namespace swarm_coverage

@@ -1,0 +1,7 @@
+// quadEdgeCount: one robot of the online network running algorithm "ec" (thesis ch. 3 and 7).
+#include "swarm_coverage/ros/online_quad_node.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "quadEdgeCount");
+  return swarm_coverage::runOnlineQuadNode("ec", argc, argv);
+}

@@ -1,0 +1,7 @@
+// quadLRTA: one robot of the online network running algorithm "lrta" (thesis ch. 3 and 7).
+#include "swarm_coverage/ros/online_quad_node.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "quadLRTA");
+  return swarm_coverage::runOnlineQuadNode("lrta", argc, argv);
+}

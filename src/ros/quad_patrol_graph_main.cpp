@@ -1,0 +1,7 @@
+// quadPatrolGRAPH: one robot of the online network running algorithm "pg" (thesis ch. 3 and 7).
+#include "swarm_coverage/ros/online_quad_node.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "quadPatrolGRAPH");
+  return swarm_coverage::runOnlineQuadNode("pg", argc, argv);
+}
