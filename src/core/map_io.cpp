@@ -1,6 +1,5 @@
 #include "swarm_coverage/core/map_io.h"
 
-#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -14,7 +13,9 @@
 #include <utility>
 #include <vector>
 
+#include "map_io_text.h"
 #include "swarm_coverage/core/adjacency_graph_format.h"
+#include "swarm_coverage/core/atomic_file.h"
 #include "swarm_coverage/core/map_server_format.h"
 #include "swarm_coverage/core/moving_ai_format.h"
 #include "swarm_coverage/core/thesis_grid_format.h"
@@ -22,11 +23,6 @@
 namespace swarm_coverage {
 
 namespace {
-
-// Larger files are refused before reading (a 10000 x 10000 thesis grid is 200 MB).
-constexpr long long kMaxFileBytes = 512LL << 20;
-
-std::string lineText(int line) { return line > 0 ? std::to_string(line) : std::string("0"); }
 
 std::string extensionOf(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
@@ -50,116 +46,23 @@ std::string baseNameOf(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-// Reads a whole file; false (with errno's text in *error) when it cannot be read.
-bool readFile(const std::string& path, std::string* content, std::string* error) {
-  struct stat info;
-  if (::stat(path.c_str(), &info) != 0) {
-    *error = std::strerror(errno);
-    return false;
-  }
-  if (S_ISDIR(info.st_mode)) {
-    *error = "is a directory";
-    return false;
-  }
-  if (S_ISREG(info.st_mode) && info.st_size > kMaxFileBytes) {
-    *error = "file too large (limit " + std::to_string(kMaxFileBytes >> 20) + " MB)";
-    return false;
-  }
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) {
-    *error = std::strerror(errno);
-    return false;
-  }
-  content->clear();
-  char buffer[1 << 16];
-  std::size_t got = 0;
-  bool ok = true;
-  while ((got = std::fread(buffer, 1, sizeof buffer, f)) > 0) {
-    content->append(buffer, got);
-    if (static_cast<long long>(content->size()) > kMaxFileBytes) {
-      *error = "file too large";
-      ok = false;
-      break;
-    }
-  }
-  if (ok && std::ferror(f)) {
-    *error = std::strerror(errno);
-    ok = false;
-  }
-  std::fclose(f);
-  return ok;
-}
-
 std::string readOrThrow(const std::string& path) {
   std::string content;
   std::string error;
-  if (!readFile(path, &content, &error)) throw MapFormatError(path, 0, "cannot read: " + error);
+  if (!map_io_text::readWholeFile(path, &content, &error)) throw MapFormatError(path, 0, "cannot read: " + error);
   return content;
 }
 
-// A temporary file next to `target`, removed on destruction unless renamed onto the target.
-class TemporaryFile {
- public:
-  TemporaryFile(const std::string& target, const std::string& content) : target_(target) {
-    std::string pattern = directoryOf(target) + "/." + baseNameOf(target) + ".tmp.XXXXXX";
-    std::vector<char> name(pattern.begin(), pattern.end());
-    name.push_back('\0');
-    const int fd = ::mkstemp(name.data());
-    if (fd < 0) throw MapFormatError(target, 0, std::string("cannot create a file here: ") + std::strerror(errno));
-    path_ = name.data();
-    std::size_t written = 0;
-    while (written < content.size()) {
-      const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) {
-        const std::string why = std::strerror(errno);
-        ::close(fd);
-        throw MapFormatError(target, 0, "cannot write: " + why);
-      }
-      written += static_cast<std::size_t>(n);
-    }
-    ::fchmod(fd, 0644);
-    if (::close(fd) != 0) throw MapFormatError(target, 0, std::string("cannot write: ") + std::strerror(errno));
-  }
-  ~TemporaryFile() {
-    if (!path_.empty()) std::remove(path_.c_str());
-  }
-  TemporaryFile(const TemporaryFile&) = delete;
-  TemporaryFile& operator=(const TemporaryFile&) = delete;
-
-  /// Renames the temporary onto its target. @throw MapFormatError when that fails.
-  void commit() {
-    if (std::rename(path_.c_str(), target_.c_str()) != 0) {
-      throw MapFormatError(target_, 0, std::string("cannot rename into place: ") + std::strerror(errno));
-    }
-    path_.clear();
-  }
-
- private:
-  std::string target_;
-  std::string path_;
-};
-
-// Writes all (target, content) pairs atomically as far as the file system allows: every content goes to
-// a temporary first; the renames happen only when all are written. If a later rename fails, the
-// targets already renamed are removed again.
+// saveMap's writes: all files or none (atomic_file.h), failures reported as MapFormatError.
 void writeFiles(const std::vector<std::pair<std::string, std::string>>& files) {
-  std::vector<std::unique_ptr<TemporaryFile>> temporaries;
-  for (const auto& f : files) temporaries.push_back(std::make_unique<TemporaryFile>(f.first, f.second));
-  for (std::size_t i = 0; i < temporaries.size(); ++i) {
-    try {
-      temporaries[i]->commit();
-    } catch (const MapFormatError&) {
-      for (std::size_t k = 0; k < i; ++k) std::remove(files[k].first.c_str());
-      throw;
-    }
+  try {
+    writeFilesAtomically(files);
+  } catch (const FileWriteError& e) {
+    throw MapFormatError(e.path(), 0, e.reason());
   }
 }
 
 }  // namespace
-
-MapFormatError::MapFormatError(const std::string& file, int line, const std::string& reason)
-    : std::runtime_error(file + ":" + lineText(line) + ": " + reason), file_(file), line_(line), reason_(reason) {}
 
 MapFormat formatFromPath(const std::string& path) {
   const std::string ext = extensionOf(path);
@@ -201,7 +104,7 @@ GridMap loadMap(const std::string& path) {
       const std::string image = relative ? directoryOf(path) + "/" + metadata.image : metadata.image;
       std::string bytes;
       std::string error;
-      if (!readFile(image, &bytes, &error)) {
+      if (!map_io_text::readWholeFile(image, &bytes, &error)) {
         throw MapFormatError(path, metadata.image_line, "cannot read image '" + image + "': " + error);
       }
       return mapFromImage(parseMapImage(bytes, image), metadata);
@@ -211,7 +114,7 @@ GridMap loadMap(const std::string& path) {
       const std::string adjacency_text = readOrThrow(path);
       std::string position_text;
       std::string error;
-      if (!readFile(positions, &position_text, &error)) {
+      if (!map_io_text::readWholeFile(positions, &position_text, &error)) {
         throw MapFormatError(positions, 0, "cannot read the position file of '" + path + "': " + error);
       }
       return parseAdjacencyGraph(adjacency_text, position_text, path, positions);

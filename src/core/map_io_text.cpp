@@ -1,9 +1,12 @@
 #include "map_io_text.h"
 
+#include <sys/stat.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <sstream>
 
 #include "swarm_coverage/core/map_io.h"
@@ -21,14 +24,12 @@ std::vector<Line> splitLines(const std::string& text) {
   if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) begin = 3;
   int number = 1;
   while (begin < text.size()) {
-    std::size_t end = text.find('\n', begin);
-    const bool last = end == std::string::npos;
-    if (last) end = text.size();
-    std::size_t stop = end;
-    if (stop > begin && text[stop - 1] == '\r') --stop;
-    lines.push_back(Line{text.substr(begin, stop - begin), number});
+    std::size_t end = text.find_first_of("\r\n", begin);
+    if (end == std::string::npos) end = text.size();
+    lines.push_back(Line{text.substr(begin, end - begin), number});
     ++number;
-    begin = end + 1;
+    // "\r\n" is one line end; a lone "\r" (old Mac files) is one too.
+    begin = end + (end + 1 < text.size() && text[end] == '\r' && text[end + 1] == '\n' ? 2 : 1);
   }
   while (!lines.empty() && isBlank(lines.back().text)) lines.pop_back();
   return lines;
@@ -70,6 +71,46 @@ std::string quote(const std::string& token) {
   if (token.size() > kMaxShown) out += "...";
   out += "'";
   return out;
+}
+
+// Reads a whole file; false (with errno's text in *error) when it cannot be read.
+bool readWholeFile(const std::string& path, std::string* content, std::string* error) {
+  struct stat info;
+  if (::stat(path.c_str(), &info) != 0) {
+    *error = std::strerror(errno);
+    return false;
+  }
+  if (S_ISDIR(info.st_mode)) {
+    *error = "is a directory";
+    return false;
+  }
+  if (S_ISREG(info.st_mode) && info.st_size > kMaxFileBytes) {
+    *error = "file too large (limit " + std::to_string(kMaxFileBytes >> 20) + " MB)";
+    return false;
+  }
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) {
+    *error = std::strerror(errno);
+    return false;
+  }
+  content->clear();
+  char buffer[1 << 16];
+  std::size_t got = 0;
+  bool ok = true;
+  while ((got = std::fread(buffer, 1, sizeof buffer, f)) > 0) {
+    content->append(buffer, got);
+    if (static_cast<long long>(content->size()) > kMaxFileBytes) {
+      *error = "file too large";
+      ok = false;
+      break;
+    }
+  }
+  if (ok && std::ferror(f)) {
+    *error = std::strerror(errno);
+    ok = false;
+  }
+  std::fclose(f);
+  return ok;
 }
 
 bool parseInteger(const std::string& text, long long* out) {
