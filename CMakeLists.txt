@@ -37,6 +37,7 @@ endforeach()
 
 # Messages of the coverage network (msg/README.md).
 add_message_files(FILES CountUpdateStamped.msg QuadCtrlSignal.msg PathCompleted.msg)
+add_service_files(FILES FinishSim.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
@@ -75,7 +76,7 @@ add_dependencies(swarm_coverage_ros ${PROJECT_NAME}_generate_messages_cpp ${catk
 set(ros_nodes
   quadNodeCount:quad_node_count_main quadLRTA:quad_lrta_main quadEdgeCount:quad_edge_count_main
   quadPatrolGRAPH:quad_patrol_graph_main kinematic_vehicle:kinematic_vehicle_main sim_clock:sim_clock_main
-  coverage_monitor:coverage_monitor_main)
+  coverage_monitor:coverage_monitor_main bullet_sim:bullet_sim_main)
 set(ros_node_targets "")
 foreach(entry ${ros_nodes})
   string(REPLACE ":" ";" entry ${entry})

@@ -9,7 +9,7 @@
   <arg name="algorithm" default="nc" doc="nc | lrta | ec | pg"/>
   <arg name="min_visits" default="1" doc="visits every free cell needs (thesis eq. 5.1)"/>
   <arg name="starts" default="" doc="comma list of start vertices (one per robot, or one for all); empty: the first free cell"/>
-  <arg name="sim" default="kinematic" doc="vehicle stand-in: kinematic"/>
+  <arg name="sim" default="kinematic" doc="vehicles: kinematic (straight-line stand-ins) | bullet (the Bullet multirotor sim)"/>
   <arg name="report" default="$(optenv ROS_HOME /tmp)/online_report.json" doc="result JSON path"/>
   <arg name="seed" default="0" doc="tie-breaking seed of the run"/>
   <arg name="z" default="1.0" doc="flight height of robot 0 [m]"/>
@@ -17,16 +17,38 @@
   <arg name="control_mode" default="sim" doc="sim | field (waypoint planner, thesis 2.1)"/>
   <arg name="speed" default="2.0" doc="kinematic vehicle speed [m/s]"/>
   <arg name="use_sim_time" default="true" doc="run on sim_clock's /clock"/>
-  <arg name="rate_factor" default="20" doc="sim seconds per wall second (use_sim_time)"/>
+  <arg name="rate_factor" default="$(eval 20 if arg('sim') == 'kinematic' else 0)"
+       doc="sim seconds per wall second (kinematic: sim_clock's; bullet: at most this, 0 = as fast as possible)"/>
+  <arg name="images_dir" default="$(eval arg('report').rsplit('.', 1)[0] + '_images')"
+       doc="sim:=bullet: the end-of-run pictures go here (listed in the report's images)"/>
+  <arg name="building_height" default="10.0" doc="sim:=bullet: height of every building [m]"/>
+  <arg name="physics_hz" default="1000" doc="sim:=bullet: physics rate [Hz]"/>
+  <arg name="frame_period_s" default="0" doc="sim:=bullet: a video frame every this many sim seconds (0: none)"/>
   <arg name="timeout" default="600" doc="the monitor gives up after this many sim seconds"/>
   <arg name="allow_unreachable" default="false" doc="cover only the part the starts reach"/>
   <arg name="required" default="true" doc="the monitor's exit ends the launch (rostests set false)"/>
   <arg name="output" default="log" doc="screen | log"/>
 
-  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
-  <node if="$(arg use_sim_time)" pkg="swarm_coverage" type="sim_clock" name="sim_clock" output="$(arg output)">
+  <!-- sim:=bullet: bullet_sim is the clock (always sim time) and flies every vehicle -->
+  <param unless="$(eval arg('sim') == 'bullet')" name="/use_sim_time" value="$(arg use_sim_time)"/>
+  <param if="$(eval arg('sim') == 'bullet')" name="/use_sim_time" value="true"/>
+  <node if="$(eval arg('sim') == 'kinematic' and arg('use_sim_time'))" pkg="swarm_coverage" type="sim_clock"
+        name="sim_clock" output="$(arg output)">
     <param name="rate_factor" value="$(arg rate_factor)"/>
   </node>
+  <include if="$(eval arg('sim') == 'bullet')" file="$(dirname)/include/bullet_sim.launch">
+    <arg name="map" value="$(arg map)"/>
+    <arg name="robots" value="$(arg robots)"/>
+    <arg name="starts" value="$(arg starts)"/>
+    <arg name="z" value="$(arg z)"/>
+    <arg name="z_step" value="$(arg z_step)"/>
+    <arg name="rate_factor" value="$(arg rate_factor)"/>
+    <arg name="images_dir" value="$(arg images_dir)"/>
+    <arg name="building_height" value="$(arg building_height)"/>
+    <arg name="physics_hz" value="$(arg physics_hz)"/>
+    <arg name="frame_period_s" value="$(arg frame_period_s)"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
 
   <node pkg="swarm_coverage" type="coverage_monitor" name="coverage_monitor" required="$(arg required)" output="screen">
     <param name="map" value="$(arg map)"/>
@@ -38,6 +60,7 @@
     <param name="timeout" value="$(arg timeout)"/>
     <param name="sim_kind" value="$(arg sim)"/>
     <param name="allow_unreachable" value="$(arg allow_unreachable)"/>
+    <param name="sim_service" type="str" value="$(eval 'finish_sim' if arg('sim') == 'bullet' else '')"/>
   </node>
 
   <!-- robots robots-1 .. 0: robot.launch includes itself with i - 1 -->

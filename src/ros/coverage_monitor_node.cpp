@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "swarm_coverage/FinishSim.h"
 #include "swarm_coverage/core/atomic_file.h"
 #include "swarm_coverage/core/json_writer.h"
 #include "swarm_coverage/ros/conversions.h"
@@ -25,6 +26,7 @@ CoverageMonitorParams CoverageMonitorParams::read(const ParameterReader& params)
   p.sim_kind = params.optionalString("sim_kind", p.sim_kind);
   p.frame_id = params.optionalString("frame_id", p.frame_id);
   p.allow_unreachable = params.optionalBool("allow_unreachable", p.allow_unreachable);
+  p.sim_service = params.optionalString("sim_service", "");
   if (p.report_file.empty()) throw ParameterError("parameter ~report must name the result JSON file");
   if (p.min_visits < 1) throw ParameterError("parameter ~min_visits must be at least 1");
   if (!(p.timeout >= 0.0)) throw ParameterError("parameter ~timeout must be >= 0 [s] (0: none)");
@@ -137,20 +139,38 @@ void CoverageMonitorNode::finish(bool timed_out) {
   report.lower_bound_kind = kOnlineLowerBoundKind;
   report.runtime_s = wall_time;
   if (params_.allow_unreachable) report.unreachable_cells = problem_.unreachable_cells;
+  FinishSim finish;  // the simulator's own figures and pictures, when it offers them
+  finish.response.kind = params_.sim_kind;
+  finish.response.sim_time_s = sim_time;
+  finish.response.wall_time_s = wall_time;
+  finish.response.real_time_factor = wall_time > 0.0 ? sim_time / wall_time : 0.0;
+  const bool asked = !params_.sim_service.empty() &&
+                     ros::service::waitForService(params_.sim_service, ros::Duration(5.0)) &&
+                     ros::service::call(params_.sim_service, finish);
+  if (!params_.sim_service.empty() && !asked)
+    ROS_ERROR("coverage_monitor: the simulator's %s service did not answer", params_.sim_service.c_str());
   JsonWriter sim;
   sim.beginObject();
   sim.key("kind");
-  sim.value(params_.sim_kind);
+  sim.value(finish.response.kind);
   sim.key("sim_time_s");
-  sim.value(sim_time);
+  sim.value(finish.response.sim_time_s);
   sim.key("wall_time_s");
-  sim.value(wall_time);
+  sim.value(finish.response.wall_time_s);
   sim.key("real_time_factor");
-  sim.value(wall_time > 0.0 ? sim_time / wall_time : 0.0);
+  sim.value(finish.response.real_time_factor);
   sim.key("collisions");
-  sim.value(0);
+  sim.value(finish.response.collisions);
   sim.endObject();
   report.extra.emplace_back("sim", sim.str());
+  if (asked) {
+    JsonWriter images;
+    images.beginArray();
+    for (const std::string& path : finish.response.images) images.value(path);
+    images.endArray();
+    report.extra.emplace_back("images", images.str());
+    if (!finish.response.error.empty()) report.extra.emplace_back("images_error", jsonQuote(finish.response.error));
+  }
   report.extra.emplace_back("ended_by", jsonQuote(timed_out ? "timeout" : "coverage"));
   report.extra.emplace_back("rejected_updates", std::to_string(tracker_->rejectedCount()));
   report.extra.emplace_back("duplicate_updates", std::to_string(tracker_->duplicateCount()));

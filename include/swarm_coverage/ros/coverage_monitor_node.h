@@ -26,7 +26,9 @@ constexpr int kExitReportFailed = 1;
 /// ~min_visits (1), ~algorithm (name written to the report, default "online"), ~timeout [s of ROS time]
 /// (default 600; 0 = none), ~arrival_tolerance [m] (0.3: a robot has arrived at its last vertex when its pose is
 /// this close in x/y), ~publish_rate [Hz of ROS time] (2: coverage, count_map and trails), ~sim_kind (written
-/// as "sim"."kind", default "kinematic"), ~frame_id ("map"), ~allow_unreachable (false).
+/// as "sim"."kind", default "kinematic"), ~frame_id ("map"), ~allow_unreachable (false), ~sim_service (empty;
+/// else the FinishSim service of the simulator, e.g. bullet_sim's "finish_sim": at the end the monitor calls it
+/// (waiting up to 5 s wall for it) and writes the simulator's "sim" figures and its "images" list).
 struct CoverageMonitorParams {
   std::string map_file;
   int robots = 1;
@@ -40,6 +42,7 @@ struct CoverageMonitorParams {
   std::string sim_kind = "kinematic";
   std::string frame_id = "map";
   bool allow_unreachable = false;
+  std::string sim_service;
 
   /// @throw ParameterError for a missing or bad parameter.
   static CoverageMonitorParams read(const ParameterReader& params);

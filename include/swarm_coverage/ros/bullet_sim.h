@@ -1,0 +1,84 @@
+/// @file bullet_sim.h
+/// The bookkeeping of the Bullet simulator node without ROS (issue 6 part 4): one SimWorld with every vehicle,
+/// their trails, their physical cell visits and the end-of-run pictures. ROS-free (it could move to src/sim);
+/// the node (bullet_sim_node.h) only adds topics, /clock and the pacing.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "swarm_coverage/core/grid_map.h"
+#include "swarm_coverage/sim/scene_renderer.h"
+#include "swarm_coverage/sim/sim_world.h"
+
+namespace swarm_coverage {
+
+/// Where vehicle i of a run spawns: above the centre of starts[i] at height z + i * z_step [m] (the flight
+/// heights robot.launch gives the quad nodes), so robots sharing a start hover in a stack.
+/// @throw std::out_of_range for a start outside the map.
+std::vector<Eigen::Vector3d> spawnPositions(const GridMap& map, const std::vector<VertexId>& starts, double z,
+                                            double z_step);
+
+/// A simulated run: the vehicles of a SimWorld flown to the targets given, with what the report and the
+/// pictures need. Sub-targets (thesis §2.1) are NOT made here: the coverage nodes' WaypointPlanner already sends
+/// the current sub-target as the target, and the simulator flies straight to whatever target it receives.
+///
+/// Trails: a vehicle's position is appended whenever it is >= trail_spacing from the last point kept (the
+/// spawn point is the first). Visits: the cell under a vehicle is counted each time the vehicle enters it
+/// (its spawn cell counts once): the physical counterpart of the coverage counts, used for the heat map.
+/// Crashed vehicles (SimWorld collisions) stop recording.
+class BulletSimulation {
+ public:
+  /// @param spawns one position per vehicle [m] (see spawnPositions); @param trail_spacing [m] > 0.
+  /// @throw std::invalid_argument for bad world parameters, a spawn inside a building or another vehicle, or a
+  /// non-positive trail_spacing.
+  BulletSimulation(const GridMap& map, const SimWorldParams& params, const std::vector<Eigen::Vector3d>& spawns,
+                   double trail_spacing = 0.05);
+
+  int vehicleCount() const { return world_.vehicleCount(); }
+  /// The point vehicle i flies to [m] and its heading [rad]. Ignored for a crashed vehicle.
+  /// @throw std::out_of_range for a bad index.
+  void setTarget(int i, const Eigen::Vector3d& target, double yaw = 0.0);
+  /// Advances the world by dt [s] (SimWorld::step) and records trails and visits once at its end.
+  /// Returns the collision events that happened during this call. @throw std::invalid_argument for dt < 0.
+  std::vector<CollisionEvent> advance(double dt);
+
+  /// Simulated time since the start [s].
+  double time() const { return world_.time(); }
+  /// @throw std::out_of_range for a bad index.
+  VehicleState state(int i) const { return world_.vehicleState(i); }
+  /// Crashed (disabled) vehicles so far.
+  int collisions() const { return world_.crashedCount(); }
+  const std::vector<CollisionEvent>& collisionEvents() const { return world_.collisions(); }
+  const SimWorld& world() const { return world_; }
+
+  /// Trails, current positions and visit counts (size map.cellCount()) for SceneRenderer.
+  SceneState sceneState() const;
+  /// Cell entries per cell id (see the class comment).
+  const std::vector<int>& visits() const { return visits_; }
+
+  /// Renders the end-of-run pictures into `folder` (SceneRenderer::writeImages: top_view.png,
+  /// perspective_view.png, heat_map.png). Returns false with `*error` set if the renderer cannot be made or a
+  /// picture cannot be written; `*written` gets the paths. The renderer is made on first use and kept.
+  bool writeImages(const std::string& folder, std::vector<std::string>* written, std::string* error);
+  /// One video frame (SceneRenderer::writeFrame: folder/frame_%05d.png). Returns false with `*error` on failure.
+  bool writeFrame(const std::string& folder, int index, std::string* error);
+
+ private:
+  void record();
+  /// The cell id under (x, y), or -1 outside the map.
+  VertexId cellAt(const Eigen::Vector3d& position) const;
+  bool ensureRenderer(std::string* error);
+
+  GridMap map_;
+  SimWorld world_;
+  double trail_spacing_;
+  std::vector<std::vector<Eigen::Vector3d>> trails_;
+  std::vector<VertexId> last_cell_;
+  std::vector<int> visits_;
+  std::unique_ptr<SceneRenderer> renderer_;
+};
+
+}  // namespace swarm_coverage

@@ -1,0 +1,121 @@
+/// @file bullet_sim_node.h
+/// The Bullet multirotor simulator as one ROS node (`sim:=bullet`, issue 6 part 4): every vehicle of the run in
+/// one SimWorld over the map, the /clock of the run, and the same two topics per vehicle as kinematic_vehicle.
+#pragma once
+
+#include <geometry_msgs/PoseStamped.h>
+#include <ros/ros.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "swarm_coverage/FinishSim.h"
+#include "swarm_coverage/ros/bullet_sim.h"
+#include "swarm_coverage/ros/node_params.h"
+
+namespace swarm_coverage {
+
+/// The service that ends a simulated run (swarm_coverage/FinishSim; the coverage monitor's ~sim_service).
+constexpr const char* kFinishSimService = "finish_sim";
+
+/// Parameters (private): ~map, ~robots (required); ~starts (as the quad nodes, see resolveStarts); ~z [m]
+/// (1.0) and ~z_step [m] (0.5): vehicle i spawns hovering above starts[i] at z + i z_step, the height
+/// robot.launch gives quad node i; ~building_height [m] (10); ~gains (controller gains YAML, e.g.
+/// config/controller_gains.yaml; empty = the built-in defaults, which are that file's values); ~physics_hz
+/// (1000, SimWorld fixed rate); ~pose_rate [Hz of sim time] (50: /clock and every pose are published once per
+/// 1/pose_rate of sim time, the physics running in between); ~rate_factor (0 = as fast as possible, else sim
+/// seconds per wall second, at most); ~sync (true: after publishing the poses wait until every robot whose
+/// target topic has a publisher has answered with a target (the quad nodes answer every pose), or ~sync_timeout
+/// wall seconds (0.5), so the coverage nodes see the vehicles at every step however fast the sim runs; a late
+/// answer counts for the next step, so the lock step survives a slow node);
+/// ~wait_for_robots (true: the clock starts only once every quad_<i>/target has a publisher and every
+/// quad_<i>/pose ~pose_subscribers (2: quad node and monitor) subscribers, plus ~settle_time wall seconds
+/// (0.5), or after ~startup_timeout wall seconds (60)); ~start_time [s] (1: the first clock value; 0 means "no
+/// clock" in ROS); ~images_dir (where the end-of-run pictures go; empty = none); ~frame_period_s [s of sim
+/// time] (0 = no video frames; else a top-view frame into images_dir/frames every that often);
+/// ~trail_spacing [m] (0.05); ~frame_id ("map"); ~seed (1: wind gusts, off by default); ~wind_mean_x,
+/// ~wind_mean_y [m/s] and ~wind_gust_stddev [m/s] (0: no wind when all three are 0).
+struct BulletSimParams {
+  std::string map_file;
+  int robots = 1;
+  std::string starts_text;
+  double z = 1.0;
+  double z_step = 0.5;
+  double building_height = 10.0;
+  std::string gains_file;
+  double physics_hz = 1000.0;
+  double pose_rate = 50.0;
+  double rate_factor = 0.0;
+  bool sync = true;
+  double sync_timeout = 0.5;
+  bool wait_for_robots = true;
+  int pose_subscribers = 2;
+  double settle_time = 0.5;
+  double startup_timeout = 60.0;
+  double start_time = 1.0;
+  std::string images_dir;
+  double frame_period_s = 0.0;
+  double trail_spacing = 0.05;
+  std::string frame_id = "map";
+  int seed = 1;
+  double wind_mean_x = 0.0;
+  double wind_mean_y = 0.0;
+  double wind_gust_stddev = 0.0;
+
+  /// @throw ParameterError for a missing or bad parameter.
+  static BulletSimParams read(const ParameterReader& params);
+};
+
+/// Topics: publishes /clock (rosgraph_msgs/Clock; run the other nodes with /use_sim_time) and `quad_<i>/pose`
+/// (geometry_msgs/PoseStamped: position and attitude of vehicle i, stamped with the clock), subscribes
+/// `quad_<i>/target` (PoseStamped: the point vehicle i flies to, yaw from its orientation). Service
+/// kFinishSimService (FinishSim): stop, render the pictures, return the statistics. A crashed vehicle is logged
+/// (ROS_ERROR), counted, and its pose is no longer published. At shutdown the pictures are rendered if no
+/// FinishSim call did it.
+///
+/// Use from main(): construct, then run() until ROS shuts down (the node drives its own loop: it is the clock).
+class BulletSimNode {
+ public:
+  /// @throw ParameterError for a bad parameter, map, start, gains file, or a spawn point inside a building.
+  explicit BulletSimNode(ros::NodeHandle private_node);
+
+  /// Waits for the robots, then steps, publishes and paces until ros::ok() is false; renders the pictures at
+  /// the end unless FinishSim did.
+  void run();
+  int exitCode() const { return exit_code_; }
+
+ private:
+  void onTarget(int robot, const geometry_msgs::PoseStamped& target);
+  bool onFinish(FinishSim::Request& request, FinishSim::Response& response);
+  void waitForRobots();
+  bool robotsConnected() const;
+  void publishClockAndPoses();
+  void waitForTargets();
+  void pace();
+  void writePictures();
+  double wallElapsed() const;
+
+  BulletSimParams params_;
+  std::unique_ptr<BulletSimulation> sim_;
+  ros::Time stamp_;                  ///< the clock now
+  std::vector<bool> answered_;       ///< per robot: a target came since its last pose was published
+  ros::WallTime wall_start_;         ///< when stepping began
+  double stepped_wall_time_ = -1.0;  ///< wall time at finish (-1: not finished)
+  double next_frame_time_ = 0.0;     ///< [s of sim time]
+  int frame_index_ = 0;
+  bool stepping_ = false;
+  bool finished_ = false;
+  bool pictures_written_ = false;
+  std::vector<std::string> images_;
+  std::string image_error_;
+  int exit_code_ = 0;
+
+  ros::NodeHandle node_;
+  ros::Publisher clock_pub_;
+  std::vector<ros::Publisher> pose_pubs_;
+  std::vector<ros::Subscriber> target_subs_;
+  ros::ServiceServer finish_srv_;
+};
+
+}  // namespace swarm_coverage

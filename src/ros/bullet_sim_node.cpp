@@ -1,0 +1,308 @@
+#include "swarm_coverage/ros/bullet_sim_node.h"
+
+#include <ros/callback_queue.h>
+#include <rosgraph_msgs/Clock.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "swarm_coverage/ros/conversions.h"
+#include "swarm_coverage/ros/topic_names.h"
+#include "swarm_coverage/sim/controller_gains.h"
+
+namespace swarm_coverage {
+
+namespace {
+
+void requirePositive(double value, const char* name) {
+  if (!(value > 0.0) || !std::isfinite(value))
+    throw ParameterError(std::string("parameter ~") + name + " must be positive");
+}
+
+void requireNonNegative(double value, const char* name) {
+  if (!(value >= 0.0) || !std::isfinite(value))
+    throw ParameterError(std::string("parameter ~") + name + " must be >= 0");
+}
+
+const char* contactName(ContactKind kind) {
+  switch (kind) {
+    case ContactKind::kBuilding:
+      return "a building";
+    case ContactKind::kVehicle:
+      return "another vehicle";
+    case ContactKind::kGround:
+      return "the ground";
+  }
+  return "something";
+}
+
+/// Yaw [rad] of a pose's orientation; 0 for a zero (unset) quaternion.
+double yawOf(const geometry_msgs::PoseStamped& pose) {
+  const auto& q = pose.pose.orientation;
+  const double norm = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+  if (!(norm > 1e-9)) return 0.0;
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+
+}  // namespace
+
+BulletSimParams BulletSimParams::read(const ParameterReader& params) {
+  BulletSimParams p;
+  p.map_file = params.requiredString("map");
+  p.robots = params.requiredInt("robots");
+  p.starts_text = params.optionalString("starts", "");
+  p.z = params.optionalDouble("z", p.z);
+  p.z_step = params.optionalDouble("z_step", p.z_step);
+  p.building_height = params.optionalDouble("building_height", p.building_height);
+  p.gains_file = params.optionalString("gains", "");
+  p.physics_hz = params.optionalDouble("physics_hz", p.physics_hz);
+  p.pose_rate = params.optionalDouble("pose_rate", p.pose_rate);
+  p.rate_factor = params.optionalDouble("rate_factor", p.rate_factor);
+  p.sync = params.optionalBool("sync", p.sync);
+  p.sync_timeout = params.optionalDouble("sync_timeout", p.sync_timeout);
+  p.wait_for_robots = params.optionalBool("wait_for_robots", p.wait_for_robots);
+  p.pose_subscribers = params.optionalInt("pose_subscribers", p.pose_subscribers);
+  p.settle_time = params.optionalDouble("settle_time", p.settle_time);
+  p.startup_timeout = params.optionalDouble("startup_timeout", p.startup_timeout);
+  p.start_time = params.optionalDouble("start_time", p.start_time);
+  p.images_dir = params.optionalString("images_dir", "");
+  p.frame_period_s = params.optionalDouble("frame_period_s", p.frame_period_s);
+  p.trail_spacing = params.optionalDouble("trail_spacing", p.trail_spacing);
+  p.frame_id = params.optionalString("frame_id", p.frame_id);
+  p.seed = params.optionalInt("seed", p.seed);
+  p.wind_mean_x = params.optionalDouble("wind_mean_x", p.wind_mean_x);
+  p.wind_mean_y = params.optionalDouble("wind_mean_y", p.wind_mean_y);
+  p.wind_gust_stddev = params.optionalDouble("wind_gust_stddev", p.wind_gust_stddev);
+
+  if (p.robots < 1) throw ParameterError("parameter ~robots must be at least 1");
+  if (!std::isfinite(p.z) || !std::isfinite(p.z_step)) throw ParameterError("parameters ~z and ~z_step must be finite");
+  requirePositive(p.building_height, "building_height");
+  requirePositive(p.physics_hz, "physics_hz");
+  requirePositive(p.pose_rate, "pose_rate");
+  if (p.pose_rate > p.physics_hz) throw ParameterError("parameter ~pose_rate must not exceed ~physics_hz");
+  requireNonNegative(p.rate_factor, "rate_factor");
+  requirePositive(p.sync_timeout, "sync_timeout");
+  if (p.pose_subscribers < 0) throw ParameterError("parameter ~pose_subscribers must be >= 0");
+  requireNonNegative(p.settle_time, "settle_time");
+  requireNonNegative(p.startup_timeout, "startup_timeout");
+  requireNonNegative(p.start_time, "start_time");
+  requireNonNegative(p.frame_period_s, "frame_period_s");
+  if (p.frame_period_s > 0.0 && p.images_dir.empty())
+    throw ParameterError("parameter ~frame_period_s needs ~images_dir (the frames go to images_dir/frames)");
+  requirePositive(p.trail_spacing, "trail_spacing");
+  if (p.seed < 0) throw ParameterError("parameter ~seed must be non-negative");
+  requireNonNegative(p.wind_gust_stddev, "wind_gust_stddev");
+  if (!std::isfinite(p.wind_mean_x) || !std::isfinite(p.wind_mean_y))
+    throw ParameterError("parameters ~wind_mean_x and ~wind_mean_y must be finite");
+  return p;
+}
+
+namespace {
+
+std::unique_ptr<BulletSimulation> makeSimulation(const BulletSimParams& p) {
+  const NavigationGraph graph(loadMapParameter(p.map_file));
+  const std::vector<VertexId> starts = resolveStarts(graph, p.starts_text, p.robots);
+  SimWorldParams world;
+  world.building_height = p.building_height;
+  world.physics_rate = p.physics_hz;
+  world.seed = static_cast<std::uint64_t>(p.seed);
+  world.wind.mean = Eigen::Vector3d(p.wind_mean_x, p.wind_mean_y, 0.0);
+  world.wind.gust_stddev = p.wind_gust_stddev;
+  world.wind.gust_stddev_z = p.wind_gust_stddev * 0.3;
+  world.wind.enabled = p.wind_mean_x != 0.0 || p.wind_mean_y != 0.0 || p.wind_gust_stddev > 0.0;
+  try {
+    if (!p.gains_file.empty()) world.gains = loadControllerGains(p.gains_file);
+  } catch (const std::exception& e) {
+    throw ParameterError("~gains: " + std::string(e.what()));
+  }
+  try {
+    return std::make_unique<BulletSimulation>(graph.map(), world, spawnPositions(graph.map(), starts, p.z, p.z_step),
+                                              p.trail_spacing);
+  } catch (const std::exception& e) {
+    throw ParameterError(std::string("cannot place the vehicles: ") + e.what());
+  }
+}
+
+}  // namespace
+
+BulletSimNode::BulletSimNode(ros::NodeHandle private_node)
+    : params_(BulletSimParams::read(ParameterReader(private_node))),
+      sim_(makeSimulation(params_)),
+      stamp_(params_.start_time),
+      answered_(static_cast<std::size_t>(params_.robots), false) {
+  clock_pub_ = node_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  for (int i = 0; i < params_.robots; ++i) {
+    pose_pubs_.push_back(node_.advertise<geometry_msgs::PoseStamped>(poseTopic(i), 10));
+    target_subs_.push_back(node_.subscribe<geometry_msgs::PoseStamped>(
+        targetTopic(i), 10, [this, i](const geometry_msgs::PoseStamped::ConstPtr& target) { onTarget(i, *target); },
+        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
+  }
+  finish_srv_ = node_.advertiseService(kFinishSimService, &BulletSimNode::onFinish, this);
+  const std::string pacing = params_.rate_factor > 0.0
+                                 ? "at most " + std::to_string(params_.rate_factor) + "x real time"
+                                 : std::string("as fast as possible");
+  ROS_INFO("bullet_sim: %d vehicles on %s, physics %.0f Hz, poses and /clock every %.3f s sim, %s, pictures %s",
+           params_.robots, params_.map_file.c_str(), params_.physics_hz, 1.0 / params_.pose_rate, pacing.c_str(),
+           params_.images_dir.empty() ? "off" : params_.images_dir.c_str());
+}
+
+void BulletSimNode::onTarget(int robot, const geometry_msgs::PoseStamped& target) {
+  const Eigen::Vector3d p = positionOf(target);
+  if (!p.allFinite()) {
+    ROS_WARN_THROTTLE(1.0, "bullet_sim: ignoring a non-finite target of robot %d", robot);
+    return;
+  }
+  sim_->setTarget(robot, p, yawOf(target));
+  answered_[static_cast<std::size_t>(robot)] = true;
+}
+
+bool BulletSimNode::robotsConnected() const {
+  for (int i = 0; i < params_.robots; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (target_subs_[k].getNumPublishers() < 1) return false;
+    if (static_cast<int>(pose_pubs_[k].getNumSubscribers()) < params_.pose_subscribers) return false;
+  }
+  return true;
+}
+
+void BulletSimNode::waitForRobots() {
+  const ros::WallTime begin = ros::WallTime::now();
+  ros::WallTime connected;
+  ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
+  while (ros::ok()) {
+    // Poses at the start time let the quad nodes take off (answer) while the clock stands still.
+    publishClockAndPoses();
+    queue->callAvailable(ros::WallDuration(0.05));
+    const ros::WallTime now = ros::WallTime::now();
+    if (!params_.wait_for_robots) return;
+    if (connected.isZero() && robotsConnected()) connected = now;
+    if (!connected.isZero() && (now - connected).toSec() >= params_.settle_time) return;
+    if (params_.startup_timeout > 0.0 && (now - begin).toSec() > params_.startup_timeout) {
+      ROS_WARN("bullet_sim: starting after %.0f s although not every robot is connected", params_.startup_timeout);
+      return;
+    }
+  }
+}
+
+void BulletSimNode::publishClockAndPoses() {
+  rosgraph_msgs::Clock clock;
+  clock.clock = stamp_;
+  clock_pub_.publish(clock);
+  for (int i = 0; i < params_.robots; ++i) {
+    const VehicleState s = sim_->state(i);
+    if (s.crashed) continue;
+    geometry_msgs::PoseStamped pose = toPoseStamped(s.position, params_.frame_id, stamp_);
+    pose.pose.orientation.w = s.orientation.w();
+    pose.pose.orientation.x = s.orientation.x();
+    pose.pose.orientation.y = s.orientation.y();
+    pose.pose.orientation.z = s.orientation.z();
+    pose_pubs_[static_cast<std::size_t>(i)].publish(pose);
+    answered_[static_cast<std::size_t>(i)] = false;
+  }
+}
+
+void BulletSimNode::waitForTargets() {
+  ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(params_.sync_timeout);
+  while (ros::ok()) {
+    bool all = true;
+    for (int i = 0; i < params_.robots && all; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      if (sim_->state(i).crashed || target_subs_[k].getNumPublishers() < 1) continue;
+      all = answered_[k];
+    }
+    if (all || finished_) return;
+    const ros::WallTime now = ros::WallTime::now();
+    if (now >= deadline) {
+      ROS_WARN_THROTTLE(5.0, "bullet_sim: a robot did not answer a pose within %.2f s (wall); stepping on",
+                        params_.sync_timeout);
+      return;
+    }
+    queue->callAvailable(std::min(ros::WallDuration(0.01), deadline - now));
+  }
+}
+
+void BulletSimNode::pace() {
+  ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
+  if (!(params_.rate_factor > 0.0)) {
+    queue->callAvailable(ros::WallDuration(0));
+    return;
+  }
+  const ros::WallTime due = wall_start_ + ros::WallDuration(sim_->time() / params_.rate_factor);
+  do {
+    const ros::WallTime now = ros::WallTime::now();
+    queue->callAvailable(now < due ? std::min(ros::WallDuration(0.01), due - now) : ros::WallDuration(0));
+  } while (ros::ok() && !finished_ && ros::WallTime::now() < due);
+}
+
+double BulletSimNode::wallElapsed() const {
+  if (stepped_wall_time_ >= 0.0) return stepped_wall_time_;
+  return stepping_ ? (ros::WallTime::now() - wall_start_).toSec() : 0.0;
+}
+
+void BulletSimNode::run() {
+  waitForRobots();
+  wall_start_ = ros::WallTime::now();
+  stepping_ = true;
+  next_frame_time_ = 0.0;
+  const double period = 1.0 / params_.pose_rate;
+  ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
+  while (ros::ok()) {
+    if (finished_) {
+      queue->callAvailable(ros::WallDuration(0.05));
+      continue;
+    }
+    if (params_.frame_period_s > 0.0 && sim_->time() >= next_frame_time_) {
+      std::string error;
+      if (!sim_->writeFrame(params_.images_dir + "/frames", frame_index_++, &error))
+        ROS_WARN_THROTTLE(10.0, "bullet_sim: video frame not written: %s", error.c_str());
+      next_frame_time_ += params_.frame_period_s;
+    }
+    for (const CollisionEvent& c : sim_->advance(period)) {
+      ROS_ERROR("bullet_sim: vehicle %d crashed into %s at t = %.2f s, (%.2f, %.2f, %.2f) m; it stops publishing",
+                c.vehicle, contactName(c.kind), c.time, c.position.x(), c.position.y(), c.position.z());
+    }
+    stamp_ = ros::Time(params_.start_time + sim_->time());
+    publishClockAndPoses();
+    if (params_.sync) waitForTargets();
+    pace();
+  }
+  if (!pictures_written_) writePictures();
+}
+
+void BulletSimNode::writePictures() {
+  pictures_written_ = true;
+  images_.clear();
+  image_error_.clear();
+  if (params_.images_dir.empty()) {
+    image_error_ = "no ~images_dir";
+    return;
+  }
+  if (sim_->writeImages(params_.images_dir, &images_, &image_error_)) {
+    ROS_INFO("bullet_sim: %zu pictures in %s", images_.size(), params_.images_dir.c_str());
+  } else {
+    ROS_ERROR("bullet_sim: pictures not written: %s", image_error_.c_str());
+    images_.clear();
+  }
+}
+
+bool BulletSimNode::onFinish(FinishSim::Request& /*request*/, FinishSim::Response& response) {
+  if (!finished_) {
+    stepped_wall_time_ = wallElapsed();
+    finished_ = true;
+    writePictures();
+  }
+  response.kind = "bullet";
+  response.sim_time_s = sim_->time();
+  response.wall_time_s = stepped_wall_time_;
+  response.real_time_factor = stepped_wall_time_ > 0.0 ? sim_->time() / stepped_wall_time_ : 0.0;
+  response.collisions = sim_->collisions();
+  response.images = images_;
+  response.error = image_error_;
+  ROS_INFO("bullet_sim: finished after %.2f s sim in %.2f s wall (%.1fx real time), %d collisions", response.sim_time_s,
+           response.wall_time_s, response.real_time_factor, response.collisions);
+  return true;
+}
+
+}  // namespace swarm_coverage
