@@ -22,7 +22,7 @@
   <arg name="images_dir" default="$(eval arg('report').rsplit('.', 1)[0] + '_images')"
        doc="sim:=bullet: the end-of-run pictures go here (listed in the report's images)"/>
   <arg name="building_height" default="10.0" doc="sim:=bullet: height of every building [m]"/>
-  <arg name="physics_hz" default="1000" doc="sim:=bullet: physics rate [Hz]"/>
+  <arg name="physics_hz" default="500" doc="sim:=bullet: physics rate [Hz]"/>
   <arg name="frame_period_s" default="0" doc="sim:=bullet: a video frame every this many sim seconds (0: none)"/>
   <arg name="timeout" default="600" doc="the monitor gives up after this many sim seconds"/>
   <arg name="allow_unreachable" default="false" doc="cover only the part the starts reach"/>

@@ -10,8 +10,9 @@
   <arg name="rate_factor" default="0" doc="at most this many sim seconds per wall second; 0 = as fast as possible"/>
   <arg name="images_dir" default="" doc="end-of-run pictures (top_view.png, perspective_view.png, heat_map.png); empty: none"/>
   <arg name="building_height" default="10.0" doc="height of every building [m]"/>
-  <arg name="physics_hz" default="1000" doc="fixed physics rate [Hz]"/>
+  <arg name="physics_hz" default="500" doc="fixed physics rate [Hz]"/>
   <arg name="gains" default="$(find swarm_coverage)/config/controller_gains.yaml" doc="controller gains YAML"/>
+  <arg name="pose_rate" default="25" doc="/clock and poses every 1/pose_rate s of sim time [Hz]"/>
   <arg name="frame_period_s" default="0" doc="a video frame into images_dir/frames every this many sim seconds; 0: none"/>
   <arg name="output" default="log"/>
 
@@ -27,5 +28,6 @@
     <param name="physics_hz" value="$(arg physics_hz)"/>
     <param name="gains" value="$(arg gains)"/>
     <param name="frame_period_s" value="$(arg frame_period_s)"/>
+    <param name="pose_rate" value="$(arg pose_rate)"/>
   </node>
 </launch>

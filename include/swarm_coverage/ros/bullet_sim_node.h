@@ -23,8 +23,10 @@ constexpr const char* kFinishSimService = "finish_sim";
 /// (1.0) and ~z_step [m] (0.5): vehicle i spawns hovering above starts[i] at z + i z_step, the height
 /// robot.launch gives quad node i; ~building_height [m] (10); ~gains (controller gains YAML, e.g.
 /// config/controller_gains.yaml; empty = the built-in defaults, which are that file's values); ~physics_hz
-/// (1000, SimWorld fixed rate); ~pose_rate [Hz of sim time] (50: /clock and every pose are published once per
-/// 1/pose_rate of sim time, the physics running in between); ~rate_factor (0 = as fast as possible, else sim
+/// (500, SimWorld fixed rate, the low end of issue 6's 500-1000 Hz: 1000 Hz costs about 10% of the real-time
+/// factor under the launch); ~pose_rate [Hz of sim time] (25: /clock and every pose are published once per
+/// 1/pose_rate of sim time, the physics running in between; the lock step with the quad nodes, not the physics,
+/// limits the speed, and 50 Hz halves the real-time factor); ~rate_factor (0 = as fast as possible, else sim
 /// seconds per wall second, at most); ~sync (true: after publishing the poses wait until every robot whose
 /// target topic has a publisher has answered with a target (the quad nodes answer every pose), or ~sync_timeout
 /// wall seconds (0.5), so the coverage nodes see the vehicles at every step however fast the sim runs; a late
@@ -44,8 +46,8 @@ struct BulletSimParams {
   double z_step = 0.5;
   double building_height = 10.0;
   std::string gains_file;
-  double physics_hz = 1000.0;
-  double pose_rate = 50.0;
+  double physics_hz = 500.0;
+  double pose_rate = 25.0;
   double rate_factor = 0.0;
   bool sync = true;
   double sync_timeout = 0.5;
