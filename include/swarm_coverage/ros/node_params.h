@@ -83,11 +83,14 @@ std::vector<std::string> positionalArguments(int argc, char** argv);
 /// Builds a Node from the private NodeHandle `~` (plus `args`) and spins until ros::shutdown().
 /// Returns kExitBadParameter after ROS_FATAL(what()) when the constructor throws ParameterError, and
 /// node.exitCode() after spinning. Every node main() is `ros::init(...); return runNode<FooNode>(...);`.
+/// (The NodeHandle lives until the end: when the last one dies, roscpp shuts down, rosconsole too, and the
+/// ROS_FATAL message would be lost.)
 template <class Node, class... Args>
 int runNode(Args&&... args) {
+  ros::NodeHandle private_node("~");
   std::unique_ptr<Node> node;
   try {
-    node = std::make_unique<Node>(ros::NodeHandle("~"), std::forward<Args>(args)...);
+    node = std::make_unique<Node>(private_node, std::forward<Args>(args)...);
   } catch (const ParameterError& e) {
     ROS_FATAL("%s", e.what());
     return kExitBadParameter;

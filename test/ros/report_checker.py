@@ -1,0 +1,118 @@
+#!/usr/bin/python3
+"""rostest checker of an online run's result JSON (interfaces.md "Result JSON"): waits for ~report to appear,
+then verifies it against the map in ~map (a thesis text grid): complete coverage, every path a walk of
+4-neighbours over free cells starting at the robot's start, every free cell visited >= min_visits times, and
+metrics true to the paths. Private params: ~report, ~map, ~robots, ~min_visits, ~algorithm, ~starts (comma
+list, optional), ~wait (wall seconds to wait for the report, default 60)."""
+import json
+import math
+import os
+import sys
+import time
+import unittest
+
+import rospy
+import rostest
+
+PKG = 'swarm_coverage'
+
+
+def load_thesis_grid(path):
+    """Rows of 0/1 ints (row 0 = first line)."""
+    with open(path) as f:
+        rows = [[int(tok) for tok in line.split()] for line in f if line.strip()]
+    return rows
+
+
+class OnlineReportTest(unittest.TestCase):
+
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('report_checker', anonymous=True)
+        cls.report_path = rospy.get_param('~report')
+        cls.map_path = rospy.get_param('~map')
+        cls.robots = int(rospy.get_param('~robots'))
+        cls.min_visits = int(rospy.get_param('~min_visits', 1))
+        cls.algorithm = rospy.get_param('~algorithm')
+        starts = str(rospy.get_param('~starts', ''))
+        cls.starts = [int(s) for s in starts.split(',')] if starts else []
+        deadline = time.time() + float(rospy.get_param('~wait', 60.0))
+        while not os.path.exists(cls.report_path) and time.time() < deadline:
+            time.sleep(0.1)
+        cls.report = None
+        if os.path.exists(cls.report_path):
+            with open(cls.report_path) as f:
+                cls.report = json.load(f)
+        grid = load_thesis_grid(cls.map_path)
+        cls.height = len(grid)
+        cls.width = len(grid[0])
+        cls.free = {r * cls.width + c for r in range(cls.height) for c in range(cls.width) if grid[r][c] == 0}
+
+    def setUp(self):
+        self.assertIsNotNone(self.report, 'no report was written to %s' % self.report_path)
+
+    def adjacent(self, u, v):
+        ru, cu = divmod(u, self.width)
+        rv, cv = divmod(v, self.width)
+        return abs(ru - rv) + abs(cu - cv) == 1
+
+    def test_header_fields(self):
+        r = self.report
+        self.assertEqual(r['map']['width'], self.width)
+        self.assertEqual(r['map']['height'], self.height)
+        self.assertEqual(r['map']['free_cells'], len(self.free))
+        self.assertEqual(r['algorithm'], self.algorithm)
+        self.assertEqual(r['coverage']['min_visits'], self.min_visits)
+        self.assertEqual(r['ended_by'], 'coverage')
+        self.assertEqual(r['rejected_updates'], 0)
+        sim = r['sim']
+        self.assertEqual(sim['kind'], 'kinematic')
+        self.assertGreater(sim['sim_time_s'], 0.0)
+        self.assertGreater(sim['wall_time_s'], 0.0)
+        self.assertAlmostEqual(sim['real_time_factor'], sim['sim_time_s'] / sim['wall_time_s'], places=6)
+        self.assertEqual(sim['collisions'], 0)
+
+    def test_complete(self):
+        self.assertTrue(self.report['coverage']['complete'])
+
+    def test_paths_are_walks_from_the_starts(self):
+        robots = self.report['robots']
+        self.assertEqual([rb['id'] for rb in robots], list(range(self.robots)))
+        for rb in robots:
+            path = rb['path']
+            self.assertGreaterEqual(len(path), 1)
+            self.assertEqual(path[0], rb['start'])
+            if self.starts:
+                expected = self.starts[rb['id']] if len(self.starts) > 1 else self.starts[0]
+                self.assertEqual(rb['start'], expected)
+            for v in path:
+                self.assertIn(v, self.free, 'robot %d visits %d, not a free cell' % (rb['id'], v))
+            for u, v in zip(path, path[1:]):
+                self.assertTrue(self.adjacent(u, v), 'robot %d jumps %d -> %d' % (rb['id'], u, v))
+
+    def test_every_free_cell_covered(self):
+        visits = {}
+        for rb in self.report['robots']:
+            for v in rb['path']:
+                visits[v] = visits.get(v, 0) + 1
+        under = sorted(v for v in self.free if visits.get(v, 0) < self.min_visits)
+        self.assertEqual(under, [], 'cells visited fewer than %d times' % self.min_visits)
+
+    def test_metrics_match_paths(self):
+        lengths = [len(rb['path']) - 1 for rb in self.report['robots']]
+        m = self.report['metrics']
+        self.assertEqual(m['max_length'], max(lengths))
+        self.assertEqual(m['total_length'], sum(lengths))
+        mean = sum(lengths) / len(lengths)
+        std = math.sqrt(sum((l - mean) ** 2 for l in lengths) / len(lengths))
+        self.assertAlmostEqual(m['std_length'], std, places=9)
+        self.assertLessEqual(m['lower_bound'], m['max_length'])
+        # the visit-count half of the bound, computed here independently
+        n = self.robots
+        needed = self.min_visits * len(self.free) - n
+        self.assertGreaterEqual(m['lower_bound'], max(0, -(-needed // n)))
+        self.assertIn('online', m['lower_bound_kind'])
+
+
+if __name__ == '__main__':
+    rostest.rosrun(PKG, 'online_report', OnlineReportTest, sys.argv)
