@@ -3,7 +3,9 @@
 then verifies it against the map in ~map (a thesis text grid): complete coverage, every path a walk of
 4-neighbours over free cells starting at the robot's start, every free cell visited >= min_visits times, and
 metrics true to the paths. Private params: ~report, ~map, ~robots, ~min_visits, ~algorithm, ~starts (comma
-list, optional), ~wait (wall seconds to wait for the report, default 60)."""
+list, optional), ~wait (wall seconds to wait for the report, default 60), ~ended_by ("coverage", the default,
+or "timeout": then the run must have ended by the monitor's ~timeout with incomplete coverage, and only the
+walks and metrics are checked)."""
 import json
 import math
 import os
@@ -36,6 +38,7 @@ class OnlineReportTest(unittest.TestCase):
         cls.algorithm = rospy.get_param('~algorithm')
         starts = str(rospy.get_param('~starts', ''))
         cls.starts = [int(s) for s in starts.split(',')] if starts else []
+        cls.ended_by = rospy.get_param('~ended_by', 'coverage')
         deadline = time.time() + float(rospy.get_param('~wait', 60.0))
         while not os.path.exists(cls.report_path) and time.time() < deadline:
             time.sleep(0.1)
@@ -63,7 +66,7 @@ class OnlineReportTest(unittest.TestCase):
         self.assertEqual(r['map']['free_cells'], len(self.free))
         self.assertEqual(r['algorithm'], self.algorithm)
         self.assertEqual(r['coverage']['min_visits'], self.min_visits)
-        self.assertEqual(r['ended_by'], 'coverage')
+        self.assertEqual(r['ended_by'], self.ended_by)
         self.assertEqual(r['rejected_updates'], 0)
         sim = r['sim']
         self.assertEqual(sim['kind'], 'kinematic')
@@ -73,7 +76,7 @@ class OnlineReportTest(unittest.TestCase):
         self.assertEqual(sim['collisions'], 0)
 
     def test_complete(self):
-        self.assertTrue(self.report['coverage']['complete'])
+        self.assertEqual(self.report['coverage']['complete'], self.ended_by == 'coverage')
 
     def test_paths_are_walks_from_the_starts(self):
         robots = self.report['robots']
@@ -91,6 +94,8 @@ class OnlineReportTest(unittest.TestCase):
                 self.assertTrue(self.adjacent(u, v), 'robot %d jumps %d -> %d' % (rb['id'], u, v))
 
     def test_every_free_cell_covered(self):
+        if self.ended_by != 'coverage':
+            return
         visits = {}
         for rb in self.report['robots']:
             for v in rb['path']:
@@ -106,7 +111,8 @@ class OnlineReportTest(unittest.TestCase):
         mean = sum(lengths) / len(lengths)
         std = math.sqrt(sum((l - mean) ** 2 for l in lengths) / len(lengths))
         self.assertAlmostEqual(m['std_length'], std, places=9)
-        self.assertLessEqual(m['lower_bound'], m['max_length'])
+        if self.report['coverage']['complete']:  # a bound on complete coverage only
+            self.assertLessEqual(m['lower_bound'], m['max_length'])
         # the visit-count half of the bound, computed here independently
         n = self.robots
         needed = self.min_visits * len(self.free) - n
