@@ -46,9 +46,20 @@ class TransitionMatrix {
 /// @throw std::invalid_argument if the graph is not connected (P not irreducible) or P is not of `graph`.
 Eigen::VectorXd stationaryDistribution(const NavigationGraph& graph, const TransitionMatrix& p);
 
+/// The objective of eq. 3.7, f(P) = ||lambda* - lambda(P)||^2, and (if `gradient` is not null) its exact
+/// gradient d f / d p_e per directed edge e (see optimizeTransitionMatrix for the formula; defined up to a
+/// constant per row, which no stochastic perturbation sees). `target` as in optimizeTransitionMatrix.
+/// @throw std::invalid_argument as stationaryDistribution, or for a bad target.
+double offlineObjective(const NavigationGraph& graph, const TransitionMatrix& p, const std::vector<double>& target,
+                        std::vector<double>* gradient);
+
 /// Options of the offline phase.
 struct TransitionOptimizerOptions {
-  double epsilon = 1e-3;      ///< floor on every edge probability (eq. 3.9); needs epsilon * Delta(G) <= 1
+  /// Floor on every edge probability (eq. 3.9; the thesis gives no value); needs epsilon * Delta(G) <= 1.
+  /// 0.1 because a small floor lets P become nearly reducible where lambda* is unattainable (dead ends,
+  /// unequal colour classes): measured on 6x6/8x8 omega 1-3 maps with 3 robots, single coverage took 10-70x
+  /// longer than uniform P at 1e-3, 1.1-2.3x at 0.1, for residuals only 2-30% higher.
+  double epsilon = 0.1;
   int max_iterations = 2000;  ///< iteration budget of each of the two phases
   double tolerance = 1e-10;   ///< stop when ||lambda* - lambda(P)||_2 falls below this
   int max_vertices = 2500;    ///< refuse larger graphs (each exact iteration is a sparse LU, see below)
@@ -74,6 +85,10 @@ struct TransitionOptimizationResult {
 ///    system (I - P)^T lambda = 0, 1^T lambda = 1, a stochastic perturbation dP moves lambda by
 ///    d lambda = M^-1 (dP^T lambda) (M the system matrix), so d f / d p_ij = 2 lambda_i h_j with
 ///    h = M^-T (lambda - lambda*) (the fundamental-matrix form of the derivative).
+/// Where lambda* is unattainable the residual stays positive. Grid graphs are bipartite (checkerboard classes
+/// X, Y) and a walk alternates classes, so lambda(X) = lambda(Y) = 1/2 for every P: uniform lambda* needs
+/// |X| = |Y|; otherwise ||lambda* - lambda||^2 >= sum over classes K of |K| (1/(2|K|) - 1/|V|)^2, a bound the
+/// optimiser reaches on odd free grids (tested).
 /// Each row is projected onto {x : sum x = 1, x_j >= epsilon on its edges}, the simplex of its edges shifted
 /// by epsilon. Cost (measured, one core): obstacle-free 20x20 grid (400 vertices) solved to 1e-14 in ~0.1 s;
 /// a 400-vertex random map with 10 dead ends reaches 6.6e-4 (uniform P: 1.2e-2) in the default budget, ~6 s,
@@ -86,6 +101,9 @@ struct TransitionOptimizationResult {
 TransitionOptimizationResult optimizeTransitionMatrix(const NavigationGraph& graph,
                                                       const std::vector<double>& target = {},
                                                       const TransitionOptimizerOptions& options = {});
+
+/// The text saveTransitionMatrix writes. @throw std::invalid_argument if P is not of `graph`.
+std::string formatTransitionMatrix(const TransitionMatrix& p, const NavigationGraph& graph);
 
 /// Writes P as text: a header "swarm_coverage-transition-matrix 1", "grid W H", "edges M", then one line
 /// "FROM TO P" per directed edge (cell ids, P with 17 significant digits). Written atomically.
