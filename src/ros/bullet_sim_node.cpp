@@ -61,6 +61,7 @@ BulletSimParams BulletSimParams::read(const ParameterReader& params) {
   p.rate_factor = params.optionalDouble("rate_factor", p.rate_factor);
   p.sync = params.optionalBool("sync", p.sync);
   p.sync_timeout = params.optionalDouble("sync_timeout", p.sync_timeout);
+  p.sync_lag = params.optionalInt("sync_lag", p.sync_lag);
   p.wait_for_robots = params.optionalBool("wait_for_robots", p.wait_for_robots);
   p.pose_subscribers = params.optionalInt("pose_subscribers", p.pose_subscribers);
   p.settle_time = params.optionalDouble("settle_time", p.settle_time);
@@ -83,6 +84,7 @@ BulletSimParams BulletSimParams::read(const ParameterReader& params) {
   if (p.pose_rate > p.physics_hz) throw ParameterError("parameter ~pose_rate must not exceed ~physics_hz");
   requireNonNegative(p.rate_factor, "rate_factor");
   requirePositive(p.sync_timeout, "sync_timeout");
+  if (p.sync_lag < 0) throw ParameterError("parameter ~sync_lag must be >= 0");
   if (p.pose_subscribers < 0) throw ParameterError("parameter ~pose_subscribers must be >= 0");
   requireNonNegative(p.settle_time, "settle_time");
   requireNonNegative(p.startup_timeout, "startup_timeout");
@@ -130,7 +132,8 @@ BulletSimNode::BulletSimNode(ros::NodeHandle private_node)
     : params_(BulletSimParams::read(ParameterReader(private_node))),
       sim_(makeSimulation(params_)),
       stamp_(params_.start_time),
-      answered_(static_cast<std::size_t>(params_.robots), false) {
+      poses_sent_(static_cast<std::size_t>(params_.robots), 0),
+      targets_received_(static_cast<std::size_t>(params_.robots), 0) {
   clock_pub_ = node_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   for (int i = 0; i < params_.robots; ++i) {
     pose_pubs_.push_back(node_.advertise<geometry_msgs::PoseStamped>(poseTopic(i), 10));
@@ -154,7 +157,7 @@ void BulletSimNode::onTarget(int robot, const geometry_msgs::PoseStamped& target
     return;
   }
   sim_->setTarget(robot, p, yawOf(target));
-  answered_[static_cast<std::size_t>(robot)] = true;
+  ++targets_received_[static_cast<std::size_t>(robot)];
 }
 
 bool BulletSimNode::robotsConnected() const {
@@ -198,7 +201,7 @@ void BulletSimNode::publishClockAndPoses() {
     pose.pose.orientation.y = s.orientation.y();
     pose.pose.orientation.z = s.orientation.z();
     pose_pubs_[static_cast<std::size_t>(i)].publish(pose);
-    answered_[static_cast<std::size_t>(i)] = false;
+    ++poses_sent_[static_cast<std::size_t>(i)];
   }
 }
 
@@ -210,17 +213,23 @@ void BulletSimNode::waitForTargets() {
     for (int i = 0; i < params_.robots && all; ++i) {
       const auto k = static_cast<std::size_t>(i);
       if (sim_->state(i).crashed || target_subs_[k].getNumPublishers() < 1) continue;
-      all = answered_[k];
+      all = targets_received_[k] + params_.sync_lag >= poses_sent_[k];
     }
     if (all || finished_) return;
     const ros::WallTime now = ros::WallTime::now();
     if (now >= deadline) {
+      forgive();
       ROS_WARN_THROTTLE(5.0, "bullet_sim: a robot did not answer a pose within %.2f s (wall); stepping on",
                         params_.sync_timeout);
       return;
     }
     queue->callAvailable(std::min(ros::WallDuration(0.01), deadline - now));
   }
+}
+
+void BulletSimNode::forgive() {
+  for (std::size_t k = 0; k < poses_sent_.size(); ++k)
+    targets_received_[k] = std::max(targets_received_[k], poses_sent_[k] - params_.sync_lag);
 }
 
 void BulletSimNode::pace() {
@@ -243,6 +252,7 @@ double BulletSimNode::wallElapsed() const {
 
 void BulletSimNode::run() {
   waitForRobots();
+  forgive();  // the start-up poses need no answer
   wall_start_ = ros::WallTime::now();
   stepping_ = true;
   next_frame_time_ = 0.0;

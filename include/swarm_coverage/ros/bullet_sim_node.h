@@ -27,16 +27,18 @@ constexpr const char* kFinishSimService = "finish_sim";
 /// factor under the launch); ~pose_rate [Hz of sim time] (25: /clock and every pose are published once per
 /// 1/pose_rate of sim time, the physics running in between; the lock step with the quad nodes, not the physics,
 /// limits the speed, and 50 Hz halves the real-time factor); ~rate_factor (0 = as fast as possible, else sim
-/// seconds per wall second, at most); ~sync (true: after publishing the poses wait until every robot whose
-/// target topic has a publisher has answered with a target (the quad nodes answer every pose), or ~sync_timeout
-/// wall seconds (0.5), so the coverage nodes see the vehicles at every step however fast the sim runs; a late
-/// answer counts for the next step, so the lock step survives a slow node);
-/// ~wait_for_robots (true: the clock starts only once every quad_<i>/target has a publisher and every
-/// quad_<i>/pose ~pose_subscribers (2: quad node and monitor) subscribers, plus ~settle_time wall seconds
-/// (0.5), or after ~startup_timeout wall seconds (60)); ~start_time [s] (1: the first clock value; 0 means "no
-/// clock" in ROS); ~images_dir (where the end-of-run pictures go; empty = none); ~frame_period_s [s of sim
-/// time] (0 = no video frames; else a top-view frame into images_dir/frames every that often);
-/// ~trail_spacing [m] (0.05); ~frame_id ("map"); ~seed (1: wind gusts, off by default); ~wind_mean_x,
+/// seconds per wall second, at most); ~sync (true: lock step with the robots: the quad nodes answer every pose with one
+/// target; after publishing the poses of a step, wait until every robot whose target topic has a publisher has answered
+/// all its poses but the last ~sync_lag (1; 0 = wait for the answer to this very step), or ~sync_timeout wall seconds
+/// (0.5) have passed. So the coverage nodes see the vehicles at every step however fast the sim runs, with a control
+/// delay of about sync_lag pose periods, and with sync_lag >= 1 the physics of the next step overlaps the nodes'
+/// answers. After a timeout, and when stepping starts, the missing answers are forgiven; an answer that comes later
+/// then counts for a later step, so the delay may grow by one period); ~wait_for_robots (true: the clock starts only
+/// once every quad_<i>/target has a publisher and every quad_<i>/pose ~pose_subscribers (2: quad node and monitor)
+/// subscribers, plus ~settle_time wall seconds (0.5), or after ~startup_timeout wall seconds (60)); ~start_time [s] (1:
+/// the first clock value; 0 means "no clock" in ROS); ~images_dir (where the end-of-run pictures go; empty = none);
+/// ~frame_period_s [s of sim time] (0 = no video frames; else a top-view frame into images_dir/frames every that
+/// often); ~trail_spacing [m] (0.05); ~frame_id ("map"); ~seed (1: wind gusts, off by default); ~wind_mean_x,
 /// ~wind_mean_y [m/s] and ~wind_gust_stddev [m/s] (0: no wind when all three are 0).
 struct BulletSimParams {
   std::string map_file;
@@ -51,6 +53,7 @@ struct BulletSimParams {
   double rate_factor = 0.0;
   bool sync = true;
   double sync_timeout = 0.5;
+  int sync_lag = 1;
   bool wait_for_robots = true;
   int pose_subscribers = 2;
   double settle_time = 0.5;
@@ -95,16 +98,19 @@ class BulletSimNode {
   void publishClockAndPoses();
   void waitForTargets();
   void pace();
+  /// Counts every missing answer but the last sync_lag ones as received.
+  void forgive();
   void writePictures();
   double wallElapsed() const;
 
   BulletSimParams params_;
   std::unique_ptr<BulletSimulation> sim_;
-  ros::Time stamp_;                  ///< the clock now
-  std::vector<bool> answered_;       ///< per robot: a target came since its last pose was published
-  ros::WallTime wall_start_;         ///< when stepping began
-  double stepped_wall_time_ = -1.0;  ///< wall time at finish (-1: not finished)
-  double next_frame_time_ = 0.0;     ///< [s of sim time]
+  ros::Time stamp_;                     ///< the clock now
+  std::vector<long> poses_sent_;        ///< per robot: poses published
+  std::vector<long> targets_received_;  ///< per robot: targets received, plus the forgiven ones
+  ros::WallTime wall_start_;            ///< when stepping began
+  double stepped_wall_time_ = -1.0;     ///< wall time at finish (-1: not finished)
+  double next_frame_time_ = 0.0;        ///< [s of sim time]
   int frame_index_ = 0;
   bool stepping_ = false;
   bool finished_ = false;
