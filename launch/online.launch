@@ -1,6 +1,9 @@
 <!-- Online coverage (thesis ch. 3, Fig. 3.1): one quad node per robot (NC, LRTA*, EC or PatrolGRAPH*) sharing
      the global topic updateLRTACount, one vehicle stand-in per robot, and the coverage monitor, which writes
      the result JSON to `report` and ends the run when every free cell is visited `min_visits` times.
+     sim:=bullet replaces the stand-ins and sim_clock by one bullet_sim node (include/bullet_sim.launch): the
+     Bullet multirotor simulator of every vehicle, the run's /clock, and the end-of-run pictures in images_dir,
+     which the monitor lists in the report with the simulator's figures (its FinishSim service).
      Headless; topics for rviz: coverage, count_map, quad_<i>/trail, quad_<i>/pose, quad_<i>/target.
      Example: scripts/ros roslaunch swarm_coverage online.launch map:=$PWD/maps/city_20x20.txt robots:=6 -->
 <launch>
