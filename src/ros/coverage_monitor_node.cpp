@@ -21,6 +21,7 @@ CoverageMonitorParams CoverageMonitorParams::read(const ParameterReader& params)
   p.algorithm = params.optionalString("algorithm", p.algorithm);
   p.timeout = params.optionalDouble("timeout", p.timeout);
   p.arrival_tolerance = params.optionalDouble("arrival_tolerance", p.arrival_tolerance);
+  p.arrival_timeout = params.optionalDouble("arrival_timeout", p.arrival_timeout);
   p.publish_rate = params.optionalDouble("publish_rate", p.publish_rate);
   p.sim_kind = params.optionalString("sim_kind", p.sim_kind);
   p.frame_id = params.optionalString("frame_id", p.frame_id);
@@ -29,6 +30,7 @@ CoverageMonitorParams CoverageMonitorParams::read(const ParameterReader& params)
   if (p.min_visits < 1) throw ParameterError("parameter ~min_visits must be at least 1");
   if (!(p.timeout >= 0.0)) throw ParameterError("parameter ~timeout must be >= 0 [s] (0: none)");
   if (!(p.arrival_tolerance > 0.0)) throw ParameterError("parameter ~arrival_tolerance must be positive [m]");
+  if (!(p.arrival_timeout >= 0.0)) throw ParameterError("parameter ~arrival_timeout must be >= 0 [s]");
   if (!(p.publish_rate > 0.0)) throw ParameterError("parameter ~publish_rate must be positive [Hz]");
   return p;
 }
@@ -83,6 +85,8 @@ void CoverageMonitorNode::onPose(int robot, const geometry_msgs::PoseStamped& po
 void CoverageMonitorNode::onTimer(const ros::TimerEvent& /*event*/) {
   if (done_) return;
   if (dirty_) publishState();
+  checkDone();  // the arrival timeout
+  if (done_) return;
   if (params_.timeout > 0.0 && elapsed() > params_.timeout) {
     ROS_ERROR("coverage_monitor: timeout after %.1f s with %d of %d cells covered", params_.timeout,
               tracker_->coveredCount(), problem_.graph.vertexCount());
@@ -105,21 +109,33 @@ void CoverageMonitorNode::publishState() {
   dirty_ = false;
 }
 
-bool CoverageMonitorNode::allArrived() const {
+bool CoverageMonitorNode::arrived(int robot) const {
+  const auto r = static_cast<std::size_t>(robot);
+  const Path& path = tracker_->paths()[r];
+  if (path.size() == 1) return true;  // never moved: its start counts, wherever the vehicle is
+  if (!has_pose_[r]) return false;
   const GridMap& map = problem_.graph.map();
-  for (int i = 0; i < params_.robots; ++i) {
-    const auto r = static_cast<std::size_t>(i);
-    if (!has_pose_[r]) return false;
-    const VertexId last = tracker_->paths()[r].back();
-    const double dx = poses_[r].pose.position.x - map.cellCenterX(last);
-    const double dy = poses_[r].pose.position.y - map.cellCenterY(last);
-    if (std::hypot(dx, dy) >= params_.arrival_tolerance) return false;
-  }
+  const double dx = poses_[r].pose.position.x - map.cellCenterX(path.back());
+  const double dy = poses_[r].pose.position.y - map.cellCenterY(path.back());
+  return std::hypot(dx, dy) < params_.arrival_tolerance;
+}
+
+bool CoverageMonitorNode::allArrived() const {
+  for (int i = 0; i < params_.robots; ++i)
+    if (!arrived(i)) return false;
   return true;
 }
 
 void CoverageMonitorNode::checkDone() {
-  if (!done_ && tracker_->complete() && allArrived()) finish(false);
+  if (done_ || !tracker_->complete()) return;
+  if (counts_complete_at_ < 0.0) counts_complete_at_ = elapsed();
+  if (allArrived()) {
+    finish(false);
+  } else if (elapsed() - counts_complete_at_ > params_.arrival_timeout) {
+    ROS_WARN("coverage_monitor: counts complete but not every robot reached its last vertex within %.1f s",
+             params_.arrival_timeout);
+    finish(false);
+  }
 }
 
 void CoverageMonitorNode::finish(bool timed_out) {
@@ -127,9 +143,15 @@ void CoverageMonitorNode::finish(bool timed_out) {
   const double sim_time = elapsed();
   const double wall_time = (ros::WallTime::now() - wall_start_).toSec();
   std::vector<RobotResult> robots;
+  std::string not_arrived;  // JSON array of the robots whose last move was dropped
   for (int i = 0; i < params_.robots; ++i) {
     const auto r = static_cast<std::size_t>(i);
-    robots.push_back(RobotResult{i, problem_.starts[r], tracker_->paths()[r]});
+    Path path = tracker_->paths()[r];
+    if (!arrived(i)) {
+      path.pop_back();
+      not_arrived += (not_arrived.empty() ? "" : ",") + std::to_string(i);
+    }
+    robots.push_back(RobotResult{i, problem_.starts[r], path});
   }
   CoverageReport report =
       makeCoverageReport(problem_.graph, params_.map_file, params_.algorithm, std::move(robots), params_.min_visits);
@@ -151,17 +173,19 @@ void CoverageMonitorNode::finish(bool timed_out) {
   sim.value(0);
   sim.endObject();
   report.extra.emplace_back("sim", sim.str());
-  report.extra.emplace_back("ended_by", jsonQuote(timed_out ? "timeout" : "coverage"));
+  const char* ended_by = timed_out ? "timeout" : not_arrived.empty() ? "coverage" : "arrival_timeout";
+  report.extra.emplace_back("ended_by", jsonQuote(ended_by));
+  report.extra.emplace_back("not_arrived", "[" + not_arrived + "]");
   report.extra.emplace_back("rejected_updates", std::to_string(tracker_->rejectedCount()));
   report.extra.emplace_back("duplicate_updates", std::to_string(tracker_->duplicateCount()));
   publishState();
-  exit_code_ = timed_out ? kExitTimeout : 0;
+  exit_code_ = report.complete ? 0 : kExitTimeout;
   try {
     writeFileAtomically(params_.report_file, toJson(report));
     ROS_INFO(
         "coverage_monitor: %s after %.1f s sim (%.2f s wall): max length %d, total %ld, lower bound %d; "
         "report %s",
-        timed_out ? "timeout" : "coverage complete", sim_time, wall_time, report.metrics.max_length,
+        report.complete ? "coverage complete" : ended_by, sim_time, wall_time, report.metrics.max_length,
         report.metrics.total_length, report.lower_bound, params_.report_file.c_str());
   } catch (const std::exception& e) {
     ROS_ERROR("coverage_monitor: cannot write the report: %s", e.what());

@@ -108,8 +108,10 @@ OnlineQuadNode::OnlineQuadNode(ros::NodeHandle private_node, const std::string& 
 }
 
 bool OnlineQuadNode::networkReady() {
+  if (network_ready_) return true;  // checked before the first decision only: robots may fail later
   const int n = static_cast<int>(update_pub_.getNumSubscribers());
-  if (n >= expected_subscribers_) return true;
+  network_ready_ = n >= expected_subscribers_;
+  if (network_ready_) return true;
   ROS_INFO_THROTTLE(5.0, "robot %d: waiting for %d subscribers on %s (%d so far)", params_.robot_id,
                     expected_subscribers_, update_pub_.getTopic().c_str(), n);
   return false;

@@ -5,7 +5,8 @@ then verifies it against the map in ~map (a thesis text grid): complete coverage
 metrics true to the paths. Private params: ~report, ~map, ~robots, ~min_visits, ~algorithm, ~starts (comma
 list, optional), ~wait (wall seconds to wait for the report, default 60), ~ended_by ("coverage", the default,
 or "timeout": then the run must have ended by the monitor's ~timeout with incomplete coverage, and only the
-walks and metrics are checked)."""
+walks and metrics are checked), ~short_robot and ~max_moves (optional: that robot's walk has at most max_moves
+moves, e.g. a robot killed mid-run)."""
 import json
 import math
 import os
@@ -39,6 +40,8 @@ class OnlineReportTest(unittest.TestCase):
         starts = str(rospy.get_param('~starts', ''))
         cls.starts = [int(s) for s in starts.split(',')] if starts else []
         cls.ended_by = rospy.get_param('~ended_by', 'coverage')
+        cls.short_robot = int(rospy.get_param('~short_robot', -1))
+        cls.max_moves = int(rospy.get_param('~max_moves', -1))
         deadline = time.time() + float(rospy.get_param('~wait', 60.0))
         while not os.path.exists(cls.report_path) and time.time() < deadline:
             time.sleep(0.1)
@@ -92,6 +95,14 @@ class OnlineReportTest(unittest.TestCase):
                 self.assertIn(v, self.free, 'robot %d visits %d, not a free cell' % (rb['id'], v))
             for u, v in zip(path, path[1:]):
                 self.assertTrue(self.adjacent(u, v), 'robot %d jumps %d -> %d' % (rb['id'], u, v))
+
+    def test_short_robot(self):
+        if self.short_robot < 0:
+            return
+        moves = len(self.report['robots'][self.short_robot]['path']) - 1
+        self.assertLessEqual(moves, self.max_moves, 'robot %d kept going' % self.short_robot)
+        others = [len(rb['path']) - 1 for rb in self.report['robots'] if rb['id'] != self.short_robot]
+        self.assertGreater(max(others), moves, 'the other robots did not take over')
 
     def test_every_free_cell_covered(self):
         if self.ended_by != 'coverage':

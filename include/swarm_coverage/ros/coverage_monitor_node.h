@@ -17,7 +17,7 @@
 
 namespace swarm_coverage {
 
-/// Exit code of a monitor whose run hit ~timeout before complete coverage.
+/// Exit code of a monitor whose report says the coverage is incomplete (timeout, robots that did not arrive).
 constexpr int kExitTimeout = 3;
 /// Exit code when the report cannot be written.
 constexpr int kExitReportFailed = 1;
@@ -25,7 +25,8 @@ constexpr int kExitReportFailed = 1;
 /// Parameters: ~map, ~robots, ~report (the result JSON path) required; ~starts (as the quad nodes),
 /// ~min_visits (1), ~algorithm (name written to the report, default "online"), ~timeout [s of ROS time]
 /// (default 600; 0 = none), ~arrival_tolerance [m] (0.3: a robot has arrived at its last vertex when its pose is
-/// this close in x/y), ~publish_rate [Hz of ROS time] (2: coverage, count_map and trails), ~sim_kind (written
+/// this close in x/y), ~arrival_timeout [s of ROS time] (30: how long to wait for arrivals once the counts are
+/// complete), ~publish_rate [Hz of ROS time] (2: coverage, count_map and trails), ~sim_kind (written
 /// as "sim"."kind", default "kinematic"), ~frame_id ("map"), ~allow_unreachable (false).
 struct CoverageMonitorParams {
   std::string map_file;
@@ -36,6 +37,7 @@ struct CoverageMonitorParams {
   std::string algorithm = "online";
   double timeout = 600.0;
   double arrival_tolerance = 0.3;
+  double arrival_timeout = 30.0;
   double publish_rate = 2.0;
   std::string sim_kind = "kinematic";
   std::string frame_id = "map";
@@ -51,11 +53,14 @@ struct CoverageMonitorParams {
 ///
 /// The true counts come from the updates (CoverageTracker): robot i's path is its start, then the `to` of each
 /// of its updates. The run is over when every free cell has >= min_visits visits AND every robot's pose has
-/// reached its path's last vertex (so sim_time_s is the physical coverage time). Then the monitor writes the
+/// reached its path's last vertex (so sim_time_s is the physical coverage time), or ~arrival_timeout after the
+/// counts became complete: a robot that has not arrived then (e.g. its node died) did not make its last move,
+/// which is dropped from its path and listed in "not_arrived" ("ended_by": "arrival_timeout"), so the verdict
+/// stays true to the paths. Then the monitor writes the
 /// result JSON (interfaces.md; lower_bound = onlineLowerBound, "sim": {kind, sim_time_s, wall_time_s,
 /// real_time_factor, collisions: 0}, "ended_by": "coverage") atomically to ~report and shuts down (exit 0): with
 /// required="true" in the launch file this ends the whole run. After ~timeout it writes the report anyway
-/// ("ended_by": "timeout", coverage.complete false unless the cells were covered) and exits kExitTimeout.
+/// ("ended_by": "timeout"). The exit code is kExitTimeout whenever the report's coverage is incomplete.
 class CoverageMonitorNode {
  public:
   /// @throw ParameterError for a bad parameter, map or start.
@@ -67,6 +72,8 @@ class CoverageMonitorNode {
   void onPose(int robot, const geometry_msgs::PoseStamped& pose);
   void onTimer(const ros::TimerEvent& event);
   void publishState();
+  /// True when robot's pose is within ~arrival_tolerance of its path's last vertex (or it never moved).
+  bool arrived(int robot) const;
   bool allArrived() const;
   void checkDone();
   void finish(bool timed_out);
@@ -79,6 +86,7 @@ class CoverageMonitorNode {
   std::vector<bool> has_pose_;
   std::vector<geometry_msgs::PoseStamped> poses_;
   ros::Time start_time_;
+  double counts_complete_at_ = -1.0;  ///< elapsed() when the counts became complete; -1 before
   ros::WallTime wall_start_;
   bool dirty_ = true;
   bool done_ = false;

@@ -78,7 +78,8 @@ class OnlineQuadNode {
  private:
   void onPose(const geometry_msgs::PoseStamped& pose);
   void onUpdate(const CountUpdateStamped& message);
-  /// True when every expected subscriber listens on updateLRTACount.
+  /// True once every expected subscriber has listened on updateLRTACount (then for good: a robot that dies later
+  /// must not stop the others).
   bool networkReady();
   /// Called at a reached vertex: Algorithm 1's loop body.
   void decideAt(VertexId current, const Eigen::Vector3d& position);
@@ -91,6 +92,7 @@ class OnlineQuadNode {
   VertexId start_ = -1;
   bool finished_ = false;
   int expected_subscribers_ = 1;
+  bool network_ready_ = false;
 
   ros::NodeHandle node_;
   ros::Publisher target_pub_;
