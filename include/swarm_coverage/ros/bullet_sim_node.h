@@ -23,10 +23,10 @@ constexpr const char* kFinishSimService = "finish_sim";
 /// (1.0) and ~z_step [m] (0.5): vehicle i spawns hovering above starts[i] at z + i z_step, the height
 /// robot.launch gives quad node i; ~building_height [m] (10); ~gains (controller gains YAML, e.g.
 /// config/controller_gains.yaml; empty = the built-in defaults, which are that file's values); ~physics_hz
-/// (500, SimWorld fixed rate, the low end of issue 6's 500-1000 Hz: 1000 Hz costs about 10% of the real-time
-/// factor under the launch); ~pose_rate [Hz of sim time] (25: /clock and every pose are published once per
-/// 1/pose_rate of sim time, the physics running in between; the lock step with the quad nodes, not the physics,
-/// limits the speed, and 50 Hz halves the real-time factor); ~rate_factor (0 = as fast as possible, else sim
+/// (500, SimWorld fixed rate, the low end of issue 6's 500-1000 Hz: with 10 vehicles on the city map under the
+/// launch 1000 Hz gave a real-time factor of 15-20 against 23-31 at 500 Hz); ~pose_rate [Hz of sim time] (25: /clock
+/// and every pose are published once per 1/pose_rate of sim time, the physics running in between; every step is a round
+/// trip with the quad nodes, and 50 Hz halved the real-time factor); ~rate_factor (0 = as fast as possible, else sim
 /// seconds per wall second, at most); ~sync (true: lock step with the robots: the quad nodes answer every pose with one
 /// target; after publishing the poses of a step, wait until every robot whose target topic has a publisher has answered
 /// all its poses but the last ~sync_lag (1; 0 = wait for the answer to this very step), or ~sync_timeout wall seconds
