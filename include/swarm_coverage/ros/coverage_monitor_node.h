@@ -1,0 +1,107 @@
+/// @file coverage_monitor_node.h
+/// The observer of an online run: true counts, live coverage for rviz, the result JSON at the end, and the
+/// end of the run (the robots never stop the launch themselves).
+#pragma once
+
+#include <geometry_msgs/PoseStamped.h>
+#include <ros/ros.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "swarm_coverage/CountUpdateStamped.h"
+#include "swarm_coverage/core/coverage_report.h"
+#include "swarm_coverage/ros/coverage_tracker.h"
+#include "swarm_coverage/ros/node_params.h"
+
+namespace swarm_coverage {
+
+/// Exit code of a monitor whose report says the coverage is incomplete (timeout, robots that did not arrive).
+constexpr int kExitTimeout = 3;
+/// Exit code when the report cannot be written.
+constexpr int kExitReportFailed = 1;
+
+/// Parameters: ~map, ~robots, ~report (the result JSON path) required; ~starts (as the quad nodes),
+/// ~min_visits (1), ~algorithm (name written to the report, default "online"), ~timeout [s of ROS time]
+/// (default 600; 0 = none), ~arrival_tolerance [m] (0.3: a robot has arrived at its last vertex when its pose is
+/// this close in x/y), ~arrival_timeout [s of ROS time] (30: how long to wait for arrivals once the counts are
+/// complete), ~publish_rate [Hz of ROS time] (2: coverage, count_map and trails), ~sim_kind (written
+/// as "sim"."kind", default "kinematic"), ~frame_id ("map"), ~allow_unreachable (false), ~sim_service (empty;
+/// else the FinishSim service of the simulator, e.g. bullet_sim's "finish_sim": at the end the monitor calls it
+/// (waiting up to 5 s wall for it) and writes the simulator's "sim" figures and its "images" list).
+struct CoverageMonitorParams {
+  std::string map_file;
+  int robots = 1;
+  std::string report_file;
+  std::string starts_text;
+  int min_visits = 1;
+  std::string algorithm = "online";
+  double timeout = 600.0;
+  double arrival_tolerance = 0.3;
+  double arrival_timeout = 30.0;
+  double publish_rate = 2.0;
+  std::string sim_kind = "kinematic";
+  std::string frame_id = "map";
+  bool allow_unreachable = false;
+  std::string sim_service;
+
+  /// @throw ParameterError for a missing or bad parameter.
+  static CoverageMonitorParams read(const ParameterReader& params);
+};
+
+/// Subscribes `updateLRTACount` and every `quad_<i>/pose`; publishes (latched) `coverage` (std_msgs/Float32,
+/// the fraction of free cells visited >= min_visits times), `count_map` (nav_msgs/OccupancyGrid of the true
+/// visit counts, full scale = min_visits) and `quad_<i>/trail` (nav_msgs/Path of robot i's walk).
+///
+/// The true counts come from the updates (CoverageTracker): robot i's path is its start, then the `to` of each
+/// of its updates. The run is over when every free cell has >= min_visits visits AND every robot's pose has
+/// reached its path's last vertex (so sim_time_s is the physical coverage time), or ~arrival_timeout after the
+/// counts became complete: a robot that has not arrived then (e.g. its node died) did not make its last move,
+/// which is dropped from its path and listed in "not_arrived" ("ended_by": "arrival_timeout"), so the verdict
+/// stays true to the paths. Then the monitor writes the
+/// result JSON (interfaces.md; lower_bound = onlineLowerBound, "sim": {kind, sim_time_s, wall_time_s,
+/// real_time_factor, collisions: 0}, "ended_by": "coverage") atomically to ~report and shuts down (exit 0): with
+/// required="true" in the launch file this ends the whole run. After ~timeout it writes the report anyway
+/// ("ended_by": "timeout"). The exit code is kExitTimeout whenever the report's coverage is incomplete.
+class CoverageMonitorNode {
+ public:
+  /// @throw ParameterError for a bad parameter, map or start.
+  explicit CoverageMonitorNode(ros::NodeHandle private_node);
+  int exitCode() const { return exit_code_; }
+
+ private:
+  void onUpdate(const CountUpdateStamped& message);
+  void onPose(int robot, const geometry_msgs::PoseStamped& pose);
+  void onTimer(const ros::TimerEvent& event);
+  void publishState();
+  /// True when robot's pose is within ~arrival_tolerance of its path's last vertex (or it never moved).
+  bool arrived(int robot) const;
+  bool allArrived() const;
+  void checkDone();
+  void finish(bool timed_out);
+  /// Sim seconds since the first valid ROS time seen (0 before).
+  double elapsed();
+
+  CoverageMonitorParams params_;
+  CoverageProblem problem_;
+  std::unique_ptr<CoverageTracker> tracker_;
+  std::vector<bool> has_pose_;
+  std::vector<geometry_msgs::PoseStamped> poses_;
+  ros::Time start_time_;
+  double counts_complete_at_ = -1.0;  ///< elapsed() when the counts became complete; -1 before
+  ros::WallTime wall_start_;
+  bool dirty_ = true;
+  bool done_ = false;
+  int exit_code_ = 0;
+
+  ros::NodeHandle node_;
+  ros::Subscriber update_sub_;
+  std::vector<ros::Subscriber> pose_subs_;
+  ros::Publisher coverage_pub_;
+  ros::Publisher count_map_pub_;
+  std::vector<ros::Publisher> trail_pubs_;
+  ros::Timer timer_;
+};
+
+}  // namespace swarm_coverage

@@ -1,0 +1,86 @@
+<!-- Online coverage (thesis ch. 3, Fig. 3.1): one quad node per robot (NC, LRTA*, EC or PatrolGRAPH*) sharing
+     the global topic updateLRTACount, one vehicle stand-in per robot, and the coverage monitor, which writes
+     the result JSON to `report` and ends the run when every free cell is visited `min_visits` times.
+     sim:=bullet replaces the stand-ins and sim_clock by one bullet_sim node (include/bullet_sim.launch): the
+     Bullet multirotor simulator of every vehicle, the run's /clock, and the end-of-run pictures in images_dir,
+     which the monitor lists in the report with the simulator's figures (its FinishSim service).
+     Headless; topics for rviz: coverage, count_map, quad_<i>/trail, quad_<i>/pose, quad_<i>/target.
+     Example: scripts/ros roslaunch swarm_coverage online.launch map:=$PWD/maps/city_20x20.txt robots:=6 -->
+<launch>
+  <arg name="map" default="$(find swarm_coverage)/maps/omega2_6x6.txt" doc="map file (any format of map_io)"/>
+  <arg name="robots" default="3" doc="number of robots"/>
+  <arg name="algorithm" default="nc" doc="nc | lrta | ec | pg"/>
+  <arg name="min_visits" default="1" doc="visits every free cell needs (thesis eq. 5.1)"/>
+  <arg name="starts" default="" doc="comma list of start vertices (one per robot, or one for all); empty: the first free cell"/>
+  <arg name="sim" default="kinematic" doc="vehicles: kinematic (straight-line stand-ins) | bullet (the Bullet multirotor sim)"/>
+  <arg name="report" default="$(optenv ROS_HOME /tmp)/online_report.json" doc="result JSON path"/>
+  <arg name="seed" default="0" doc="tie-breaking seed of the run"/>
+  <arg name="z" default="1.0" doc="flight height of robot 0 [m]"/>
+  <arg name="z_step" default="0.5" doc="robot i flies at z + i * z_step [m]"/>
+  <arg name="control_mode" default="sim" doc="sim | field (waypoint planner, thesis 2.1)"/>
+  <arg name="speed" default="2.0" doc="kinematic vehicle speed [m/s]"/>
+  <arg name="use_sim_time" default="true" doc="run on sim_clock's /clock"/>
+  <arg name="rate_factor" default="$(eval 20 if arg('sim') == 'kinematic' else 0)"
+       doc="sim seconds per wall second (kinematic: sim_clock's; bullet: at most this, 0 = as fast as possible)"/>
+  <arg name="images_dir" default="$(eval arg('report').rsplit('.', 1)[0] + '_images')"
+       doc="sim:=bullet: the end-of-run pictures go here (listed in the report's images)"/>
+  <arg name="building_height" default="10.0" doc="sim:=bullet: height of every building [m]"/>
+  <arg name="physics_hz" default="500" doc="sim:=bullet: physics rate [Hz]"/>
+  <arg name="frame_period_s" default="0" doc="sim:=bullet: a video frame every this many sim seconds (0: none)"/>
+  <arg name="timeout" default="600" doc="the monitor gives up after this many sim seconds"/>
+  <arg name="allow_unreachable" default="false" doc="cover only the part the starts reach"/>
+  <arg name="required" default="true" doc="the monitor's exit ends the launch (rostests set false)"/>
+  <arg name="output" default="log" doc="screen | log"/>
+
+  <!-- sim:=bullet: bullet_sim is the clock (always sim time) and flies every vehicle -->
+  <param unless="$(eval arg('sim') == 'bullet')" name="/use_sim_time" value="$(arg use_sim_time)"/>
+  <param if="$(eval arg('sim') == 'bullet')" name="/use_sim_time" value="true"/>
+  <node if="$(eval arg('sim') == 'kinematic' and arg('use_sim_time'))" pkg="swarm_coverage" type="sim_clock"
+        name="sim_clock" output="$(arg output)">
+    <param name="rate_factor" value="$(arg rate_factor)"/>
+  </node>
+  <include if="$(eval arg('sim') == 'bullet')" file="$(dirname)/include/bullet_sim.launch">
+    <arg name="map" value="$(arg map)"/>
+    <arg name="robots" value="$(arg robots)"/>
+    <arg name="starts" value="$(arg starts)"/>
+    <arg name="z" value="$(arg z)"/>
+    <arg name="z_step" value="$(arg z_step)"/>
+    <arg name="rate_factor" value="$(arg rate_factor)"/>
+    <arg name="images_dir" value="$(arg images_dir)"/>
+    <arg name="building_height" value="$(arg building_height)"/>
+    <arg name="physics_hz" value="$(arg physics_hz)"/>
+    <arg name="frame_period_s" value="$(arg frame_period_s)"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
+
+  <node pkg="swarm_coverage" type="coverage_monitor" name="coverage_monitor" required="$(arg required)" output="screen">
+    <param name="map" value="$(arg map)"/>
+    <param name="robots" value="$(arg robots)"/>
+    <param name="starts" type="str" value="$(arg starts)"/>
+    <param name="min_visits" value="$(arg min_visits)"/>
+    <param name="algorithm" value="$(arg algorithm)"/>
+    <param name="report" value="$(arg report)"/>
+    <param name="timeout" value="$(arg timeout)"/>
+    <param name="sim_kind" value="$(arg sim)"/>
+    <param name="allow_unreachable" value="$(arg allow_unreachable)"/>
+    <param name="sim_service" type="str" value="$(eval 'finish_sim' if arg('sim') == 'bullet' else '')"/>
+  </node>
+
+  <!-- robots robots-1 .. 0: robot.launch includes itself with i - 1 -->
+  <include file="$(dirname)/include/robot.launch">
+    <arg name="i" value="$(eval int(arg('robots')) - 1)"/>
+    <arg name="executable" value="$(eval {'nc': 'quadNodeCount', 'lrta': 'quadLRTA', 'ec': 'quadEdgeCount', 'pg': 'quadPatrolGRAPH'}[arg('algorithm')])"/>
+    <arg name="map" value="$(arg map)"/>
+    <arg name="robots" value="$(arg robots)"/>
+    <arg name="min_visits" value="$(arg min_visits)"/>
+    <arg name="starts" value="$(arg starts)"/>
+    <arg name="sim" value="$(arg sim)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="z" value="$(arg z)"/>
+    <arg name="z_step" value="$(arg z_step)"/>
+    <arg name="control_mode" value="$(arg control_mode)"/>
+    <arg name="speed" value="$(arg speed)"/>
+    <arg name="allow_unreachable" value="$(arg allow_unreachable)"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
+</launch>

@@ -1,0 +1,217 @@
+#include "swarm_coverage/ros/coverage_monitor_node.h"
+
+#include <std_msgs/Float32.h>
+
+#include <cmath>
+
+#include "swarm_coverage/FinishSim.h"
+#include "swarm_coverage/core/atomic_file.h"
+#include "swarm_coverage/core/json_writer.h"
+#include "swarm_coverage/ros/conversions.h"
+#include "swarm_coverage/ros/topic_names.h"
+
+namespace swarm_coverage {
+
+CoverageMonitorParams CoverageMonitorParams::read(const ParameterReader& params) {
+  CoverageMonitorParams p;
+  p.map_file = params.requiredString("map");
+  p.robots = params.requiredInt("robots");
+  p.report_file = params.requiredString("report");
+  p.starts_text = params.optionalString("starts", "");
+  p.min_visits = params.optionalInt("min_visits", p.min_visits);
+  p.algorithm = params.optionalString("algorithm", p.algorithm);
+  p.timeout = params.optionalDouble("timeout", p.timeout);
+  p.arrival_tolerance = params.optionalDouble("arrival_tolerance", p.arrival_tolerance);
+  p.arrival_timeout = params.optionalDouble("arrival_timeout", p.arrival_timeout);
+  p.publish_rate = params.optionalDouble("publish_rate", p.publish_rate);
+  p.sim_kind = params.optionalString("sim_kind", p.sim_kind);
+  p.frame_id = params.optionalString("frame_id", p.frame_id);
+  p.allow_unreachable = params.optionalBool("allow_unreachable", p.allow_unreachable);
+  p.sim_service = params.optionalString("sim_service", "");
+  if (p.report_file.empty()) throw ParameterError("parameter ~report must name the result JSON file");
+  if (p.min_visits < 1) throw ParameterError("parameter ~min_visits must be at least 1");
+  if (!(p.timeout >= 0.0)) throw ParameterError("parameter ~timeout must be >= 0 [s] (0: none)");
+  if (!(p.arrival_tolerance > 0.0)) throw ParameterError("parameter ~arrival_tolerance must be positive [m]");
+  if (!(p.arrival_timeout >= 0.0)) throw ParameterError("parameter ~arrival_timeout must be >= 0 [s]");
+  if (!(p.publish_rate > 0.0)) throw ParameterError("parameter ~publish_rate must be positive [Hz]");
+  return p;
+}
+
+CoverageMonitorNode::CoverageMonitorNode(ros::NodeHandle private_node)
+    : params_(CoverageMonitorParams::read(ParameterReader(private_node))),
+      problem_(loadCoverageProblem(params_.map_file, params_.starts_text, params_.robots, params_.allow_unreachable)),
+      tracker_(std::make_unique<CoverageTracker>(problem_.graph, problem_.starts, params_.min_visits)),
+      has_pose_(static_cast<std::size_t>(params_.robots), false),
+      poses_(static_cast<std::size_t>(params_.robots)),
+      wall_start_(ros::WallTime::now()) {
+  const bool latch = true;
+  coverage_pub_ = node_.advertise<std_msgs::Float32>(kCoverageTopic, 1, latch);
+  count_map_pub_ = node_.advertise<nav_msgs::OccupancyGrid>(kCountMapTopic, 1, latch);
+  for (int i = 0; i < params_.robots; ++i) {
+    trail_pubs_.push_back(node_.advertise<nav_msgs::Path>(trailTopic(i), 1, latch));
+    pose_subs_.push_back(node_.subscribe<geometry_msgs::PoseStamped>(
+        poseTopic(i), 10, [this, i](const geometry_msgs::PoseStamped::ConstPtr& pose) { onPose(i, *pose); }));
+  }
+  update_sub_ =
+      node_.subscribe(kUpdateTopic, 10000, &CoverageMonitorNode::onUpdate, this, ros::TransportHints().tcpNoDelay());
+  timer_ = node_.createTimer(ros::Duration(1.0 / params_.publish_rate), &CoverageMonitorNode::onTimer, this);
+  publishState();
+  ROS_INFO("coverage_monitor: %d robots on %s (%d free cells), min visits %d, report %s", params_.robots,
+           params_.map_file.c_str(), problem_.graph.vertexCount(), params_.min_visits, params_.report_file.c_str());
+}
+
+double CoverageMonitorNode::elapsed() {
+  const ros::Time now = ros::Time::now();
+  if (now.isZero()) return 0.0;
+  if (start_time_.isZero()) start_time_ = now;
+  return (now - start_time_).toSec();
+}
+
+void CoverageMonitorNode::onUpdate(const CountUpdateStamped& message) {
+  if (done_) return;
+  elapsed();
+  std::string why;
+  if (tracker_->add(fromMessage(message), &why) == CoverageTracker::Outcome::kRejected)
+    ROS_WARN("coverage_monitor: rejected an update: %s", why.c_str());
+  dirty_ = true;
+  checkDone();
+}
+
+void CoverageMonitorNode::onPose(int robot, const geometry_msgs::PoseStamped& pose) {
+  if (done_) return;
+  poses_[static_cast<std::size_t>(robot)] = pose;
+  has_pose_[static_cast<std::size_t>(robot)] = true;
+  if (tracker_->complete()) checkDone();
+}
+
+void CoverageMonitorNode::onTimer(const ros::TimerEvent& /*event*/) {
+  if (done_) return;
+  if (dirty_) publishState();
+  checkDone();  // the arrival timeout
+  if (done_) return;
+  if (params_.timeout > 0.0 && elapsed() > params_.timeout) {
+    ROS_ERROR("coverage_monitor: timeout after %.1f s with %d of %d cells covered", params_.timeout,
+              tracker_->coveredCount(), problem_.graph.vertexCount());
+    finish(true);
+  }
+}
+
+void CoverageMonitorNode::publishState() {
+  const ros::Time now = ros::Time::now();
+  std_msgs::Float32 coverage;
+  coverage.data = static_cast<float>(tracker_->coverageFraction());
+  coverage_pub_.publish(coverage);
+  count_map_pub_.publish(
+      countsToOccupancyGrid(problem_.graph.map(), tracker_->visits(), params_.min_visits, params_.frame_id, now));
+  for (int i = 0; i < params_.robots; ++i) {
+    const auto r = static_cast<std::size_t>(i);
+    const double z = has_pose_[r] ? poses_[r].pose.position.z : 0.0;
+    trail_pubs_[r].publish(toPathMessage(problem_.graph.map(), tracker_->paths()[r], z, params_.frame_id, now));
+  }
+  dirty_ = false;
+}
+
+bool CoverageMonitorNode::arrived(int robot) const {
+  const auto r = static_cast<std::size_t>(robot);
+  const Path& path = tracker_->paths()[r];
+  if (path.size() == 1) return true;  // never moved: its start counts, wherever the vehicle is
+  if (!has_pose_[r]) return false;
+  const GridMap& map = problem_.graph.map();
+  const double dx = poses_[r].pose.position.x - map.cellCenterX(path.back());
+  const double dy = poses_[r].pose.position.y - map.cellCenterY(path.back());
+  return std::hypot(dx, dy) < params_.arrival_tolerance;
+}
+
+bool CoverageMonitorNode::allArrived() const {
+  for (int i = 0; i < params_.robots; ++i)
+    if (!arrived(i)) return false;
+  return true;
+}
+
+void CoverageMonitorNode::checkDone() {
+  if (done_ || !tracker_->complete()) return;
+  if (counts_complete_at_ < 0.0) counts_complete_at_ = elapsed();
+  if (allArrived()) {
+    finish(false);
+  } else if (elapsed() - counts_complete_at_ > params_.arrival_timeout) {
+    ROS_WARN("coverage_monitor: counts complete but not every robot reached its last vertex within %.1f s",
+             params_.arrival_timeout);
+    finish(false);
+  }
+}
+
+void CoverageMonitorNode::finish(bool timed_out) {
+  done_ = true;
+  const double sim_time = elapsed();
+  const double wall_time = (ros::WallTime::now() - wall_start_).toSec();
+  std::vector<RobotResult> robots;
+  std::string not_arrived;  // JSON array of the robots whose last move was dropped
+  for (int i = 0; i < params_.robots; ++i) {
+    const auto r = static_cast<std::size_t>(i);
+    Path path = tracker_->paths()[r];
+    if (!arrived(i)) {
+      path.pop_back();
+      not_arrived += (not_arrived.empty() ? "" : ",") + std::to_string(i);
+    }
+    robots.push_back(RobotResult{i, problem_.starts[r], path});
+  }
+  CoverageReport report =
+      makeCoverageReport(problem_.graph, params_.map_file, params_.algorithm, std::move(robots), params_.min_visits);
+  report.lower_bound = onlineLowerBound(problem_.graph, problem_.starts, params_.min_visits);
+  report.lower_bound_kind = kOnlineLowerBoundKind;
+  report.runtime_s = wall_time;
+  if (params_.allow_unreachable) report.unreachable_cells = problem_.unreachable_cells;
+  FinishSim finish;  // the simulator's own figures and pictures, when it offers them
+  finish.response.kind = params_.sim_kind;
+  finish.response.sim_time_s = sim_time;
+  finish.response.wall_time_s = wall_time;
+  finish.response.real_time_factor = wall_time > 0.0 ? sim_time / wall_time : 0.0;
+  const bool asked = !params_.sim_service.empty() &&
+                     ros::service::waitForService(params_.sim_service, ros::Duration(5.0)) &&
+                     ros::service::call(params_.sim_service, finish);
+  if (!params_.sim_service.empty() && !asked)
+    ROS_ERROR("coverage_monitor: the simulator's %s service did not answer", params_.sim_service.c_str());
+  JsonWriter sim;
+  sim.beginObject();
+  sim.key("kind");
+  sim.value(finish.response.kind);
+  sim.key("sim_time_s");
+  sim.value(finish.response.sim_time_s);
+  sim.key("wall_time_s");
+  sim.value(finish.response.wall_time_s);
+  sim.key("real_time_factor");
+  sim.value(finish.response.real_time_factor);
+  sim.key("collisions");
+  sim.value(finish.response.collisions);
+  sim.endObject();
+  report.extra.emplace_back("sim", sim.str());
+  if (asked) {
+    JsonWriter images;
+    images.beginArray();
+    for (const std::string& path : finish.response.images) images.value(path);
+    images.endArray();
+    report.extra.emplace_back("images", images.str());
+    if (!finish.response.error.empty()) report.extra.emplace_back("images_error", jsonQuote(finish.response.error));
+  }
+  const char* ended_by = timed_out ? "timeout" : not_arrived.empty() ? "coverage" : "arrival_timeout";
+  report.extra.emplace_back("ended_by", jsonQuote(ended_by));
+  report.extra.emplace_back("not_arrived", "[" + not_arrived + "]");
+  report.extra.emplace_back("rejected_updates", std::to_string(tracker_->rejectedCount()));
+  report.extra.emplace_back("duplicate_updates", std::to_string(tracker_->duplicateCount()));
+  publishState();
+  exit_code_ = report.complete ? 0 : kExitTimeout;
+  try {
+    writeFileAtomically(params_.report_file, toJson(report));
+    ROS_INFO(
+        "coverage_monitor: %s after %.1f s sim (%.2f s wall): max length %d, total %ld, lower bound %d; "
+        "report %s",
+        report.complete ? "coverage complete" : ended_by, sim_time, wall_time, report.metrics.max_length,
+        report.metrics.total_length, report.lower_bound, params_.report_file.c_str());
+  } catch (const std::exception& e) {
+    ROS_ERROR("coverage_monitor: cannot write the report: %s", e.what());
+    exit_code_ = kExitReportFailed;
+  }
+  ros::shutdown();
+}
+
+}  // namespace swarm_coverage
