@@ -12,7 +12,7 @@
   <arg name="algorithm" default="nc" doc="nc | lrta | ec | pg"/>
   <arg name="min_visits" default="1" doc="visits every free cell needs (thesis eq. 5.1)"/>
   <arg name="starts" default="" doc="comma list of start vertices (one per robot, or one for all); empty: the first free cell"/>
-  <arg name="sim" default="kinematic" doc="vehicles: kinematic (straight-line stand-ins) | bullet (the Bullet multirotor sim)"/>
+  <arg name="sim" default="bullet" doc="vehicles: bullet (the Bullet multirotor sim, default) | kinematic (fast straight-line stand-ins)"/>
   <arg name="report" default="$(optenv ROS_HOME /tmp)/online_report.json" doc="result JSON path"/>
   <arg name="seed" default="0" doc="tie-breaking seed of the run"/>
   <arg name="z" default="1.0" doc="flight height of robot 0 [m]"/>
