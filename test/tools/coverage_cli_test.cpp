@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/shared_maps.h"
+#include "tools/cli_runner.h"
 
 namespace {
 
@@ -25,35 +26,15 @@ std::string tmpDir() {
   return dir;
 }
 
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream out;
-  out << in.rdbuf();
-  return out.str();
-}
-
-bool exists(const std::string& path) {
-  struct stat info;
-  return ::stat(path.c_str(), &info) == 0;
-}
-
-std::string quoted(const std::string& arg) {
-  std::string q = "'";
-  for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
+std::string readText(const std::string& path) { return swarm_coverage::testing_support::readText(path); }
+bool exists(const std::string& path) { return swarm_coverage::testing_support::fileExists(path); }
 
 CliRun coverage(const std::vector<std::string>& args) {
-  const std::string dir = tmpDir();
-  std::string command = quoted(COVERAGE_EXECUTABLE);
-  for (const std::string& a : args) command += " " + quoted(a);
-  command += " >" + quoted(dir + "/stdout") + " 2>" + quoted(dir + "/stderr");
-  const int status = std::system(command.c_str());
-  CliRun run;
-  run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = readText(dir + "/stdout");
-  run.err = readText(dir + "/stderr");
-  return run;
+  std::string arguments;
+  for (const std::string& a : args) arguments += " " + swarm_coverage::testing_support::shellQuoted(a);
+  const swarm_coverage::testing_support::CommandResult result =
+      swarm_coverage::testing_support::runCoverage(arguments, "coverage_cli");
+  return CliRun{result.exit_code, result.out, result.err};
 }
 
 std::string data(const std::string& name) { return std::string(SWARM_COVERAGE_SOURCE_DIR) + "/test/data/maps/" + name; }

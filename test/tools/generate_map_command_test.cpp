@@ -10,40 +10,19 @@
 
 #include "swarm_coverage/core/map_io.h"
 #include "swarm_coverage/core/random_map.h"
+#include "tools/cli_runner.h"
 
 namespace swarm_coverage {
 namespace {
 
-struct CommandResult {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
+using testing_support::CommandResult;
 
-std::string tmpPath(const std::string& name) {
-  ::mkdir(SWARM_COVERAGE_TEST_TMP, 0755);
-  return std::string(SWARM_COVERAGE_TEST_TMP) + "/generate_map_" + name;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-bool exists(const std::string& path) {
-  struct stat st;
-  return ::stat(path.c_str(), &st) == 0;
-}
+std::string tmpPath(const std::string& name) { return testing_support::testTmpPath("generate_map_" + name); }
+bool exists(const std::string& path) { return testing_support::fileExists(path); }
 
 /// Runs `coverage generate-map ARGS` (ARGS already shell-quoted where needed).
 CommandResult generateMap(const std::string& args) {
-  const std::string out = tmpPath("stdout"), err = tmpPath("stderr");
-  const std::string command =
-      std::string("'") + COVERAGE_EXECUTABLE + "' generate-map " + args + " >'" + out + "' 2>'" + err + "'";
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  return testing_support::runCoverage("generate-map " + args, "generate_map");
 }
 
 TEST(GenerateMapCommand, WritesTheGeneratorsMap) {

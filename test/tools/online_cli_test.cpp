@@ -13,43 +13,21 @@
 #include "swarm_coverage/core/metrics.h"
 #include "swarm_coverage/online/online_lower_bound.h"
 #include "swarm_coverage/online/transition_matrix.h"
+#include "tools/cli_runner.h"
 
 namespace swarm_coverage {
 namespace {
 
-struct CommandResult {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
+using testing_support::CommandResult;
 
-std::string tmpPath(const std::string& name) {
-  ::mkdir(SWARM_COVERAGE_TEST_TMP, 0755);
-  return std::string(SWARM_COVERAGE_TEST_TMP) + "/online_cli_" + name;
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-bool exists(const std::string& path) {
-  struct stat st;
-  return ::stat(path.c_str(), &st) == 0;
-}
+std::string tmpPath(const std::string& name) { return testing_support::testTmpPath("online_cli_" + name); }
+std::string slurp(const std::string& path) { return testing_support::readText(path); }
+bool exists(const std::string& path) { return testing_support::fileExists(path); }
 
 std::string sourcePath(const std::string& relative) { return std::string(SWARM_COVERAGE_SOURCE_DIR) + "/" + relative; }
 
 /// Runs `coverage online ARGS` (ARGS already shell-quoted where needed).
-CommandResult online(const std::string& args) {
-  const std::string out = tmpPath("stdout"), err = tmpPath("stderr");
-  const std::string command =
-      std::string("'") + COVERAGE_EXECUTABLE + "' online " + args + " >'" + out + "' 2>'" + err + "'";
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
+CommandResult online(const std::string& args) { return testing_support::runCoverage("online " + args, "online_cli"); }
 
 // ---- a minimal reader for the fields the tests need ----
 

@@ -10,6 +10,7 @@
 
 #include "swarm_coverage/core/metrics.h"
 #include "swarm_coverage/core/navigation_graph.h"
+#include "tools/cli_runner.h"
 
 namespace swarm_coverage {
 namespace {
@@ -36,24 +37,9 @@ struct PlanRun {
 };
 
 PlanRun runCoverage(const std::string& subcommand, const std::string& arguments, std::string* out_text = nullptr) {
-  const std::string err_file = planTmpDir() + "/stderr.txt";
-  const std::string out_file = planTmpDir() + "/stdout.txt";
-  const std::string command = std::string("'") + COVERAGE_EXECUTABLE + "' " + subcommand + " " + arguments + " >'" +
-                              out_file + "' 2>'" + err_file + "'";
-  const int status = std::system(command.c_str());
-  PlanRun run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  std::stringstream text;
-  text << in.rdbuf();
-  run.err = text.str();
-  if (out_text != nullptr) {
-    std::ifstream out(out_file);
-    std::stringstream out_stream;
-    out_stream << out.rdbuf();
-    *out_text = out_stream.str();
-  }
-  return run;
+  const testing_support::CommandResult result = testing_support::runCoverage(subcommand + " " + arguments, "plan_cli");
+  if (out_text != nullptr) *out_text = result.out;
+  return PlanRun{result.exit_code, result.err};
 }
 
 PlanRun runPlan(const std::string& arguments) { return runCoverage("plan", arguments); }
