@@ -20,6 +20,10 @@ const Subcommand kSubcommands[] = {
      swarm_coverage::tools::convertCommand},
     {"generate-map", "--omega W --size N [--seed S] OUT       random map of thesis ch. 5",
      swarm_coverage::tools::generateMapCommand},
+    {"plan", "--map MAP --robots N [--start V | --starts ..] [--algorithm NAME] --out PLAN.json  offline plan",
+     swarm_coverage::tools::planCommand},
+    {"robots", "--map MAP --max-robots N [--start V] [--weights L1,L2,L3]  optimal robot count (eqs. 5.2-5.3)",
+     swarm_coverage::tools::robotsCommand},
 };
 
 void printUsage(std::ostream& out) {
