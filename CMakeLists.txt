@@ -76,6 +76,8 @@ set(ros_nodes
   quadNodeCount:quad_node_count_main quadLRTA:quad_lrta_main quadEdgeCount:quad_edge_count_main
   quadPatrolGRAPH:quad_patrol_graph_main kinematic_vehicle:kinematic_vehicle_main sim_clock:sim_clock_main
   coverage_monitor:coverage_monitor_main)
+# the offline network (thesis ch. 4, Fig. 4.1)
+list(APPEND ros_nodes kernelNode:kernel_node_main quadOffline:quad_offline_main)
 set(ros_node_targets "")
 foreach(entry ${ros_nodes})
   string(REPLACE ":" ";" entry ${entry})

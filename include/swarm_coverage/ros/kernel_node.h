@@ -1,0 +1,163 @@
+/// @file kernel_node.h
+/// kernelNode, the central node of the offline network (thesis ch. 4, Fig. 4.1): plans closed coverage walks
+/// (include/swarm_coverage/offline/coverage_planner.h), commands the quadOffline robots over `quadCtrlSignal`,
+/// waits for their `pathCompleted`, handles robot failures by replanning, writes the result JSON and ends the run.
+#pragma once
+
+#include <geometry_msgs/PoseStamped.h>
+#include <ros/ros.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "swarm_coverage/PathCompleted.h"
+#include "swarm_coverage/offline/coverage_planner.h"
+#include "swarm_coverage/offline/shortest_path_source.h"
+#include "swarm_coverage/ros/node_params.h"
+
+namespace swarm_coverage {
+
+/// Exit code of a kernelNode whose run ended without complete coverage (~run_timeout, or no robot left).
+constexpr int kKernelExitIncomplete = 3;
+/// Exit code when the report cannot be written.
+constexpr int kKernelExitReportFailed = 1;
+
+/// The parameters of kernelNode, read once.
+///
+/// Private parameters: ~map, ~robots, ~report (the result JSON path) required; ~starts (comma list, one per
+/// robot or one for all; default every robot at the first free cell, interfaces.md), ~algorithm (a `coverage
+/// plan --algorithm` name; default defaultAlgorithm(|V|)), ~time_limit [s wall] (planner budget, default
+/// PlannerOptions' 5), ~seed (planner seed, default 1), ~min_visits (accepted for launch-file symmetry; offline
+/// plans visit every vertex at least once, so a value > 1 only draws a warning and the report states
+/// min_visits 1 with "requested_min_visits"), ~timeout [s of ROS time] (a robot whose heartbeat is silent this
+/// long is declared failed, default 5), ~startup_timeout [s wall] (a robot that never answers its START is
+/// declared failed, default 60), ~run_timeout [s of ROS time] (end with an incomplete report, default 600;
+/// 0 = none), ~resend_period [s of ROS time] (commands are repeated until answered, default 1), ~arrival_tolerance
+/// [m] (x/y distance at which a pose reaches a vertex, default 0.3), ~shutdown_delay [s wall] (between the final
+/// STOP and the shutdown, so it is delivered, default 0.5), ~sim_kind (written as "sim"."kind", default
+/// "kinematic"), ~frame_id ("map"), ~allow_unreachable (false). The thesis's positional arguments (Table 7.1,
+/// offline kernelNode) override the same parameters when given: `MAP ROBOTS`.
+struct KernelParams {
+  std::string map_file;
+  int robots = 1;
+  std::string report_file;
+  std::string starts_text;
+  std::string algorithm;  ///< empty: defaultAlgorithm
+  PlannerOptions planner;
+  int min_visits = 1;
+  double timeout = 5.0;
+  double startup_timeout = 60.0;
+  double run_timeout = 600.0;
+  double resend_period = 1.0;
+  double arrival_tolerance = 0.3;
+  double shutdown_delay = 0.5;
+  std::string sim_kind = "kinematic";
+  std::string frame_id = "map";
+  bool allow_unreachable = false;
+
+  /// @throw ParameterError for a missing or malformed parameter.
+  static KernelParams read(const ParameterReader& params, const std::vector<std::string>& positional);
+};
+
+/// The offline central node.
+///
+/// Topics: publishes `quadCtrlSignal` (QuadCtrlSignal), `coverage` (std_msgs/Float32, latched: the fraction of
+/// free cells on the flown paths) and `quad_<i>/trail` (nav_msgs/Path, latched); subscribes `pathCompleted`,
+/// `quad_<i>/pose` (progress) and `quad_<i>/target` (heartbeat). Protocol: offline_network.h.
+///
+/// Run: the constructor plans (planCoverage; plan_id 1). Once `quadCtrlSignal` has ~robots subscribers (or
+/// after ~startup_timeout), each robot gets START with its closed walk, repeated every ~resend_period until it
+/// reports COMPLETED for that plan_id. A robot is done when it has reported COMPLETED and its pose has reached
+/// the end of its path (or ~resend_period after the report, whichever comes first).
+///
+/// Failures (the thesis code never handled them): a robot not done whose heartbeat has been silent for
+/// ~timeout (or never came within ~startup_timeout), or that reports FAILED, is declared failed, sent STOP,
+/// and listed in the report's "failures" ({"robot", "time_s" (ROS time since the first START), "reason"}).
+/// The free vertices on no flown path are then replanned among the surviving robots from the last vertex each
+/// has reached (replanWalks: walks that end at each robot's start), sent as REPLAN with a new plan_id (one
+/// counter for the run). When every surviving robot is done and some vertex is still on no flown path (a pose
+/// that was missed), the same replan runs again (at most ~robots + 5 times).
+///
+/// End: the result JSON (makeCoverageReport; paths = the vertices each robot was seen to reach on its pose
+/// topic, so a failed robot's path ends where it failed; lower_bound = closedWalkLowerBound of the plan;
+/// extras "sim", "ended_by" (coverage | timeout | no-robots-left), "failures", "replans", "plan" (the first
+/// plan's max/total length), "paths_from": "pose") is written atomically to ~report, STOP goes to ALL_ROBOTS,
+/// and after ~shutdown_delay the node shuts down: exit 0 on complete coverage, kKernelExitIncomplete otherwise,
+/// kKernelExitReportFailed if the report cannot be written. With required="true" this ends the launch.
+class KernelNode {
+ public:
+  /// @throw ParameterError for bad parameters, map or starts, an unknown algorithm, a map too large for it, or a
+  /// plan that does not cover the map.
+  KernelNode(ros::NodeHandle private_node, const std::vector<std::string>& positional);
+  int exitCode() const { return exit_code_; }
+
+ private:
+  /// kernelNode's view of one robot.
+  struct Robot {
+    bool alive = true;
+    bool done = false;      ///< its current plan is flown (see the class comment)
+    bool reported = false;  ///< COMPLETED received for plan_id
+    ros::Time reported_at;
+    std::uint8_t command = 0;   ///< QuadCtrlSignal::START or REPLAN
+    std::uint32_t plan_id = 1;  ///< of its current command
+    Path plan;                  ///< its current path
+    std::size_t reached = 0;    ///< plan[reached] is the last vertex its pose reached
+    Path flown;                 ///< every vertex its pose reached, in order (its path in the report)
+    bool heard = false;         ///< a heartbeat came since the first START
+    ros::Time last_heard;
+    ros::Time last_sent;  ///< zero: send at the next tick
+    double z = 0.0;       ///< last pose height [m] (for the trail)
+  };
+  /// One entry of the report's "failures".
+  struct Failure {
+    int robot = 0;
+    double time_s = 0.0;  ///< ROS time since the first START [s]
+    std::string reason;
+  };
+
+  void onCompleted(const PathCompleted& report);
+  void onPose(int robot, const geometry_msgs::PoseStamped& pose);
+  void onHeartbeat(int robot);
+  void onTimer(const ros::WallTimerEvent& event);
+  void sendCommand(int robot);
+  void fail(int robot, const std::string& reason);
+  /// Replans the vertices on no flown path among the alive robots; false if no robot is alive.
+  bool replan(const std::string& why);
+  void checkDone();
+  void finish(const std::string& ended_by);
+  void publishState();
+  double elapsed() const;
+  /// Every robot's flown path.
+  std::vector<Path> flownPaths() const;
+
+  KernelParams params_;
+  CoverageProblem problem_;
+  CoveragePlanResult plan_;
+  double plan_runtime_s_ = 0.0;
+  std::unique_ptr<ShortestPathSource> paths_;  ///< built at the first replan
+  std::vector<Robot> robots_;
+  std::uint32_t plan_counter_ = 1;
+  int replans_ = 0;
+  std::vector<Failure> failures_;
+  bool started_ = false;
+  bool done_ = false;
+  bool dirty_ = true;
+  int exit_code_ = 0;
+  ros::Time start_time_;
+  ros::WallTime wall_start_;
+  ros::WallTime started_wall_;
+
+  ros::NodeHandle node_;
+  ros::Publisher command_pub_;
+  ros::Publisher coverage_pub_;
+  std::vector<ros::Publisher> trail_pubs_;
+  ros::Subscriber completed_sub_;
+  std::vector<ros::Subscriber> pose_subs_;
+  std::vector<ros::Subscriber> heartbeat_subs_;
+  ros::WallTimer timer_;
+  ros::WallTimer shutdown_timer_;
+};
+
+}  // namespace swarm_coverage

@@ -1,0 +1,86 @@
+/// @file offline_quad_node.h
+/// One robot of the offline network (thesis ch. 4, Fig. 4.1; executable quadOffline of ch. 7): flies the path
+/// kernelNode sends, vertex by vertex, with the way-point planner of §2.1.
+#pragma once
+
+#include <geometry_msgs/PoseStamped.h>
+#include <ros/ros.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "swarm_coverage/PathCompleted.h"
+#include "swarm_coverage/QuadCtrlSignal.h"
+#include "swarm_coverage/core/navigation_graph.h"
+#include "swarm_coverage/ros/node_params.h"
+#include "swarm_coverage/sim/waypoint_planner.h"
+
+namespace swarm_coverage {
+
+/// The parameters of quadOffline, read once.
+///
+/// Private parameters: ~robot_id (required), ~map (required: the cell size and origin that turn the vertex ids
+/// of a path into metres; the same map kernelNode plans on), ~z [m] (flight height, default 1.0),
+/// ~control_mode (sim|field, default sim), ~frame_id ("map"), ~crit_dist, ~reach_threshold [m]
+/// (WaypointPlannerParams). The thesis's positional arguments (Table 7.1, offline robot controller) override the
+/// same parameters when given: `ROBOT_ID Z CONTROL_MODE` (any leading part). The thesis's controller took no
+/// map argument; ours needs ~map for the geometry.
+struct OfflineQuadParams {
+  int robot_id = 0;
+  std::string map_file;
+  double z = 1.0;
+  ControlMode control_mode = ControlMode::kSim;
+  std::string frame_id = "map";
+  WaypointPlannerParams planner;
+
+  /// @throw ParameterError for a missing or malformed parameter.
+  static OfflineQuadParams read(const ParameterReader& params, const std::vector<std::string>& positional);
+};
+
+/// Robot `robot_id` of the offline network.
+///
+/// Topics: subscribes `quadCtrlSignal` (QuadCtrlSignal) and `quad_<i>/pose`; publishes `quad_<i>/target` (once
+/// per pose received, while it has a command: the heartbeat kernelNode watches) and `pathCompleted`.
+///
+/// Behaviour: it publishes nothing and the vehicle stays on the ground until the first START (or REPLAN) for its
+/// id. Then it flies the path: first to path[0] at height z, then to each next vertex once the way-point planner
+/// reports the current one reached; at the end it reports COMPLETED and hovers there. A command with a larger
+/// plan_id replaces the path (the old one, if unfinished, is reported ABORTED); a repeat of the completed plan
+/// is answered with COMPLETED again; older plan_ids are ignored. STOP (to its id or ALL_ROBOTS) hovers where the
+/// vehicle is and reports ABORTED if a path was unfinished. A path that is not a walk on the map is refused with
+/// FAILED. The node never exits by itself (kernelNode ends the run).
+class OfflineQuadNode {
+ public:
+  /// @throw ParameterError for missing/bad parameters (bad map, negative robot id, bad control mode or z).
+  OfflineQuadNode(ros::NodeHandle private_node, const std::vector<std::string>& positional);
+
+  /// 0: the node only ends by ros::shutdown().
+  int exitCode() const { return 0; }
+
+ private:
+  void onCommand(const QuadCtrlSignal& signal);
+  void onPose(const geometry_msgs::PoseStamped& pose);
+  void report(std::uint32_t plan_id, std::uint8_t status);
+
+  OfflineQuadParams params_;
+  NavigationGraph graph_;
+  std::unique_ptr<WaypointPlanner> planner_;
+  std::uint32_t plan_id_ = 0;  ///< 0: no command yet
+  std::vector<VertexId> path_;
+  std::size_t index_ = 0;      ///< path_[index_] is the vertex being flown to
+  bool commanded_ = false;     ///< a START/REPLAN/STOP was received: targets are published
+  bool flying_ = false;        ///< following path_
+  bool completed_ = false;     ///< path_ flown to its end
+  bool new_target_ = false;    ///< aim at path_[index_] at the next pose
+  bool hold_request_ = false;  ///< hover where the next pose is (STOP)
+
+  ros::NodeHandle node_;
+  ros::Publisher target_pub_;
+  ros::Publisher completed_pub_;
+  ros::Subscriber command_sub_;
+  ros::Subscriber pose_sub_;
+};
+
+}  // namespace swarm_coverage

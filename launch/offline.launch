@@ -1,0 +1,59 @@
+<!-- Offline coverage (thesis ch. 4, Fig. 4.1): kernelNode plans closed walks, sends each robot its path on
+     quadCtrlSignal and waits for pathCompleted; one quadOffline robot and one vehicle stand-in per robot. kernelNode
+     replans among the survivors when a robot falls silent, writes the result JSON to `report` and ends the run.
+     min_visits is accepted for symmetry with online.launch: offline plans visit every free cell at least once.
+     Headless; topics for rviz: coverage, quad_<i>/trail, quad_<i>/pose, quad_<i>/target.
+     Example: scripts/ros roslaunch swarm_coverage offline.launch map:=$PWD/maps/city_20x20.txt robots:=6 -->
+<launch>
+  <arg name="map" default="$(find swarm_coverage)/maps/omega2_6x6.txt" doc="map file (any format of map_io)"/>
+  <arg name="robots" default="3" doc="number of robots"/>
+  <arg name="algorithm" default="" doc="planner (coverage plan --algorithm); empty: improved, or partition on large maps"/>
+  <arg name="time_limit" default="2" doc="planner budget [s wall]"/>
+  <arg name="min_visits" default="1" doc="accepted; offline plans cover every free cell once"/>
+  <arg name="starts" default="" doc="comma list of start vertices (one per robot, or one for all); empty: the first free cell"/>
+  <arg name="sim" default="kinematic" doc="vehicle stand-in: kinematic"/>
+  <arg name="report" default="$(optenv ROS_HOME /tmp)/offline_report.json" doc="result JSON path"/>
+  <arg name="z" default="1.0" doc="flight height of robot 0 [m]"/>
+  <arg name="z_step" default="0.5" doc="robot i flies at z + i * z_step [m]"/>
+  <arg name="control_mode" default="sim" doc="sim | field (waypoint planner, thesis 2.1)"/>
+  <arg name="speed" default="2.0" doc="kinematic vehicle speed [m/s]"/>
+  <arg name="use_sim_time" default="true" doc="run on sim_clock's /clock"/>
+  <arg name="rate_factor" default="20" doc="sim seconds per wall second (use_sim_time)"/>
+  <arg name="timeout" default="5" doc="a robot silent this many sim seconds is declared failed"/>
+  <arg name="run_timeout" default="600" doc="kernelNode gives up after this many sim seconds"/>
+  <arg name="allow_unreachable" default="false" doc="cover only the part the starts reach"/>
+  <arg name="required" default="true" doc="kernelNode's exit ends the launch (rostests set false)"/>
+  <arg name="output" default="log" doc="screen | log"/>
+
+  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
+  <node if="$(arg use_sim_time)" pkg="swarm_coverage" type="sim_clock" name="sim_clock" output="$(arg output)">
+    <param name="rate_factor" value="$(arg rate_factor)"/>
+  </node>
+
+  <node pkg="swarm_coverage" type="kernelNode" name="kernelNode" required="$(arg required)" output="screen">
+    <param name="map" value="$(arg map)"/>
+    <param name="robots" value="$(arg robots)"/>
+    <param name="starts" type="str" value="$(arg starts)"/>
+    <param name="algorithm" type="str" value="$(arg algorithm)"/>
+    <param name="time_limit" value="$(arg time_limit)"/>
+    <param name="min_visits" value="$(arg min_visits)"/>
+    <param name="report" value="$(arg report)"/>
+    <param name="timeout" value="$(arg timeout)"/>
+    <param name="run_timeout" value="$(arg run_timeout)"/>
+    <param name="sim_kind" value="$(arg sim)"/>
+    <param name="allow_unreachable" value="$(arg allow_unreachable)"/>
+  </node>
+
+  <!-- robots robots-1 .. 0: offline_robot.launch includes itself with i - 1 -->
+  <include file="$(dirname)/include/offline_robot.launch">
+    <arg name="i" value="$(eval int(arg('robots')) - 1)"/>
+    <arg name="map" value="$(arg map)"/>
+    <arg name="starts" value="$(arg starts)"/>
+    <arg name="sim" value="$(arg sim)"/>
+    <arg name="z" value="$(arg z)"/>
+    <arg name="z_step" value="$(arg z_step)"/>
+    <arg name="control_mode" value="$(arg control_mode)"/>
+    <arg name="speed" value="$(arg speed)"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
+</launch>

@@ -1,0 +1,424 @@
+#include "swarm_coverage/ros/kernel_node.h"
+
+#include <nav_msgs/Path.h>
+#include <std_msgs/Float32.h>
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "swarm_coverage/QuadCtrlSignal.h"
+#include "swarm_coverage/core/atomic_file.h"
+#include "swarm_coverage/core/coverage_report.h"
+#include "swarm_coverage/core/json_writer.h"
+#include "swarm_coverage/offline/replan.h"
+#include "swarm_coverage/ros/conversions.h"
+#include "swarm_coverage/ros/offline_network.h"
+#include "swarm_coverage/ros/topic_names.h"
+
+namespace swarm_coverage {
+
+namespace {
+
+/// The checks of the kernel run every this many wall seconds (timeouts themselves are in ROS time).
+constexpr double kTickPeriod = 0.05;
+
+int positionalRobots(const std::string& text) {
+  std::size_t used = 0;
+  try {
+    const int value = std::stoi(text, &used);
+    if (used == text.size()) return value;
+  } catch (const std::exception&) {
+  }
+  throw ParameterError("positional argument 2 (# of robots): '" + text + "' is not an integer");
+}
+
+void requirePositive(double value, const std::string& name, const std::string& unit) {
+  if (!(value > 0.0) || !std::isfinite(value)) throw ParameterError("parameter ~" + name + " must be positive " + unit);
+}
+
+void requireNonNegative(double value, const std::string& name, const std::string& unit) {
+  if (!(value >= 0.0) || !std::isfinite(value)) throw ParameterError("parameter ~" + name + " must be >= 0 " + unit);
+}
+
+std::string knownAlgorithms() {
+  std::string names;
+  for (const std::string& name : algorithmNames()) names += (names.empty() ? "" : ", ") + name;
+  return names;
+}
+
+}  // namespace
+
+KernelParams KernelParams::read(const ParameterReader& params, const std::vector<std::string>& positional) {
+  if (positional.size() > 2)
+    throw ParameterError("too many positional arguments (" + std::to_string(positional.size()) +
+                         "); thesis Table 7.1 (offline kernelNode): MAP ROBOTS");
+  KernelParams p;
+  p.map_file = positional.size() > 0 ? positional[0] : params.requiredString("map");
+  p.robots = positional.size() > 1 ? positionalRobots(positional[1]) : params.requiredInt("robots");
+  p.report_file = params.requiredString("report");
+  p.starts_text = params.optionalString("starts", "");
+  p.algorithm = params.optionalString("algorithm", "");
+  p.planner.time_limit_s = params.optionalDouble("time_limit", p.planner.time_limit_s);
+  const int seed = params.optionalInt("seed", static_cast<int>(p.planner.seed));
+  p.min_visits = params.optionalInt("min_visits", p.min_visits);
+  p.timeout = params.optionalDouble("timeout", p.timeout);
+  p.startup_timeout = params.optionalDouble("startup_timeout", p.startup_timeout);
+  p.run_timeout = params.optionalDouble("run_timeout", p.run_timeout);
+  p.resend_period = params.optionalDouble("resend_period", p.resend_period);
+  p.arrival_tolerance = params.optionalDouble("arrival_tolerance", p.arrival_tolerance);
+  p.shutdown_delay = params.optionalDouble("shutdown_delay", p.shutdown_delay);
+  p.sim_kind = params.optionalString("sim_kind", p.sim_kind);
+  p.frame_id = params.optionalString("frame_id", p.frame_id);
+  p.allow_unreachable = params.optionalBool("allow_unreachable", p.allow_unreachable);
+
+  if (p.robots < 1) throw ParameterError("the number of robots must be at least 1, not " + std::to_string(p.robots));
+  if (p.report_file.empty()) throw ParameterError("parameter ~report must name the result JSON file");
+  PlannerAlgorithm algorithm;
+  if (!p.algorithm.empty() && !parseAlgorithm(p.algorithm, &algorithm))
+    throw ParameterError("parameter ~algorithm: unknown planner '" + p.algorithm + "' (one of " + knownAlgorithms() +
+                         ")");
+  if (seed < 0) throw ParameterError("parameter ~seed must be non-negative");
+  p.planner.seed = static_cast<std::uint32_t>(seed);
+  if (p.min_visits < 1) throw ParameterError("parameter ~min_visits must be at least 1");
+  requireNonNegative(p.planner.time_limit_s, "time_limit", "[s]");
+  requirePositive(p.timeout, "timeout", "[s]");
+  requirePositive(p.startup_timeout, "startup_timeout", "[s]");
+  requireNonNegative(p.run_timeout, "run_timeout", "[s] (0: none)");
+  requirePositive(p.resend_period, "resend_period", "[s]");
+  requirePositive(p.arrival_tolerance, "arrival_tolerance", "[m]");
+  requireNonNegative(p.shutdown_delay, "shutdown_delay", "[s]");
+  return p;
+}
+
+KernelNode::KernelNode(ros::NodeHandle private_node, const std::vector<std::string>& positional)
+    : params_(KernelParams::read(ParameterReader(private_node), positional)),
+      problem_(loadCoverageProblem(params_.map_file, params_.starts_text, params_.robots, params_.allow_unreachable)),
+      wall_start_(ros::WallTime::now()) {
+  PlannerAlgorithm algorithm = defaultAlgorithm(problem_.graph.vertexCount());
+  if (!params_.algorithm.empty()) parseAlgorithm(params_.algorithm, &algorithm);
+  if (params_.min_visits > 1)
+    ROS_WARN("kernelNode: ~min_visits %d requested; offline plans visit every free cell at least once",
+             params_.min_visits);
+  const auto begin = std::chrono::steady_clock::now();
+  try {
+    plan_ = planCoverage(problem_.graph, problem_.starts, algorithm, params_.planner);
+  } catch (const std::invalid_argument& e) {
+    throw ParameterError("planner " + algorithmName(algorithm) + " on " + params_.map_file + ": " + e.what());
+  }
+  plan_runtime_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  if (plan_.plan.status != PlanStatus::kComplete)
+    throw ParameterError("planner " + algorithmName(algorithm) + " could not complete the coverage of " +
+                         params_.map_file + ": " + std::to_string(plan_.plan.unvisited) +
+                         " free cells not reached (try another ~algorithm)");
+
+  robots_.resize(static_cast<std::size_t>(params_.robots));
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    Robot& robot = robots_[i];
+    robot.command = QuadCtrlSignal::START;
+    robot.plan = plan_.plan.walks[i];
+    robot.flown = {problem_.starts[i]};
+  }
+
+  const int queue = 100;
+  const bool latch = true;
+  command_pub_ = node_.advertise<QuadCtrlSignal>(kCtrlSignalTopic, queue);
+  coverage_pub_ = node_.advertise<std_msgs::Float32>(kCoverageTopic, 1, latch);
+  completed_sub_ =
+      node_.subscribe(kPathCompletedTopic, queue, &KernelNode::onCompleted, this, ros::TransportHints().tcpNoDelay());
+  for (int i = 0; i < params_.robots; ++i) {
+    trail_pubs_.push_back(node_.advertise<nav_msgs::Path>(trailTopic(i), 1, latch));
+    pose_subs_.push_back(node_.subscribe<geometry_msgs::PoseStamped>(
+        poseTopic(i), 10, [this, i](const geometry_msgs::PoseStamped::ConstPtr& pose) { onPose(i, *pose); },
+        ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
+    heartbeat_subs_.push_back(node_.subscribe<geometry_msgs::PoseStamped>(
+        targetTopic(i), 10, [this, i](const geometry_msgs::PoseStamped::ConstPtr&) { onHeartbeat(i); }));
+  }
+  timer_ = node_.createWallTimer(ros::WallDuration(kTickPeriod), &KernelNode::onTimer, this);
+  publishState();
+  ROS_INFO("kernelNode: %s planned %d robots on %s (%d free cells) in %.2f s: max length %d, lower bound %d",
+           algorithmName(algorithm).c_str(), params_.robots, params_.map_file.c_str(), problem_.graph.vertexCount(),
+           plan_runtime_s_, computePathMetrics(plan_.plan.walks).max_length, plan_.lower_bound.value);
+}
+
+double KernelNode::elapsed() const {
+  if (!started_) return 0.0;
+  const ros::Time now = ros::Time::now();
+  return now < start_time_ ? 0.0 : (now - start_time_).toSec();
+}
+
+std::vector<Path> KernelNode::flownPaths() const {
+  std::vector<Path> flown;
+  for (const Robot& robot : robots_) flown.push_back(robot.flown);
+  return flown;
+}
+
+void KernelNode::sendCommand(int i) {
+  Robot& robot = robots_[static_cast<std::size_t>(i)];
+  robot.last_sent = ros::Time::now();
+  command_pub_.publish(makeCtrlSignal(robot.command, i, robot.plan_id, robot.plan, robot.last_sent));
+}
+
+void KernelNode::onHeartbeat(int i) {
+  if (done_ || !started_) return;
+  Robot& robot = robots_[static_cast<std::size_t>(i)];
+  robot.heard = true;
+  robot.last_heard = ros::Time::now();
+}
+
+void KernelNode::onPose(int i, const geometry_msgs::PoseStamped& pose) {
+  if (done_) return;
+  Robot& robot = robots_[static_cast<std::size_t>(i)];
+  if (!robot.alive) return;
+  robot.z = pose.pose.position.z;
+  if (robot.reached + 1 >= robot.plan.size()) return;
+  const VertexId next = robot.plan[robot.reached + 1];
+  const GridMap& map = problem_.graph.map();
+  const double dx = pose.pose.position.x - map.cellCenterX(next);
+  const double dy = pose.pose.position.y - map.cellCenterY(next);
+  if (std::hypot(dx, dy) >= params_.arrival_tolerance) return;
+  ++robot.reached;
+  robot.flown.push_back(next);
+  dirty_ = true;
+  if (robot.reached + 1 == robot.plan.size() && robot.reported) {
+    robot.done = true;
+    checkDone();
+  }
+}
+
+void KernelNode::onCompleted(const PathCompleted& report) {
+  if (done_ || report.robot < 0 || report.robot >= params_.robots) return;
+  const int i = report.robot;
+  Robot& robot = robots_[static_cast<std::size_t>(i)];
+  if (!robot.alive || report.plan_id != robot.plan_id || robot.done) return;  // stale or repeated
+  if (report.status == PathCompleted::FAILED) {
+    fail(i, "reported FAILED for plan " + std::to_string(report.plan_id));
+  } else if (report.status == PathCompleted::COMPLETED && !robot.reported) {
+    robot.reported = true;
+    robot.reported_at = ros::Time::now();
+    if (robot.reached + 1 == robot.plan.size()) robot.done = true;
+    ROS_INFO("kernelNode: robot %d completed plan %u", i, report.plan_id);
+  }
+  checkDone();
+}
+
+void KernelNode::onTimer(const ros::WallTimerEvent& /*event*/) {
+  if (done_) return;
+  const ros::Time now = ros::Time::now();
+  if (now.isZero()) return;  // no /clock yet
+  if (!started_) {
+    const int listeners = static_cast<int>(command_pub_.getNumSubscribers());
+    const bool waited_too_long = (ros::WallTime::now() - wall_start_).toSec() > params_.startup_timeout;
+    if (listeners < params_.robots && !waited_too_long) {
+      ROS_INFO_THROTTLE(5.0, "kernelNode: waiting for %d robots on %s (%d so far)", params_.robots,
+                        command_pub_.getTopic().c_str(), listeners);
+      return;
+    }
+    started_ = true;
+    start_time_ = now;
+    started_wall_ = ros::WallTime::now();
+    ROS_INFO("kernelNode: START to %d robots (%d listening)", params_.robots, listeners);
+  }
+  for (int i = 0; i < params_.robots && !done_; ++i) {
+    Robot& robot = robots_[static_cast<std::size_t>(i)];
+    if (!robot.alive || robot.done) continue;
+    if (robot.reported && (now - robot.reported_at).toSec() >= params_.resend_period) {
+      ROS_WARN("kernelNode: robot %d reported plan %u completed but its pose was seen at %zu of %zu vertices", i,
+               robot.plan_id, robot.reached + 1, robot.plan.size());
+      robot.done = true;
+      continue;
+    }
+    if (robot.heard && (now - robot.last_heard).toSec() > params_.timeout) {
+      std::ostringstream why;
+      why << "no heartbeat on " << targetTopic(i) << " for " << params_.timeout << " s";
+      fail(i, why.str());
+      continue;
+    }
+    if (!robot.heard && (ros::WallTime::now() - started_wall_).toSec() > params_.startup_timeout) {
+      std::ostringstream why;
+      why << "no answer to START within " << params_.startup_timeout << " s (wall)";
+      fail(i, why.str());
+      continue;
+    }
+    if (robot.last_sent.isZero() || now < robot.last_sent || (now - robot.last_sent).toSec() >= params_.resend_period)
+      sendCommand(i);
+  }
+  if (done_) return;
+  if (params_.run_timeout > 0.0 && elapsed() > params_.run_timeout) {
+    ROS_ERROR("kernelNode: run timeout after %.1f s", params_.run_timeout);
+    finish("timeout");
+    return;
+  }
+  checkDone();
+  if (!done_ && dirty_) publishState();
+}
+
+void KernelNode::fail(int i, const std::string& reason) {
+  Robot& robot = robots_[static_cast<std::size_t>(i)];
+  if (!robot.alive) return;
+  robot.alive = false;
+  failures_.push_back(Failure{i, elapsed(), reason});
+  ROS_WARN("kernelNode: robot %d failed at %.2f s: %s (last seen at vertex %d)", i, elapsed(), reason.c_str(),
+           robot.flown.back());
+  command_pub_.publish(makeCtrlSignal(QuadCtrlSignal::STOP, i, robot.plan_id, {}, ros::Time::now()));
+  if (!unvisitedVertices(problem_.graph, flownPaths()).empty()) replan("robot " + std::to_string(i) + " failed");
+}
+
+bool KernelNode::replan(const std::string& why) {
+  std::vector<int> survivors;
+  for (int i = 0; i < params_.robots; ++i)
+    if (robots_[static_cast<std::size_t>(i)].alive) survivors.push_back(i);
+  if (survivors.empty()) return false;
+  if (!paths_) {
+    if (problem_.graph.vertexCount() <= kMaxAllPairsVertices)
+      paths_ = std::make_unique<AllPairsPaths>(problem_.graph);
+    else
+      paths_ = std::make_unique<OraclePaths>(problem_.graph);
+  }
+  std::vector<ReplanRobot> replan_robots;
+  for (int i : survivors) {
+    const Robot& robot = robots_[static_cast<std::size_t>(i)];
+    replan_robots.push_back(ReplanRobot{robot.flown.back(), problem_.starts[static_cast<std::size_t>(i)]});
+  }
+  std::vector<VertexId> targets;
+  int out_of_reach = 0;
+  for (VertexId v : unvisitedVertices(problem_.graph, flownPaths())) {
+    bool reachable = false;
+    for (const ReplanRobot& r : replan_robots) reachable = reachable || paths_->distance(r.current, v) >= 0;
+    if (reachable)
+      targets.push_back(v);
+    else
+      ++out_of_reach;
+  }
+  if (out_of_reach > 0) ROS_ERROR("kernelNode: %d unvisited cells are out of every survivor's reach", out_of_reach);
+  const std::vector<Path> walks = replanWalks(problem_.graph, *paths_, replan_robots, targets);
+  ++plan_counter_;
+  ++replans_;
+  for (std::size_t k = 0; k < survivors.size(); ++k) {
+    Robot& robot = robots_[static_cast<std::size_t>(survivors[k])];
+    robot.command = QuadCtrlSignal::REPLAN;
+    robot.plan_id = plan_counter_;
+    robot.plan = walks[k];
+    robot.reached = 0;
+    robot.done = false;
+    robot.reported = false;
+    sendCommand(survivors[k]);
+  }
+  ROS_WARN("kernelNode: %s; plan %u shares %zu unvisited cells among %zu robots (max length %d)", why.c_str(),
+           plan_counter_, targets.size(), survivors.size(), computePathMetrics(walks).max_length);
+  return true;
+}
+
+void KernelNode::checkDone() {
+  if (done_ || !started_) return;
+  bool any_alive = false;
+  for (const Robot& robot : robots_) {
+    if (robot.alive && !robot.done) return;
+    any_alive = any_alive || robot.alive;
+  }
+  if (!any_alive) {
+    finish("no-robots-left");
+    return;
+  }
+  const std::vector<VertexId> missed = unvisitedVertices(problem_.graph, flownPaths());
+  if (missed.empty()) {
+    finish("coverage");
+  } else if (replans_ < params_.robots + 5) {
+    replan(std::to_string(missed.size()) + " cells were not seen visited");
+  } else {
+    finish("replan-limit");
+  }
+}
+
+void KernelNode::publishState() {
+  const ros::Time now = ros::Time::now();
+  const int free_cells = problem_.graph.vertexCount();
+  const int missing = static_cast<int>(unvisitedVertices(problem_.graph, flownPaths()).size());
+  std_msgs::Float32 coverage;
+  coverage.data = free_cells > 0 ? static_cast<float>(free_cells - missing) / static_cast<float>(free_cells) : 1.0f;
+  coverage_pub_.publish(coverage);
+  for (std::size_t i = 0; i < robots_.size(); ++i)
+    trail_pubs_[i].publish(toPathMessage(problem_.graph.map(), robots_[i].flown, robots_[i].z, params_.frame_id, now));
+  dirty_ = false;
+}
+
+void KernelNode::finish(const std::string& ended_by) {
+  done_ = true;
+  const double sim_time = elapsed();
+  const double wall_time = started_ ? (ros::WallTime::now() - started_wall_).toSec() : 0.0;
+  std::vector<RobotResult> results;
+  for (std::size_t i = 0; i < robots_.size(); ++i)
+    results.push_back(RobotResult{static_cast<int>(i), problem_.starts[i], robots_[i].flown});
+  CoverageReport report =
+      makeCoverageReport(problem_.graph, params_.map_file, algorithmName(plan_.algorithm), std::move(results), 1);
+  report.lower_bound = plan_.lower_bound.value;
+  report.lower_bound_kind = plan_.lower_bound.kind;
+  report.runtime_s = (ros::WallTime::now() - wall_start_).toSec();
+  if (params_.allow_unreachable) report.unreachable_cells = problem_.unreachable_cells;
+
+  JsonWriter sim;
+  sim.beginObject();
+  sim.key("kind");
+  sim.value(params_.sim_kind);
+  sim.key("sim_time_s");
+  sim.value(sim_time);
+  sim.key("wall_time_s");
+  sim.value(wall_time);
+  sim.key("real_time_factor");
+  sim.value(wall_time > 0.0 ? sim_time / wall_time : 0.0);
+  sim.key("collisions");
+  sim.value(0);
+  sim.endObject();
+  report.extra.emplace_back("sim", sim.str());
+  report.extra.emplace_back("ended_by", jsonQuote(ended_by));
+  JsonWriter failures;
+  failures.beginArray();
+  for (const Failure& failure : failures_) {
+    failures.beginObject();
+    failures.key("robot");
+    failures.value(failure.robot);
+    failures.key("time_s");
+    failures.value(failure.time_s);
+    failures.key("reason");
+    failures.value(failure.reason);
+    failures.endObject();
+  }
+  failures.endArray();
+  report.extra.emplace_back("failures", failures.str());
+  report.extra.emplace_back("replans", std::to_string(replans_));
+  const PathMetrics planned = computePathMetrics(plan_.plan.walks);
+  JsonWriter first_plan;
+  first_plan.beginObject();
+  first_plan.key("max_length");
+  first_plan.value(planned.max_length);
+  first_plan.key("total_length");
+  first_plan.value(planned.total_length);
+  first_plan.key("runtime_s");
+  first_plan.value(plan_runtime_s_);
+  first_plan.endObject();
+  report.extra.emplace_back("plan", first_plan.str());
+  report.extra.emplace_back("paths_from", jsonQuote("pose"));
+  if (params_.min_visits > 1) report.extra.emplace_back("requested_min_visits", std::to_string(params_.min_visits));
+
+  publishState();
+  exit_code_ = report.complete ? 0 : kKernelExitIncomplete;
+  try {
+    writeFileAtomically(params_.report_file, toJson(report));
+    ROS_INFO(
+        "kernelNode: %s after %.1f s sim (%.2f s wall), %zu failures, %d replans: max length %d, total %ld, "
+        "lower bound %d; report %s",
+        report.complete ? "coverage complete" : "coverage INCOMPLETE", sim_time, wall_time, failures_.size(), replans_,
+        report.metrics.max_length, report.metrics.total_length, report.lower_bound, params_.report_file.c_str());
+  } catch (const std::exception& e) {
+    ROS_ERROR("kernelNode: cannot write the report: %s", e.what());
+    exit_code_ = kKernelExitReportFailed;
+  }
+  // STOP to everyone, then give TCPROS time to deliver it before the node (and, required, the launch) ends.
+  command_pub_.publish(
+      makeCtrlSignal(QuadCtrlSignal::STOP, QuadCtrlSignal::ALL_ROBOTS, plan_counter_, {}, ros::Time::now()));
+  shutdown_timer_ = node_.createWallTimer(
+      ros::WallDuration(std::max(params_.shutdown_delay, 1e-3)), [](const ros::WallTimerEvent&) { ros::shutdown(); },
+      true);
+}
+
+}  // namespace swarm_coverage

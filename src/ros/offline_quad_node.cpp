@@ -1,0 +1,147 @@
+#include "swarm_coverage/ros/offline_quad_node.h"
+
+#include <cmath>
+
+#include "swarm_coverage/ros/conversions.h"
+#include "swarm_coverage/ros/offline_network.h"
+#include "swarm_coverage/ros/topic_names.h"
+
+namespace swarm_coverage {
+
+namespace {
+
+int positionalInt(const std::string& what, const std::string& text) {
+  std::size_t used = 0;
+  try {
+    const int value = std::stoi(text, &used);
+    if (used == text.size()) return value;
+  } catch (const std::exception&) {
+  }
+  throw ParameterError("positional argument " + what + ": '" + text + "' is not an integer");
+}
+
+double positionalDouble(const std::string& what, const std::string& text) {
+  std::size_t used = 0;
+  try {
+    const double value = std::stod(text, &used);
+    if (used == text.size()) return value;
+  } catch (const std::exception&) {
+  }
+  throw ParameterError("positional argument " + what + ": '" + text + "' is not a number");
+}
+
+}  // namespace
+
+OfflineQuadParams OfflineQuadParams::read(const ParameterReader& params, const std::vector<std::string>& positional) {
+  if (positional.size() > 3)
+    throw ParameterError("too many positional arguments (" + std::to_string(positional.size()) +
+                         "); thesis Table 7.1 (offline robot controller): ROBOT_ID Z CONTROL_MODE");
+  OfflineQuadParams p;
+  const auto given = [&](std::size_t i) { return positional.size() > i; };
+  p.robot_id = given(0) ? positionalInt("1 (robot id)", positional[0]) : params.requiredInt("robot_id");
+  p.z = given(1) ? positionalDouble("2 (flight height z)", positional[1]) : params.optionalDouble("z", p.z);
+  p.control_mode = parseControlMode(given(2) ? positional[2] : params.optionalString("control_mode", "sim"));
+  p.map_file = params.requiredString("map");
+  p.frame_id = params.optionalString("frame_id", p.frame_id);
+  p.planner.crit_dist = params.optionalDouble("crit_dist", p.planner.crit_dist);
+  p.planner.reach_threshold = params.optionalDouble("reach_threshold", p.planner.reach_threshold);
+  p.planner.mode = p.control_mode;
+  if (p.robot_id < 0) throw ParameterError("robot id must be non-negative, not " + std::to_string(p.robot_id));
+  if (!std::isfinite(p.z)) throw ParameterError("flight height z must be a finite number");
+  return p;
+}
+
+OfflineQuadNode::OfflineQuadNode(ros::NodeHandle private_node, const std::vector<std::string>& positional)
+    : params_(OfflineQuadParams::read(ParameterReader(private_node), positional)),
+      graph_(loadMapParameter(params_.map_file)) {
+  try {
+    planner_ = std::make_unique<WaypointPlanner>(graph_.map(), params_.z, params_.planner);
+  } catch (const std::invalid_argument& e) {
+    throw ParameterError(e.what());
+  }
+  const int queue = 100;
+  target_pub_ = node_.advertise<geometry_msgs::PoseStamped>(targetTopic(params_.robot_id), 10);
+  completed_pub_ = node_.advertise<PathCompleted>(kPathCompletedTopic, queue);
+  command_sub_ =
+      node_.subscribe(kCtrlSignalTopic, queue, &OfflineQuadNode::onCommand, this, ros::TransportHints().tcpNoDelay());
+  pose_sub_ = node_.subscribe(poseTopic(params_.robot_id), 10, &OfflineQuadNode::onPose, this,
+                              ros::TransportHints().tcpNoDelay());
+  ROS_INFO("quadOffline %d on %s: z %.2f m, %s mode; waiting for START", params_.robot_id, params_.map_file.c_str(),
+           params_.z, params_.control_mode == ControlMode::kSim ? "sim" : "field");
+}
+
+void OfflineQuadNode::report(std::uint32_t plan_id, std::uint8_t status) {
+  completed_pub_.publish(makePathCompleted(params_.robot_id, plan_id, status, ros::Time::now()));
+}
+
+void OfflineQuadNode::onCommand(const QuadCtrlSignal& signal) {
+  if (signal.robot != params_.robot_id && signal.robot != QuadCtrlSignal::ALL_ROBOTS) return;
+  if (signal.command == QuadCtrlSignal::STOP) {
+    if (flying_) {
+      report(plan_id_, PathCompleted::ABORTED);
+      ROS_INFO("quadOffline %d: STOP during plan %u; hovering", params_.robot_id, plan_id_);
+    }
+    flying_ = false;
+    if (commanded_) hold_request_ = true;
+    return;
+  }
+  if (signal.command != QuadCtrlSignal::START && signal.command != QuadCtrlSignal::REPLAN) {
+    ROS_WARN_THROTTLE(5.0, "quadOffline %d: ignoring unknown command %u", params_.robot_id, signal.command);
+    return;
+  }
+  if (signal.plan_id < plan_id_) return;  // stale
+  if (signal.plan_id == plan_id_) {       // a repeat: kernelNode has not heard our report yet
+    if (completed_) report(plan_id_, PathCompleted::COMPLETED);
+    return;
+  }
+  const Path path(signal.path.begin(), signal.path.end());
+  const std::string defect = describeWalkDefect(graph_, path);
+  if (flying_) report(plan_id_, PathCompleted::ABORTED);
+  plan_id_ = signal.plan_id;
+  commanded_ = true;
+  if (!defect.empty()) {
+    ROS_ERROR("quadOffline %d: refusing plan %u: %s", params_.robot_id, plan_id_, defect.c_str());
+    flying_ = false;
+    completed_ = false;
+    hold_request_ = true;
+    report(plan_id_, PathCompleted::FAILED);
+    return;
+  }
+  path_ = path;
+  index_ = 0;
+  flying_ = true;
+  completed_ = false;
+  new_target_ = true;
+  hold_request_ = false;
+  ROS_INFO("quadOffline %d: %s plan %u, %zu vertices from %d", params_.robot_id, commandName(signal.command), plan_id_,
+           path_.size(), path_.front());
+}
+
+void OfflineQuadNode::onPose(const geometry_msgs::PoseStamped& pose) {
+  if (!commanded_) return;  // on the ground until the first command (thesis ch. 4)
+  const Eigen::Vector3d position = positionOf(pose);
+  if (hold_request_) {
+    planner_->setTarget(position, position);
+    hold_request_ = false;
+  }
+  if (new_target_) {
+    planner_->setTargetVertex(path_[index_], position);
+    new_target_ = false;
+  }
+  if (flying_ && planner_->update(position)) {
+    if (index_ + 1 < path_.size()) {
+      ++index_;
+      planner_->setTargetVertex(path_[index_], position);
+    } else {
+      flying_ = false;
+      completed_ = true;
+      report(plan_id_, PathCompleted::COMPLETED);
+      ROS_INFO("quadOffline %d: plan %u completed at %d", params_.robot_id, plan_id_, path_.back());
+    }
+  } else if (!flying_) {
+    planner_->update(position);
+  }
+  target_pub_.publish(toPoseStamped(planner_->command(), params_.frame_id, ros::Time::now()));
+}
+
+}  // namespace swarm_coverage
