@@ -1,0 +1,192 @@
+#!/usr/bin/python3
+"""rostest checker of an offline run (kernelNode + quadOffline robots).
+
+Optionally first kills one robot's quadOffline process for real (SIGKILL, pid from the node's XML-RPC API) once
+its vehicle has travelled ~kill_after_travel metres. Then waits for ~report to appear and verifies it against the
+map in ~map (a thesis text grid): complete coverage, every path a walk of 4-neighbours over free cells from the
+robot's start, the surviving robots' paths closed (back at the start), metrics true to the paths, and the
+"failures" entries exactly the expected robots.
+
+Private params: ~report, ~map, ~robots, ~starts (comma list, optional), ~algorithm (optional), ~expect_failed
+(comma list of robot ids, default none), ~kill_robot (-1: none), ~kill_after_travel [m] (default 1.5),
+~wait (wall seconds to wait for the report, default 60)."""
+import json
+import math
+import os
+import signal
+import struct
+import sys
+import threading
+import time
+import unittest
+import xmlrpc.client
+
+import rosgraph
+import rosnode
+import rospy
+import rostest
+from rospy.msg import AnyMsg
+
+PKG = 'swarm_coverage'
+
+
+def load_thesis_grid(path):
+    """Rows of 0/1 ints (row 0 = first line)."""
+    with open(path) as f:
+        return [[int(tok) for tok in line.split()] for line in f if line.strip()]
+
+
+def pose_xy(raw):
+    """x, y of a serialised geometry_msgs/PoseStamped (no python geometry_msgs on these machines):
+    header = seq uint32, stamp 2 x uint32, frame_id (uint32 length + bytes); then position 3 x float64."""
+    (frame_len,) = struct.unpack_from('<I', raw, 12)
+    x, y, _ = struct.unpack_from('<3d', raw, 16 + frame_len)
+    return x, y
+
+
+def kill_robot(robot, travel, deadline):
+    """SIGKILLs node /quad_<robot>_offline once quad_<robot>/pose has moved `travel` m in x/y; returns its pid."""
+    first = []
+    moved = threading.Event()
+
+    def on_pose(msg):
+        x, y = pose_xy(msg._buff)
+        if not first:
+            first.append((x, y))
+        elif math.hypot(x - first[0][0], y - first[0][1]) >= travel:
+            moved.set()
+
+    sub = rospy.Subscriber('quad_%d/pose' % robot, AnyMsg, on_pose)
+    if not moved.wait(max(0.0, deadline - time.time())):
+        raise RuntimeError('robot %d never travelled %.1f m' % (robot, travel))
+    sub.unregister()
+    name = '/quad_%d_offline' % robot
+    api = rosnode.get_api_uri(rosgraph.Master(rospy.get_name()), name, skip_cache=True)
+    code, message, pid = xmlrpc.client.ServerProxy(api).getPid(rospy.get_name())
+    if code != 1:
+        raise RuntimeError('getPid of %s: %s' % (name, message))
+    os.kill(pid, signal.SIGKILL)
+    return pid
+
+
+class OfflineReportTest(unittest.TestCase):
+
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('offline_report_checker', anonymous=True)
+        cls.report_path = rospy.get_param('~report')
+        cls.map_path = rospy.get_param('~map')
+        cls.robots = int(rospy.get_param('~robots'))
+        starts = str(rospy.get_param('~starts', ''))
+        cls.starts = [int(s) for s in starts.split(',')] if starts else []
+        cls.algorithm = rospy.get_param('~algorithm', '')
+        failed = str(rospy.get_param('~expect_failed', ''))
+        cls.expect_failed = sorted(int(s) for s in failed.split(',')) if failed else []
+        cls.kill = int(rospy.get_param('~kill_robot', -1))
+        deadline = time.time() + float(rospy.get_param('~wait', 60.0))
+        cls.killed_pid = None
+        cls.kill_error = None
+        if cls.kill >= 0:
+            try:
+                cls.killed_pid = kill_robot(cls.kill, float(rospy.get_param('~kill_after_travel', 1.5)), deadline)
+            except Exception as e:  # reported by test_kill_happened
+                cls.kill_error = str(e)
+        while not os.path.exists(cls.report_path) and time.time() < deadline:
+            time.sleep(0.1)
+        cls.report = None
+        if os.path.exists(cls.report_path):
+            with open(cls.report_path) as f:
+                cls.report = json.load(f)
+        grid = load_thesis_grid(cls.map_path)
+        cls.height = len(grid)
+        cls.width = len(grid[0])
+        cls.free = {r * cls.width + c for r in range(cls.height) for c in range(cls.width) if grid[r][c] == 0}
+
+    def setUp(self):
+        self.assertIsNotNone(self.report, 'no report was written to %s' % self.report_path)
+
+    def adjacent(self, u, v):
+        ru, cu = divmod(u, self.width)
+        rv, cv = divmod(v, self.width)
+        return abs(ru - rv) + abs(cu - cv) == 1
+
+    def failed_ids(self):
+        return sorted(f['robot'] for f in self.report['failures'])
+
+    def test_kill_happened(self):
+        if self.kill >= 0:
+            self.assertIsNone(self.kill_error)
+            self.assertIsNotNone(self.killed_pid)
+
+    def test_header_fields(self):
+        r = self.report
+        self.assertEqual(r['map']['width'], self.width)
+        self.assertEqual(r['map']['height'], self.height)
+        self.assertEqual(r['map']['free_cells'], len(self.free))
+        if self.algorithm:
+            self.assertEqual(r['algorithm'], self.algorithm)
+        self.assertEqual(r['coverage']['min_visits'], 1)
+        self.assertEqual(r['ended_by'], 'coverage')
+        self.assertEqual(r['paths_from'], 'pose')
+        sim = r['sim']
+        self.assertEqual(sim['kind'], 'kinematic')
+        self.assertGreater(sim['sim_time_s'], 0.0)
+        self.assertGreater(sim['wall_time_s'], 0.0)
+        self.assertEqual(sim['collisions'], 0)
+
+    def test_complete(self):
+        self.assertTrue(self.report['coverage']['complete'])
+
+    def test_failures_are_the_expected_robots(self):
+        self.assertEqual(self.failed_ids(), self.expect_failed)
+        for f in self.report['failures']:
+            self.assertGreater(f['time_s'], 0.0)
+            self.assertTrue(f['reason'])
+        if self.expect_failed:
+            self.assertGreaterEqual(self.report['replans'], 1)
+
+    def test_paths_are_walks_from_the_starts(self):
+        robots = self.report['robots']
+        self.assertEqual([rb['id'] for rb in robots], list(range(self.robots)))
+        failed = self.failed_ids()
+        for rb in robots:
+            path = rb['path']
+            self.assertGreaterEqual(len(path), 1)
+            self.assertEqual(path[0], rb['start'])
+            if self.starts:
+                expected = self.starts[rb['id']] if len(self.starts) > 1 else self.starts[0]
+                self.assertEqual(rb['start'], expected)
+            for v in path:
+                self.assertIn(v, self.free, 'robot %d visits %d, not a free cell' % (rb['id'], v))
+            for u, v in zip(path, path[1:]):
+                self.assertTrue(self.adjacent(u, v), 'robot %d jumps %d -> %d' % (rb['id'], u, v))
+            if rb['id'] in failed:
+                self.assertGreaterEqual(len(path), 2, 'robot %d was killed after it moved' % rb['id'])
+            else:
+                self.assertEqual(path[-1], rb['start'], 'surviving robot %d is not back at its start' % rb['id'])
+
+    def test_every_free_cell_covered(self):
+        seen = set()
+        for rb in self.report['robots']:
+            seen.update(rb['path'])
+        self.assertEqual(sorted(self.free - seen), [], 'free cells on no path')
+
+    def test_metrics_match_paths(self):
+        lengths = [len(rb['path']) - 1 for rb in self.report['robots']]
+        m = self.report['metrics']
+        self.assertEqual(m['max_length'], max(lengths))
+        self.assertEqual(m['total_length'], sum(lengths))
+        mean = sum(lengths) / len(lengths)
+        std = math.sqrt(sum((l - mean) ** 2 for l in lengths) / len(lengths))
+        self.assertAlmostEqual(m['std_length'], std, places=9)
+        self.assertIn('closed-walk', m['lower_bound_kind'])
+        if not self.expect_failed:
+            # without failures the robots fly exactly the first plan, which the bound must not exceed
+            self.assertEqual(self.report['replans'], 0)
+            self.assertEqual(m['max_length'], self.report['plan']['max_length'])
+            self.assertEqual(m['total_length'], self.report['plan']['total_length'])
+            self.assertLessEqual(m['lower_bound'], m['max_length'])
+
+
+if __name__ == '__main__':
+    rostest.rosrun(PKG, 'offline_report', OfflineReportTest, sys.argv)
