@@ -62,6 +62,11 @@ file(GLOB tool_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tools/*.cpp)
 add_executable(coverage ${tool_sources})
 target_link_libraries(coverage ${SWARM_COVERAGE_LIBRARIES})
 
+# Robot-steps/s benchmark of the online swarm simulator (issue 3), not a test:
+# `online_benchmark [--map MAP] [--robots N] [--algorithm nc] [--min-visits C] [--repeat K]`.
+add_executable(online_benchmark src/benchmarks/online_benchmark.cpp)
+target_link_libraries(online_benchmark ${SWARM_COVERAGE_LIBRARIES})
+
 # The ROS layer: conversions and node classes in swarm_coverage_ros (every src/ros/*.cpp except the
 # *_main.cpp files), one executable per node main. Only these targets see ROS headers.
 file(GLOB ros_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/ros/*.cpp)

@@ -17,6 +17,7 @@ int convertCommand(const Arguments& args);
 int generateMapCommand(const Arguments& args);
 int planCommand(const Arguments& args);
 int robotsCommand(const Arguments& args);
+int onlineCommand(const Arguments& args);
 
 }  // namespace tools
 }  // namespace swarm_coverage

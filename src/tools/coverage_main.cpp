@@ -24,6 +24,8 @@ const Subcommand kSubcommands[] = {
      swarm_coverage::tools::planCommand},
     {"robots", "--map MAP --max-robots N [--start V] [--weights L1,L2,L3]  optimal robot count (eqs. 5.2-5.3)",
      swarm_coverage::tools::robotsCommand},
+    {"online", "--map MAP --robots N --algorithm nc|lrta|ec|pg --out RUN.json  online coverage run",
+     swarm_coverage::tools::onlineCommand},
 };
 
 void printUsage(std::ostream& out) {

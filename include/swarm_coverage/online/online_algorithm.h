@@ -72,6 +72,13 @@ class OnlineCoverageAlgorithm {
   bool decide(const CountMap& counts, VertexId current, int robot, std::uint32_t seq, TieBreaker& ties,
               CountUpdate* update) const;
 
+  /// Hints the CPU to fetch what a choice at `v` with `counts` will read (used by the simulator one round
+  /// ahead; no effect on results).
+  void prefetch(const CountMap& counts, VertexId v) const {
+    index_->prefetch(v);
+    counts.prefetch(v, graph_.map().width());
+  }
+
   const NavigationGraph& graph() const { return graph_; }
   const EdgeIndex& edgeIndex() const { return *index_; }
   std::shared_ptr<const EdgeIndex> sharedEdgeIndex() const { return index_; }
@@ -156,7 +163,9 @@ class EdgeCounting : public OnlineCoverageAlgorithm {
 /// "/c(v_c)", the only reading that makes k/c a relative frequency.
 ///
 /// When the counts change: on CHOOSING (lines 1 and 6): departure_increment = 1 for v, edge_increment = 1.
-/// P comes from the offline phase (optimizeTransitionMatrix) or is uniform, eq. 3.3.
+/// P comes from the offline phase (optimizeTransitionMatrix) or is uniform, eq. 3.3. Note: with the uniform
+/// P all p_vj of a vertex are equal and c(v) is common to its edges, so argmin Delta p = argmin k_vj and the
+/// algorithm makes exactly Edge Counting's choices; only the offline phase makes PatrolGRAPH* different.
 class PatrolGraphStar : public OnlineCoverageAlgorithm {
  public:
   /// Uses the uniform transition matrix of eq. 3.3.
@@ -193,7 +202,8 @@ class CoverageAgent {
   /// @throw std::invalid_argument if robot is outside 0..robot_count-1.
   CoverageAgent(const OnlineCoverageAlgorithm& algorithm, int robot, int robot_count, std::uint64_t seed);
 
-  /// Clears the counts and counts the robots' starts (all robots know all starts, as the launch gives them).
+  /// Clears the counts, the filter, the message counter and restarts the tie-breaking stream of the seed, then
+  /// counts the robots' starts (all robots know all starts, as the launch gives them).
   void reset(const std::vector<VertexId>& starts);
   /// Decides at `current` with the own copy, applies the update to the own copy and returns it in `update`
   /// for publishing. False when `current` has no neighbour.
@@ -211,6 +221,7 @@ class CoverageAgent {
   const OnlineCoverageAlgorithm& algorithm_;
   int robot_;
   std::uint32_t next_seq_ = 1;
+  std::uint64_t seed_;
   RandomTieBreaker ties_;
   CountMap counts_;
   UpdateFilter filter_;
@@ -220,12 +231,12 @@ class CoverageAgent {
 
 template <typename Key>
 VertexId OnlineCoverageAlgorithm::argminNeighbour(VertexId current, TieBreaker& ties, Key key) const {
-  const VertexRange nbrs = graph_.neighbours(current);
+  const VertexId* nbrs = index_->slots(current);  // decide() checked current and that nbrs[0] >= 0
   std::array<VertexId, kMaxOnlineDegree> tied;
-  int n = 0;
+  int n = 1;
+  tied[0] = nbrs[0];
   auto best = key(0, nbrs[0]);
-  tied[n++] = nbrs[0];
-  for (int i = 1; i < nbrs.size(); ++i) {
+  for (int i = 1; i < kMaxOnlineDegree && nbrs[i] >= 0; ++i) {
     const auto k = key(i, nbrs[i]);
     if (k < best) {
       best = k;
