@@ -4,8 +4,5 @@
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "kernelNode");
-  // Keeps roscpp (and rosconsole) up until the end, so a ParameterError's ROS_FATAL is printed even when
-  // the node's own NodeHandle is gone.
-  ros::NodeHandle keep_alive;
   return swarm_coverage::runNode<swarm_coverage::KernelNode>(swarm_coverage::positionalArguments(argc, argv));
 }
