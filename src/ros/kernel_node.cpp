@@ -11,7 +11,6 @@
 #include "swarm_coverage/core/atomic_file.h"
 #include "swarm_coverage/core/coverage_report.h"
 #include "swarm_coverage/core/json_writer.h"
-#include "swarm_coverage/offline/replan.h"
 #include "swarm_coverage/ros/conversions.h"
 #include "swarm_coverage/ros/offline_network.h"
 #include "swarm_coverage/ros/topic_names.h"
@@ -22,6 +21,8 @@ namespace {
 
 /// The checks of the kernel run every this many wall seconds (timeouts themselves are in ROS time).
 constexpr double kTickPeriod = 0.05;
+/// Replans allowed beyond one per robot failure (for vertices whose poses were missed).
+constexpr int kExtraReplans = 5;
 
 int positionalRobots(const std::string& text) {
   std::size_t used = 0;
@@ -112,13 +113,9 @@ KernelNode::KernelNode(ros::NodeHandle private_node, const std::vector<std::stri
                          params_.map_file + ": " + std::to_string(plan_.plan.unvisited) +
                          " free cells not reached (try another ~algorithm)");
 
-  robots_.resize(static_cast<std::size_t>(params_.robots));
-  for (std::size_t i = 0; i < robots_.size(); ++i) {
-    Robot& robot = robots_[i];
-    robot.command = QuadCtrlSignal::START;
-    robot.plan = plan_.plan.walks[i];
-    robot.flown = {problem_.starts[i]};
-  }
+  mission_ = std::make_unique<ReplanningMission>(problem_.graph, problem_.starts, plan_.plan.walks,
+                                                 params_.robots + kExtraReplans);
+  links_.resize(static_cast<std::size_t>(params_.robots));
 
   const int queue = 100;
   const bool latch = true;
@@ -147,56 +144,42 @@ double KernelNode::elapsed() const {
   return now < start_time_ ? 0.0 : (now - start_time_).toSec();
 }
 
-std::vector<Path> KernelNode::flownPaths() const {
-  std::vector<Path> flown;
-  for (const Robot& robot : robots_) flown.push_back(robot.flown);
-  return flown;
-}
-
 void KernelNode::sendCommand(int i) {
-  Robot& robot = robots_[static_cast<std::size_t>(i)];
-  robot.last_sent = ros::Time::now();
-  command_pub_.publish(makeCtrlSignal(robot.command, i, robot.plan_id, robot.plan, robot.last_sent));
+  RobotLink& link = links_[static_cast<std::size_t>(i)];
+  link.last_sent = ros::Time::now();
+  const std::uint8_t command = mission_->replanned(i) ? QuadCtrlSignal::REPLAN : QuadCtrlSignal::START;
+  command_pub_.publish(makeCtrlSignal(command, i, mission_->planId(i), mission_->plan(i), link.last_sent));
 }
 
 void KernelNode::onHeartbeat(int i) {
   if (done_ || !started_) return;
-  Robot& robot = robots_[static_cast<std::size_t>(i)];
-  robot.heard = true;
-  robot.last_heard = ros::Time::now();
+  RobotLink& link = links_[static_cast<std::size_t>(i)];
+  link.heard = true;
+  link.last_heard = ros::Time::now();
 }
 
 void KernelNode::onPose(int i, const geometry_msgs::PoseStamped& pose) {
   if (done_) return;
-  Robot& robot = robots_[static_cast<std::size_t>(i)];
-  if (!robot.alive) return;
-  robot.z = pose.pose.position.z;
-  if (robot.reached + 1 >= robot.plan.size()) return;
-  const VertexId next = robot.plan[robot.reached + 1];
+  links_[static_cast<std::size_t>(i)].z = pose.pose.position.z;
+  const VertexId next = mission_->nextVertex(i);
+  if (next < 0 || !mission_->alive(i)) return;
   const GridMap& map = problem_.graph.map();
   const double dx = pose.pose.position.x - map.cellCenterX(next);
   const double dy = pose.pose.position.y - map.cellCenterY(next);
   if (std::hypot(dx, dy) >= params_.arrival_tolerance) return;
-  ++robot.reached;
-  robot.flown.push_back(next);
+  mission_->advance(i);
   dirty_ = true;
-  if (robot.reached + 1 == robot.plan.size() && robot.reported) {
-    robot.done = true;
-    checkDone();
-  }
+  if (mission_->done(i)) checkDone();
 }
 
 void KernelNode::onCompleted(const PathCompleted& report) {
   if (done_ || report.robot < 0 || report.robot >= params_.robots) return;
   const int i = report.robot;
-  Robot& robot = robots_[static_cast<std::size_t>(i)];
-  if (!robot.alive || report.plan_id != robot.plan_id || robot.done) return;  // stale or repeated
+  if (!mission_->alive(i) || report.plan_id != mission_->planId(i) || mission_->done(i)) return;  // stale
   if (report.status == PathCompleted::FAILED) {
     fail(i, "reported FAILED for plan " + std::to_string(report.plan_id));
-  } else if (report.status == PathCompleted::COMPLETED && !robot.reported) {
-    robot.reported = true;
-    robot.reported_at = ros::Time::now();
-    if (robot.reached + 1 == robot.plan.size()) robot.done = true;
+  } else if (report.status == PathCompleted::COMPLETED && mission_->reportCompleted(i, report.plan_id)) {
+    links_[static_cast<std::size_t>(i)].reported_at = ros::Time::now();
     ROS_INFO("kernelNode: robot %d completed plan %u", i, report.plan_id);
   }
   checkDone();
@@ -220,27 +203,27 @@ void KernelNode::onTimer(const ros::WallTimerEvent& /*event*/) {
     ROS_INFO("kernelNode: START to %d robots (%d listening)", params_.robots, listeners);
   }
   for (int i = 0; i < params_.robots && !done_; ++i) {
-    Robot& robot = robots_[static_cast<std::size_t>(i)];
-    if (!robot.alive || robot.done) continue;
-    if (robot.reported && (now - robot.reported_at).toSec() >= params_.resend_period) {
+    RobotLink& link = links_[static_cast<std::size_t>(i)];
+    if (!mission_->alive(i) || mission_->done(i)) continue;
+    if (mission_->reported(i) && (now - link.reported_at).toSec() >= params_.resend_period) {
       ROS_WARN("kernelNode: robot %d reported plan %u completed but its pose was seen at %zu of %zu vertices", i,
-               robot.plan_id, robot.reached + 1, robot.plan.size());
-      robot.done = true;
+               mission_->planId(i), mission_->reachedIndex(i) + 1, mission_->plan(i).size());
+      mission_->acceptCompletion(i);
       continue;
     }
-    if (robot.heard && (now - robot.last_heard).toSec() > params_.timeout) {
+    if (link.heard && (now - link.last_heard).toSec() > params_.timeout) {
       std::ostringstream why;
       why << "no heartbeat on " << targetTopic(i) << " for " << params_.timeout << " s";
       fail(i, why.str());
       continue;
     }
-    if (!robot.heard && (ros::WallTime::now() - started_wall_).toSec() > params_.startup_timeout) {
+    if (!link.heard && (ros::WallTime::now() - started_wall_).toSec() > params_.startup_timeout) {
       std::ostringstream why;
       why << "no answer to START within " << params_.startup_timeout << " s (wall)";
       fail(i, why.str());
       continue;
     }
-    if (robot.last_sent.isZero() || now < robot.last_sent || (now - robot.last_sent).toSec() >= params_.resend_period)
+    if (link.last_sent.isZero() || now < link.last_sent || (now - link.last_sent).toSec() >= params_.resend_period)
       sendCommand(i);
   }
   if (done_) return;
@@ -254,91 +237,57 @@ void KernelNode::onTimer(const ros::WallTimerEvent& /*event*/) {
 }
 
 void KernelNode::fail(int i, const std::string& reason) {
-  Robot& robot = robots_[static_cast<std::size_t>(i)];
-  if (!robot.alive) return;
-  robot.alive = false;
-  failures_.push_back(Failure{i, elapsed(), reason});
-  ROS_WARN("kernelNode: robot %d failed at %.2f s: %s (last seen at vertex %d)", i, elapsed(), reason.c_str(),
-           robot.flown.back());
-  command_pub_.publish(makeCtrlSignal(QuadCtrlSignal::STOP, i, robot.plan_id, {}, ros::Time::now()));
-  if (!unvisitedVertices(problem_.graph, flownPaths()).empty()) replan("robot " + std::to_string(i) + " failed");
+  if (!mission_->alive(i)) return;
+  const double time_s = elapsed();
+  ROS_WARN("kernelNode: robot %d failed at %.2f s: %s (last seen at vertex %d)", i, time_s, reason.c_str(),
+           mission_->flown(i).back());
+  command_pub_.publish(makeCtrlSignal(QuadCtrlSignal::STOP, i, mission_->planId(i), {}, ros::Time::now()));
+  sendReplan(mission_->fail(i, time_s, reason), "robot " + std::to_string(i) + " failed");
 }
 
-bool KernelNode::replan(const std::string& why) {
-  std::vector<int> survivors;
-  for (int i = 0; i < params_.robots; ++i)
-    if (robots_[static_cast<std::size_t>(i)].alive) survivors.push_back(i);
-  if (survivors.empty()) return false;
-  if (!paths_) {
-    if (problem_.graph.vertexCount() <= kMaxAllPairsVertices)
-      paths_ = std::make_unique<AllPairsPaths>(problem_.graph);
-    else
-      paths_ = std::make_unique<OraclePaths>(problem_.graph);
+void KernelNode::sendReplan(const std::vector<int>& robots, const std::string& why) {
+  if (robots.empty()) return;
+  int longest = 0;
+  for (int i : robots) {
+    sendCommand(i);
+    longest = std::max(longest, pathLength(mission_->plan(i)));
   }
-  std::vector<ReplanRobot> replan_robots;
-  for (int i : survivors) {
-    const Robot& robot = robots_[static_cast<std::size_t>(i)];
-    replan_robots.push_back(ReplanRobot{robot.flown.back(), problem_.starts[static_cast<std::size_t>(i)]});
-  }
-  std::vector<VertexId> targets;
-  int out_of_reach = 0;
-  for (VertexId v : unvisitedVertices(problem_.graph, flownPaths())) {
-    bool reachable = false;
-    for (const ReplanRobot& r : replan_robots) reachable = reachable || paths_->distance(r.current, v) >= 0;
-    if (reachable)
-      targets.push_back(v);
-    else
-      ++out_of_reach;
-  }
-  if (out_of_reach > 0) ROS_ERROR("kernelNode: %d unvisited cells are out of every survivor's reach", out_of_reach);
-  const std::vector<Path> walks = replanWalks(problem_.graph, *paths_, replan_robots, targets);
-  ++plan_counter_;
-  ++replans_;
-  for (std::size_t k = 0; k < survivors.size(); ++k) {
-    Robot& robot = robots_[static_cast<std::size_t>(survivors[k])];
-    robot.command = QuadCtrlSignal::REPLAN;
-    robot.plan_id = plan_counter_;
-    robot.plan = walks[k];
-    robot.reached = 0;
-    robot.done = false;
-    robot.reported = false;
-    sendCommand(survivors[k]);
-  }
-  ROS_WARN("kernelNode: %s; plan %u shares %zu unvisited cells among %zu robots (max length %d)", why.c_str(),
-           plan_counter_, targets.size(), survivors.size(), computePathMetrics(walks).max_length);
-  return true;
+  if (mission_->outOfReach() > 0)
+    ROS_ERROR("kernelNode: %d unvisited cells are out of every surviving robot's reach", mission_->outOfReach());
+  ROS_WARN("kernelNode: %s; plan %u shares the unvisited cells among %zu robots (longest new path %d)", why.c_str(),
+           mission_->latestPlanId(), robots.size(), longest);
 }
 
 void KernelNode::checkDone() {
   if (done_ || !started_) return;
-  bool any_alive = false;
-  for (const Robot& robot : robots_) {
-    if (robot.alive && !robot.done) return;
-    any_alive = any_alive || robot.alive;
-  }
-  if (!any_alive) {
-    finish("no-robots-left");
-    return;
-  }
-  const std::vector<VertexId> missed = unvisitedVertices(problem_.graph, flownPaths());
-  if (missed.empty()) {
-    finish("coverage");
-  } else if (replans_ < params_.robots + 5) {
-    replan(std::to_string(missed.size()) + " cells were not seen visited");
-  } else {
-    finish("replan-limit");
+  const std::size_t missing = mission_->missingVertices().size();
+  std::vector<int> replanned;
+  switch (mission_->update(&replanned)) {
+    case ReplanningMission::Status::kRunning:
+      sendReplan(replanned, std::to_string(missing) + " cells were not seen visited");
+      break;
+    case ReplanningMission::Status::kComplete:
+      finish("coverage");
+      break;
+    case ReplanningMission::Status::kNoRobotsLeft:
+      finish("no-robots-left");
+      break;
+    case ReplanningMission::Status::kReplanLimit:
+      finish("replan-limit");
+      break;
   }
 }
 
 void KernelNode::publishState() {
   const ros::Time now = ros::Time::now();
   const int free_cells = problem_.graph.vertexCount();
-  const int missing = static_cast<int>(unvisitedVertices(problem_.graph, flownPaths()).size());
+  const int missing = static_cast<int>(mission_->missingVertices().size());
   std_msgs::Float32 coverage;
   coverage.data = free_cells > 0 ? static_cast<float>(free_cells - missing) / static_cast<float>(free_cells) : 1.0f;
   coverage_pub_.publish(coverage);
-  for (std::size_t i = 0; i < robots_.size(); ++i)
-    trail_pubs_[i].publish(toPathMessage(problem_.graph.map(), robots_[i].flown, robots_[i].z, params_.frame_id, now));
+  for (int i = 0; i < params_.robots; ++i)
+    trail_pubs_[static_cast<std::size_t>(i)].publish(toPathMessage(
+        problem_.graph.map(), mission_->flown(i), links_[static_cast<std::size_t>(i)].z, params_.frame_id, now));
   dirty_ = false;
 }
 
@@ -347,8 +296,8 @@ void KernelNode::finish(const std::string& ended_by) {
   const double sim_time = elapsed();
   const double wall_time = started_ ? (ros::WallTime::now() - started_wall_).toSec() : 0.0;
   std::vector<RobotResult> results;
-  for (std::size_t i = 0; i < robots_.size(); ++i)
-    results.push_back(RobotResult{static_cast<int>(i), problem_.starts[i], robots_[i].flown});
+  for (int i = 0; i < params_.robots; ++i)
+    results.push_back(RobotResult{i, problem_.starts[static_cast<std::size_t>(i)], mission_->flown(i)});
   CoverageReport report =
       makeCoverageReport(problem_.graph, params_.map_file, algorithmName(plan_.algorithm), std::move(results), 1);
   report.lower_bound = plan_.lower_bound.value;
@@ -373,7 +322,7 @@ void KernelNode::finish(const std::string& ended_by) {
   report.extra.emplace_back("ended_by", jsonQuote(ended_by));
   JsonWriter failures;
   failures.beginArray();
-  for (const Failure& failure : failures_) {
+  for (const ReplanningMission::Failure& failure : mission_->failures()) {
     failures.beginObject();
     failures.key("robot");
     failures.value(failure.robot);
@@ -385,7 +334,7 @@ void KernelNode::finish(const std::string& ended_by) {
   }
   failures.endArray();
   report.extra.emplace_back("failures", failures.str());
-  report.extra.emplace_back("replans", std::to_string(replans_));
+  report.extra.emplace_back("replans", std::to_string(mission_->replans()));
   const PathMetrics planned = computePathMetrics(plan_.plan.walks);
   JsonWriter first_plan;
   first_plan.beginObject();
@@ -407,15 +356,16 @@ void KernelNode::finish(const std::string& ended_by) {
     ROS_INFO(
         "kernelNode: %s after %.1f s sim (%.2f s wall), %zu failures, %d replans: max length %d, total %ld, "
         "lower bound %d; report %s",
-        report.complete ? "coverage complete" : "coverage INCOMPLETE", sim_time, wall_time, failures_.size(), replans_,
-        report.metrics.max_length, report.metrics.total_length, report.lower_bound, params_.report_file.c_str());
+        report.complete ? "coverage complete" : "coverage INCOMPLETE", sim_time, wall_time, mission_->failures().size(),
+        mission_->replans(), report.metrics.max_length, report.metrics.total_length, report.lower_bound,
+        params_.report_file.c_str());
   } catch (const std::exception& e) {
     ROS_ERROR("kernelNode: cannot write the report: %s", e.what());
     exit_code_ = kKernelExitReportFailed;
   }
   // STOP to everyone, then give TCPROS time to deliver it before the node (and, required, the launch) ends.
   command_pub_.publish(
-      makeCtrlSignal(QuadCtrlSignal::STOP, QuadCtrlSignal::ALL_ROBOTS, plan_counter_, {}, ros::Time::now()));
+      makeCtrlSignal(QuadCtrlSignal::STOP, QuadCtrlSignal::ALL_ROBOTS, mission_->latestPlanId(), {}, ros::Time::now()));
   shutdown_timer_ = node_.createWallTimer(
       ros::WallDuration(std::max(params_.shutdown_delay, 1e-3)), [](const ros::WallTimerEvent&) { ros::shutdown(); },
       true);

@@ -14,7 +14,7 @@
 
 #include "swarm_coverage/PathCompleted.h"
 #include "swarm_coverage/offline/coverage_planner.h"
-#include "swarm_coverage/offline/shortest_path_source.h"
+#include "swarm_coverage/offline/replan_mission.h"
 #include "swarm_coverage/ros/node_params.h"
 
 namespace swarm_coverage {
@@ -78,13 +78,15 @@ struct KernelParams {
 /// The free vertices on no flown path are then replanned among the surviving robots from the last vertex each
 /// has reached (replanWalks: walks that end at each robot's start), sent as REPLAN with a new plan_id (one
 /// counter for the run). When every surviving robot is done and some vertex is still on no flown path (a pose
-/// that was missed), the same replan runs again (at most ~robots + 5 times).
+/// that was missed), the same replan runs again (at most ~robots + 5 replans in all). The bookkeeping (plans,
+/// progress, completions, failures, replans) is the ROS-free ReplanningMission; this node adds the timing and
+/// the messages.
 ///
 /// End: the result JSON (makeCoverageReport; paths = the vertices each robot was seen to reach on its pose
 /// topic, so a failed robot's path ends where it failed; lower_bound = closedWalkLowerBound of the plan;
-/// extras "sim", "ended_by" (coverage | timeout | no-robots-left), "failures", "replans", "plan" (the first
-/// plan's max/total length), "paths_from": "pose") is written atomically to ~report, STOP goes to ALL_ROBOTS,
-/// and after ~shutdown_delay the node shuts down: exit 0 on complete coverage, kKernelExitIncomplete otherwise,
+/// extras "sim", "ended_by" (coverage | timeout | no-robots-left | replan-limit), "failures", "replans", "plan" (the
+/// first plan's max/total length), "paths_from": "pose") is written atomically to ~report, STOP goes to ALL_ROBOTS, and
+/// after ~shutdown_delay the node shuts down: exit 0 on complete coverage, kKernelExitIncomplete otherwise,
 /// kKernelExitReportFailed if the report cannot be written. With required="true" this ends the launch.
 class KernelNode {
  public:
@@ -94,27 +96,13 @@ class KernelNode {
   int exitCode() const { return exit_code_; }
 
  private:
-  /// kernelNode's view of one robot.
-  struct Robot {
-    bool alive = true;
-    bool done = false;      ///< its current plan is flown (see the class comment)
-    bool reported = false;  ///< COMPLETED received for plan_id
-    ros::Time reported_at;
-    std::uint8_t command = 0;   ///< QuadCtrlSignal::START or REPLAN
-    std::uint32_t plan_id = 1;  ///< of its current command
-    Path plan;                  ///< its current path
-    std::size_t reached = 0;    ///< plan[reached] is the last vertex its pose reached
-    Path flown;                 ///< every vertex its pose reached, in order (its path in the report)
-    bool heard = false;         ///< a heartbeat came since the first START
+  /// The ROS side of one robot (the mission keeps its plan and progress).
+  struct RobotLink {
+    bool heard = false;  ///< a heartbeat came since the first START
     ros::Time last_heard;
-    ros::Time last_sent;  ///< zero: send at the next tick
-    double z = 0.0;       ///< last pose height [m] (for the trail)
-  };
-  /// One entry of the report's "failures".
-  struct Failure {
-    int robot = 0;
-    double time_s = 0.0;  ///< ROS time since the first START [s]
-    std::string reason;
+    ros::Time last_sent;    ///< zero: send at the next tick
+    ros::Time reported_at;  ///< when its COMPLETED for the current plan came
+    double z = 0.0;         ///< last pose height [m] (for the trail)
   };
 
   void onCompleted(const PathCompleted& report);
@@ -123,24 +111,19 @@ class KernelNode {
   void onTimer(const ros::WallTimerEvent& event);
   void sendCommand(int robot);
   void fail(int robot, const std::string& reason);
-  /// Replans the vertices on no flown path among the alive robots; false if no robot is alive.
-  bool replan(const std::string& why);
+  /// Sends the new plans of `robots` (after a replan) and logs why.
+  void sendReplan(const std::vector<int>& robots, const std::string& why);
   void checkDone();
   void finish(const std::string& ended_by);
   void publishState();
   double elapsed() const;
-  /// Every robot's flown path.
-  std::vector<Path> flownPaths() const;
 
   KernelParams params_;
   CoverageProblem problem_;
   CoveragePlanResult plan_;
   double plan_runtime_s_ = 0.0;
-  std::unique_ptr<ShortestPathSource> paths_;  ///< built at the first replan
-  std::vector<Robot> robots_;
-  std::uint32_t plan_counter_ = 1;
-  int replans_ = 0;
-  std::vector<Failure> failures_;
+  std::unique_ptr<ReplanningMission> mission_;
+  std::vector<RobotLink> links_;
   bool started_ = false;
   bool done_ = false;
   bool dirty_ = true;
