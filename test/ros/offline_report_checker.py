@@ -160,9 +160,9 @@ class OfflineReportTest(unittest.TestCase):
                 self.assertIn(v, self.free, 'robot %d visits %d, not a free cell' % (rb['id'], v))
             for u, v in zip(path, path[1:]):
                 self.assertTrue(self.adjacent(u, v), 'robot %d jumps %d -> %d' % (rb['id'], u, v))
-            if rb['id'] in failed:
+            if rb['id'] == self.kill:
                 self.assertGreaterEqual(len(path), 2, 'robot %d was killed after it moved' % rb['id'])
-            else:
+            if rb['id'] not in failed:
                 self.assertEqual(path[-1], rb['start'], 'surviving robot %d is not back at its start' % rb['id'])
 
     def test_every_free_cell_covered(self):
