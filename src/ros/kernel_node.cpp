@@ -126,7 +126,7 @@ KernelNode::KernelNode(ros::NodeHandle private_node, const std::vector<std::stri
   for (int i = 0; i < params_.robots; ++i) {
     trail_pubs_.push_back(node_.advertise<nav_msgs::Path>(trailTopic(i), 1, latch));
     pose_subs_.push_back(node_.subscribe<geometry_msgs::PoseStamped>(
-        poseTopic(i), 10, [this, i](const geometry_msgs::PoseStamped::ConstPtr& pose) { onPose(i, *pose); },
+        poseTopic(i), queue, [this, i](const geometry_msgs::PoseStamped::ConstPtr& pose) { onPose(i, *pose); },
         ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
     heartbeat_subs_.push_back(node_.subscribe<geometry_msgs::PoseStamped>(
         targetTopic(i), 10, [this, i](const geometry_msgs::PoseStamped::ConstPtr&) { onHeartbeat(i); }));
