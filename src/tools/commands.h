@@ -14,6 +14,7 @@ using Arguments = std::vector<std::string>;
 
 int checkMapCommand(const Arguments& args);
 int convertCommand(const Arguments& args);
+int experimentsOnlineCommand(const Arguments& args);
 int generateMapCommand(const Arguments& args);
 int onlineCommand(const Arguments& args);
 

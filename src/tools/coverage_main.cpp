@@ -18,6 +18,8 @@ const Subcommand kSubcommands[] = {
      swarm_coverage::tools::checkMapCommand},
     {"convert", "IN OUT                                   convert between map formats (by extension)",
      swarm_coverage::tools::convertCommand},
+    {"experiments-online", "--out-dir DIR [--samples N] [--seed S]    thesis ch. 5 experiments (online)",
+     swarm_coverage::tools::experimentsOnlineCommand},
     {"generate-map", "--omega W --size N [--seed S] OUT       random map of thesis ch. 5",
      swarm_coverage::tools::generateMapCommand},
     {"online", "--map MAP --robots N --algorithm nc|lrta|ec|pg --out RUN.json  online coverage run",

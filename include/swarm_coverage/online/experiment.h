@@ -1,0 +1,114 @@
+/// @file experiment.h
+/// The experiments of thesis chapter 5 for the online algorithms: Sets 1-4 (Tables 5.2-5.5), the single-robot
+/// Table 5.1 and the robot-count sweep of §5.2, each configuration run on many seeded samples.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "swarm_coverage/core/grid_map.h"
+#include "swarm_coverage/online/experiment_statistics.h"
+#include "swarm_coverage/online/transition_matrix.h"
+
+namespace swarm_coverage {
+
+/// One configuration of chapter 5 (one table row for one algorithm).
+struct ExperimentConfiguration {
+  std::string algorithm;  ///< "nc", "lrta", "ec", "pg" (pg: offline phase run on every map, see ExperimentOptions)
+  std::string set;        ///< "1".."4" (Sets 1-4), "single" (Table 5.1), "sweep" (§5.2)
+  int size = 6;           ///< the map is size x size cells
+  int omega = 1;          ///< obstacle index of the map (0: free grid), see omegaOf
+  int robots = 3;         ///< number of robots
+  int min_visits = 1;     ///< coverage target c of eq. 5.1
+};
+
+/// How the experiments are run.
+struct ExperimentOptions {
+  int samples = 50;               ///< samples per configuration (>= 1; >= 2 for a confidence interval)
+  std::uint64_t seed = 1;         ///< base seed; every sample's seeds derive from it (sampleMapSeed, sampleRunSeed)
+  long long max_steps = 1000000;  ///< synchronous step budget of one run
+  /// pg: run the offline phase (optimizeTransitionMatrix with `offline`) on every sample map; false = uniform P
+  /// (which makes exactly Edge Counting's choices, see PatrolGraphStar).
+  bool optimise_pg = true;
+  TransitionOptimizerOptions offline;  ///< options of the offline phase
+};
+
+/// The result of one configuration over its samples. Lengths are in moves (pathLength: a path of k vertices
+/// has length k - 1), summarised over the COMPLETED samples only (all of them unless the budget ran out).
+struct ExperimentRow {
+  ExperimentConfiguration config;
+  int samples = 0;                        ///< samples run
+  int completed = 0;                      ///< samples whose coverage completed (eq. 5.1) within the budget
+  SampleSummary max_length;               ///< max_i l_i
+  SampleSummary total_length;             ///< sum_i l_i
+  SampleSummary std_length;               ///< sigma(l_i), population standard deviation (PathMetrics)
+  SampleSummary steps;                    ///< synchronous steps until coverage
+  SampleSummary free_cells;               ///< |V| of the sample maps
+  double mean_pg_residual = 0.0;          ///< pg with offline phase: mean ||lambda* - lambda(P)||_2, else 0
+  double mean_pg_uniform_residual = 0.0;  ///< the same for the uniform P (pg only)
+};
+
+/// Seed of the map of sample `k` for a size x size map of index omega: depends on (seed, size, omega, k)
+/// only, so every algorithm, robot count and min c sees the same k-th map (a paired comparison).
+std::uint64_t sampleMapSeed(std::uint64_t seed, int size, int omega, int k);
+/// Seed of the simulation (tie-breaking, SimulationOptions::seed) of sample k: depends on (seed, k) only.
+std::uint64_t sampleRunSeed(std::uint64_t seed, int k);
+
+/// The map of sample k: generateRandomMap(omega, size, size, sampleMapSeed(...)) (the free grid for omega 0).
+GridMap sampleMap(const ExperimentConfiguration& config, std::uint64_t seed, int k);
+
+/// Every configuration of chapter 5, for each algorithm in `algorithms`, in table order:
+///  - Set 1: omega 1, 3 robots, min c 1, size 4, 6, 8;  Set 2: size 6, 3 robots, min c 1, omega 1, 2, 3;
+///  - Set 3: size 6, omega 1, min c 1, 2, 4, 6 robots;   Set 4: size 6, omega 1, 3 robots, min c 10, 5, 2, 1
+///    (the parameters held fixed are those of Tables 5.2-5.5);
+///  - single: Table 5.1, 1 robot, 4x4 free grid (omega 0), min c 10, 5, 2, 1;
+///  - sweep: §5.2, 1..10 robots on 5x5, 10x10, 15x15 free grids, min c 1.
+/// @throw std::invalid_argument for an unknown algorithm name.
+std::vector<ExperimentConfiguration> chapter5Configurations(const std::vector<std::string>& algorithms);
+
+/// Runs configurations; caches PatrolGRAPH*'s optimised P per distinct map, so free grids and maps shared
+/// between sets are optimised once.
+class OnlineExperimentRunner {
+ public:
+  /// @throw std::invalid_argument if options.samples < 1 or options.max_steps < 1.
+  explicit OnlineExperimentRunner(const ExperimentOptions& options);
+
+  /// Runs `config` on options.samples samples. Sample k: map sampleMap(config, seed, k); every robot starts
+  /// at the map's first free cell (lowest vertex id, the corner cell 0 on free grids, as in appendix A);
+  /// synchronous simulation with seed sampleRunSeed(seed, k) until eq. 5.1 holds with config.min_visits.
+  /// Deterministic: the same options and configuration give the same row.
+  /// @throw std::invalid_argument for a bad configuration (unknown algorithm, robots or min_visits < 1, size < 4,
+  /// omega outside 0..3).
+  ExperimentRow run(const ExperimentConfiguration& config);
+
+  /// PatrolGRAPH*'s optimised P for `map` (computed once per distinct map). @throw as optimizeTransitionMatrix.
+  const TransitionOptimizationResult& optimisedMatrix(const GridMap& map);
+
+  const ExperimentOptions& options() const { return options_; }
+
+ private:
+  ExperimentOptions options_;
+  std::map<std::string, TransitionOptimizationResult> matrices_;  // by map cells
+};
+
+/// Mean true visit count per cell id (blocked cells 0) after `steps` synchronous steps of `algorithm` with
+/// `robots` robots all starting at `start`, over `samples` runs with seeds sampleRunSeed(seed, 0..samples-1)
+/// (the run is not stopped by coverage: it lasts exactly `steps` steps). For count-map heat maps, thesis
+/// Figs. 3.2-3.5. `transition` is used for "pg" only (null: uniform P).
+/// @throw std::invalid_argument for an unknown algorithm, a start that is not a free cell, steps < 0 or
+/// samples < 1.
+std::vector<double> meanCountMap(const GridMap& map, const std::string& algorithm, int robots, VertexId start,
+                                 long long steps, int samples, std::uint64_t seed,
+                                 const TransitionMatrix* transition = nullptr);
+
+/// CSV header matching experimentCsvLine.
+std::string experimentCsvHeader();
+/// One CSV line (no newline) of `row`: algorithm,set,size,omega,robots,min_c,samples,completion_rate, then mean
+/// and ci95 of max, total and std lengths, mean steps, mean free cells, the pg residuals.
+std::string experimentCsvLine(const ExperimentRow& row);
+/// `row` as one JSON object.
+std::string experimentJson(const ExperimentRow& row);
+
+}  // namespace swarm_coverage

@@ -1,0 +1,179 @@
+// The chapter-5 experiment runner on a few samples: consistent rows, seeded reproducibility, count maps.
+#include "swarm_coverage/online/experiment.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <set>
+#include <stdexcept>
+
+#include "swarm_coverage/core/navigation_graph.h"
+#include "swarm_coverage/core/random_map.h"
+
+namespace swarm_coverage {
+namespace {
+
+ExperimentOptions fewSamples(std::uint64_t seed = 3) {
+  ExperimentOptions o;
+  o.samples = 6;
+  o.seed = seed;
+  return o;
+}
+
+TEST(Chapter5Configurations, FollowsTheThesisTables) {
+  const std::vector<ExperimentConfiguration> c = chapter5Configurations({"nc"});
+  ASSERT_EQ(c.size(), 3u + 3u + 3u + 4u + 4u + 30u);
+  // Set 1: sizes 4, 6, 8 with omega 1, 3 robots, min c 1.
+  EXPECT_EQ(c[0].set, "1");
+  EXPECT_EQ(c[0].size, 4);
+  EXPECT_EQ(c[2].size, 8);
+  EXPECT_EQ(c[2].omega, 1);
+  EXPECT_EQ(c[2].robots, 3);
+  // Set 2: omega 1..3 on 6x6; Set 3: 2, 4, 6 robots; Set 4: min c 10, 5, 2, 1 (table order).
+  EXPECT_EQ(c[5].set, "2");
+  EXPECT_EQ(c[5].omega, 3);
+  EXPECT_EQ(c[8].set, "3");
+  EXPECT_EQ(c[8].robots, 6);
+  EXPECT_EQ(c[9].set, "4");
+  EXPECT_EQ(c[9].min_visits, 10);
+  EXPECT_EQ(c[12].min_visits, 1);
+  // Table 5.1: one robot, 4x4 free grid.
+  EXPECT_EQ(c[13].set, "single");
+  EXPECT_EQ(c[13].robots, 1);
+  EXPECT_EQ(c[13].omega, 0);
+  EXPECT_EQ(c[13].size, 4);
+  // §5.2: 1..10 robots on 5, 10, 15.
+  EXPECT_EQ(c[17].set, "sweep");
+  EXPECT_EQ(c[17].robots, 1);
+  EXPECT_EQ(c[26].robots, 10);
+  EXPECT_EQ(c.back().size, 15);
+  EXPECT_EQ(chapter5Configurations({"nc", "lrta", "ec", "pg"}).size(), 4 * c.size());
+  EXPECT_THROW(chapter5Configurations({"dfs"}), std::invalid_argument);
+}
+
+TEST(SampleMaps, HaveTheConfiguredObstacleIndexAndDifferBetweenSamples) {
+  std::set<std::string> distinct;
+  for (int omega = 1; omega <= 3; ++omega) {
+    const ExperimentConfiguration c{"nc", "2", 6, omega, 3, 1};
+    for (int k = 0; k < 4; ++k) {
+      const GridMap map = sampleMap(c, 1, k);
+      EXPECT_EQ(omegaOf(map), omega);
+      std::string cells;
+      for (VertexId id = 0; id < map.cellCount(); ++id) cells.push_back(map.isBlocked(id) ? '#' : '.');
+      distinct.insert(cells);
+    }
+  }
+  EXPECT_EQ(distinct.size(), 12u);
+  EXPECT_NE(sampleMapSeed(1, 6, 1, 0), sampleMapSeed(2, 6, 1, 0));
+  EXPECT_NE(sampleRunSeed(1, 0), sampleRunSeed(1, 1));
+}
+
+TEST(OnlineExperimentRunner, RowsAreConsistentForEveryAlgorithm) {
+  OnlineExperimentRunner runner(fewSamples());
+  for (const char* algorithm : {"nc", "lrta", "ec", "pg"}) {
+    const ExperimentRow row = runner.run({algorithm, "1", 6, 1, 3, 2});
+    SCOPED_TRACE(algorithm);
+    EXPECT_EQ(row.samples, 6);
+    EXPECT_EQ(row.completed, 6);  // completion rate 1
+    EXPECT_EQ(row.max_length.n, 6);
+    EXPECT_GT(row.max_length.mean, 0.0);
+    EXPECT_LE(row.max_length.mean, row.total_length.mean);
+    EXPECT_LE(row.total_length.mean, 3 * row.max_length.mean);
+    EXPECT_GE(row.max_length.ci95_half, 0.0);
+    EXPECT_GE(row.total_length.ci95_half, 0.0);
+    EXPECT_GE(row.std_length.ci95_half, 0.0);
+    // Synchronous steps end right after the covering move: lengths differ by at most one.
+    EXPECT_LE(row.std_length.mean, 0.5);
+    EXPECT_DOUBLE_EQ(row.steps.mean, row.max_length.mean);
+    // Every sample needs 2 |V| visits from 3 robots: max >= (2 |V| - 3) / 3 (the start counts once).
+    EXPECT_GE(row.max_length.mean, (2 * row.free_cells.mean - 3) / 3.0);
+  }
+}
+
+TEST(OnlineExperimentRunner, PatrolGraphStarUsesTheOfflinePhase) {
+  OnlineExperimentRunner runner(fewSamples());
+  const ExperimentRow pg = runner.run({"pg", "single", 4, 0, 1, 2});
+  EXPECT_LT(pg.mean_pg_residual, 1e-6);  // an obstacle-free 4x4 grid has an exact solution
+  EXPECT_GT(pg.mean_pg_uniform_residual, 1e-2);
+  ExperimentOptions uniform = fewSamples();
+  uniform.optimise_pg = false;
+  OnlineExperimentRunner uniform_runner(uniform);
+  // With the uniform P, PatrolGRAPH* makes exactly Edge Counting's choices.
+  const ExperimentRow pg_uniform = uniform_runner.run({"pg", "1", 6, 2, 3, 1});
+  const ExperimentRow ec = uniform_runner.run({"ec", "1", 6, 2, 3, 1});
+  EXPECT_DOUBLE_EQ(pg_uniform.max_length.mean, ec.max_length.mean);
+  EXPECT_DOUBLE_EQ(pg_uniform.total_length.mean, ec.total_length.mean);
+}
+
+TEST(OnlineExperimentRunner, SingleRobotRowsHaveNoSpread) {
+  OnlineExperimentRunner runner(fewSamples());
+  const ExperimentRow row = runner.run({"nc", "single", 4, 0, 1, 1});
+  EXPECT_DOUBLE_EQ(row.max_length.mean, row.total_length.mean);
+  EXPECT_EQ(row.std_length.mean, 0.0);
+  EXPECT_GE(row.max_length.mean, 15.0);  // 16 cells, one robot: at least 15 moves
+}
+
+TEST(OnlineExperimentRunner, ReproducibleFromTheSeed) {
+  const ExperimentConfiguration c{"lrta", "3", 6, 1, 4, 1};
+  OnlineExperimentRunner a(fewSamples(11)), b(fewSamples(11)), other(fewSamples(12));
+  const std::string line = experimentCsvLine(a.run(c));
+  EXPECT_EQ(line, experimentCsvLine(b.run(c)));
+  EXPECT_NE(line, experimentCsvLine(other.run(c)));
+  EXPECT_EQ(experimentJson(a.run(c)), experimentJson(b.run(c)));
+}
+
+TEST(OnlineExperimentRunner, IncompleteSamplesLowerTheCompletionRate) {
+  ExperimentOptions o = fewSamples();
+  o.max_steps = 3;  // far too few for 27 cells
+  OnlineExperimentRunner runner(o);
+  const ExperimentRow row = runner.run({"nc", "1", 6, 1, 3, 1});
+  EXPECT_EQ(row.completed, 0);
+  EXPECT_EQ(row.max_length.n, 0);
+}
+
+TEST(OnlineExperimentRunner, RejectsBadConfigurations) {
+  OnlineExperimentRunner runner(fewSamples());
+  EXPECT_THROW(runner.run({"dfs", "1", 6, 1, 3, 1}), std::invalid_argument);
+  EXPECT_THROW(runner.run({"nc", "1", 6, 1, 0, 1}), std::invalid_argument);
+  EXPECT_THROW(runner.run({"nc", "1", 6, 1, 3, 0}), std::invalid_argument);
+  EXPECT_THROW(runner.run({"nc", "1", 3, 1, 3, 1}), std::invalid_argument);
+  EXPECT_THROW(runner.run({"nc", "1", 6, 4, 3, 1}), std::invalid_argument);
+  ExperimentOptions none = fewSamples();
+  none.samples = 0;
+  EXPECT_THROW(OnlineExperimentRunner{none}, std::invalid_argument);
+}
+
+TEST(MeanCountMap, CountsEveryMoveOfAFixedNumberOfSteps) {
+  const GridMap map(5, 5);
+  const VertexId start = map.idOf(2, 0);
+  const std::vector<double> zero = meanCountMap(map, "nc", 3, start, 0, 2, 1);
+  EXPECT_EQ(zero[start], 3.0);  // each start counts once
+  EXPECT_EQ(std::accumulate(zero.begin(), zero.end(), 0.0), 3.0);
+  for (const char* algorithm : {"nc", "lrta", "ec", "pg"}) {
+    const std::vector<double> mean = meanCountMap(map, algorithm, 3, start, 40, 4, 1);
+    // 3 starts + 3 robots x 40 moves, whatever the algorithm (coverage does not stop the run).
+    EXPECT_NEAR(std::accumulate(mean.begin(), mean.end(), 0.0), 3.0 + 3 * 40, 1e-9) << algorithm;
+  }
+  OnlineExperimentRunner runner(fewSamples());
+  const TransitionOptimizationResult& optimised = runner.optimisedMatrix(map);
+  EXPECT_EQ(&optimised, &runner.optimisedMatrix(map));  // cached
+  const std::vector<double> pg = meanCountMap(map, "pg", 3, start, 40, 2, 1, &optimised.p);
+  EXPECT_NEAR(std::accumulate(pg.begin(), pg.end(), 0.0), 123.0, 1e-9);
+  GridMap blocked(5, 5);
+  blocked.setBlocked(start, true);
+  EXPECT_THROW(meanCountMap(blocked, "nc", 3, start, 10, 1, 1), std::invalid_argument);
+  EXPECT_THROW(meanCountMap(map, "nc", 3, start, -1, 1, 1), std::invalid_argument);
+  EXPECT_THROW(meanCountMap(map, "xx", 3, start, 1, 1, 1), std::invalid_argument);
+}
+
+TEST(ExperimentCsv, HeaderAndLineHaveTheSameColumns) {
+  OnlineExperimentRunner runner(fewSamples());
+  const std::string header = experimentCsvHeader();
+  const std::string line = experimentCsvLine(runner.run({"ec", "4", 6, 1, 3, 1}));
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), std::count(line.begin(), line.end(), ','));
+  EXPECT_EQ(line.substr(0, 17), "ec,4,6,1,3,1,6,1,");
+}
+
+}  // namespace
+}  // namespace swarm_coverage

@@ -1,0 +1,130 @@
+// `coverage experiments-online`, run as a process on a few samples (files written, exit codes).
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace swarm_coverage {
+namespace {
+
+struct CommandResult {
+  int exit_code;
+  std::string err;
+};
+
+std::string tmpDir(const std::string& name) {
+  ::mkdir(SWARM_COVERAGE_TEST_TMP, 0755);
+  const std::string dir = std::string(SWARM_COVERAGE_TEST_TMP) + "/experiments_online_" + name;
+  ::mkdir(dir.c_str(), 0755);
+  return dir;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) out.push_back(line);
+  return out;
+}
+
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream in(line);
+  std::string f;
+  while (std::getline(in, f, ',')) out.push_back(f);
+  return out;
+}
+
+CommandResult run(const std::string& args) {
+  const std::string err = std::string(SWARM_COVERAGE_TEST_TMP) + "/experiments_online_stderr";
+  const std::string command =
+      std::string("'") + COVERAGE_EXECUTABLE + "' experiments-online " + args + " >/dev/null 2>'" + err + "'";
+  const int status = std::system(command.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err)};
+}
+
+TEST(ExperimentsOnlineCommand, WritesConsistentRowsAndShowsProgress) {
+  const std::string dir = tmpDir("small");
+  for (const char* f : {"online_experiments.csv", "online_experiments.json", "count_maps.csv", "robot_sweep_loss.csv"})
+    std::remove((dir + "/" + f).c_str());
+  const CommandResult r =
+      run("--out-dir '" + dir + "' --samples 3 --seed 5 --sets 1,single --algorithms nc,pg --heatmap-steps 10");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("configuration 14 of 14"), std::string::npos) << r.err;
+  const std::vector<std::string> csv = lines(slurp(dir + "/online_experiments.csv"));
+  ASSERT_EQ(csv.size(), 1u + 2 * (3 + 4));
+  const std::vector<std::string> header = fields(csv[0]);
+  ASSERT_EQ(header[0], "algorithm");
+  ASSERT_EQ(header[7], "completion_rate");
+  ASSERT_EQ(header[8], "max_mean");
+  ASSERT_EQ(header[10], "total_mean");
+  for (std::size_t i = 1; i < csv.size(); ++i) {
+    const std::vector<std::string> f = fields(csv[i]);
+    ASSERT_EQ(f.size(), header.size()) << csv[i];
+    EXPECT_EQ(f[6], "3");                                    // samples
+    EXPECT_EQ(std::stod(f[7]), 1.0) << csv[i];               // completion rate
+    EXPECT_LE(std::stod(f[8]), std::stod(f[10])) << csv[i];  // mean max <= mean total
+    for (int ci : {9, 11, 13}) EXPECT_GE(std::stod(f[ci]), 0.0) << csv[i];
+  }
+  EXPECT_NE(slurp(dir + "/online_experiments.json").find("\"rows\":[{\"algorithm\":\"nc\""), std::string::npos);
+  // 5 variants x 25 cells of the 5x5 grid, one step count.
+  EXPECT_EQ(lines(slurp(dir + "/count_maps.csv")).size(), 1u + 5 * 25);
+  std::ifstream sweep(dir + "/robot_sweep_loss.csv");
+  EXPECT_FALSE(sweep.good());  // no sweep requested
+
+  // Same seed, same CSV.
+  const std::string first = slurp(dir + "/online_experiments.csv");
+  ASSERT_EQ(run("--out-dir '" + dir +
+                "' --samples 3 --seed 5 --sets 1,single --algorithms nc,pg "
+                "--heatmap-steps none --quiet")
+                .exit_code,
+            0);
+  EXPECT_EQ(slurp(dir + "/online_experiments.csv"), first);
+}
+
+TEST(ExperimentsOnlineCommand, SweepWritesTheLossAndOneRBestPerGrid) {
+  const std::string dir = tmpDir("sweep");
+  const CommandResult r =
+      run("--out-dir '" + dir + "' --samples 2 --sets sweep --algorithms nc --heatmap-steps none --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  const std::vector<std::string> loss = lines(slurp(dir + "/robot_sweep_loss.csv"));
+  ASSERT_EQ(loss.size(), 1u + 30);
+  const std::vector<std::string> header = fields(loss[0]);
+  ASSERT_EQ(header.back(), "r_best");
+  for (std::size_t i = 1; i < loss.size(); ++i) {
+    const std::vector<std::string> f = fields(loss[i]);
+    const int best = std::stoi(f.back());
+    EXPECT_GE(best, 1);
+    EXPECT_LE(best, 10);
+    EXPECT_EQ(f.back(), fields(loss[1 + 10 * ((i - 1) / 10)]).back());  // one R_best per grid
+  }
+}
+
+TEST(ExperimentsOnlineCommand, BadArgumentsExitTwo) {
+  const std::string dir = tmpDir("bad");
+  for (const std::string& args :
+       {std::string("--samples 10"), "--out-dir '" + dir + "' --samples 1", "--out-dir '" + dir + "' --sets 5",
+        "--out-dir '" + dir + "' --algorithms nc,dfs", "--out-dir '" + dir + "' --lambda 1,2",
+        "--out-dir '" + dir + "' --heatmap-steps 0", "--out-dir '" + dir + "' extra",
+        "--out-dir '" + dir + "' --unknown", std::string("--out-dir /nonexistent/dir")}) {
+    const CommandResult r = run(args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_NE(r.err.find("error"), std::string::npos) << args << ": " << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace swarm_coverage
