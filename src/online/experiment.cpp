@@ -44,6 +44,30 @@ void validate(const ExperimentConfiguration& c) {
   if (c.min_visits < 1) throw std::invalid_argument("experiment: min_visits must be >= 1");
   if (c.size < 4) throw std::invalid_argument("experiment: size must be >= 4");
   if (c.omega < 0 || c.omega > 3) throw std::invalid_argument("experiment: omega must be in 0..3");
+  if (c.lrta_value_stopping && (c.algorithm != "lrta" || c.robots != 1))
+    throw std::invalid_argument("experiment: lrta_value_stopping needs lrta and one robot");
+}
+
+/// One robot running LRTA* from `start` until min_v c_LRTA(v) >= min_visits (or the budget); its path.
+Path runUntilLrtaValues(const OnlineCoverageAlgorithm& lrta, VertexId start, int min_visits, std::uint64_t seed,
+                        long long max_steps, bool* complete) {
+  CoverageAgent agent(lrta, 0, 1, robotSeed(seed, 0));
+  agent.reset({start});
+  const std::vector<VertexId>& vertices = lrta.graph().vertices();
+  auto done = [&]() {
+    for (VertexId v : vertices)
+      if (agent.counts().lrta(v) < min_visits) return false;
+    return true;
+  };
+  Path path{start};
+  CountUpdate u;
+  *complete = done();
+  for (long long step = 0; !*complete && step < max_steps; ++step) {
+    if (!agent.chooseNext(path.back(), &u)) break;
+    path.push_back(u.to);
+    *complete = done();
+  }
+  return path;
 }
 
 std::string mapKey(const GridMap& map) {
@@ -97,6 +121,8 @@ std::vector<ExperimentConfiguration> chapter5Configurations(const std::vector<st
     for (int robots : {2, 4, 6}) out.push_back({a, "3", 6, 1, robots, 1});
     for (int c : {10, 5, 2, 1}) out.push_back({a, "4", 6, 1, 3, c});
     for (int c : {10, 5, 2, 1}) out.push_back({a, "single", 4, 0, 1, c});
+    if (a == "lrta")
+      for (int c : {10, 5, 2, 1}) out.push_back({a, "single_lrta_values", 4, 0, 1, c, true});
     for (int size : {5, 10, 15})
       for (int robots = 1; robots <= 10; ++robots) out.push_back({a, "sweep", size, 0, robots, 1});
   }
@@ -139,7 +165,13 @@ ExperimentRow OnlineExperimentRunner::run(const ExperimentConfiguration& config)
     sim.max_steps = options_.max_steps;
     sim.seed = sampleRunSeed(options_.seed, k);
     const std::vector<VertexId> starts(config.robots, graph.vertices().front());
-    const SimulationResult result = simulateSwarm(*algorithm, starts, sim);
+    SimulationResult result;
+    if (config.lrta_value_stopping)
+      result.paths = {
+          runUntilLrtaValues(*algorithm, starts[0], config.min_visits, sim.seed, sim.max_steps, &result.complete)};
+    else
+      result = simulateSwarm(*algorithm, starts, sim);
+    if (config.lrta_value_stopping) result.steps = pathLength(result.paths[0]);
     if (!result.complete) continue;
     ++row.completed;
     const PathMetrics m = computePathMetrics(result.paths);
@@ -187,7 +219,7 @@ std::vector<double> meanCountMap(const GridMap& map, const std::string& algorith
 
 std::string experimentCsvHeader() {
   return "algorithm,set,size,omega,robots,min_c,samples,completion_rate,max_mean,max_ci95,total_mean,total_ci95,"
-         "std_mean,std_ci95,steps_mean,free_cells_mean,pg_residual,pg_uniform_residual";
+         "std_mean,std_ci95,steps_mean,free_cells_mean,pg_residual,pg_uniform_residual,max_sd,total_sd,std_sd";
 }
 
 std::string experimentCsvLine(const ExperimentRow& row) {
@@ -199,7 +231,8 @@ std::string experimentCsvLine(const ExperimentRow& row) {
     << row.max_length.mean << "," << row.max_length.ci95_half << "," << row.total_length.mean << ","
     << row.total_length.ci95_half << "," << row.std_length.mean << "," << row.std_length.ci95_half << ","
     << row.steps.mean << "," << row.free_cells.mean << "," << row.mean_pg_residual << ","
-    << row.mean_pg_uniform_residual;
+    << row.mean_pg_uniform_residual << "," << row.max_length.stddev << "," << row.total_length.stddev << ","
+    << row.std_length.stddev;
   return s.str();
 }
 

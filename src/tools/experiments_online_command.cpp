@@ -45,7 +45,7 @@ const char* const kUsage =
     "                       mix(S, k): all algorithms see the same k-th map; every robot starts at the map's\n"
     "                       first free cell\n"
     "  --algorithms A,..    subset of nc,lrta,ec,pg (default all four)\n"
-    "  --sets S,..          subset of 1,2,3,4,single,sweep (default all)\n"
+    "  --sets S,..          subset of 1,2,3,4,single,single_lrta_values,sweep (default all)\n"
     "  --max-steps S        step budget of one run (default 1000000); incomplete samples are left out of the\n"
     "                       statistics and lower the completion rate\n"
     "  --lambda L1,L2,L3    weights of eq. 5.2 for max, total, std (default 1,0.5,0.05)\n"
@@ -56,7 +56,7 @@ const char* const kUsage =
     "pg runs PatrolGRAPH*'s offline phase (epsilon 0.1) once per distinct map. Progress ('configuration k of K')\n"
     "goes to stderr. Exit codes: 0 ok, 2 bad arguments or unwritable DIR (nothing written), 1 internal error.\n";
 
-const std::vector<std::string> kSets = {"1", "2", "3", "4", "single", "sweep"};
+const std::vector<std::string> kSets = {"1", "2", "3", "4", "single", "single_lrta_values", "sweep"};
 
 std::vector<std::string> splitList(const std::string& text) {
   std::vector<std::string> out;
@@ -123,7 +123,8 @@ Options parse(const ParsedArguments& parsed) {
     o.sets = splitList(parsed.value("--sets"));
     if (o.sets.empty()) throw UsageError("--sets lists no set");
     for (const std::string& s : o.sets)
-      if (!contains(kSets, s)) throw UsageError("--sets: '" + s + "' is not one of 1, 2, 3, 4, single, sweep");
+      if (!contains(kSets, s))
+        throw UsageError("--sets: '" + s + "' is not one of 1, 2, 3, 4, single, single_lrta_values, sweep");
   }
   if (parsed.has("--lambda")) {
     const std::vector<std::string> l = splitList(parsed.value("--lambda"));

@@ -24,6 +24,7 @@ ExperimentOptions fewSamples(std::uint64_t seed = 3) {
 TEST(Chapter5Configurations, FollowsTheThesisTables) {
   const std::vector<ExperimentConfiguration> c = chapter5Configurations({"nc"});
   ASSERT_EQ(c.size(), 3u + 3u + 3u + 4u + 4u + 30u);
+  ASSERT_EQ(chapter5Configurations({"lrta"}).size(), c.size() + 4);  // + single_lrta_values
   // Set 1: sizes 4, 6, 8 with omega 1, 3 robots, min c 1.
   EXPECT_EQ(c[0].set, "1");
   EXPECT_EQ(c[0].size, 4);
@@ -48,7 +49,7 @@ TEST(Chapter5Configurations, FollowsTheThesisTables) {
   EXPECT_EQ(c[17].robots, 1);
   EXPECT_EQ(c[26].robots, 10);
   EXPECT_EQ(c.back().size, 15);
-  EXPECT_EQ(chapter5Configurations({"nc", "lrta", "ec", "pg"}).size(), 4 * c.size());
+  EXPECT_EQ(chapter5Configurations({"nc", "lrta", "ec", "pg"}).size(), 4 * c.size() + 4);
   EXPECT_THROW(chapter5Configurations({"dfs"}), std::invalid_argument);
 }
 
@@ -112,6 +113,25 @@ TEST(OnlineExperimentRunner, SingleRobotRowsHaveNoSpread) {
   EXPECT_DOUBLE_EQ(row.max_length.mean, row.total_length.mean);
   EXPECT_EQ(row.std_length.mean, 0.0);
   EXPECT_GE(row.max_length.mean, 15.0);  // 16 cells, one robot: at least 15 moves
+}
+
+TEST(OnlineExperimentRunner, LrtaValueStoppingEndsSoonerThanTrueVisits) {
+  OnlineExperimentRunner runner(fewSamples());
+  ExperimentConfiguration values{"lrta", "single_lrta_values", 4, 0, 1, 5, true};
+  const ExperimentRow by_values = runner.run(values);
+  const ExperimentRow by_visits = runner.run({"lrta", "single", 4, 0, 1, 5});
+  EXPECT_EQ(by_values.completed, 6);
+  EXPECT_EQ(by_values.std_length.mean, 0.0);
+  // c_LRTA(v) >= 5 everywhere needs at least 15 moves (every cell left once) ...
+  EXPECT_GE(by_values.max_length.mean, 15.0);
+  // ... but LRTA values grow faster than visits: 5 visits of 16 cells need >= 79 moves, values fewer on average.
+  EXPECT_GE(by_visits.max_length.mean, 79.0);
+  EXPECT_LT(by_values.max_length.mean, by_visits.max_length.mean);
+  values.algorithm = "nc";
+  EXPECT_THROW(runner.run(values), std::invalid_argument);
+  values.algorithm = "lrta";
+  values.robots = 2;
+  EXPECT_THROW(runner.run(values), std::invalid_argument);
 }
 
 TEST(OnlineExperimentRunner, ReproducibleFromTheSeed) {

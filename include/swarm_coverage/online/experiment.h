@@ -22,6 +22,10 @@ struct ExperimentConfiguration {
   int omega = 1;          ///< obstacle index of the map (0: free grid), see omegaOf
   int robots = 3;         ///< number of robots
   int min_visits = 1;     ///< coverage target c of eq. 5.1
+  /// LRTA* with one robot only: stop when min_v c_LRTA(v) >= min_visits instead of on true visits (eq. 5.1).
+  /// Not the thesis's stated rule; the rule its Table 5.1 LRTA* values (79 and 160 for c = 5 and 10 on 16
+  /// cells, at or below the 16c - 1 moves that c true visits of every cell need) point to. Set "single_lrta_values".
+  bool lrta_value_stopping = false;
 };
 
 /// How the experiments are run.
@@ -63,7 +67,8 @@ GridMap sampleMap(const ExperimentConfiguration& config, std::uint64_t seed, int
 ///  - Set 1: omega 1, 3 robots, min c 1, size 4, 6, 8;  Set 2: size 6, 3 robots, min c 1, omega 1, 2, 3;
 ///  - Set 3: size 6, omega 1, min c 1, 2, 4, 6 robots;   Set 4: size 6, omega 1, 3 robots, min c 10, 5, 2, 1
 ///    (the parameters held fixed are those of Tables 5.2-5.5);
-///  - single: Table 5.1, 1 robot, 4x4 free grid (omega 0), min c 10, 5, 2, 1;
+///  - single: Table 5.1, 1 robot, 4x4 free grid (omega 0), min c 10, 5, 2, 1; for lrta also the same rows with
+///    lrta_value_stopping, set "single_lrta_values";
 ///  - sweep: §5.2, 1..10 robots on 5x5, 10x10, 15x15 free grids, min c 1.
 /// @throw std::invalid_argument for an unknown algorithm name.
 std::vector<ExperimentConfiguration> chapter5Configurations(const std::vector<std::string>& algorithms);
@@ -79,8 +84,10 @@ class OnlineExperimentRunner {
   /// at the map's first free cell (lowest vertex id, the corner cell 0 on free grids, as in appendix A);
   /// synchronous simulation with seed sampleRunSeed(seed, k) until eq. 5.1 holds with config.min_visits.
   /// Deterministic: the same options and configuration give the same row.
+  /// With config.lrta_value_stopping, the single robot is a CoverageAgent (tie-breaking seed
+  /// robotSeed(sampleRunSeed(seed, k), 0), as robot 0 of the simulator) stepped until every c_LRTA(v) >= min c.
   /// @throw std::invalid_argument for a bad configuration (unknown algorithm, robots or min_visits < 1, size < 4,
-  /// omega outside 0..3).
+  /// omega outside 0..3, lrta_value_stopping without lrta and one robot).
   ExperimentRow run(const ExperimentConfiguration& config);
 
   /// PatrolGRAPH*'s optimised P for `map` (computed once per distinct map). @throw as optimizeTransitionMatrix.
@@ -106,7 +113,8 @@ std::vector<double> meanCountMap(const GridMap& map, const std::string& algorith
 /// CSV header matching experimentCsvLine.
 std::string experimentCsvHeader();
 /// One CSV line (no newline) of `row`: algorithm,set,size,omega,robots,min_c,samples,completion_rate, then mean
-/// and ci95 of max, total and std lengths, mean steps, mean free cells, the pg residuals.
+/// and ci95 of max, total and std lengths, mean steps, mean free cells, the pg residuals, then the sample
+/// standard deviations of max, total and std lengths.
 std::string experimentCsvLine(const ExperimentRow& row);
 /// `row` as one JSON object.
 std::string experimentJson(const ExperimentRow& row);

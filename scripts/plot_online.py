@@ -1,0 +1,519 @@
+#!/usr/bin/python3
+"""Plots and report of the online chapter-5 experiments (`coverage experiments-online`).
+
+Reads DATA/online_experiments.csv, robot_sweep_loss.csv, count_maps.csv and online_experiments.json (written by
+`coverage experiments-online --out-dir DATA`) and scripts/thesis_tables_online.csv (the thesis's Tables 5.1-5.5),
+writes PNGs into IMG and the markdown report MD (docs/results-online.md), which puts our numbers beside the
+thesis's. Usage: plot_online.py [--data DIR] [--img DIR] [--md FILE] [--thesis CSV] [--command TEXT]
+"""
+import argparse
+import csv
+import io
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+ALGORITHMS = ["nc", "lrta", "ec", "pg"]
+NAMES = {"nc": "Node Counting", "lrta": "LRTA*", "ec": "Edge Counting", "pg": "PatrolGRAPH*"}
+COLOURS = {"nc": "tab:blue", "lrta": "tab:orange", "ec": "tab:green", "pg": "tab:red"}
+TABLE_OF = {"nc": "5.2", "lrta": "5.3", "ec": "5.4", "pg": "5.5"}
+# Two-sided 95% Student t quantile for the thesis's 5 samples (4 degrees of freedom).
+T975_DOF4 = 2.7764451
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        lines = [line for line in f if not line.startswith("#")]
+    return list(csv.DictReader(io.StringIO("".join(lines))))
+
+
+def key(row):
+    return (row["algorithm"], row["set"], int(row["size"]), int(row["omega"]), int(row["robots"]), int(row["min_c"]))
+
+
+def num(text):
+    return float(text) if text not in ("", None) else None
+
+
+def fmt(mean, ci, digits):
+    return f"{mean:.{digits}f} ± {ci:.{digits}f}"
+
+
+def plot_sweep(rows, loss_rows, img_dir):
+    """Figs. 5.6-5.8 analogues: indexes vs number of robots, one line per algorithm, 95% CI bars."""
+    written = []
+    sizes = sorted({int(r["size"]) for r in rows if r["set"] == "sweep"})
+    for size in sizes:
+        fig, axes = plt.subplots(1, 4, figsize=(17, 4.2))
+        panels = [("max", r"$\max(\ell_i)$ [moves]"), ("total", r"$\sum\ell_i$ [moves]"),
+                  ("std", r"$\sigma(\ell_i)$ [moves]")]
+        for algorithm in ALGORITHMS:
+            sel = sorted((r for r in rows if r["set"] == "sweep" and int(r["size"]) == size
+                          and r["algorithm"] == algorithm), key=lambda r: int(r["robots"]))
+            if not sel:
+                continue
+            robots = [int(r["robots"]) for r in sel]
+            for ax, (col, label) in zip(axes, panels):
+                ax.errorbar(robots, [float(r[col + "_mean"]) for r in sel], yerr=[float(r[col + "_ci95"]) for r in sel],
+                            marker="o", ms=3, capsize=3, color=COLOURS[algorithm], label=NAMES[algorithm])
+                ax.set_ylabel(label)
+            loss = sorted((r for r in loss_rows if r["algorithm"] == algorithm and int(r["size"]) == size),
+                          key=lambda r: int(r["robots"]))
+            if loss:
+                axes[3].plot([int(r["robots"]) for r in loss], [float(r["loss"]) for r in loss], marker="o", ms=3,
+                             color=COLOURS[algorithm], label=NAMES[algorithm])
+                best = int(loss[0]["r_best"])
+                best_loss = [float(r["loss"]) for r in loss if int(r["robots"]) == best][0]
+                axes[3].plot([best], [best_loss], marker="*", ms=14, color=COLOURS[algorithm], mec="black")
+        axes[3].set_ylabel(r"loss $\mathcal{L}_R$ (eq. 5.2; $\star$ = $R_{best}$)")
+        axes[1].set_yscale("log")
+        axes[0].set_yscale("log")
+        for ax in axes:
+            ax.set_xlabel("number of robots R")
+            ax.set_xticks(range(1, 11))
+            ax.grid(True, alpha=0.3)
+        axes[0].legend(fontsize=8)
+        fig.suptitle(f"Performance indexes vs number of robots, {size}x{size} free grid (mean ± 95% CI)")
+        fig.tight_layout()
+        name = f"sweep_{size}x{size}.png"
+        fig.savefig(os.path.join(img_dir, name), dpi=90)
+        plt.close(fig)
+        written.append(name)
+    return written
+
+
+def plot_count_maps(count_rows, img_dir):
+    """Figs. 3.2-3.5 analogues: mean visits per cell after T steps, PG* uniform vs optimised P, and NC/LRTA*/EC."""
+    if not count_rows:
+        return None
+    variants = ["pg_uniform", "pg_optimised", "nc", "lrta", "ec"]
+    titles = {"pg_uniform": "PG*, uniform P", "pg_optimised": "PG*, optimised P", "nc": "Node Counting",
+              "lrta": "LRTA*", "ec": "Edge Counting"}
+    steps = sorted({int(r["steps"]) for r in count_rows})
+    width, height = int(count_rows[0]["width"]), int(count_rows[0]["height"])
+    fig, axes = plt.subplots(len(steps), len(variants), figsize=(2.9 * len(variants) + 1, 3.0 * len(steps)),
+                             squeeze=False, constrained_layout=True)
+    for i, t in enumerate(steps):
+        grids = {}
+        for v in variants:
+            grid = np.zeros((height, width))
+            for r in count_rows:
+                if r["variant"] == v and int(r["steps"]) == t:
+                    grid[int(r["row"]), int(r["col"])] = float(r["mean_visits"])
+            grids[v] = grid
+        vmax = max(g.max() for g in grids.values())
+        for j, v in enumerate(variants):
+            ax = axes[i][j]
+            g = grids[v]
+            im = ax.imshow(g, cmap="jet", vmin=0, vmax=vmax)
+            cv = g.std() / g.mean() if g.mean() > 0 else 0
+            ax.set_title(f"{titles[v]}, T={t}\nmin {g.min():.1f} max {g.max():.1f} CV {cv:.2f}", fontsize=9)
+            ax.set_xticks(range(width))
+            ax.set_yticks(range(height))
+            ax.plot([0], [2], marker="s", ms=7, mfc="none", mec="white")
+        fig.colorbar(im, ax=list(axes[i]), shrink=0.85, label="mean visits")
+    fig.suptitle("Count maps, 5x5 free grid, 3 robots from (row 2, col 0) (white square), mean over samples")
+    name = "count_maps.png"
+    fig.savefig(os.path.join(img_dir, name), dpi=90)
+    plt.close(fig)
+    return name
+
+
+def thesis_spread(ours, col):
+    """Half-width of a 95% CI of a 5-sample mean if the thesis's samples had our spread."""
+    sd = float(ours[col + "_sd"])
+    return T975_DOF4 * sd / math.sqrt(5)
+
+
+def compare(thesis_value, ours, col):
+    """'' when the thesis value is within the combined 95% intervals (ours with n samples, the thesis's 5 with our
+    spread), else 'ours lower'/'ours higher' with the ratio."""
+    if thesis_value is None:
+        return None
+    mean, ci = float(ours[col + "_mean"]), float(ours[col + "_ci95"])
+    tolerance = math.hypot(ci, thesis_spread(ours, col))
+    if abs(thesis_value - mean) <= tolerance:
+        return ""
+    ratio = mean / thesis_value if thesis_value else float("inf")
+    return f"ours {'lower' if mean < thesis_value else 'higher'} (x{ratio:.2f})"
+
+
+GENERIC_REASON = ("different random maps (the thesis's are unpublished, ours 25% blocked) and noisy 5-sample thesis "
+                  "means")
+SIGMA_REASON = "sigma: synchronous steps keep our lengths within one move (see Setup)"
+
+
+def explain(thesis_row, flags):
+    """One line on why a row differs: the hand-written reason of the thesis data file, else the generic one."""
+    reasons = []
+    if thesis_row["min_c"] != thesis_row["min_c_extracted"] and thesis_row["min_c_extracted"]:
+        reasons.append(f"thesis label min c = {thesis_row['min_c_extracted']} read as {thesis_row['min_c']} "
+                       "(Table 5.5 lists Set 4 upside down)")
+    if flags.get("max") or flags.get("total"):
+        reasons.append(thesis_row.get("why_differs") or GENERIC_REASON)
+    if flags.get("std"):
+        reasons.append(SIGMA_REASON)
+    return "; ".join(reasons)
+
+
+def mean_of(ours, k, col="max"):
+    row = ours.get(k)
+    return None if row is None else float(row[col + "_mean"])
+
+
+def ci_of(ours, k, col="max"):
+    return float(ours[k][col + "_ci95"])
+
+
+def set_keys(ours, algorithm, sets=("1", "2", "3", "4")):
+    return [k for k in ours if k[0] == algorithm and k[1] in sets]
+
+
+def fraction(pairs):
+    """'a of b' for the pairs (x, y) with x < y."""
+    return sum(1 for x, y in pairs if x < y), len(pairs)
+
+
+def thesis_as_rows(thesis_rows):
+    """The thesis values keyed like our rows, with max_mean/total_mean fields (rows with a value only)."""
+    out = {}
+    for t in thesis_rows:
+        if num(t["max"]) is None:
+            continue
+        k = (t["algorithm"], t["set"], int(t["size"]), int(t["omega"]), int(t["robots"]), int(t["min_c"]))
+        out[k] = {"max_mean": t["max"], "total_mean": t["total"]}
+    return out
+
+
+def claims(ours, loss_rows, thesis):
+    """The thesis's qualitative conclusions of chapter 5 checked on our rows: (claim, thesis says, ours, verdict)."""
+    out = []
+
+    def paired(a, b, sets=("1", "2", "3", "4"), col="max", src=ours):
+        pairs = []
+        for k in set_keys(src, a, sets):
+            kb = (b,) + k[1:]
+            if kb in src:
+                pairs.append((mean_of(src, k, col), mean_of(src, kb, col)))
+        return pairs
+
+    def verdict(hit, total, strict=True):
+        if total == 0:
+            return "not run"
+        if hit == total:
+            return "holds"
+        return "holds mostly" if hit >= 0.75 * total else ("partly" if hit > 0 else "does not hold")
+
+    single = lambda a, c: ("%s" % a, "single", 4, 0, 1, c)  # noqa: E731
+    if all(single(a, 1) in ours for a in ("nc", "lrta")):
+        pairs = [(mean_of(ours, single("lrta", c)), mean_of(ours, single("nc", c)) + 1e-9) for c in (1, 2, 5, 10)]
+        hit, n = fraction(pairs)
+        values = ", ".join(f"c={c}: {mean_of(ours, single('lrta', c)):.0f} vs {mean_of(ours, single('nc', c)):.0f}"
+                           for c in (10, 5, 2, 1))
+        out.append(("5.1.1 single robot: LRTA* always equal or better than NC",
+                    "LRTA* 160/79/35/17 vs NC 178/98/51/17 (c = 10/5/2/1)",
+                    f"LRTA* vs NC {values}", verdict(hit, n)
+                    + ("" if hit == n else "; with LRTA* stopped on its values (set single_lrta_values) it holds"
+                       if all(mean_of(ours, ("lrta", "single_lrta_values", 4, 0, 1, c)) is not None and
+                              mean_of(ours, ("lrta", "single_lrta_values", 4, 0, 1, c)) <=
+                              mean_of(ours, single("nc", c)) + ci_of(ours, single("nc", c)) for c in (1, 2, 5, 10))
+                       else "")))
+    if all(single(a, 1) in ours for a in ("ec", "pg")):
+        multi = [(mean_of(ours, single("pg", c)), mean_of(ours, single("ec", c))) for c in (2, 5, 10)]
+        hit, n = fraction(multi)
+        once = mean_of(ours, single("ec", 1)) < mean_of(ours, single("pg", 1))
+        out.append(("5.1.1 single robot: PG* fewer steps than EC for min c > 1, EC better for min c = 1",
+                    "(values lost in the extraction)",
+                    ", ".join(f"c={c}: PG* {mean_of(ours, single('pg', c)):.0f} vs EC {mean_of(ours, single('ec', c)):.0f}"
+                              for c in (10, 5, 2, 1)),
+                    verdict(hit + once, n + 1)))
+    vertex, edge = [], []
+    for k in set_keys(ours, "nc", ("1", "2", "3", "4", "single")):
+        others = [(a,) + k[1:] for a in ("lrta", "ec", "pg")]
+        if all(o in ours for o in others):
+            vertex.append((max(mean_of(ours, k), mean_of(ours, others[0])),
+                           min(mean_of(ours, others[1]), mean_of(ours, others[2]))))
+    if vertex:
+        hit, n = fraction(vertex)
+        tv = []
+        for k in set_keys(thesis, "nc", ("1", "2", "3", "4", "single")):
+            others = [(a,) + k[1:] for a in ("lrta", "ec", "pg")]
+            if all(o in thesis for o in others):
+                tv.append((max(mean_of(thesis, k), mean_of(thesis, others[0])),
+                           min(mean_of(thesis, others[1]), mean_of(thesis, others[2]))))
+        th, tn = fraction(tv)
+        out.append(("5.1.1/5.3 NC and LRTA* paths always shorter than EC and PG*", f"{th} of {tn} rows",
+                    f"max(NC, LRTA*) < min(EC, PG*) in {hit} of {n} rows (Sets 1-4 and Table 5.1)", verdict(hit, n)))
+    pairs = paired("nc", "lrta")
+    if pairs:
+        hit, n = fraction(pairs)
+        hit_t, n_t = fraction(paired("nc", "lrta", col="total"))
+        th, tn = fraction(paired("nc", "lrta", src=thesis))
+        out.append(("5.1.3 multi-robot: NC better than LRTA* in almost all cases",
+                    f"NC shorter max in {th} of {tn} rows", f"NC shorter max in {hit} of {n} rows, shorter total in "
+                    f"{hit_t} of {n_t}", verdict(hit, n)))
+    k10 = ("nc", "4", 6, 1, 3, 10)
+    if k10 in ours and ("lrta",) + k10[1:] in ours:
+        out.append(("5.1.3 Set 4, min c = 10: total energy NC far below LRTA*", "NC 338 vs LRTA* 456",
+                    f"NC {mean_of(ours, k10, 'total'):.0f} ± {ci_of(ours, k10, 'total'):.0f} vs LRTA* "
+                    f"{mean_of(ours, ('lrta',) + k10[1:], 'total'):.0f} ± {ci_of(ours, ('lrta',) + k10[1:], 'total'):.0f}",
+                    verdict(*fraction([(mean_of(ours, k10, 'total'), mean_of(ours, ('lrta',) + k10[1:], 'total'))]))))
+    pairs = paired("ec", "pg", sets=("1", "2", "3"))
+    if pairs:
+        hit, n = fraction(pairs)
+        th, tn = fraction(paired("ec", "pg", sets=("1", "2", "3"), src=thesis))
+        out.append(("5.1.4 single coverage (Sets 1-3): EC on average faster than PG*",
+                    f"EC shorter max in {th} of {tn} rows",
+                    f"EC shorter max in {hit} of {n} rows", verdict(hit, n)))
+    if all(("pg", "2", 6, w_, 3, 1) in ours for w_ in (1, 2, 3)):
+        trend = {a: [mean_of(ours, (a, "2", 6, w_, 3, 1)) for w_ in (1, 2, 3)] for a in ALGORITHMS
+                 if (a, "2", 6, 1, 3, 1) in ours}
+        text = "; ".join(f"{NAMES[a]} {' / '.join(f'{v:.0f}' for v in vals)}" for a, vals in trend.items())
+        pg_up = trend["pg"][2] > trend["pg"][0]
+        out.append(("5.1.5 Set 2: PG* longer paths for growing omega (smaller delta(G)), unlike the others",
+                    "PG* 61/66/69; NC 20/16/19, LRTA* 23/20/16, EC 59/56/46 (omega 1/2/3)",
+                    f"max for omega 1/2/3: {text}", "holds for PG*" if pg_up else "does not hold"))
+    k = ("pg", "4", 6, 1, 3, 10)
+    if k in ours and ("ec",) + k[1:] in ours:
+        pg, ec = mean_of(ours, k), mean_of(ours, ("ec",) + k[1:])
+        out.append(("5.1.5 Set 4, min c = 10: PG* better than EC in the long run", "PG* 180 vs EC 205",
+                    f"PG* {pg:.1f} ± {ci_of(ours, k):.1f} vs EC {ec:.1f} ± {ci_of(ours, ('ec',) + k[1:]):.1f}",
+                    ("holds" if pg < ec else "does not hold")
+                    + (" (difference within the 95% intervals)" if abs(pg - ec) <= ci_of(ours, k) + ci_of(ours, ("ec",) + k[1:])
+                       else "")))
+    best = {int(r["size"]): int(r["r_best"]) for r in loss_rows if r["algorithm"] == "nc"}
+    if best:
+        out.append(("5.2 NC: R_best grows with the map", "6 / 7 / 10 (5x5 / 10x10 / 15x15)",
+                    " / ".join(str(best[s]) for s in sorted(best)),
+                    "holds" if all(best[a] <= best[b] for a, b in zip(sorted(best), sorted(best)[1:])) else
+                    "does not hold"))
+    return out
+
+
+def cell(thesis_value, ours, col, digits):
+    t = "—" if thesis_value is None else (f"{thesis_value:g}")
+    o = fmt(float(ours[col + "_mean"]), float(ours[col + "_ci95"]), digits)
+    return t, o
+
+
+def write_markdown(rows, loss_rows, thesis_rows, meta, images, md_path, command):
+    ours = {key(r): r for r in rows}
+    out = []
+    w = out.append
+    w("# Online coverage: thesis chapter 5 reproduced\n")
+    w("<!-- generated by scripts/plot_online.py from docs/data/online/*.csv; do not edit by hand -->\n")
+    w(f"Regenerate everything (build check, run, plots, this page) with one command:\n\n    {command}\n")
+    w(f"Run: `coverage experiments-online --samples {meta['samples']} --seed {meta['seed']}` "
+      f"({len(rows)} configurations, {meta['runtime_s']:.1f} s wall-clock as measured by the runner; "
+      "data in `docs/data/online/`).\n")
+    w("## Setup and how it differs from the thesis\n")
+    w(f"- **Samples**: {meta['samples']} per configuration (the thesis used 5). Cells show mean ± half-width of "
+      "the two-sided 95% Student-t confidence interval of the mean.")
+    w("- **Seeds**: sample k of every configuration uses the map `generateRandomMap(omega, size, size, "
+      "sampleMapSeed(seed, size, omega, k))` and the simulation seed `sampleRunSeed(seed, k)` (SplitMix64 mixes of "
+      "the parts, see `include/swarm_coverage/online/experiment.h`), so all four algorithms, robot counts and "
+      "min c values see the same k-th map (a paired comparison). Configurations shared by several sets (6x6, "
+      "omega 1, 3 robots, min c 1 is in Sets 1, 2 and 4) therefore give identical rows; the thesis drew new maps for "
+      "each set, and its own repeats of that configuration differ (NC: 20/60, 20/58, 15/44).")
+    w("- **Maps**: omega 1-3 maps from `generateRandomMap` (target 25% blocked cells; 4x4 maps keep 12 free "
+      "cells, 6x6 27, 8x8 48). The thesis's maps are not published and it gives no obstacle density, so absolute "
+      "lengths can differ for that reason alone.")
+    w("- **Starts**: the thesis does not say where the robots started in chapter 5 (each controller takes a "
+      "'starting vertex' argument, Table 7.1). All robots start at the map's first free cell (lowest vertex id; "
+      "the corner cell 0 on free grids, as in appendix A).")
+    w("- **Time**: synchronous discrete steps (every robot moves one edge per step, in id order, decisions see "
+      "all earlier moves); the run stops right after the move that completes coverage (eq. 5.1 with min c), so "
+      "path lengths differ by at most one move and sigma(l_i) <= 0.5. The thesis ran V-REP in continuous time, "
+      "where robots drift apart; its sigma values are therefore larger and not comparable in detail.")
+    w("- **Path length**: l_i = number of moves (vertices in the path minus one); sigma is the population "
+      "standard deviation over the robots. The thesis does not define either further.")
+    w(f"- **PatrolGRAPH\\***: the offline phase (`optimizeTransitionMatrix`, epsilon {meta['pg_epsilon']}) runs on "
+      "every sample map; with the uniform P it would make exactly Edge Counting's choices (see "
+      "`PatrolGraphStar`).")
+    lam = meta["lambda"]
+    w(f"- **Loss (eq. 5.2)**: lambda = ({lam[0]:g}, {lam[1]:g}, {lam[2]:g}) for (max, total, sigma). The thesis "
+      "gives no values, only that lambda_1 matters most, lambda_2 second and lambda_3 is 'very small' for the "
+      "online algorithms: this is our choice. Each index is normalised by its maximum over R = 1..10 on that grid "
+      "('after normalising' is not defined further in the thesis). R_best = argmin_R L_R (eq. 5.3), the fewest "
+      "robots on a tie.")
+    w("- **Agreement**: a thesis value counts as matching when it lies within the combined interval "
+      "sqrt(ci_ours^2 + ci_thesis^2), where ci_thesis is the 95% half-width a 5-sample mean would have with our "
+      "sample spread. Other rows get a one-line explanation.\n")
+
+    w("## Headline: the thesis's conclusions on our numbers\n")
+    w("Mean values over our samples (see the tables below for the 95% intervals).\n")
+    w("| thesis claim (section) | thesis | ours | verdict |")
+    w("|---|---|---|---|")
+    for claim, thesis_says, ours_says, verdict_text in claims(ours, loss_rows, thesis_as_rows(thesis_rows)):
+        w(f"| {claim} | {thesis_says} | {ours_says} | {verdict_text} |")
+    matched = {"max": [0, 0], "total": [0, 0]}
+    for t in thesis_rows:
+        k = (t["algorithm"], t["set"], int(t["size"]), int(t["omega"]), int(t["robots"]), int(t["min_c"]))
+        for col in matched:
+            tv = num(t[col])
+            if tv is None or k not in ours:
+                continue
+            matched[col][1] += 1
+            matched[col][0] += compare(tv, ours[k], col) == ""
+    w("")
+    w(f"Of the thesis's values in Tables 5.1-5.5, {matched['max'][0]} of {matched['max'][1]} max(l_i) and "
+      f"{matched['total'][0]} of {matched['total'][1]} sum(l_i) lie within the combined 95% interval of ours "
+      "(see Agreement above). sigma(l_i) is not comparable (see Time).\n")
+
+    # Table 5.1
+    w("## Table 5.1: single robot, 4x4 free grid (omega 0)\n")
+    w("The last column is LRTA* stopped when every LRTA value c_LRTA(v) >= min c instead of on true visits "
+      "(`lrta_value_stopping`, set `single_lrta_values`): the rule the thesis's LRTA* numbers point to.\n")
+    w("| algorithm | min c | thesis l(P) | ours l(P) [moves] | note | ours, stop on c_LRTA values |")
+    w("|---|---|---|---|---|---|")
+    for t in thesis_rows:
+        if t["table"] != "5.1":
+            continue
+        k = (t["algorithm"], "single", 4, 0, 1, int(t["min_c"]))
+        if k not in ours:
+            continue
+        o = ours[k]
+        tv = num(t["max"])
+        th, oc = cell(tv, o, "max", 1)
+        if tv is None:
+            note = f"not in the extracted text ({t['fragments']})"
+        else:
+            flag = compare(tv, o, "max")
+            note = f"{flag}: {explain(t, {'max': flag})}" if flag else "matches"
+        alt = ours.get(("lrta", "single_lrta_values", 4, 0, 1, int(t["min_c"])))
+        alt_cell = ""
+        if t["algorithm"] == "lrta" and alt is not None:
+            alt_cell = fmt(float(alt["max_mean"]), float(alt["max_ci95"]), 1)
+            if tv is not None:
+                alt_flag = compare(tv, alt, "max")
+                alt_cell += " (matches)" if not alt_flag else f" ({alt_flag})"
+        w(f"| {NAMES[t['algorithm']]} | {t['min_c']} | {th} | {oc} | {note} | {alt_cell} |")
+    w("")
+
+    for algorithm in ALGORITHMS:
+        table = TABLE_OF[algorithm]
+        w(f"## Table {table}: {NAMES[algorithm]}, Sets 1-4\n")
+        w("| set | omega | robots | grid | min c | thesis max | ours max | thesis sum | ours sum | "
+          "thesis sigma | ours sigma | note |")
+        w("|---|---|---|---|---|---|---|---|---|---|---|---|")
+        for t in thesis_rows:
+            if t["table"] != table:
+                continue
+            k = (algorithm, t["set"], int(t["size"]), int(t["omega"]), int(t["robots"]), int(t["min_c"]))
+            if k not in ours:
+                continue
+            o = ours[k]
+            cells, flags = [], {}
+            for col, digits in (("max", 1), ("total", 1), ("std", 2)):
+                tv = num(t[col])
+                th, oc = cell(tv, o, col, digits)
+                cells += [th, oc]
+                flags[col] = compare(tv, o, col)
+            parts = [f"{c}: {flags[c]}" for c in ("max", "total") if flags[c]]
+            why = explain(t, flags)
+            note = "; ".join(parts + ([why] if why else [])) or "matches"
+            w(f"| {t['set']} | {t['omega']} | {t['robots']} | {t['size']}x{t['size']} | {t['min_c']} | "
+              + " | ".join(cells) + f" | {note} |")
+        w("")
+
+    # Sweep
+    w("## §5.2: number of robots (free grids, min c 1)\n")
+    w("R_best by eq. 5.3 with the lambda above. The thesis ran this for Node Counting only and found 6 (5x5), "
+      "7 (10x10) and 10 (15x15); we run all four algorithms.\n")
+    sizes = sorted({int(r["size"]) for r in loss_rows})
+    thesis_best = {5: 6, 10: 7, 15: 10}
+    w("| algorithm | " + " | ".join(f"R_best {s}x{s}" for s in sizes) + " |")
+    w("|---|" + "---|" * len(sizes))
+    w("| thesis, Node Counting | " + " | ".join(str(thesis_best.get(s, "—")) for s in sizes) + " |")
+    for algorithm in ALGORITHMS:
+        best = []
+        for s in sizes:
+            sel = [r for r in loss_rows if r["algorithm"] == algorithm and int(r["size"]) == s]
+            best.append(sel[0]["r_best"] if sel else "—")
+        if any(b != "—" for b in best):
+            w(f"| ours, {NAMES[algorithm]} | " + " | ".join(best) + " |")
+    w("")
+    w("Where our R_best differs from the thesis: the loss is flat near its minimum (see the loss panels), so it "
+      "moves with the unpublished lambda values and normalisation; with synchronous steps the sigma term is "
+      "almost constant. All robots start in corner cell 0, so max(l_i) can never fall below the distance to the "
+      "opposite corner, 2 (n - 1) = 8, 18, 28 moves on the n x n grid: Node Counting reaches that floor on 5x5 "
+      "from 8 robots on, and more robots then only add to the total. PatrolGRAPH* with its optimised P is "
+      "deterministic on a free grid (the Delta p values never tie exactly, and every sample has the same map), hence "
+      "its zero-width intervals.\n")
+    for s in sizes:
+        w(f"### {s}x{s}\n")
+        w("| R | " + " | ".join(f"{NAMES[a]} max / sum / loss" for a in ALGORITHMS
+                               if any(r['algorithm'] == a for r in loss_rows)) + " |")
+        present = [a for a in ALGORITHMS if any(r["algorithm"] == a for r in loss_rows)]
+        w("|---|" + "---|" * len(present))
+        for robots in range(1, 11):
+            line = [str(robots)]
+            for a in present:
+                o = ours.get((a, "sweep", s, 0, robots, 1))
+                lr = [r for r in loss_rows if r["algorithm"] == a and int(r["size"]) == s and int(r["robots"]) == robots]
+                if o is None or not lr:
+                    line.append("—")
+                    continue
+                star = " **(R_best)**" if int(lr[0]["r_best"]) == robots else ""
+                line.append(f"{fmt(float(o['max_mean']), float(o['max_ci95']), 1)} / "
+                            f"{fmt(float(o['total_mean']), float(o['total_ci95']), 0)} / {float(lr[0]['loss']):.3f}{star}")
+            w("| " + " | ".join(line) + " |")
+        w("")
+        name = f"sweep_{s}x{s}.png"
+        if name in images:
+            w(f"![indexes vs robots, {s}x{s}](img/online/{name})\n")
+
+    if meta.get("count_maps"):
+        cm = meta["count_maps"]
+        w("## Count maps (Figs. 3.2-3.5)\n")
+        w(f"5x5 free grid, {cm['robots']} robots all starting at cell (row 2, col 0) = id {cm['start']} (the thesis's "
+          "'(2,0)'; reading it as (x 2, y 0) gives the transposed picture), mean visits per cell over "
+          f"{cm['samples']} runs after T synchronous steps (T = 100 and 200 stand in for the thesis's 10 and 20 "
+          "minutes of V-REP patrolling). The data are `docs/data/online/count_maps.csv` (one line per cell id, "
+          "written by `coverage experiments-online`; `--heatmap-steps` picks T). "
+          f"Offline phase on this grid: residual ||lambda* - lambda(P)|| = {cm['optimised_residual']:.3g} "
+          f"(uniform P: {cm['uniform_residual']:.3g}); a 5x5 grid has 13 and 12 cells in its two checkerboard classes, "
+          "so a uniform lambda* is not exactly attainable (see `optimizeTransitionMatrix`). As in the thesis, the "
+          "uniform P under-visits the corners (fewest in-going edges) and the optimised P evens the counts out "
+          "(CV = coefficient of variation of the counts).\n")
+        if images.get("count_maps"):
+            w(f"![count maps](img/online/{images['count_maps']})\n")
+    with open(md_path, "w") as f:
+        f.write("\n".join(out) + "\n")
+
+
+def main():
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--data", default=os.path.join(root, "docs/data/online"))
+    parser.add_argument("--img", default=os.path.join(root, "docs/img/online"))
+    parser.add_argument("--md", default=os.path.join(root, "docs/results-online.md"))
+    parser.add_argument("--thesis", default=os.path.join(root, "scripts/thesis_tables_online.csv"))
+    parser.add_argument("--command", default="scripts/experiments-online")
+    args = parser.parse_args()
+    rows = read_csv(os.path.join(args.data, "online_experiments.csv"))
+    loss_path = os.path.join(args.data, "robot_sweep_loss.csv")
+    loss_rows = read_csv(loss_path) if os.path.exists(loss_path) else []
+    count_path = os.path.join(args.data, "count_maps.csv")
+    count_rows = read_csv(count_path) if os.path.exists(count_path) else []
+    with open(os.path.join(args.data, "online_experiments.json")) as f:
+        meta = json.load(f)
+    thesis_rows = read_csv(args.thesis)
+    os.makedirs(args.img, exist_ok=True)
+    images = {name: name for name in plot_sweep(rows, loss_rows, args.img)}
+    count_image = plot_count_maps(count_rows, args.img)
+    if count_image:
+        images["count_maps"] = count_image
+    write_markdown(rows, loss_rows, thesis_rows, meta, images, args.md, args.command)
+    print(f"wrote {args.md} and {len(images)} images in {args.img}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
