@@ -366,6 +366,18 @@ def write_markdown(rows, loss_rows, thesis_rows, meta, images, md_path, command)
     w(f"Of the thesis's values in Tables 5.1-5.5, {matched['max'][0]} of {matched['max'][1]} max(l_i) and "
       f"{matched['total'][0]} of {matched['total'][1]} sum(l_i) lie within the combined 95% interval of ours "
       "(see Agreement above). sigma(l_i) is not comparable (see Time).\n")
+    ratios = []
+    for algorithm in ALGORITHMS:
+        r = []
+        for t in thesis_rows:
+            k = (t["algorithm"], t["set"], int(t["size"]), int(t["omega"]), int(t["robots"]), int(t["min_c"]))
+            if t["algorithm"] == algorithm and t["set"] in ("1", "2", "3", "4") and k in ours and num(t["max"]):
+                r.append(float(ours[k]["max_mean"]) / num(t["max"]))
+        if r:
+            ratios.append(f"{NAMES[algorithm]} x{math.exp(sum(math.log(x) for x in r) / len(r)):.2f} "
+                          f"(range x{min(r):.2f}-x{max(r):.2f})")
+    if ratios:
+        w("Ours / thesis max(l_i) over the Set 1-4 rows (geometric mean): " + ", ".join(ratios) + ".\n")
 
     # Table 5.1
     w("## Table 5.1: single robot, 4x4 free grid (omega 0)\n")
@@ -417,8 +429,10 @@ def write_markdown(rows, loss_rows, thesis_rows, meta, images, md_path, command)
                 cells += [th, oc]
                 flags[col] = compare(tv, o, col)
             parts = [f"{c}: {flags[c]}" for c in ("max", "total") if flags[c]]
+            if not parts and num(t["max"]):
+                parts = [f"max and sum within the intervals (ours/thesis max x{float(o['max_mean']) / num(t['max']):.2f})"]
             why = explain(t, flags)
-            note = "; ".join(parts + ([why] if why else [])) or "matches"
+            note = "; ".join(parts + ([why] if why else []))
             w(f"| {t['set']} | {t['omega']} | {t['robots']} | {t['size']}x{t['size']} | {t['min_c']} | "
               + " | ".join(cells) + f" | {note} |")
         w("")
