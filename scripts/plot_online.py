@@ -126,6 +126,18 @@ def plot_count_maps(count_rows, img_dir):
     return name
 
 
+def best_robot_count(loss_rows, lam):
+    """R_best of eq. 5.3 for weights lam, each index normalised by its maximum over R (as robotCountLoss)."""
+    cols = ("max_mean", "total_mean", "std_mean")
+    top = [max(float(r[c]) for r in loss_rows) for c in cols]
+    best, best_loss = None, None
+    for r in loss_rows:
+        loss = sum(l_ * (float(r[c]) / t if t > 0 else 0.0) for l_, c, t in zip(lam, cols, top))
+        if best_loss is None or loss < best_loss - 1e-12:
+            best, best_loss = int(r["robots"]), loss
+    return best
+
+
 def thesis_spread(ours, col):
     """Half-width of a 95% CI of a 5-sample mean if the thesis's samples had our spread."""
     sd = float(ours[col + "_sd"])
@@ -453,6 +465,25 @@ def write_markdown(rows, loss_rows, thesis_rows, meta, images, md_path, command)
             best.append(sel[0]["r_best"] if sel else "—")
         if any(b != "—" for b in best):
             w(f"| ours, {NAMES[algorithm]} | " + " | ".join(best) + " |")
+    w("")
+    w("Sensitivity to the unpublished weights (the same normalised means, R_best recomputed here for other "
+      "lambda = (lambda_1, lambda_2, lambda_3); the first line is the runner's choice):\n")
+    w("| lambda | " + " | ".join(f"{NAMES[a]} {s}x{s}" for a in ALGORITHMS for s in sizes
+                                 if any(r["algorithm"] == a and int(r["size"]) == s for r in loss_rows)) + " |")
+    columns = [(a, s) for a in ALGORITHMS for s in sizes
+               if any(r["algorithm"] == a and int(r["size"]) == s for r in loss_rows)]
+    w("|---|" + "---|" * len(columns))
+    lam0 = tuple(float(loss_rows[0][f"lambda{i}"]) for i in (1, 2, 3)) if loss_rows else (1, 0.5, 0.05)
+    for lam in [lam0, (1, 1, 0.05), (1, 0.25, 0.05), (1, 0.1, 0.0), (1, 0.5, 0.5)]:
+        cells = []
+        for a, s in columns:
+            sel = sorted((r for r in loss_rows if r["algorithm"] == a and int(r["size"]) == s),
+                         key=lambda r: int(r["robots"]))
+            best = best_robot_count(sel, lam)
+            if lam == lam0 and best != int(sel[0]["r_best"]):
+                raise SystemExit(f"plot_online.py: R_best {best} differs from the runner's {sel[0]['r_best']}")
+            cells.append(str(best))
+        w(f"| ({lam[0]:g}, {lam[1]:g}, {lam[2]:g}) | " + " | ".join(cells) + " |")
     w("")
     w("Where our R_best differs from the thesis: the loss is flat near its minimum (see the loss panels), so it "
       "moves with the unpublished lambda values and normalisation; with synchronous steps the sigma term is "

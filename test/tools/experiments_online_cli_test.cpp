@@ -113,6 +113,33 @@ TEST(ExperimentsOnlineCommand, SweepWritesTheLossAndOneRBestPerGrid) {
   }
 }
 
+bool exists(const std::string& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+// scripts/plot_online.py turns a small run into the PNGs and the report beside the thesis's tables.
+TEST(PlotOnlineScript, WritesThePlotsAndTheReportFromASmallRun) {
+  const std::string dir = tmpDir("plot");
+  const CommandResult r = run("--out-dir '" + dir + "' --samples 2 --sets 1,single,single_lrta_values,sweep " +
+                              "--algorithms nc,lrta --heatmap-steps 10 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = dir + "/report.md", img = dir + "/img";
+  std::remove(md.c_str());
+  const std::string command = "/usr/bin/python3 '" + std::string(SWARM_COVERAGE_SOURCE_DIR) +
+                              "/scripts/plot_online.py' --data '" + dir + "' --img '" + img + "' --md '" + md +
+                              "' >/dev/null 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  const std::string report = slurp(md);
+  EXPECT_NE(report.find("## Table 5.1"), std::string::npos);
+  EXPECT_NE(report.find("## Table 5.2: Node Counting"), std::string::npos);
+  // Thesis Table 5.1, NC min c = 10: 178, beside our value.
+  EXPECT_NE(report.find("| Node Counting | 10 | 178 | "), std::string::npos);
+  EXPECT_NE(report.find("| thesis, Node Counting | 6 | 7 | 10 |"), std::string::npos);
+  for (const char* png : {"sweep_5x5.png", "sweep_10x10.png", "sweep_15x15.png", "count_maps.png"})
+    EXPECT_TRUE(exists(img + "/" + png)) << png;
+}
+
 TEST(ExperimentsOnlineCommand, BadArgumentsExitTwo) {
   const std::string dir = tmpDir("bad");
   for (const std::string& args :
