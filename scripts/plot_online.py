@@ -159,7 +159,7 @@ def compare(thesis_value, ours, col):
 
 GENERIC_REASON = ("different random maps (the thesis's are unpublished, ours 25% blocked) and noisy 5-sample thesis "
                   "means")
-SIGMA_REASON = "sigma: synchronous steps keep our lengths within one move (see Setup)"
+SIGMA_REASON = "sigma: synchronous steps keep our lengths within one move (see Setup and the sigma section)"
 
 
 def explain(thesis_row, flags):
@@ -315,7 +315,43 @@ def cell(thesis_value, ours, col, digits):
     return t, o
 
 
-def write_markdown(rows, loss_rows, thesis_rows, meta, images, md_path, command):
+def write_sigma_section(w, ours, async_rows, async_meta, thesis_rows):
+    """sigma(l_i): thesis vs our synchronous and asynchronous runs (Sets 1-4)."""
+    asy = {key(r): r for r in async_rows}
+    jitter = async_meta.get("move_time_jitter", 0)
+    w("## sigma(l_i) in asynchronous time\n")
+    w(f"Sets 1-4 again with `--async-jitter {jitter:g}`: event-driven time, every move lasts U[1 - {jitter:g}, "
+      f"1 + {jitter:g}] time units (perfect channel), so robots drift apart as V-REP quadcopters do; the run "
+      f"stops at the coverage instant. Same seeds and maps, {async_meta['samples']} samples "
+      f"(`docs/data/online/async/`, {async_meta['runtime_s']:.1f} s).\n")
+    w("| algorithm | set | omega | robots | grid | min c | thesis sigma | ours sigma, sync | ours sigma, async | "
+      "thesis max | ours max, async |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|")
+    within, within_sync = [0, 0], 0
+    for t in thesis_rows:
+        if t["set"] not in ("1", "2", "3", "4"):
+            continue
+        k = (t["algorithm"], t["set"], int(t["size"]), int(t["omega"]), int(t["robots"]), int(t["min_c"]))
+        if k not in ours or k not in asy:
+            continue
+        o, a = ours[k], asy[k]
+        ts = num(t["std"])
+        if ts is not None:
+            within[1] += 1
+            within[0] += compare(ts, a, "std") == ""
+            within_sync += compare(ts, o, "std") == ""
+        w(f"| {NAMES[t['algorithm']]} | {t['set']} | {t['omega']} | {t['robots']} | {t['size']}x{t['size']} | "
+          f"{t['min_c']} | {t['std']} | {fmt(float(o['std_mean']), float(o['std_ci95']), 2)} | "
+          f"{fmt(float(a['std_mean']), float(a['std_ci95']), 2)} | {t['max']} | "
+          f"{fmt(float(a['max_mean']), float(a['max_ci95']), 1)} |")
+    w("")
+    w(f"With asynchronous timing {within[0]} of {within[1]} thesis sigma values lie within the combined 95% "
+      f"interval (synchronous: {within_sync} of {within[1]}). The remaining gap, largest at min c = 10 for Edge Counting and "
+      "PatrolGRAPH* (thesis 4.08, 3.37), needs more drift than this jitter gives: V-REP flight times also vary "
+      "with the waypoint planner and the controller, which our model does not represent.\n")
+
+
+def write_markdown(rows, loss_rows, thesis_rows, meta, images, md_path, command, async_rows=(), async_meta=None):
     ours = {key(r): r for r in rows}
     out = []
     w = out.append
@@ -343,7 +379,8 @@ def write_markdown(rows, loss_rows, thesis_rows, meta, images, md_path, command)
     w("- **Time**: synchronous discrete steps (every robot moves one edge per step, in id order, decisions see "
       "all earlier moves); the run stops right after the move that completes coverage (eq. 5.1 with min c), so "
       "path lengths differ by at most one move and sigma(l_i) <= 0.5. The thesis ran V-REP in continuous time, "
-      "where robots drift apart; its sigma values are therefore larger and not comparable in detail.")
+      "where robots drift apart; its sigma values are therefore larger. Sets 1-4 are run a second time in "
+      "asynchronous time for sigma (section 'sigma(l_i) in asynchronous time').")
     w("- **Path length**: l_i = number of moves (vertices in the path minus one); sigma is the population "
       "standard deviation over the robots. The thesis does not define either further.")
     w(f"- **PatrolGRAPH\\***: the offline phase (`optimizeTransitionMatrix`, epsilon {meta['pg_epsilon']}) runs on "
@@ -377,7 +414,8 @@ def write_markdown(rows, loss_rows, thesis_rows, meta, images, md_path, command)
     w("")
     w(f"Of the thesis's values in Tables 5.1-5.5, {matched['max'][0]} of {matched['max'][1]} max(l_i) and "
       f"{matched['total'][0]} of {matched['total'][1]} sum(l_i) lie within the combined 95% interval of ours "
-      "(see Agreement above). sigma(l_i) is not comparable (see Time).\n")
+      "(see Agreement above). sigma(l_i) is not comparable in synchronous steps (see Time); see the asynchronous "
+      "runs in the sigma section below.\n")
     ratios = []
     for algorithm in ALGORITHMS:
         r = []
@@ -515,6 +553,9 @@ def write_markdown(rows, loss_rows, thesis_rows, meta, images, md_path, command)
         if name in images:
             w(f"![indexes vs robots, {s}x{s}](img/online/{name})\n")
 
+    if async_rows and async_meta:
+        write_sigma_section(w, ours, async_rows, async_meta, thesis_rows)
+
     if meta.get("count_maps"):
         cm = meta["count_maps"]
         w("## Count maps (Figs. 3.2-3.5)\n")
@@ -540,6 +581,8 @@ def main():
     parser.add_argument("--data", default=os.path.join(root, "docs/data/online"))
     parser.add_argument("--img", default=os.path.join(root, "docs/img/online"))
     parser.add_argument("--md", default=os.path.join(root, "docs/results-online.md"))
+    parser.add_argument("--data-async", default=os.path.join(root, "docs/data/online/async"),
+                        help="a run with --async-jitter (optional): adds the sigma comparison")
     parser.add_argument("--thesis", default=os.path.join(root, "scripts/thesis_tables_online.csv"))
     parser.add_argument("--command", default="scripts/experiments-online")
     args = parser.parse_args()
@@ -556,7 +599,13 @@ def main():
     count_image = plot_count_maps(count_rows, args.img)
     if count_image:
         images["count_maps"] = count_image
-    write_markdown(rows, loss_rows, thesis_rows, meta, images, args.md, args.command)
+    async_csv = os.path.join(args.data_async, "online_experiments.csv")
+    async_rows, async_meta = [], None
+    if os.path.exists(async_csv):
+        async_rows = read_csv(async_csv)
+        with open(os.path.join(args.data_async, "online_experiments.json")) as f:
+            async_meta = json.load(f)
+    write_markdown(rows, loss_rows, thesis_rows, meta, images, args.md, args.command, async_rows, async_meta)
     print(f"wrote {args.md} and {len(images)} images in {args.img}", file=sys.stderr)
 
 

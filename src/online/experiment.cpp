@@ -132,6 +132,8 @@ std::vector<ExperimentConfiguration> chapter5Configurations(const std::vector<st
 OnlineExperimentRunner::OnlineExperimentRunner(const ExperimentOptions& options) : options_(options) {
   if (options_.samples < 1) throw std::invalid_argument("OnlineExperimentRunner: samples must be >= 1");
   if (options_.max_steps < 1) throw std::invalid_argument("OnlineExperimentRunner: max_steps must be >= 1");
+  if (!(options_.move_time_jitter >= 0.0 && options_.move_time_jitter < 1.0))
+    throw std::invalid_argument("OnlineExperimentRunner: move_time_jitter must be in [0, 1)");
 }
 
 const TransitionOptimizationResult& OnlineExperimentRunner::optimisedMatrix(const GridMap& map) {
@@ -164,6 +166,10 @@ ExperimentRow OnlineExperimentRunner::run(const ExperimentConfiguration& config)
     sim.min_visits = config.min_visits;
     sim.max_steps = options_.max_steps;
     sim.seed = sampleRunSeed(options_.seed, k);
+    if (options_.move_time_jitter > 0.0) {
+      sim.mode = SimulationOptions::Mode::kAsynchronous;
+      sim.move_time_jitter = options_.move_time_jitter;
+    }
     const std::vector<VertexId> starts(config.robots, graph.vertices().front());
     SimulationResult result;
     if (config.lrta_value_stopping)

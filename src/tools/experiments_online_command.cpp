@@ -37,7 +37,8 @@ const char* const kUsage =
     "  online_experiments.json  the same rows as JSON, with the options used\n"
     "  robot_sweep_loss.csv     sets 'sweep': the loss of eq. 5.2 per robot count and R_best (eq. 5.3)\n"
     "  count_maps.csv           mean visits per cell of a 5x5 free grid, 3 robots from cell (row 2, col 0), after\n"
-    "                           T synchronous steps, for pg with uniform and optimised P, nc, lrta, ec\n"
+    "                           T synchronous steps (also with --async-jitter), for pg with uniform and\n"
+    "                           optimised P, nc, lrta, ec\n"
     "\n"
     "  --samples N          samples per configuration (default 50, >= 2)\n"
     "  --seed S             base seed (default 1). Sample k of a configuration uses the map\n"
@@ -49,6 +50,8 @@ const char* const kUsage =
     "  --max-steps S        step budget of one run (default 1000000); incomplete samples are left out of the\n"
     "                       statistics and lower the completion rate\n"
     "  --lambda L1,L2,L3    weights of eq. 5.2 for max, total, std (default 1,0.5,0.05)\n"
+    "  --async-jitter J     asynchronous simulation, a move lasts 1 +- J time units (0 < J < 1; default:\n"
+    "                       synchronous steps); --max-steps is then a time budget\n"
     "  --heatmap-steps T,.. steps of the count maps (default 100,200; 'none' skips them)\n"
     "  --quiet              no progress on stderr\n"
     "  --help               this text\n"
@@ -140,6 +143,11 @@ Options parse(const ParsedArguments& parsed) {
         o.heatmap_steps.push_back(parseInteger("--heatmap-steps", t, 1, 100000000));
       if (o.heatmap_steps.empty()) throw UsageError("--heatmap-steps lists no step count");
     }
+  }
+  if (parsed.has("--async-jitter")) {
+    o.experiment.move_time_jitter = parseNonNegative("--async-jitter", parsed.value("--async-jitter"));
+    if (o.experiment.move_time_jitter <= 0.0 || o.experiment.move_time_jitter >= 1.0)
+      throw UsageError("--async-jitter must be in (0, 1)");
   }
   o.quiet = parsed.has("--quiet");
   return o;
@@ -236,6 +244,7 @@ int experimentsOnlineCommand(const Arguments& args) {
                                                          {"--max-steps", true, false},
                                                          {"--lambda", true, false},
                                                          {"--heatmap-steps", true, false},
+                                                         {"--async-jitter", true, false},
                                                          {"--quiet", false, false}});
     if (parsed.help) {
       std::cout << kUsage;
@@ -281,9 +290,11 @@ int experimentsOnlineCommand(const Arguments& args) {
 
   json << "{\"samples\":" << o.experiment.samples << ",\"seed\":" << o.experiment.seed
        << ",\"max_steps\":" << o.experiment.max_steps << ",\"pg_epsilon\":" << o.experiment.offline.epsilon
-       << ",\"start\":\"first free cell of each map, all robots\",\"mode\":\"synchronous\""
-       << ",\"lambda\":[" << o.weights.max_length << "," << o.weights.total_length << "," << o.weights.std_length
-       << "],\"runtime_s\":" << fixed(runtime, 4) << ",\"count_maps\":" << count_json << ",\"rows\":[";
+       << ",\"start\":\"first free cell of each map, all robots\",\"mode\":\""
+       << (o.experiment.move_time_jitter > 0.0 ? "asynchronous" : "synchronous")
+       << "\",\"move_time_jitter\":" << o.experiment.move_time_jitter << ",\"lambda\":[" << o.weights.max_length << ","
+       << o.weights.total_length << "," << o.weights.std_length << "],\"runtime_s\":" << fixed(runtime, 4)
+       << ",\"count_maps\":" << count_json << ",\"rows\":[";
   for (std::size_t i = 0; i < rows.size(); ++i) json << (i ? "," : "") << experimentJson(rows[i]);
   json << "]}\n";
 

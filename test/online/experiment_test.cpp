@@ -107,6 +107,23 @@ TEST(OnlineExperimentRunner, PatrolGraphStarUsesTheOfflinePhase) {
   EXPECT_DOUBLE_EQ(pg_uniform.total_length.mean, ec.total_length.mean);
 }
 
+TEST(OnlineExperimentRunner, AsynchronousTimingSpreadsThePathLengths) {
+  const ExperimentConfiguration c{"nc", "4", 6, 1, 3, 10};
+  OnlineExperimentRunner synchronous(fewSamples());
+  ExperimentOptions jittered = fewSamples();
+  jittered.move_time_jitter = 0.3;
+  OnlineExperimentRunner asynchronous(jittered);
+  const ExperimentRow sync_row = synchronous.run(c), async_row = asynchronous.run(c);
+  EXPECT_EQ(async_row.completed, 6);
+  // Synchronous: 3 lengths within one move, population std <= sqrt(2) / 3 = 0.471.
+  EXPECT_LE(sync_row.std_length.mean, 0.472);
+  // With move times 1 +- 0.3 the robots drift apart over ~100 moves (measured ~1.3 on 100 samples).
+  EXPECT_GT(async_row.std_length.mean, 0.6);
+  EXPECT_GE(async_row.max_length.mean, (10 * async_row.free_cells.mean - 3) / 3.0);
+  jittered.move_time_jitter = 1.0;
+  EXPECT_THROW(OnlineExperimentRunner{jittered}, std::invalid_argument);
+}
+
 TEST(OnlineExperimentRunner, SingleRobotRowsHaveNoSpread) {
   OnlineExperimentRunner runner(fewSamples());
   const ExperimentRow row = runner.run({"nc", "single", 4, 0, 1, 1});

@@ -142,11 +142,11 @@ TEST(PlotOnlineScript, WritesThePlotsAndTheReportFromASmallRun) {
 
 TEST(ExperimentsOnlineCommand, BadArgumentsExitTwo) {
   const std::string dir = tmpDir("bad");
-  for (const std::string& args :
-       {std::string("--samples 10"), "--out-dir '" + dir + "' --samples 1", "--out-dir '" + dir + "' --sets 5",
-        "--out-dir '" + dir + "' --algorithms nc,dfs", "--out-dir '" + dir + "' --lambda 1,2",
-        "--out-dir '" + dir + "' --heatmap-steps 0", "--out-dir '" + dir + "' extra",
-        "--out-dir '" + dir + "' --unknown", std::string("--out-dir /nonexistent/dir")}) {
+  for (const std::string& args : {std::string("--samples 10"), "--out-dir '" + dir + "' --samples 1",
+                                  "--out-dir '" + dir + "' --sets 5", "--out-dir '" + dir + "' --algorithms nc,dfs",
+                                  "--out-dir '" + dir + "' --lambda 1,2", "--out-dir '" + dir + "' --heatmap-steps 0",
+                                  "--out-dir '" + dir + "' --async-jitter 1", "--out-dir '" + dir + "' extra",
+                                  "--out-dir '" + dir + "' --unknown", std::string("--out-dir /nonexistent/dir")}) {
     const CommandResult r = run(args);
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_NE(r.err.find("error"), std::string::npos) << args << ": " << r.err;

@@ -32,7 +32,10 @@ struct ExperimentConfiguration {
 struct ExperimentOptions {
   int samples = 50;               ///< samples per configuration (>= 1; >= 2 for a confidence interval)
   std::uint64_t seed = 1;         ///< base seed; every sample's seeds derive from it (sampleMapSeed, sampleRunSeed)
-  long long max_steps = 1000000;  ///< synchronous step budget of one run
+  long long max_steps = 1000000;  ///< budget of one run: steps (synchronous) or time units (asynchronous)
+  /// 0: synchronous steps (SimulationOptions::Mode::kSynchronous). > 0: asynchronous mode with this move-time
+  /// jitter (a move lasts U[1 - j, 1 + j]; perfect channel), so robots drift apart as in continuous time.
+  double move_time_jitter = 0.0;
   /// pg: run the offline phase (optimizeTransitionMatrix with `offline`) on every sample map; false = uniform P
   /// (which makes exactly Edge Counting's choices, see PatrolGraphStar).
   bool optimise_pg = true;
@@ -48,7 +51,7 @@ struct ExperimentRow {
   SampleSummary max_length;               ///< max_i l_i
   SampleSummary total_length;             ///< sum_i l_i
   SampleSummary std_length;               ///< sigma(l_i), population standard deviation (PathMetrics)
-  SampleSummary steps;                    ///< synchronous steps until coverage
+  SampleSummary steps;                    ///< synchronous steps until coverage (asynchronous: decisions taken)
   SampleSummary free_cells;               ///< |V| of the sample maps
   double mean_pg_residual = 0.0;          ///< pg with offline phase: mean ||lambda* - lambda(P)||_2, else 0
   double mean_pg_uniform_residual = 0.0;  ///< the same for the uniform P (pg only)
@@ -77,12 +80,13 @@ std::vector<ExperimentConfiguration> chapter5Configurations(const std::vector<st
 /// between sets are optimised once.
 class OnlineExperimentRunner {
  public:
-  /// @throw std::invalid_argument if options.samples < 1 or options.max_steps < 1.
+  /// @throw std::invalid_argument if options.samples < 1, options.max_steps < 1 or the jitter is outside [0, 1).
   explicit OnlineExperimentRunner(const ExperimentOptions& options);
 
   /// Runs `config` on options.samples samples. Sample k: map sampleMap(config, seed, k); every robot starts
   /// at the map's first free cell (lowest vertex id, the corner cell 0 on free grids, as in appendix A);
-  /// synchronous simulation with seed sampleRunSeed(seed, k) until eq. 5.1 holds with config.min_visits.
+  /// simulation (synchronous, or asynchronous with options.move_time_jitter) with seed sampleRunSeed(seed, k)
+  /// until eq. 5.1 holds with config.min_visits.
   /// Deterministic: the same options and configuration give the same row.
   /// With config.lrta_value_stopping, the single robot is a CoverageAgent (tie-breaking seed
   /// robotSeed(sampleRunSeed(seed, k), 0), as robot 0 of the simulator) stepped until every c_LRTA(v) >= min c.
