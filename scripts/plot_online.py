@@ -251,9 +251,11 @@ def claims(ours, loss_rows, thesis):
         others = [(a,) + k[1:] for a in ("lrta", "ec", "pg")]
         if all(o in ours for o in others):
             vertex.append((max(mean_of(ours, k), mean_of(ours, others[0])),
-                           min(mean_of(ours, others[1]), mean_of(ours, others[2]))))
+                           min(mean_of(ours, others[1]), mean_of(ours, others[2])), k))
     if vertex:
-        hit, n = fraction(vertex)
+        hit, n = fraction([(x, y) for x, y, _ in vertex])
+        misses = ", ".join(f"set {k[1]} {k[2]}x{k[2]} omega {k[3]} {k[4]} robots min c {k[5]}"
+                           for x, y, k in vertex if not x < y)
         tv = []
         for k in set_keys(thesis, "nc", ("1", "2", "3", "4", "single")):
             others = [(a,) + k[1:] for a in ("lrta", "ec", "pg")]
@@ -262,7 +264,8 @@ def claims(ours, loss_rows, thesis):
                            min(mean_of(thesis, others[1]), mean_of(thesis, others[2]))))
         th, tn = fraction(tv)
         out.append(("5.1.1/5.3 NC and LRTA* paths always shorter than EC and PG*", f"{th} of {tn} rows",
-                    f"max(NC, LRTA*) < min(EC, PG*) in {hit} of {n} rows (Sets 1-4 and Table 5.1)", verdict(hit, n)))
+                    f"max(NC, LRTA*) < min(EC, PG*) in {hit} of {n} rows (Sets 1-4 and Table 5.1)"
+                    + (f"; not in: {misses}" if misses else ""), verdict(hit, n)))
     pairs = paired("nc", "lrta")
     if pairs:
         hit, n = fraction(pairs)
@@ -288,10 +291,16 @@ def claims(ours, loss_rows, thesis):
         trend = {a: [mean_of(ours, (a, "2", 6, w_, 3, 1)) for w_ in (1, 2, 3)] for a in ALGORITHMS
                  if (a, "2", 6, 1, 3, 1) in ours}
         text = "; ".join(f"{NAMES[a]} {' / '.join(f'{v:.0f}' for v in vals)}" for a, vals in trend.items())
-        pg_up = trend["pg"][2] > trend["pg"][0]
+        pg = trend["pg"]
+        if pg[0] < pg[1] < pg[2]:
+            pg_verdict = "holds for PG*"
+        elif pg[2] > max(pg[0], pg[1]):
+            pg_verdict = "partly: PG* longest at omega 3 (dead ends, delta(G) = 1), not increasing from omega 1 to 2"
+        else:
+            pg_verdict = "does not hold"
         out.append(("5.1.5 Set 2: PG* longer paths for growing omega (smaller delta(G)), unlike the others",
                     "PG* 61/66/69; NC 20/16/19, LRTA* 23/20/16, EC 59/56/46 (omega 1/2/3)",
-                    f"max for omega 1/2/3: {text}", "holds for PG*" if pg_up else "does not hold"))
+                    f"max for omega 1/2/3: {text}", pg_verdict))
     k = ("pg", "4", 6, 1, 3, 10)
     if k in ours and ("ec",) + k[1:] in ours:
         pg, ec = mean_of(ours, k), mean_of(ours, ("ec",) + k[1:])
