@@ -379,8 +379,13 @@ def write_markdown(rows, loss_rows, thesis_rows, meta, images, md_path, command,
       "min c values see the same k-th map (a paired comparison). Configurations shared by several sets (6x6, "
       "omega 1, 3 robots, min c 1 is in Sets 1, 2 and 4) therefore give identical rows; the thesis drew new maps for "
       "each set, and its own repeats of that configuration differ (NC: 20/60, 20/58, 15/44).")
-    w("- **Maps**: omega 1-3 maps from `generateRandomMap` (target 25% blocked cells; 4x4 maps keep 12 free "
-      "cells, 6x6 27, 8x8 48). The thesis's maps are not published and it gives no obstacle density, so absolute "
+    free = {}
+    for r in rows:
+        if r["set"] in ("1", "2") and int(r["omega"]) > 0:
+            free.setdefault((int(r["size"]), int(r["omega"])), float(r["free_cells_mean"]))
+    free_text = ", ".join(f"{s_}x{s_} omega {o_}: {v:.1f}" for (s_, o_), v in sorted(free.items()))
+    w("- **Maps**: omega 1-3 maps from `generateRandomMap` (target 25% blocked cells; mean free cells "
+      f"{free_text}). The thesis's maps are not published and it gives no obstacle density, so absolute "
       "lengths can differ for that reason alone.")
     w("- **Starts**: the thesis does not say where the robots started in chapter 5 (each controller takes a "
       "'starting vertex' argument, Table 7.1). All robots start at the map's first free cell (lowest vertex id; "
