@@ -541,9 +541,9 @@ def write_markdown(rows, loss_rows, thesis_rows, meta, images, md_path, command,
       "moves with the unpublished lambda values and normalisation; with synchronous steps the sigma term is "
       "almost constant. All robots start in corner cell 0, so max(l_i) can never fall below the distance to the "
       "opposite corner, 2 (n - 1) = 8, 18, 28 moves on the n x n grid: Node Counting reaches that floor on 5x5 "
-      "from 8 robots on, and more robots then only add to the total. PatrolGRAPH* with its optimised P is "
-      "deterministic on a free grid (the Delta p values never tie exactly, and every sample has the same map), hence "
-      "its zero-width intervals.\n")
+      "from 8 robots on, and more robots then only add to the total. PatrolGRAPH* with its optimised P is almost "
+      "deterministic on a free grid (every sample has the same map and exact ties of Delta p, the only random "
+      "choices, are rare), hence its near-zero intervals.\n")
     for s in sizes:
         w(f"### {s}x{s}\n")
         w("| R | " + " | ".join(f"{NAMES[a]} max / sum / loss" for a in ALGORITHMS
