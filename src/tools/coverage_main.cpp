@@ -26,6 +26,9 @@ const Subcommand kSubcommands[] = {
      "offline closed min-max tours (thesis ch. 4)", swarm_coverage::tools::planCommand},
     {"robots", "--map MAP --max-robots N [--start V] [--weights L1,L2,L3]",
      "best number of robots for the offline planner (thesis eqs. 5.2-5.3)", swarm_coverage::tools::robotsCommand},
+    {"experiments-online", "--out-dir DIR [--samples N] [--seed S]",
+     "the thesis ch. 5 experiments for the four online algorithms (see scripts/experiments-online)",
+     swarm_coverage::tools::experimentsOnlineCommand},
 };
 
 void printUsage(std::ostream& out) {
