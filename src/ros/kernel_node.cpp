@@ -24,16 +24,6 @@ constexpr double kTickPeriod = 0.05;
 /// Replans allowed beyond one per robot failure (for vertices whose poses were missed).
 constexpr int kExtraReplans = 5;
 
-int positionalRobots(const std::string& text) {
-  std::size_t used = 0;
-  try {
-    const int value = std::stoi(text, &used);
-    if (used == text.size()) return value;
-  } catch (const std::exception&) {
-  }
-  throw ParameterError("positional argument 2 (# of robots): '" + text + "' is not an integer");
-}
-
 void requirePositive(double value, const std::string& name, const std::string& unit) {
   if (!(value > 0.0) || !std::isfinite(value)) throw ParameterError("parameter ~" + name + " must be positive " + unit);
 }
@@ -56,7 +46,8 @@ KernelParams KernelParams::read(const ParameterReader& params, const std::vector
                          "); thesis Table 7.1 (offline kernelNode): MAP ROBOTS");
   KernelParams p;
   p.map_file = positional.size() > 0 ? positional[0] : params.requiredString("map");
-  p.robots = positional.size() > 1 ? positionalRobots(positional[1]) : params.requiredInt("robots");
+  p.robots =
+      positional.size() > 1 ? parsePositionalInt("2 (# of robots)", positional[1]) : params.requiredInt("robots");
   p.report_file = params.requiredString("report");
   p.starts_text = params.optionalString("starts", "");
   p.algorithm = params.optionalString("algorithm", "");

@@ -160,6 +160,26 @@ ControlMode parseControlMode(const std::string& text) {
   throw ParameterError("control mode '" + text + "' is neither 'sim' nor 'field'");
 }
 
+int parsePositionalInt(const std::string& what, const std::string& text) {
+  std::size_t used = 0;
+  try {
+    const int value = std::stoi(text, &used);
+    if (used == text.size()) return value;
+  } catch (const std::exception&) {
+  }
+  throw ParameterError("positional argument " + what + ": '" + text + "' is not an integer");
+}
+
+double parsePositionalDouble(const std::string& what, const std::string& text) {
+  std::size_t used = 0;
+  try {
+    const double value = std::stod(text, &used);
+    if (used == text.size()) return value;
+  } catch (const std::exception&) {
+  }
+  throw ParameterError("positional argument " + what + ": '" + text + "' is not a number");
+}
+
 std::vector<std::string> positionalArguments(int argc, char** argv) {
   std::vector<std::string> args;
   for (int i = 1; i < argc; ++i) {

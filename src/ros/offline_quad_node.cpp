@@ -8,38 +8,14 @@
 
 namespace swarm_coverage {
 
-namespace {
-
-int positionalInt(const std::string& what, const std::string& text) {
-  std::size_t used = 0;
-  try {
-    const int value = std::stoi(text, &used);
-    if (used == text.size()) return value;
-  } catch (const std::exception&) {
-  }
-  throw ParameterError("positional argument " + what + ": '" + text + "' is not an integer");
-}
-
-double positionalDouble(const std::string& what, const std::string& text) {
-  std::size_t used = 0;
-  try {
-    const double value = std::stod(text, &used);
-    if (used == text.size()) return value;
-  } catch (const std::exception&) {
-  }
-  throw ParameterError("positional argument " + what + ": '" + text + "' is not a number");
-}
-
-}  // namespace
-
 OfflineQuadParams OfflineQuadParams::read(const ParameterReader& params, const std::vector<std::string>& positional) {
   if (positional.size() > 3)
     throw ParameterError("too many positional arguments (" + std::to_string(positional.size()) +
                          "); thesis Table 7.1 (offline robot controller): ROBOT_ID Z CONTROL_MODE");
   OfflineQuadParams p;
   const auto given = [&](std::size_t i) { return positional.size() > i; };
-  p.robot_id = given(0) ? positionalInt("1 (robot id)", positional[0]) : params.requiredInt("robot_id");
-  p.z = given(1) ? positionalDouble("2 (flight height z)", positional[1]) : params.optionalDouble("z", p.z);
+  p.robot_id = given(0) ? parsePositionalInt("1 (robot id)", positional[0]) : params.requiredInt("robot_id");
+  p.z = given(1) ? parsePositionalDouble("2 (flight height z)", positional[1]) : params.optionalDouble("z", p.z);
   p.control_mode = parseControlMode(given(2) ? positional[2] : params.optionalString("control_mode", "sim"));
   p.map_file = params.requiredString("map");
   p.frame_id = params.optionalString("frame_id", p.frame_id);

@@ -8,30 +8,6 @@
 
 namespace swarm_coverage {
 
-namespace {
-
-int parsePositionalInt(const std::string& what, const std::string& text) {
-  std::size_t used = 0;
-  try {
-    const int value = std::stoi(text, &used);
-    if (used == text.size()) return value;
-  } catch (const std::exception&) {
-  }
-  throw ParameterError("positional argument " + what + ": '" + text + "' is not an integer");
-}
-
-double parsePositionalDouble(const std::string& what, const std::string& text) {
-  std::size_t used = 0;
-  try {
-    const double value = std::stod(text, &used);
-    if (used == text.size()) return value;
-  } catch (const std::exception&) {
-  }
-  throw ParameterError("positional argument " + what + ": '" + text + "' is not a number");
-}
-
-}  // namespace
-
 OnlineQuadParams OnlineQuadParams::read(const ParameterReader& params, const std::vector<std::string>& positional) {
   if (positional.size() > 6)
     throw ParameterError("too many positional arguments (" + std::to_string(positional.size()) +

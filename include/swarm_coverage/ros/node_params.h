@@ -77,6 +77,11 @@ GridMap loadMapParameter(const std::string& path);
 /// "sim" -> ControlMode::kSim, "field" -> ControlMode::kField. @throw ParameterError otherwise.
 ControlMode parseControlMode(const std::string& text);
 
+/// One of the thesis's positional arguments (Table 7.1) as an integer / a number; `what` names it in the
+/// message (e.g. "1 (robot id)"). @throw ParameterError when `text` is not entirely one.
+int parsePositionalInt(const std::string& what, const std::string& text);
+double parsePositionalDouble(const std::string& what, const std::string& text);
+
 /// The program arguments after ros::init() (which removes the `name:=value` remappings), without argv[0].
 std::vector<std::string> positionalArguments(int argc, char** argv);
 
