@@ -6,26 +6,20 @@ figures and no collisions; "images" lists top_view.png, perspective_view.png and
 PNG of at least ~min_image_side pixels a side whose pixels are not all one colour.
 Private params: ~report, ~map, ~robots, ~min_visits, ~algorithm, ~starts (comma list), ~wait (wall s, 60),
 ~min_image_side (64)."""
-import json
-import math
 import os
 import struct
 import sys
-import time
 import unittest
 import zlib
 
 import rospy
 import rostest
 
+from report_checks import (assert_metrics_match_paths, assert_walks_from_starts, load_free_cells, parse_starts,
+                           visit_counts, wait_for_report)
+
 PKG = 'swarm_coverage'
 PNG_SIGNATURE = b'\x89PNG\r\n\x1a\n'
-
-
-def load_thesis_grid(path):
-    """Rows of 0/1 ints (row 0 = first line)."""
-    with open(path) as f:
-        return [[int(tok) for tok in line.split()] for line in f if line.strip()]
 
 
 def png_size_and_distinct_bytes(path):
@@ -60,27 +54,12 @@ class BulletRunTest(unittest.TestCase):
         cls.min_visits = int(rospy.get_param('~min_visits', 1))
         cls.algorithm = rospy.get_param('~algorithm')
         cls.min_side = int(rospy.get_param('~min_image_side', 64))
-        starts = str(rospy.get_param('~starts', ''))
-        cls.starts = [int(s) for s in starts.split(',')] if starts else []
-        deadline = time.time() + float(rospy.get_param('~wait', 60.0))
-        while not os.path.exists(cls.report_path) and time.time() < deadline:
-            time.sleep(0.1)
-        cls.report = None
-        if os.path.exists(cls.report_path):
-            with open(cls.report_path) as f:
-                cls.report = json.load(f)
-        grid = load_thesis_grid(cls.map_path)
-        cls.height = len(grid)
-        cls.width = len(grid[0])
-        cls.free = {r * cls.width + c for r in range(cls.height) for c in range(cls.width) if grid[r][c] == 0}
+        cls.starts = parse_starts(rospy.get_param('~starts', ''))
+        cls.report = wait_for_report(cls.report_path, float(rospy.get_param('~wait', 60.0)))
+        cls.width, cls.height, cls.free = load_free_cells(cls.map_path)
 
     def setUp(self):
         self.assertIsNotNone(self.report, 'no report was written to %s' % self.report_path)
-
-    def adjacent(self, u, v):
-        ru, cu = divmod(u, self.width)
-        rv, cv = divmod(v, self.width)
-        return abs(ru - rv) + abs(cu - cv) == 1
 
     def test_ended_by_complete_coverage(self):
         r = self.report
@@ -103,31 +82,13 @@ class BulletRunTest(unittest.TestCase):
         self.assertGreater(sim['sim_time_s'], 0.3 * moves)
 
     def test_paths_are_walks_from_the_starts(self):
-        robots = self.report['robots']
-        self.assertEqual([rb['id'] for rb in robots], list(range(self.robots)))
-        for rb in robots:
-            path = rb['path']
-            self.assertEqual(path[0], rb['start'])
-            if self.starts:
-                self.assertEqual(rb['start'], self.starts[rb['id']] if len(self.starts) > 1 else self.starts[0])
-            for v in path:
-                self.assertIn(v, self.free, 'robot %d visits %d, not a free cell' % (rb['id'], v))
-            for u, v in zip(path, path[1:]):
-                self.assertTrue(self.adjacent(u, v), 'robot %d jumps %d -> %d' % (rb['id'], u, v))
-        visits = {}
-        for rb in robots:
-            for v in rb['path']:
-                visits[v] = visits.get(v, 0) + 1
+        assert_walks_from_starts(self, self.report, self.robots, self.starts, self.free, self.width)
+        visits = visit_counts(self.report)
         self.assertEqual(sorted(v for v in self.free if visits.get(v, 0) < self.min_visits), [])
 
     def test_metrics_match_paths(self):
-        lengths = [len(rb['path']) - 1 for rb in self.report['robots']]
+        assert_metrics_match_paths(self, self.report)
         m = self.report['metrics']
-        self.assertEqual(m['max_length'], max(lengths))
-        self.assertEqual(m['total_length'], sum(lengths))
-        mean = sum(lengths) / len(lengths)
-        self.assertAlmostEqual(m['std_length'], math.sqrt(sum((l - mean) ** 2 for l in lengths) / len(lengths)),
-                               places=9)
         self.assertLessEqual(m['lower_bound'], m['max_length'])
 
     def test_images_are_pictures(self):

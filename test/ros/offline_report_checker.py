@@ -10,7 +10,6 @@ robot's start, the surviving robots' paths closed (back at the start), metrics t
 Private params: ~report, ~map, ~robots, ~starts (comma list, optional), ~algorithm (optional), ~expect_failed
 (comma list of robot ids, default none), ~kill_robot (-1: none), ~kill_after_travel [m] (default 1.5),
 ~wait (wall seconds to wait for the report, default 60)."""
-import json
 import math
 import os
 import signal
@@ -27,13 +26,10 @@ import rospy
 import rostest
 from rospy.msg import AnyMsg
 
+from report_checks import (assert_metrics_match_paths, assert_walks_from_starts, load_free_cells, parse_starts,
+                           wait_for_report)
+
 PKG = 'swarm_coverage'
-
-
-def load_thesis_grid(path):
-    """Rows of 0/1 ints (row 0 = first line)."""
-    with open(path) as f:
-        return [[int(tok) for tok in line.split()] for line in f if line.strip()]
 
 
 def pose_xy(raw):
@@ -77,11 +73,9 @@ class OfflineReportTest(unittest.TestCase):
         cls.report_path = rospy.get_param('~report')
         cls.map_path = rospy.get_param('~map')
         cls.robots = int(rospy.get_param('~robots'))
-        starts = str(rospy.get_param('~starts', ''))
-        cls.starts = [int(s) for s in starts.split(',')] if starts else []
+        cls.starts = parse_starts(rospy.get_param('~starts', ''))
         cls.algorithm = rospy.get_param('~algorithm', '')
-        failed = str(rospy.get_param('~expect_failed', ''))
-        cls.expect_failed = sorted(int(s) for s in failed.split(',')) if failed else []
+        cls.expect_failed = sorted(parse_starts(rospy.get_param('~expect_failed', '')))
         cls.kill = int(rospy.get_param('~kill_robot', -1))
         deadline = time.time() + float(rospy.get_param('~wait', 60.0))
         cls.killed_pid = None
@@ -91,24 +85,11 @@ class OfflineReportTest(unittest.TestCase):
                 cls.killed_pid = kill_robot(cls.kill, float(rospy.get_param('~kill_after_travel', 1.5)), deadline)
             except Exception as e:  # reported by test_kill_happened
                 cls.kill_error = str(e)
-        while not os.path.exists(cls.report_path) and time.time() < deadline:
-            time.sleep(0.1)
-        cls.report = None
-        if os.path.exists(cls.report_path):
-            with open(cls.report_path) as f:
-                cls.report = json.load(f)
-        grid = load_thesis_grid(cls.map_path)
-        cls.height = len(grid)
-        cls.width = len(grid[0])
-        cls.free = {r * cls.width + c for r in range(cls.height) for c in range(cls.width) if grid[r][c] == 0}
+        cls.report = wait_for_report(cls.report_path, max(0.0, deadline - time.time()))
+        cls.width, cls.height, cls.free = load_free_cells(cls.map_path)
 
     def setUp(self):
         self.assertIsNotNone(self.report, 'no report was written to %s' % self.report_path)
-
-    def adjacent(self, u, v):
-        ru, cu = divmod(u, self.width)
-        rv, cv = divmod(v, self.width)
-        return abs(ru - rv) + abs(cu - cv) == 1
 
     def failed_ids(self):
         return sorted(f['robot'] for f in self.report['failures'])
@@ -146,20 +127,10 @@ class OfflineReportTest(unittest.TestCase):
             self.assertGreaterEqual(self.report['replans'], 1)
 
     def test_paths_are_walks_from_the_starts(self):
-        robots = self.report['robots']
-        self.assertEqual([rb['id'] for rb in robots], list(range(self.robots)))
+        assert_walks_from_starts(self, self.report, self.robots, self.starts, self.free, self.width)
         failed = self.failed_ids()
-        for rb in robots:
+        for rb in self.report['robots']:
             path = rb['path']
-            self.assertGreaterEqual(len(path), 1)
-            self.assertEqual(path[0], rb['start'])
-            if self.starts:
-                expected = self.starts[rb['id']] if len(self.starts) > 1 else self.starts[0]
-                self.assertEqual(rb['start'], expected)
-            for v in path:
-                self.assertIn(v, self.free, 'robot %d visits %d, not a free cell' % (rb['id'], v))
-            for u, v in zip(path, path[1:]):
-                self.assertTrue(self.adjacent(u, v), 'robot %d jumps %d -> %d' % (rb['id'], u, v))
             if rb['id'] == self.kill:
                 self.assertGreaterEqual(len(path), 2, 'robot %d was killed after it moved' % rb['id'])
             if rb['id'] not in failed:
@@ -172,13 +143,8 @@ class OfflineReportTest(unittest.TestCase):
         self.assertEqual(sorted(self.free - seen), [], 'free cells on no path')
 
     def test_metrics_match_paths(self):
-        lengths = [len(rb['path']) - 1 for rb in self.report['robots']]
+        assert_metrics_match_paths(self, self.report)
         m = self.report['metrics']
-        self.assertEqual(m['max_length'], max(lengths))
-        self.assertEqual(m['total_length'], sum(lengths))
-        mean = sum(lengths) / len(lengths)
-        std = math.sqrt(sum((l - mean) ** 2 for l in lengths) / len(lengths))
-        self.assertAlmostEqual(m['std_length'], std, places=9)
         self.assertIn('closed-walk', m['lower_bound_kind'])
         if not self.expect_failed:
             # without failures the robots fly exactly the first plan, which the bound must not exceed

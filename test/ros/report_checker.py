@@ -7,24 +7,16 @@ list, optional), ~wait (wall seconds to wait for the report, default 60), ~ended
 or "timeout": then the run must have ended by the monitor's ~timeout with incomplete coverage, and only the
 walks and metrics are checked), ~short_robot and ~max_moves (optional: that robot's walk has at most max_moves
 moves, e.g. a robot killed mid-run)."""
-import json
-import math
-import os
 import sys
-import time
 import unittest
 
 import rospy
 import rostest
 
+from report_checks import (assert_metrics_match_paths, assert_walks_from_starts, load_free_cells, parse_starts,
+                           visit_counts, wait_for_report)
+
 PKG = 'swarm_coverage'
-
-
-def load_thesis_grid(path):
-    """Rows of 0/1 ints (row 0 = first line)."""
-    with open(path) as f:
-        rows = [[int(tok) for tok in line.split()] for line in f if line.strip()]
-    return rows
 
 
 class OnlineReportTest(unittest.TestCase):
@@ -37,30 +29,15 @@ class OnlineReportTest(unittest.TestCase):
         cls.robots = int(rospy.get_param('~robots'))
         cls.min_visits = int(rospy.get_param('~min_visits', 1))
         cls.algorithm = rospy.get_param('~algorithm')
-        starts = str(rospy.get_param('~starts', ''))
-        cls.starts = [int(s) for s in starts.split(',')] if starts else []
+        cls.starts = parse_starts(rospy.get_param('~starts', ''))
         cls.ended_by = rospy.get_param('~ended_by', 'coverage')
         cls.short_robot = int(rospy.get_param('~short_robot', -1))
         cls.max_moves = int(rospy.get_param('~max_moves', -1))
-        deadline = time.time() + float(rospy.get_param('~wait', 60.0))
-        while not os.path.exists(cls.report_path) and time.time() < deadline:
-            time.sleep(0.1)
-        cls.report = None
-        if os.path.exists(cls.report_path):
-            with open(cls.report_path) as f:
-                cls.report = json.load(f)
-        grid = load_thesis_grid(cls.map_path)
-        cls.height = len(grid)
-        cls.width = len(grid[0])
-        cls.free = {r * cls.width + c for r in range(cls.height) for c in range(cls.width) if grid[r][c] == 0}
+        cls.report = wait_for_report(cls.report_path, float(rospy.get_param('~wait', 60.0)))
+        cls.width, cls.height, cls.free = load_free_cells(cls.map_path)
 
     def setUp(self):
         self.assertIsNotNone(self.report, 'no report was written to %s' % self.report_path)
-
-    def adjacent(self, u, v):
-        ru, cu = divmod(u, self.width)
-        rv, cv = divmod(v, self.width)
-        return abs(ru - rv) + abs(cu - cv) == 1
 
     def test_header_fields(self):
         r = self.report
@@ -82,19 +59,7 @@ class OnlineReportTest(unittest.TestCase):
         self.assertEqual(self.report['coverage']['complete'], self.ended_by == 'coverage')
 
     def test_paths_are_walks_from_the_starts(self):
-        robots = self.report['robots']
-        self.assertEqual([rb['id'] for rb in robots], list(range(self.robots)))
-        for rb in robots:
-            path = rb['path']
-            self.assertGreaterEqual(len(path), 1)
-            self.assertEqual(path[0], rb['start'])
-            if self.starts:
-                expected = self.starts[rb['id']] if len(self.starts) > 1 else self.starts[0]
-                self.assertEqual(rb['start'], expected)
-            for v in path:
-                self.assertIn(v, self.free, 'robot %d visits %d, not a free cell' % (rb['id'], v))
-            for u, v in zip(path, path[1:]):
-                self.assertTrue(self.adjacent(u, v), 'robot %d jumps %d -> %d' % (rb['id'], u, v))
+        assert_walks_from_starts(self, self.report, self.robots, self.starts, self.free, self.width)
 
     def test_short_robot(self):
         if self.short_robot < 0:
@@ -107,21 +72,13 @@ class OnlineReportTest(unittest.TestCase):
     def test_every_free_cell_covered(self):
         if self.ended_by != 'coverage':
             return
-        visits = {}
-        for rb in self.report['robots']:
-            for v in rb['path']:
-                visits[v] = visits.get(v, 0) + 1
+        visits = visit_counts(self.report)
         under = sorted(v for v in self.free if visits.get(v, 0) < self.min_visits)
         self.assertEqual(under, [], 'cells visited fewer than %d times' % self.min_visits)
 
     def test_metrics_match_paths(self):
-        lengths = [len(rb['path']) - 1 for rb in self.report['robots']]
+        assert_metrics_match_paths(self, self.report)
         m = self.report['metrics']
-        self.assertEqual(m['max_length'], max(lengths))
-        self.assertEqual(m['total_length'], sum(lengths))
-        mean = sum(lengths) / len(lengths)
-        std = math.sqrt(sum((l - mean) ** 2 for l in lengths) / len(lengths))
-        self.assertAlmostEqual(m['std_length'], std, places=9)
         if self.report['coverage']['complete']:  # a bound on complete coverage only
             self.assertLessEqual(m['lower_bound'], m['max_length'])
         # the visit-count half of the bound, computed here independently
