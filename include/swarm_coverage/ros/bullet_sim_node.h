@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "swarm_coverage/FinishSim.h"
-#include "swarm_coverage/ros/bullet_sim.h"
+#include "swarm_coverage/sim/bullet_simulation.h"
 #include "swarm_coverage/ros/node_params.h"
 
 namespace swarm_coverage {

@@ -1,4 +1,4 @@
-#include "swarm_coverage/ros/bullet_sim.h"
+#include "swarm_coverage/sim/bullet_simulation.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,6 +1,6 @@
-/// @file bullet_sim.h
+/// @file bullet_simulation.h
 /// The bookkeeping of the Bullet simulator node without ROS (issue 6 part 4): one SimWorld with every vehicle,
-/// their trails, their physical cell visits and the end-of-run pictures. ROS-free (it could move to src/sim);
+/// their trails, their physical cell visits and the end-of-run pictures. ROS-free;
 /// the node (bullet_sim_node.h) only adds topics, /clock and the pacing.
 #pragma once
 

@@ -1,6 +1,6 @@
 // BulletSimulation, the ROS-free part of the bullet_sim node: spawning, flying to targets, trails, physical
 // visit counts, crashes, and the end-of-run pictures.
-#include "swarm_coverage/ros/bullet_sim.h"
+#include "swarm_coverage/sim/bullet_simulation.h"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
