@@ -2,6 +2,9 @@
      quadCtrlSignal and waits for pathCompleted; one quadOffline robot and one vehicle stand-in per robot. kernelNode
      replans among the survivors when a robot falls silent, writes the result JSON to `report` and ends the run.
      min_visits is accepted for symmetry with online.launch: offline plans visit every free cell at least once.
+     sim:=bullet (the default) flies the vehicles in one bullet_sim node (include/bullet_sim.launch), which is also
+     the run's /clock; kernelNode stops it at the end through its FinishSim service and lists its pictures (images_dir)
+     and figures in the report. sim:=kinematic uses straight-line stand-ins on sim_clock's /clock.
      Headless; topics for rviz: coverage, quad_<i>/trail, quad_<i>/pose, quad_<i>/target.
      Example: scripts/ros roslaunch swarm_coverage offline.launch map:=$PWD/maps/city_20x20.txt robots:=6 -->
 <launch>
@@ -11,24 +14,46 @@
   <arg name="time_limit" default="2" doc="planner budget [s wall]"/>
   <arg name="min_visits" default="1" doc="accepted; offline plans cover every free cell once"/>
   <arg name="starts" default="" doc="comma list of start vertices (one per robot, or one for all); empty: the first free cell"/>
-  <arg name="sim" default="kinematic" doc="vehicle stand-in: kinematic"/>
+  <arg name="sim" default="bullet" doc="vehicles: bullet (the Bullet multirotor sim, default) | kinematic (fast straight-line stand-ins)"/>
   <arg name="report" default="$(optenv ROS_HOME /tmp)/offline_report.json" doc="result JSON path"/>
   <arg name="z" default="1.0" doc="flight height of robot 0 [m]"/>
   <arg name="z_step" default="0.5" doc="robot i flies at z + i * z_step [m]"/>
   <arg name="control_mode" default="sim" doc="sim | field (waypoint planner, thesis 2.1)"/>
   <arg name="speed" default="2.0" doc="kinematic vehicle speed [m/s]"/>
-  <arg name="use_sim_time" default="true" doc="run on sim_clock's /clock"/>
-  <arg name="rate_factor" default="20" doc="sim seconds per wall second (use_sim_time)"/>
+  <arg name="use_sim_time" default="true" doc="sim:=kinematic: run on sim_clock's /clock (sim:=bullet always does)"/>
+  <arg name="rate_factor" default="$(eval 20 if arg('sim') == 'kinematic' else 0)"
+       doc="sim seconds per wall second (kinematic: sim_clock's; bullet: at most this, 0 = as fast as possible)"/>
+  <arg name="images_dir" default="$(eval arg('report').rsplit('.', 1)[0] + '_images')"
+       doc="sim:=bullet: the end-of-run pictures go here (listed in the report's images)"/>
+  <arg name="building_height" default="10.0" doc="sim:=bullet: height of every building [m]"/>
+  <arg name="physics_hz" default="500" doc="sim:=bullet: physics rate [Hz]"/>
+  <arg name="frame_period_s" default="0" doc="sim:=bullet: a video frame every this many sim seconds (0: none)"/>
   <arg name="timeout" default="5" doc="a robot silent this many sim seconds is declared failed"/>
   <arg name="run_timeout" default="600" doc="kernelNode gives up after this many sim seconds"/>
   <arg name="allow_unreachable" default="false" doc="cover only the part the starts reach"/>
   <arg name="required" default="true" doc="kernelNode's exit ends the launch (rostests set false)"/>
   <arg name="output" default="log" doc="screen | log"/>
 
-  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
-  <node if="$(arg use_sim_time)" pkg="swarm_coverage" type="sim_clock" name="sim_clock" output="$(arg output)">
+  <!-- sim:=bullet: bullet_sim is the clock (always sim time) and flies every vehicle -->
+  <param unless="$(eval arg('sim') == 'bullet')" name="/use_sim_time" value="$(arg use_sim_time)"/>
+  <param if="$(eval arg('sim') == 'bullet')" name="/use_sim_time" value="true"/>
+  <node if="$(eval arg('sim') == 'kinematic' and arg('use_sim_time'))" pkg="swarm_coverage" type="sim_clock"
+        name="sim_clock" output="$(arg output)">
     <param name="rate_factor" value="$(arg rate_factor)"/>
   </node>
+  <include if="$(eval arg('sim') == 'bullet')" file="$(dirname)/include/bullet_sim.launch">
+    <arg name="map" value="$(arg map)"/>
+    <arg name="robots" value="$(arg robots)"/>
+    <arg name="starts" value="$(arg starts)"/>
+    <arg name="z" value="$(arg z)"/>
+    <arg name="z_step" value="$(arg z_step)"/>
+    <arg name="rate_factor" value="$(arg rate_factor)"/>
+    <arg name="images_dir" value="$(arg images_dir)"/>
+    <arg name="building_height" value="$(arg building_height)"/>
+    <arg name="physics_hz" value="$(arg physics_hz)"/>
+    <arg name="frame_period_s" value="$(arg frame_period_s)"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
 
   <node pkg="swarm_coverage" type="kernelNode" name="kernelNode" required="$(arg required)" output="screen">
     <param name="map" value="$(arg map)"/>
@@ -42,6 +67,7 @@
     <param name="run_timeout" value="$(arg run_timeout)"/>
     <param name="sim_kind" value="$(arg sim)"/>
     <param name="allow_unreachable" value="$(arg allow_unreachable)"/>
+    <param name="sim_service" type="str" value="$(eval 'finish_sim' if arg('sim') == 'bullet' else '')"/>
   </node>
 
   <!-- robots robots-1 .. 0: offline_robot.launch includes itself with i - 1 -->

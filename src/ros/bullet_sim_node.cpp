@@ -133,7 +133,8 @@ BulletSimNode::BulletSimNode(ros::NodeHandle private_node)
       sim_(makeSimulation(params_)),
       stamp_(params_.start_time),
       poses_sent_(static_cast<std::size_t>(params_.robots), 0),
-      targets_received_(static_cast<std::size_t>(params_.robots), 0) {
+      targets_received_(static_cast<std::size_t>(params_.robots), 0),
+      answering_(static_cast<std::size_t>(params_.robots), false) {
   clock_pub_ = node_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   for (int i = 0; i < params_.robots; ++i) {
     pose_pubs_.push_back(node_.advertise<geometry_msgs::PoseStamped>(poseTopic(i), 10));
@@ -157,7 +158,13 @@ void BulletSimNode::onTarget(int robot, const geometry_msgs::PoseStamped& target
     return;
   }
   sim_->setTarget(robot, p, yawOf(target));
-  ++targets_received_[static_cast<std::size_t>(robot)];
+  const auto k = static_cast<std::size_t>(robot);
+  if (!answering_[k]) {  // its first target: it answers the latest pose, and the lock step includes it from now on
+    answering_[k] = true;
+    targets_received_[k] = std::max(targets_received_[k], poses_sent_[k]);
+    return;
+  }
+  ++targets_received_[k];
 }
 
 bool BulletSimNode::robotsConnected() const {
@@ -212,18 +219,28 @@ void BulletSimNode::waitForTargets() {
     bool all = true;
     for (int i = 0; i < params_.robots && all; ++i) {
       const auto k = static_cast<std::size_t>(i);
-      if (sim_->state(i).crashed || target_subs_[k].getNumPublishers() < 1) continue;
+      if (!answering_[k] || sim_->state(i).crashed || target_subs_[k].getNumPublishers() < 1) continue;
       all = targets_received_[k] + params_.sync_lag >= poses_sent_[k];
     }
     if (all || finished_) return;
     const ros::WallTime now = ros::WallTime::now();
     if (now >= deadline) {
-      forgive();
-      ROS_WARN_THROTTLE(5.0, "bullet_sim: a robot did not answer a pose within %.2f s (wall); stepping on",
-                        params_.sync_timeout);
+      dropLateRobots();
       return;
     }
     queue->callAvailable(std::min(ros::WallDuration(0.01), deadline - now));
+  }
+}
+
+void BulletSimNode::dropLateRobots() {
+  for (int i = 0; i < params_.robots; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (!answering_[k] || targets_received_[k] + params_.sync_lag >= poses_sent_[k]) continue;
+    answering_[k] = false;
+    ROS_WARN(
+        "bullet_sim: robot %d did not answer a pose within %.2f s (wall); stepping on without waiting for it "
+        "until it answers again",
+        i, params_.sync_timeout);
   }
 }
 

@@ -4,10 +4,10 @@
 
 #include <cmath>
 
-#include "swarm_coverage/FinishSim.h"
 #include "swarm_coverage/core/atomic_file.h"
 #include "swarm_coverage/core/json_writer.h"
 #include "swarm_coverage/ros/conversions.h"
+#include "swarm_coverage/ros/sim_report.h"
 #include "swarm_coverage/ros/topic_names.h"
 
 namespace swarm_coverage {
@@ -161,38 +161,8 @@ void CoverageMonitorNode::finish(bool timed_out) {
   report.lower_bound_kind = kOnlineLowerBoundKind;
   report.runtime_s = wall_time;
   if (params_.allow_unreachable) report.unreachable_cells = problem_.unreachable_cells;
-  FinishSim finish;  // the simulator's own figures and pictures, when it offers them
-  finish.response.kind = params_.sim_kind;
-  finish.response.sim_time_s = sim_time;
-  finish.response.wall_time_s = wall_time;
-  finish.response.real_time_factor = wall_time > 0.0 ? sim_time / wall_time : 0.0;
-  const bool asked = !params_.sim_service.empty() &&
-                     ros::service::waitForService(params_.sim_service, ros::Duration(5.0)) &&
-                     ros::service::call(params_.sim_service, finish);
-  if (!params_.sim_service.empty() && !asked)
-    ROS_ERROR("coverage_monitor: the simulator's %s service did not answer", params_.sim_service.c_str());
-  JsonWriter sim;
-  sim.beginObject();
-  sim.key("kind");
-  sim.value(finish.response.kind);
-  sim.key("sim_time_s");
-  sim.value(finish.response.sim_time_s);
-  sim.key("wall_time_s");
-  sim.value(finish.response.wall_time_s);
-  sim.key("real_time_factor");
-  sim.value(finish.response.real_time_factor);
-  sim.key("collisions");
-  sim.value(finish.response.collisions);
-  sim.endObject();
-  report.extra.emplace_back("sim", sim.str());
-  if (asked) {
-    JsonWriter images;
-    images.beginArray();
-    for (const std::string& path : finish.response.images) images.value(path);
-    images.endArray();
-    report.extra.emplace_back("images", images.str());
-    if (!finish.response.error.empty()) report.extra.emplace_back("images_error", jsonQuote(finish.response.error));
-  }
+  addSimulatorToReport(params_.sim_service, OwnSimFigures{params_.sim_kind, sim_time, wall_time}, "coverage_monitor",
+                       &report);
   const char* ended_by = timed_out ? "timeout" : not_arrived.empty() ? "coverage" : "arrival_timeout";
   report.extra.emplace_back("ended_by", jsonQuote(ended_by));
   report.extra.emplace_back("not_arrived", "[" + not_arrived + "]");

@@ -13,6 +13,7 @@
 #include "swarm_coverage/core/json_writer.h"
 #include "swarm_coverage/ros/conversions.h"
 #include "swarm_coverage/ros/offline_network.h"
+#include "swarm_coverage/ros/sim_report.h"
 #include "swarm_coverage/ros/topic_names.h"
 
 namespace swarm_coverage {
@@ -63,6 +64,7 @@ KernelParams KernelParams::read(const ParameterReader& params, const std::vector
   p.sim_kind = params.optionalString("sim_kind", p.sim_kind);
   p.frame_id = params.optionalString("frame_id", p.frame_id);
   p.allow_unreachable = params.optionalBool("allow_unreachable", p.allow_unreachable);
+  p.sim_service = params.optionalString("sim_service", "");
 
   if (p.robots < 1) throw ParameterError("the number of robots must be at least 1, not " + std::to_string(p.robots));
   if (p.report_file.empty()) throw ParameterError("parameter ~report must name the result JSON file");
@@ -296,20 +298,8 @@ void KernelNode::finish(const std::string& ended_by) {
   report.runtime_s = (ros::WallTime::now() - wall_start_).toSec();
   if (params_.allow_unreachable) report.unreachable_cells = problem_.unreachable_cells;
 
-  JsonWriter sim;
-  sim.beginObject();
-  sim.key("kind");
-  sim.value(params_.sim_kind);
-  sim.key("sim_time_s");
-  sim.value(sim_time);
-  sim.key("wall_time_s");
-  sim.value(wall_time);
-  sim.key("real_time_factor");
-  sim.value(wall_time > 0.0 ? sim_time / wall_time : 0.0);
-  sim.key("collisions");
-  sim.value(0);
-  sim.endObject();
-  report.extra.emplace_back("sim", sim.str());
+  addSimulatorToReport(params_.sim_service, OwnSimFigures{params_.sim_kind, sim_time, wall_time}, "kernelNode",
+                       &report);
   report.extra.emplace_back("ended_by", jsonQuote(ended_by));
   JsonWriter failures;
   failures.beginArray();

@@ -9,7 +9,9 @@ robot's start, the surviving robots' paths closed (back at the start), metrics t
 
 Private params: ~report, ~map, ~robots, ~starts (comma list, optional), ~algorithm (optional), ~expect_failed
 (comma list of robot ids, default none), ~kill_robot (-1: none), ~kill_after_travel [m] (default 1.5),
-~wait (wall seconds to wait for the report, default 60)."""
+~wait (wall seconds to wait for the report, default 60), ~sim (kinematic | bullet, default kinematic: with bullet the
+"sim" figures must be physical with no collisions and "images" must list the three pictures, see report_checks.py),
+~min_image_side (64)."""
 import math
 import os
 import signal
@@ -26,8 +28,8 @@ import rospy
 import rostest
 from rospy.msg import AnyMsg
 
-from report_checks import (assert_metrics_match_paths, assert_walks_from_starts, load_free_cells, parse_starts,
-                           wait_for_report)
+from report_checks import (assert_bullet_sim_figures, assert_images_are_pictures, assert_metrics_match_paths,
+                           assert_walks_from_starts, load_free_cells, parse_starts, wait_for_report)
 
 PKG = 'swarm_coverage'
 
@@ -77,6 +79,8 @@ class OfflineReportTest(unittest.TestCase):
         cls.algorithm = rospy.get_param('~algorithm', '')
         cls.expect_failed = sorted(parse_starts(rospy.get_param('~expect_failed', '')))
         cls.kill = int(rospy.get_param('~kill_robot', -1))
+        cls.sim = rospy.get_param('~sim', 'kinematic')
+        cls.min_side = int(rospy.get_param('~min_image_side', 64))
         deadline = time.time() + float(rospy.get_param('~wait', 60.0))
         cls.killed_pid = None
         cls.kill_error = None
@@ -110,10 +114,18 @@ class OfflineReportTest(unittest.TestCase):
         self.assertEqual(r['ended_by'], 'coverage')
         self.assertEqual(r['paths_from'], 'pose')
         sim = r['sim']
-        self.assertEqual(sim['kind'], 'kinematic')
+        self.assertEqual(sim['kind'], self.sim)
         self.assertGreater(sim['sim_time_s'], 0.0)
         self.assertGreater(sim['wall_time_s'], 0.0)
         self.assertEqual(sim['collisions'], 0)
+        if self.sim == 'bullet':
+            assert_bullet_sim_figures(self, r)
+
+    def test_images(self):
+        if self.sim == 'bullet':
+            assert_images_are_pictures(self, self.report, self.min_side)
+        else:
+            self.assertNotIn('images', self.report)
 
     def test_complete(self):
         self.assertTrue(self.report['coverage']['complete'])

@@ -3,7 +3,9 @@ offline_report_checker.py): the result JSON of interfaces.md against the map it 
 import json
 import math
 import os
+import struct
 import time
+import zlib
 
 
 def load_free_cells(path):
@@ -73,3 +75,55 @@ def assert_metrics_match_paths(test, report):
     mean = sum(lengths) / len(lengths)
     test.assertAlmostEqual(m['std_length'], math.sqrt(sum((l - mean) ** 2 for l in lengths) / len(lengths)),
                            places=9)
+
+
+PNG_SIGNATURE = b'\x89PNG\r\n\x1a\n'
+
+
+def png_size_and_distinct_bytes(path):
+    """(width, height, number of distinct bytes in the decompressed image data) of a PNG file."""
+    with open(path, 'rb') as f:
+        data = f.read()
+    if not data.startswith(PNG_SIGNATURE):
+        raise ValueError('%s is not a PNG' % path)
+    pos = len(PNG_SIGNATURE)
+    width = height = None
+    idat = b''
+    while pos + 8 <= len(data):
+        length, kind = struct.unpack('>I4s', data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        if kind == b'IHDR':
+            width, height = struct.unpack('>II', body[:8])
+        elif kind == b'IDAT':
+            idat += body
+        pos += 12 + length
+    raw = zlib.decompress(idat)
+    return width, height, len(set(raw))
+
+
+def assert_bullet_sim_figures(test, report):
+    """The "sim" object of a run flown in bullet_sim: kind bullet, consistent times, no collisions, and a sim time
+    that is physical: flying one cell (1 m) takes the controller well over 0.3 s."""
+    sim = report['sim']
+    test.assertEqual(sim['kind'], 'bullet')
+    test.assertEqual(sim['collisions'], 0)
+    test.assertGreater(sim['sim_time_s'], 0.0)
+    test.assertGreater(sim['wall_time_s'], 0.0)
+    test.assertAlmostEqual(sim['real_time_factor'], sim['sim_time_s'] / sim['wall_time_s'], places=6)
+    moves = max(len(rb['path']) - 1 for rb in report['robots'])
+    test.assertGreater(sim['sim_time_s'], 0.3 * moves)
+
+
+def assert_images_are_pictures(test, report, min_side):
+    """"images" lists top_view.png, perspective_view.png and heat_map.png, each an existing PNG of at least
+    min_side pixels a side whose pixels are not all one colour."""
+    images = report.get('images')
+    test.assertIsNotNone(images, 'the report lists no images (%s)' % report.get('images_error'))
+    test.assertEqual(sorted(os.path.basename(p) for p in images),
+                     ['heat_map.png', 'perspective_view.png', 'top_view.png'])
+    for path in images:
+        test.assertTrue(os.path.isfile(path), path)
+        test.assertGreater(os.path.getsize(path), 0, path)
+        width, height, distinct = png_size_and_distinct_bytes(path)
+        test.assertGreaterEqual(min(width, height), min_side, path)
+        test.assertGreater(distinct, 2, '%s is a blank picture' % path)

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "swarm_coverage/FinishSim.h"
-#include "swarm_coverage/sim/bullet_simulation.h"
 #include "swarm_coverage/ros/node_params.h"
+#include "swarm_coverage/sim/bullet_simulation.h"
 
 namespace swarm_coverage {
 
@@ -28,13 +28,16 @@ constexpr const char* kFinishSimService = "finish_sim";
 /// and every pose are published once per 1/pose_rate of sim time, the physics running in between; every step is a round
 /// trip with the quad nodes, and 50 Hz halved the real-time factor); ~rate_factor (0 = as fast as possible, else sim
 /// seconds per wall second, at most); ~sync (true: lock step with the robots: the quad nodes answer every pose with one
-/// target; after publishing the poses of a step, wait until every robot whose target topic has a publisher has answered
-/// all its poses but the last ~sync_lag (1; 0 = wait for the answer to this very step), or ~sync_timeout wall seconds
+/// target; after publishing the poses of a step, wait until every robot that has sent a target at least once (an
+/// offline robot is silent until kernelNode's START) and whose target topic still has a publisher has answered all
+/// its poses but the last ~sync_lag (1; 0 = wait for the answer to this very step), or ~sync_timeout wall seconds
 /// (0.5) have passed. So the coverage nodes see the vehicles at every step however fast the sim runs, with a control
 /// delay of about sync_lag pose periods, and with sync_lag >= 1 the physics of the next step overlaps the nodes'
-/// answers. After a timeout, and when stepping starts, the missing answers are forgiven; an answer that comes later
-/// then counts for a later step, so the delay may grow by one period); ~wait_for_robots (true: the clock starts only
-/// once every quad_<i>/target has a publisher and every quad_<i>/pose ~pose_subscribers (2: quad node and monitor)
+/// answers. When stepping starts the missing answers are forgiven. A robot still behind after a timeout (its node
+/// died or stalls) is no longer waited for; its next target, if any, counts for the latest pose and makes it a member
+/// of the lock step again); ~wait_for_robots (true: the clock starts only
+/// once every quad_<i>/target has a publisher and every quad_<i>/pose ~pose_subscribers (2: the quad node, and the
+/// coverage monitor or kernelNode)
 /// subscribers, plus ~settle_time wall seconds (0.5), or after ~startup_timeout wall seconds (60)); ~start_time [s] (1:
 /// the first clock value; 0 means "no clock" in ROS); ~images_dir (where the end-of-run pictures go; empty = none);
 /// ~frame_period_s [s of sim time] (0 = no video frames; else a top-view frame into images_dir/frames every that
@@ -100,6 +103,8 @@ class BulletSimNode {
   void pace();
   /// Counts every missing answer but the last sync_lag ones as received.
   void forgive();
+  /// After a sync timeout: the robots still behind are no longer waited for (until their next target).
+  void dropLateRobots();
   void writePictures();
   double wallElapsed() const;
 
@@ -108,6 +113,7 @@ class BulletSimNode {
   ros::Time stamp_;                     ///< the clock now
   std::vector<long> poses_sent_;        ///< per robot: poses published
   std::vector<long> targets_received_;  ///< per robot: targets received, plus the forgiven ones
+  std::vector<bool> answering_;         ///< per robot: it has sent a target (only those are waited for)
   ros::WallTime wall_start_;            ///< when stepping began
   double stepped_wall_time_ = -1.0;     ///< wall time at finish (-1: not finished)
   double next_frame_time_ = 0.0;        ///< [s of sim time]

@@ -37,7 +37,9 @@ constexpr int kKernelExitReportFailed = 1;
 /// 0 = none), ~resend_period [s of ROS time] (commands are repeated until answered, default 1), ~arrival_tolerance
 /// [m] (x/y distance at which a pose reaches a vertex, default 0.3), ~shutdown_delay [s wall] (between the final
 /// STOP and the shutdown, so it is delivered, default 0.5), ~sim_kind (written as "sim"."kind", default
-/// "kinematic"), ~frame_id ("map"), ~allow_unreachable (false). The thesis's positional arguments (Table 7.1,
+/// "kinematic"), ~frame_id ("map"), ~allow_unreachable (false), ~sim_service (empty; else the simulator's FinishSim
+/// service, e.g. bullet_sim's "finish_sim": at the end kernelNode stops the simulator through it and writes its
+/// "sim" figures and "images", see sim_report.h). The thesis's positional arguments (Table 7.1,
 /// offline kernelNode) override the same parameters when given: `MAP ROBOTS`.
 struct KernelParams {
   std::string map_file;
@@ -56,6 +58,7 @@ struct KernelParams {
   std::string sim_kind = "kinematic";
   std::string frame_id = "map";
   bool allow_unreachable = false;
+  std::string sim_service;
 
   /// @throw ParameterError for a missing or malformed parameter.
   static KernelParams read(const ParameterReader& params, const std::vector<std::string>& positional);
