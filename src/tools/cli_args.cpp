@@ -1,5 +1,9 @@
 #include "cli_args.h"
 
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <sstream>
 
 namespace swarm_coverage {
@@ -88,6 +92,45 @@ std::vector<VertexId> parseVertexList(const std::string& option, const std::stri
     begin = comma + 1;
   }
   return ids;
+}
+
+long long parseInteger(const std::string& option, const std::string& text, long long min, long long max) {
+  char* end = nullptr;
+  errno = 0;
+  const long long value = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno != 0 || value < min || value > max) {
+    // A bound as large as INT_MAX is no practical limit: name it only to a value that exceeds it.
+    const bool exceeded = text.size() > 0 && *end == '\0' && (errno != 0 || value > max);
+    const bool unbounded = max >= std::numeric_limits<int>::max() && !exceeded;
+    throw UsageError(
+        option + " '" + text + "' must be an integer " +
+        (unbounded ? ">= " + std::to_string(min) : "in " + std::to_string(min) + ".." + std::to_string(max)));
+  }
+  return value;
+}
+
+double parseNumber(const std::string& option, const std::string& text, double min, double max, bool max_open) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(value) || value < min || value > max ||
+      (max_open && value == max)) {
+    std::ostringstream range;
+    if (std::isinf(max)) {
+      range << ">= " << min;
+    } else {
+      range << "in [" << min << ", " << max << (max_open ? ")" : "]");
+    }
+    throw UsageError(option + " '" + text + "' must be a number " + range.str());
+  }
+  return value;
+}
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> items;
+  std::istringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) items.push_back(item);
+  return items;
 }
 
 int reportUsageError(std::ostream& err, const std::string& command, const std::string& message,

@@ -58,6 +58,15 @@ VertexId parseVertexId(const std::string& option, const std::string& text);
 /// Parses `V1,V2,...` (e.g. `--starts`). @throw UsageError naming `option` for any bad element.
 std::vector<VertexId> parseVertexList(const std::string& option, const std::string& text);
 
+/// Parses a decimal integer in [min, max]; a `max` of INT_MAX or more is named only to a value above it.
+/// @throw UsageError naming `option` and the range (`--robots 'x' must be an integer in 1..100000`) otherwise.
+long long parseInteger(const std::string& option, const std::string& text, long long min, long long max);
+/// Parses a finite decimal number in [min, max], or [min, max) when `max_open`; `max` may be infinity.
+/// @throw UsageError naming `option` and the range (`--loss '2' must be a number in [0, 1]`) otherwise.
+double parseNumber(const std::string& option, const std::string& text, double min, double max, bool max_open = false);
+/// The comma-separated items of `text` ("" gives none; a trailing comma adds none).
+std::vector<std::string> splitList(const std::string& text);
+
 /// Prints `error: coverage COMMAND: MESSAGE` and the usage text to `err`; returns kExitBadInput.
 int reportUsageError(std::ostream& err, const std::string& command, const std::string& message,
                      const std::string& usage);

@@ -200,5 +200,77 @@ TEST(RobotsCli, SweepsRobotCountsAndPrintsTheBest) {
   EXPECT_EQ(runCoverage("robots", "--map '" + map + "'").exit_code, 2);
 }
 
+TEST(RobotsCli, BadInputExitsTwoNamingTheOption) {
+  const std::string map = writePlanMap("robots_bad.txt", {"..", "#."});
+  const std::string m = "--map '" + map + "' ";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--max-robots 2", "--map is required"},
+      {m, "--max-robots is required"},
+      {m + "--max-robots", "option --max-robots needs a value"},
+      {m + "--max-robots 0", "--max-robots '0'"},
+      {m + "--max-robots two", "--max-robots 'two'"},
+      {m + "--max-robots 2 --start x", "--start 'x'"},
+      {m + "--max-robots 2 --start 2", "start vertex 2 (row 1, col 0) is on an obstacle"},
+      {m + "--max-robots 2 --start 9", "start vertex 9 is outside"},
+      {m + "--max-robots 2 --algorithm fastest", "unknown --algorithm 'fastest'"},
+      {m + "--max-robots 2 --time-limit -1", "--time-limit '-1'"},
+      {m + "--max-robots 2 --time-limit soon", "--time-limit 'soon'"},
+      {m + "--max-robots 2 --seed -1", "--seed '-1'"},
+      {m + "--max-robots 2 --weights 1,2", "--weights needs three"},
+      {m + "--max-robots 2 --weights 1,0,-1", "--weights '-1'"},
+      {m + "--max-robots 2 --starts 0", "unknown option '--starts'"},
+      {m + "--max-robots 2 --spread-starts", "unknown option '--spread-starts'"},
+      {m + "--max-robots 2 --start 0 --start 1", "--start given more than once"},
+      {m + "--max-robots 2 extra", "unexpected argument 'extra'"},
+      {"--map '" + planTmpDir() + "/missing.txt' --max-robots 2", "missing.txt"},
+  };
+  for (const auto& c : cases) {
+    std::string out;
+    const PlanRun run = runCoverage("robots", c.first, &out);
+    EXPECT_EQ(run.exit_code, 2) << c.first;
+    EXPECT_EQ(run.err.rfind("error: ", 0), 0u) << c.first << "\n" << run.err;
+    EXPECT_NE(run.err.find(c.second), std::string::npos) << c.first << "\n" << run.err;
+    EXPECT_EQ(out, "") << c.first;
+  }
+}
+
+TEST(RobotsCli, UnreachableCellsNeedTheFlag) {
+  const std::string map = writePlanMap("robots_split.txt", {"..#."});
+  std::string out;
+  PlanRun run = runCoverage("robots", "--map '" + map + "' --max-robots 2", &out);
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("1 of 3 free cells are unreachable from the start (pass --allow-unreachable"),
+            std::string::npos)
+      << run.err;
+  run = runCoverage("robots", "--map '" + map + "' --max-robots 2 --allow-unreachable --seed 7", &out);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  // Cells 0 and 1 only: one robot walks 0-1-0 (length 2), and a second robot cannot shorten that.
+  EXPECT_NE(out.find("\n1 2 2 0 2 "), std::string::npos) << out;
+  EXPECT_NE(out.find("algorithm: improved, start 0"), std::string::npos) << out;
+}
+
+TEST(PlanningCli, HelpListsEveryOption) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> commands = {
+      {"plan",
+       {"--map", "--robots", "--start ", "--starts", "--spread-starts", "--algorithm", "--time-limit", "--seed",
+        "--allow-unreachable", "--out"}},
+      {"robots",
+       {"--map", "--max-robots", "--start ", "--algorithm", "--time-limit", "--seed", "--weights",
+        "--allow-unreachable"}},
+  };
+  for (const auto& command : commands) {
+    std::string out;
+    const PlanRun run = runCoverage(command.first, "--help", &out);
+    EXPECT_EQ(run.exit_code, 0) << command.first;
+    for (const std::string& option : command.second) {
+      // Each option is described on a line of its own, "  --name ...".
+      EXPECT_NE(out.find("\n  " + option), std::string::npos) << command.first << " " << option << "\n" << out;
+    }
+    for (const char* name : {"greedy-nn", "greedy-fw", "improved", "partition"}) {
+      EXPECT_NE(out.find(name), std::string::npos) << command.first << " lists algorithm " << name;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace swarm_coverage
