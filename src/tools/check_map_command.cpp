@@ -5,6 +5,7 @@
 
 #include "cli_args.h"
 #include "commands.h"
+#include "coverage_problem.h"
 #include "swarm_coverage/core/map_io.h"
 #include "swarm_coverage/core/navigation_graph.h"
 
@@ -82,11 +83,7 @@ int checkMapCommand(const Arguments& args) {
     int unreachable = 0;
     validateStarts(graph, starts, &unreachable);
     if (unreachable > 0 && !parsed.has("--allow-unreachable")) {
-      std::ostringstream message;
-      message << path << ": " << unreachable << " of " << graph.vertexCount()
-              << " free cells are unreachable from the starts (pass --allow-unreachable to cover only the "
-                 "reachable part)";
-      return reportBadInput(std::cerr, message.str());
+      return reportBadInput(std::cerr, unreachableMessage(path, unreachable, graph.vertexCount(), false));
     }
     out << "starts:";
     for (VertexId s : starts) out << " " << s;

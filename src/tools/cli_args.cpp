@@ -94,6 +94,20 @@ std::vector<VertexId> parseVertexList(const std::string& option, const std::stri
   return ids;
 }
 
+std::vector<VertexId> parseStartOptions(const ParsedArguments& parsed, int robots) {
+  if (parsed.has("--start") && parsed.has("--starts")) throw UsageError("give --start or --starts, not both");
+  std::vector<VertexId> starts;
+  if (parsed.has("--start")) starts.assign(robots, parseVertexId("--start", parsed.value("--start")));
+  if (parsed.has("--starts")) {
+    starts = parseVertexList("--starts", parsed.value("--starts"));
+    if (static_cast<int>(starts.size()) != robots) {
+      throw UsageError("--starts lists " + std::to_string(starts.size()) + " vertices for " + std::to_string(robots) +
+                       " robots");
+    }
+  }
+  return starts;
+}
+
 long long parseInteger(const std::string& option, const std::string& text, long long min, long long max) {
   char* end = nullptr;
   errno = 0;

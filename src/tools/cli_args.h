@@ -58,6 +58,11 @@ VertexId parseVertexId(const std::string& option, const std::string& text);
 /// Parses `V1,V2,...` (e.g. `--starts`). @throw UsageError naming `option` for any bad element.
 std::vector<VertexId> parseVertexList(const std::string& option, const std::string& text);
 
+/// The starts of `robots` robots from `--start V` (every robot at V) or `--starts V1,..` (one each; options of
+/// `parsed` when given), or none when neither is given (the caller's default start).
+/// @throw UsageError naming the option for both given, a bad vertex id, or a --starts list not of `robots` ids.
+std::vector<VertexId> parseStartOptions(const ParsedArguments& parsed, int robots);
+
 /// Parses a decimal integer in [min, max]; a `max` of INT_MAX or more is named only to a value above it.
 /// @throw UsageError naming `option` and the range (`--robots 'x' must be an integer in 1..100000`) otherwise.
 long long parseInteger(const std::string& option, const std::string& text, long long min, long long max);

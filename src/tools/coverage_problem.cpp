@@ -35,7 +35,7 @@ bool loadCoverageProblem(const std::string& map_path, int robots, const std::vec
   }
   if (problem->unreachable > 0) {
     if (!allow_unreachable) {
-      *error = unreachableMessage(map_path, problem->unreachable, graph.vertexCount(), problem->starts.size());
+      *error = unreachableMessage(map_path, problem->unreachable, graph.vertexCount(), robots == 1);
       return false;
     }
     graph = NavigationGraph(blockUnreachable(graph, problem->starts));
@@ -44,10 +44,10 @@ bool loadCoverageProblem(const std::string& map_path, int robots, const std::vec
   return true;
 }
 
-std::string unreachableMessage(const std::string& map_path, int unreachable, int free_cells, std::size_t start_count) {
+std::string unreachableMessage(const std::string& map_path, int unreachable, int free_cells, bool one_start) {
   std::ostringstream message;
   message << map_path << ": " << unreachable << " of " << free_cells << " free cells are unreachable from the "
-          << (start_count == 1 ? "start" : "starts") << " (pass --allow-unreachable to cover only the reachable part)";
+          << (one_start ? "start" : "starts") << " (pass --allow-unreachable to cover only the reachable part)";
   return message.str();
 }
 

@@ -29,8 +29,8 @@ bool loadCoverageProblem(const std::string& map_path, int robots, const std::vec
                          bool spread_starts, bool allow_unreachable, CoverageProblem* problem, std::string* error);
 
 /// `MAP: K of N free cells are unreachable from the start(s) (pass --allow-unreachable to cover only the
-/// reachable part)`, the refusal of interfaces.md; `start_count` picks "start" or "starts".
-std::string unreachableMessage(const std::string& map_path, int unreachable, int free_cells, std::size_t start_count);
+/// reachable part)`, the refusal of interfaces.md; `one_start` says "start" instead of "starts".
+std::string unreachableMessage(const std::string& map_path, int unreachable, int free_cells, bool one_start);
 
 }  // namespace tools
 }  // namespace swarm_coverage

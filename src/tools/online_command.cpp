@@ -1,19 +1,15 @@
 // `coverage online`: runs an online coverage algorithm (thesis ch. 3) in the discrete swarm simulator and
 // writes the result JSON of interfaces.md.
-#include <cerrno>
 #include <chrono>
-#include <cmath>
-#include <cstdlib>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "cli_args.h"
 #include "commands.h"
+#include "coverage_problem.h"
 #include "swarm_coverage/core/atomic_file.h"
 #include "swarm_coverage/core/coverage_report.h"
 #include "swarm_coverage/core/json_writer.h"
-#include "swarm_coverage/core/map_io.h"
 #include "swarm_coverage/online/online_lower_bound.h"
 #include "swarm_coverage/online/swarm_simulator.h"
 #include "swarm_coverage/online/transition_matrix.h"
@@ -61,28 +57,6 @@ const char* const kUsage =
     "Exit codes: 0 ok, 2 bad map / bad start / unreachable cells / bad arguments (nothing written), 1 internal\n"
     "error.\n";
 
-long long parseCount(const std::string& option, const std::string& text, long long min, long long max) {
-  char* end = nullptr;
-  errno = 0;
-  const long long value = std::strtoll(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || errno != 0 || value < min || value > max)
-    throw UsageError(option + " '" + text + "' must be an integer in " + std::to_string(min) + ".." +
-                     std::to_string(max));
-  return value;
-}
-
-double parseReal(const std::string& option, const std::string& text, double min, double max, bool max_open) {
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(value) || value < min || value > max ||
-      (max_open && value == max)) {
-    std::ostringstream range;
-    range << "[" << min << ", " << max << (max_open ? ")" : "]");
-    throw UsageError(option + " '" + text + "' must be a number in " + range.str());
-  }
-  return value;
-}
-
 struct Options {
   std::string map;
   std::string out;
@@ -109,38 +83,32 @@ Options parse(const ParsedArguments& parsed) {
   bool known = false;
   for (const std::string& name : onlineAlgorithmNames()) known = known || name == o.algorithm;
   if (!known) throw UsageError("--algorithm '" + o.algorithm + "' is not one of nc, lrta, ec, pg");
-  o.robots = static_cast<int>(parseCount("--robots", parsed.value("--robots"), 1, 100000));
+  o.robots = static_cast<int>(parseInteger("--robots", parsed.value("--robots"), 1, 100000));
   if (parsed.has("--min-visits"))
-    o.min_visits = static_cast<int>(parseCount("--min-visits", parsed.value("--min-visits"), 1, 1000000));
+    o.min_visits = static_cast<int>(parseInteger("--min-visits", parsed.value("--min-visits"), 1, 1000000));
   o.sim.min_visits = o.min_visits;
-  if (parsed.has("--start") && parsed.has("--starts")) throw UsageError("give --start or --starts, not both");
-  if (parsed.has("--start")) o.starts.assign(o.robots, parseVertexId("--start", parsed.value("--start")));
-  if (parsed.has("--starts")) {
-    o.starts = parseVertexList("--starts", parsed.value("--starts"));
-    if (static_cast<int>(o.starts.size()) != o.robots)
-      throw UsageError("--starts lists " + std::to_string(o.starts.size()) + " vertices for " +
-                       std::to_string(o.robots) + " robots");
-  }
+  o.starts = parseStartOptions(parsed, o.robots);
   if (parsed.has("--seed"))
-    o.sim.seed = static_cast<std::uint64_t>(parseCount("--seed", parsed.value("--seed"), 0, 9223372036854775807LL));
+    o.sim.seed = static_cast<std::uint64_t>(parseInteger("--seed", parsed.value("--seed"), 0, 9223372036854775807LL));
   o.allow_unreachable = parsed.has("--allow-unreachable");
   if (parsed.has("--max-steps"))
-    o.sim.max_steps = parseCount("--max-steps", parsed.value("--max-steps"), 0, 1000000000000LL);
+    o.sim.max_steps = parseInteger("--max-steps", parsed.value("--max-steps"), 0, 1000000000000LL);
   if (parsed.has("--async")) o.sim.mode = SimulationOptions::Mode::kAsynchronous;
-  if (parsed.has("--loss")) o.sim.loss_probability = parseReal("--loss", parsed.value("--loss"), 0.0, 1.0, false);
+  if (parsed.has("--loss")) o.sim.loss_probability = parseNumber("--loss", parsed.value("--loss"), 0.0, 1.0, false);
   if (parsed.has("--duplicates"))
-    o.sim.duplicate_probability = parseReal("--duplicates", parsed.value("--duplicates"), 0.0, 1.0, false);
+    o.sim.duplicate_probability = parseNumber("--duplicates", parsed.value("--duplicates"), 0.0, 1.0, false);
   const bool async = o.sim.mode == SimulationOptions::Mode::kAsynchronous;
   if ((parsed.has("--delay") || parsed.has("--jitter")) && !async)
     throw UsageError("--delay and --jitter need --async");
-  if (parsed.has("--delay")) o.sim.message_delay = parseReal("--delay", parsed.value("--delay"), 0.0, 1e9, false);
-  if (parsed.has("--jitter")) o.sim.move_time_jitter = parseReal("--jitter", parsed.value("--jitter"), 0.0, 1.0, true);
+  if (parsed.has("--delay")) o.sim.message_delay = parseNumber("--delay", parsed.value("--delay"), 0.0, 1e9, false);
+  if (parsed.has("--jitter"))
+    o.sim.move_time_jitter = parseNumber("--jitter", parsed.value("--jitter"), 0.0, 1.0, true);
   for (const std::string& f : parsed.values("--fail")) {
     const std::size_t colon = f.find(':');
     if (colon == std::string::npos) throw UsageError("--fail '" + f + "' must be ROBOT:AT");
     RobotFailure failure;
-    failure.robot = static_cast<int>(parseCount("--fail", f.substr(0, colon), 0, o.robots - 1));
-    failure.at = parseReal("--fail", f.substr(colon + 1), 0.0, 1e15, false);
+    failure.robot = static_cast<int>(parseInteger("--fail", f.substr(0, colon), 0, o.robots - 1));
+    failure.at = parseNumber("--fail", f.substr(colon + 1), 0.0, 1e15, false);
     o.sim.failures.push_back(failure);
   }
   if (parsed.has("--transition-matrix") && parsed.has("--uniform-p"))
@@ -155,7 +123,7 @@ Options parse(const ParsedArguments& parsed) {
   if (parsed.has("--epsilon")) {
     if (o.algorithm != "pg" || o.uniform_p || parsed.has("--transition-matrix"))
       throw UsageError("--epsilon applies to the offline phase of --algorithm pg only");
-    o.offline.epsilon = parseReal("--epsilon", parsed.value("--epsilon"), 0.0, 0.25, false);
+    o.offline.epsilon = parseNumber("--epsilon", parsed.value("--epsilon"), 0.0, 0.25, false);
     if (o.offline.epsilon == 0.0) throw UsageError("--epsilon must be positive");
   }
   return o;
@@ -195,28 +163,13 @@ int onlineCommand(const Arguments& args) {
     return reportUsageError(std::cerr, "online", e.what(), kUsage);
   }
 
-  GridMap map;
-  try {
-    map = loadMap(o.map);
-  } catch (const MapFormatError& e) {
-    return reportBadInput(std::cerr, e.what());
+  CoverageProblem problem;
+  std::string error;
+  if (!loadCoverageProblem(o.map, o.robots, o.starts, false, o.allow_unreachable, &problem, &error)) {
+    return reportBadInput(std::cerr, error);
   }
-  NavigationGraph graph(map);
-  if (graph.vertexCount() == 0) return reportBadInput(std::cerr, o.map + ": the map has no free cell");
-  if (o.starts.empty()) o.starts.assign(o.robots, graph.vertices().front());
-  int unreachable = 0;
-  const std::string why = validateStarts(graph, o.starts, &unreachable);
-  if (!why.empty()) return reportBadInput(std::cerr, o.map + ": " + why);
-  if (unreachable > 0) {
-    if (!o.allow_unreachable) {
-      std::ostringstream message;
-      message << o.map << ": " << unreachable << " of " << graph.vertexCount()
-              << " free cells are unreachable from the starts (pass --allow-unreachable to cover only the "
-                 "reachable part)";
-      return reportBadInput(std::cerr, message.str());
-    }
-    graph = NavigationGraph(blockUnreachable(graph, o.starts));
-  }
+  const NavigationGraph& graph = problem.graph;
+  o.starts = problem.starts;
 
   const auto t0 = std::chrono::steady_clock::now();
   std::unique_ptr<OnlineCoverageAlgorithm> algorithm;
@@ -275,7 +228,7 @@ int onlineCommand(const Arguments& args) {
   report.lower_bound = onlineLowerBound(graph, o.starts, o.min_visits);
   report.lower_bound_kind = kOnlineLowerBoundKind;
   report.runtime_s = runtime;
-  if (o.allow_unreachable) report.unreachable_cells = unreachable;
+  if (o.allow_unreachable) report.unreachable_cells = problem.unreachable;
   {
     JsonWriter w;
     w.beginObject();

@@ -29,14 +29,7 @@ PlanningOptions parsePlanningOptions(const ParsedArguments& parsed, int robots, 
   if (parsed.has("--start") + parsed.has("--starts") + parsed.has("--spread-starts") > 1) {
     throw UsageError("give one of --start, --starts and --spread-starts, not both");
   }
-  if (parsed.has("--start")) o.starts.assign(robots, parseVertexId("--start", parsed.value("--start")));
-  if (parsed.has("--starts")) {
-    o.starts = parseVertexList("--starts", parsed.value("--starts"));
-    if (static_cast<int>(o.starts.size()) != robots) {
-      throw UsageError("--starts lists " + std::to_string(o.starts.size()) + " vertices for " + std::to_string(robots) +
-                       " robots");
-    }
-  }
+  o.starts = parseStartOptions(parsed, robots);
   o.spread_starts = parsed.has("--spread-starts");
   if (parsed.has("--algorithm")) {
     o.algorithm_given = true;
