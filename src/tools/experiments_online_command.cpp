@@ -1,12 +1,10 @@
 // `coverage experiments-online`: thesis chapter 5 for the online algorithms (Sets 1-4, Table 5.1, §5.2) with
 // many seeded samples per configuration; writes CSV/JSON for scripts/plot_online.py.
-#include <cerrno>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
@@ -61,31 +59,7 @@ const char* const kUsage =
 
 const std::vector<std::string> kSets = {"1", "2", "3", "4", "single", "single_lrta_values", "sweep"};
 
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> out;
-  std::string item;
-  std::istringstream in(text);
-  while (std::getline(in, item, ',')) out.push_back(item);
-  return out;
-}
-
-long long parseInteger(const std::string& option, const std::string& text, long long min, long long max) {
-  char* end = nullptr;
-  errno = 0;
-  const long long value = std::strtoll(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || errno != 0 || value < min || value > max)
-    throw UsageError(option + " '" + text + "' must be an integer in " + std::to_string(min) + ".." +
-                     std::to_string(max));
-  return value;
-}
-
-double parseNonNegative(const std::string& option, const std::string& text) {
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(value) || value < 0.0)
-    throw UsageError(option + " '" + text + "' must be a non-negative number");
-  return value;
-}
+constexpr double kNoMax = std::numeric_limits<double>::infinity();
 
 struct Options {
   std::string out_dir;
@@ -132,9 +106,9 @@ Options parse(const ParsedArguments& parsed) {
   if (parsed.has("--lambda")) {
     const std::vector<std::string> l = splitList(parsed.value("--lambda"));
     if (l.size() != 3) throw UsageError("--lambda needs three comma-separated weights");
-    o.weights.max_length = parseNonNegative("--lambda", l[0]);
-    o.weights.total_length = parseNonNegative("--lambda", l[1]);
-    o.weights.std_length = parseNonNegative("--lambda", l[2]);
+    o.weights.max_length = parseNumber("--lambda", l[0], 0.0, kNoMax);
+    o.weights.total_length = parseNumber("--lambda", l[1], 0.0, kNoMax);
+    o.weights.std_length = parseNumber("--lambda", l[2], 0.0, kNoMax);
   }
   if (parsed.has("--heatmap-steps")) {
     o.heatmap_steps.clear();
@@ -145,9 +119,8 @@ Options parse(const ParsedArguments& parsed) {
     }
   }
   if (parsed.has("--async-jitter")) {
-    o.experiment.move_time_jitter = parseNonNegative("--async-jitter", parsed.value("--async-jitter"));
-    if (o.experiment.move_time_jitter <= 0.0 || o.experiment.move_time_jitter >= 1.0)
-      throw UsageError("--async-jitter must be in (0, 1)");
+    o.experiment.move_time_jitter = parseNumber("--async-jitter", parsed.value("--async-jitter"), 0.0, 1.0, true);
+    if (o.experiment.move_time_jitter == 0.0) throw UsageError("--async-jitter must be in (0, 1)");
   }
   o.quiet = parsed.has("--quiet");
   return o;

@@ -39,32 +39,12 @@ const char* const kUsage =
     "\n"
     "Exit codes: 0 ok, 2 bad arguments or unwritable OUT (nothing written), 1 internal error.\n";
 
-int parseInteger(const std::string& option, const std::string& text) {
-  errno = 0;
-  char* end = nullptr;
-  const long long value = std::strtoll(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || errno == ERANGE || value < std::numeric_limits<int>::min() ||
-      value > std::numeric_limits<int>::max()) {
-    throw UsageError(option + " needs an integer, not '" + text + "'");
-  }
-  return static_cast<int>(value);
-}
-
 std::uint64_t parseSeed(const std::string& text) {
   errno = 0;
   char* end = nullptr;
   const unsigned long long value = std::strtoull(text.c_str(), &end, 10);
   if (text.empty() || text[0] == '-' || text[0] == '+' || *end != '\0' || errno == ERANGE) {
     throw UsageError("--seed needs an unsigned 64-bit integer, not '" + text + "'");
-  }
-  return value;
-}
-
-double parseFraction(const std::string& text) {
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !(value >= 0.0 && value < 1.0)) {
-    throw UsageError("--obstacle-fraction needs a number in [0, 1), not '" + text + "'");
   }
   return value;
 }
@@ -92,22 +72,24 @@ Options parse(const Arguments& args) {
     return o;
   }
   if (!parsed.has("--omega")) throw UsageError("--omega is required");
-  o.omega = parseInteger("--omega", parsed.value("--omega"));
-  if (o.omega < 0 || o.omega > 3) throw UsageError("--omega must be 0, 1, 2 or 3, not " + std::to_string(o.omega));
-  const int size = parsed.has("--size") ? parseInteger("--size", parsed.value("--size")) : -1;
-  o.width = parsed.has("--width") ? parseInteger("--width", parsed.value("--width")) : size;
-  o.height = parsed.has("--height") ? parseInteger("--height", parsed.value("--height")) : size;
+  o.omega = static_cast<int>(parseInteger("--omega", parsed.value("--omega"), 0, 3));
+  const auto side = [&parsed](const char* option, int fallback) {
+    return parsed.has(option)
+               ? static_cast<int>(parseInteger(option, parsed.value(option), 4, std::numeric_limits<int>::max()))
+               : fallback;
+  };
+  const int size = side("--size", -1);
+  o.width = side("--width", size);
+  o.height = side("--height", size);
   if (!parsed.has("--size") && !(parsed.has("--width") && parsed.has("--height"))) {
     throw UsageError("--size N (or both --width and --height) is required");
-  }
-  if (o.width < 4 || o.height < 4) {
-    throw UsageError("the map must be at least 4x4, not " + std::to_string(o.width) + "x" + std::to_string(o.height));
   }
   if (static_cast<long long>(o.width) * o.height > (1LL << 26)) {
     throw UsageError("the map is too large (at most 2^26 cells)");
   }
   if (parsed.has("--seed")) o.seed = parseSeed(parsed.value("--seed"));
-  if (parsed.has("--obstacle-fraction")) o.obstacle_fraction = parseFraction(parsed.value("--obstacle-fraction"));
+  if (parsed.has("--obstacle-fraction"))
+    o.obstacle_fraction = parseNumber("--obstacle-fraction", parsed.value("--obstacle-fraction"), 0.0, 1.0, true);
   requireOperands(parsed, 1, 1, "OUT, the map file to write");
   o.out = parsed.positional[0];
   return o;
