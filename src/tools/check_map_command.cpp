@@ -31,20 +31,20 @@ const char* const kUsage =
 }  // namespace
 
 int checkMapCommand(const Arguments& args) {
-  ParsedArguments parsed;
+  std::string path;
   std::vector<VertexId> starts;
-  try {
-    parsed = parseArguments(args, {{"--start", true, true}, {"--allow-unreachable", false, false}});
-    if (parsed.help) {
-      std::cout << kUsage;
-      return kExitOk;
-    }
+  bool allow_unreachable = false;
+  int exit_code = kExitOk;
+  const auto read = [&](const ParsedArguments& parsed) {
     requireOperands(parsed, 1, 1, "MAP");
+    path = parsed.positional[0];
     for (const std::string& v : parsed.values("--start")) starts.push_back(parseVertexId("--start", v));
-  } catch (const UsageError& e) {
-    return reportUsageError(std::cerr, "check-map", e.what(), kUsage);
+    allow_unreachable = parsed.has("--allow-unreachable");
+  };
+  if (!readCommandLine(args, {{"--start", true, true}, {"--allow-unreachable", false, false}}, "check-map", kUsage,
+                       read, &exit_code)) {
+    return exit_code;
   }
-  const std::string& path = parsed.positional[0];
 
   GridMap map;
   MapFormat format;
@@ -82,7 +82,7 @@ int checkMapCommand(const Arguments& args) {
     }
     int unreachable = 0;
     validateStarts(graph, starts, &unreachable);
-    if (unreachable > 0 && !parsed.has("--allow-unreachable")) {
+    if (unreachable > 0 && !allow_unreachable) {
       return reportBadInput(std::cerr, unreachableMessage(path, unreachable, graph.vertexCount(), false));
     }
     out << "starts:";

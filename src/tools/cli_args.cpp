@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 #include <limits>
 #include <sstream>
 
@@ -145,6 +146,24 @@ std::vector<std::string> splitList(const std::string& text) {
   std::string item;
   while (std::getline(in, item, ',')) items.push_back(item);
   return items;
+}
+
+bool readCommandLine(const Arguments& args, const std::vector<OptionSpec>& specs, const std::string& command,
+                     const std::string& usage, const std::function<void(const ParsedArguments&)>& read,
+                     int* exit_code) {
+  try {
+    const ParsedArguments parsed = parseArguments(args, specs);
+    if (parsed.help) {
+      std::cout << usage;
+      *exit_code = kExitOk;
+      return false;
+    }
+    read(parsed);
+  } catch (const UsageError& e) {
+    *exit_code = reportUsageError(std::cerr, command, e.what(), usage);
+    return false;
+  }
+  return true;
 }
 
 int reportUsageError(std::ostream& err, const std::string& command, const std::string& message,

@@ -3,6 +3,7 @@
 /// 2 bad input with a clear message on stderr, 1 internal error).
 #pragma once
 
+#include <functional>
 #include <map>
 #include <ostream>
 #include <stdexcept>
@@ -71,6 +72,13 @@ long long parseInteger(const std::string& option, const std::string& text, long 
 double parseNumber(const std::string& option, const std::string& text, double min, double max, bool max_open = false);
 /// The comma-separated items of `text` ("" gives none; a trailing comma adds none).
 std::vector<std::string> splitList(const std::string& text);
+
+/// The front of every subcommand: parses `args` against `specs`; on `--help` prints `usage` to stdout;
+/// otherwise runs `read` (the command's own checks, throwing UsageError) on the parsed line.
+/// Returns true when the command goes on; false with `exit_code` = kExitOk after the help, or kExitBadInput
+/// after a UsageError (reported on stderr by reportUsageError with `command` and `usage`).
+bool readCommandLine(const Arguments& args, const std::vector<OptionSpec>& specs, const std::string& command,
+                     const std::string& usage, const std::function<void(const ParsedArguments&)>& read, int* exit_code);
 
 /// Prints `error: coverage COMMAND: MESSAGE` and the usage text to `err`; returns kExitBadInput.
 int reportUsageError(std::ostream& err, const std::string& command, const std::string& message,

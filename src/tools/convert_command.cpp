@@ -25,19 +25,15 @@ const char* const kUsage =
 }  // namespace
 
 int convertCommand(const Arguments& args) {
-  ParsedArguments parsed;
-  try {
-    parsed = parseArguments(args, {});
-    if (parsed.help) {
-      std::cout << kUsage;
-      return kExitOk;
-    }
+  std::string in;
+  std::string out;
+  int exit_code = kExitOk;
+  const auto read = [&](const ParsedArguments& parsed) {
     requireOperands(parsed, 2, 2, parsed.positional.empty() ? "IN and OUT" : "OUT");
-  } catch (const UsageError& e) {
-    return reportUsageError(std::cerr, "convert", e.what(), kUsage);
-  }
-  const std::string& in = parsed.positional[0];
-  const std::string& out = parsed.positional[1];
+    in = parsed.positional[0];
+    out = parsed.positional[1];
+  };
+  if (!readCommandLine(args, {}, "convert", kUsage, read, &exit_code)) return exit_code;
   try {
     formatFromPath(out);  // refuse an unsupported output before reading the input
     const GridMap map = loadMap(in);

@@ -208,24 +208,16 @@ std::string countMapsCsv(OnlineExperimentRunner* runner, const Options& o, std::
 
 int experimentsOnlineCommand(const Arguments& args) {
   Options o;
-  try {
-    const ParsedArguments parsed = parseArguments(args, {{"--out-dir", true, false},
-                                                         {"--samples", true, false},
-                                                         {"--seed", true, false},
-                                                         {"--algorithms", true, false},
-                                                         {"--sets", true, false},
-                                                         {"--max-steps", true, false},
-                                                         {"--lambda", true, false},
-                                                         {"--heatmap-steps", true, false},
-                                                         {"--async-jitter", true, false},
-                                                         {"--quiet", false, false}});
-    if (parsed.help) {
-      std::cout << kUsage;
-      return kExitOk;
-    }
-    o = parse(parsed);
-  } catch (const UsageError& e) {
-    return reportUsageError(std::cerr, "experiments-online", e.what(), kUsage);
+  int exit_code = kExitOk;
+  const std::vector<OptionSpec> specs = {{"--out-dir", true, false},      {"--samples", true, false},
+                                         {"--seed", true, false},         {"--algorithms", true, false},
+                                         {"--sets", true, false},         {"--max-steps", true, false},
+                                         {"--lambda", true, false},       {"--heatmap-steps", true, false},
+                                         {"--async-jitter", true, false}, {"--quiet", false, false}};
+  if (!readCommandLine(
+          args, specs, "experiments-online", kUsage, [&o](const ParsedArguments& parsed) { o = parse(parsed); },
+          &exit_code)) {
+    return exit_code;
   }
   // Fail early (exit 2) when DIR is not writable, before minutes of work.
   const std::string probe = o.out_dir + "/.experiments_online_probe";

@@ -56,21 +56,10 @@ struct Options {
   std::uint64_t seed = 1;
   double obstacle_fraction = kDefaultObstacleFraction;
   std::string out;
-  bool help = false;
 };
 
-Options parse(const Arguments& args) {
-  const ParsedArguments parsed = parseArguments(args, {{"--omega", true, false},
-                                                       {"--size", true, false},
-                                                       {"--width", true, false},
-                                                       {"--height", true, false},
-                                                       {"--seed", true, false},
-                                                       {"--obstacle-fraction", true, false}});
+Options parse(const ParsedArguments& parsed) {
   Options o;
-  if (parsed.help) {
-    o.help = true;
-    return o;
-  }
   if (!parsed.has("--omega")) throw UsageError("--omega is required");
   o.omega = static_cast<int>(parseInteger("--omega", parsed.value("--omega"), 0, 3));
   const auto side = [&parsed](const char* option, int fallback) {
@@ -99,14 +88,14 @@ Options parse(const Arguments& args) {
 
 int generateMapCommand(const Arguments& args) {
   Options options;
-  try {
-    options = parse(args);
-  } catch (const UsageError& e) {
-    return reportUsageError(std::cerr, "generate-map", e.what(), kUsage);
-  }
-  if (options.help) {
-    std::cout << kUsage;
-    return kExitOk;
+  int exit_code = kExitOk;
+  const std::vector<OptionSpec> specs = {{"--omega", true, false}, {"--size", true, false},
+                                         {"--width", true, false}, {"--height", true, false},
+                                         {"--seed", true, false},  {"--obstacle-fraction", true, false}};
+  if (!readCommandLine(
+          args, specs, "generate-map", kUsage, [&options](const ParsedArguments& parsed) { options = parse(parsed); },
+          &exit_code)) {
+    return exit_code;
   }
   try {
     formatFromPath(options.out);  // fail on a bad extension before generating

@@ -133,34 +133,30 @@ Options parse(const ParsedArguments& parsed) {
 
 int onlineCommand(const Arguments& args) {
   Options o;
-  try {
-    const ParsedArguments parsed = parseArguments(args, {{"--map", true, false},
-                                                         {"--robots", true, false},
-                                                         {"--algorithm", true, false},
-                                                         {"--out", true, false},
-                                                         {"--min-visits", true, false},
-                                                         {"--start", true, false},
-                                                         {"--starts", true, false},
-                                                         {"--seed", true, false},
-                                                         {"--allow-unreachable", false, false},
-                                                         {"--max-steps", true, false},
-                                                         {"--async", false, false},
-                                                         {"--loss", true, false},
-                                                         {"--duplicates", true, false},
-                                                         {"--delay", true, false},
-                                                         {"--jitter", true, false},
-                                                         {"--fail", true, true},
-                                                         {"--transition-matrix", true, false},
-                                                         {"--uniform-p", false, false},
-                                                         {"--epsilon", true, false},
-                                                         {"--save-transition-matrix", true, false}});
-    if (parsed.help) {
-      std::cout << kUsage;
-      return kExitOk;
-    }
-    o = parse(parsed);
-  } catch (const UsageError& e) {
-    return reportUsageError(std::cerr, "online", e.what(), kUsage);
+  int exit_code = kExitOk;
+  const std::vector<OptionSpec> specs = {{"--map", true, false},
+                                         {"--robots", true, false},
+                                         {"--algorithm", true, false},
+                                         {"--out", true, false},
+                                         {"--min-visits", true, false},
+                                         {"--start", true, false},
+                                         {"--starts", true, false},
+                                         {"--seed", true, false},
+                                         {"--allow-unreachable", false, false},
+                                         {"--max-steps", true, false},
+                                         {"--async", false, false},
+                                         {"--loss", true, false},
+                                         {"--duplicates", true, false},
+                                         {"--delay", true, false},
+                                         {"--jitter", true, false},
+                                         {"--fail", true, true},
+                                         {"--transition-matrix", true, false},
+                                         {"--uniform-p", false, false},
+                                         {"--epsilon", true, false},
+                                         {"--save-transition-matrix", true, false}};
+  if (!readCommandLine(
+          args, specs, "online", kUsage, [&o](const ParsedArguments& parsed) { o = parse(parsed); }, &exit_code)) {
+    return exit_code;
   }
 
   CoverageProblem problem;

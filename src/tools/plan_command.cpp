@@ -58,20 +58,18 @@ int planCommand(const Arguments& args) {
   int robots = 0;
   PlanningOptions o;
   std::string out_path;
-  try {
-    const ParsedArguments parsed = parseArguments(
-        args, withPlanningSpecs({{"--robots", true, false}, {"--out", true, false}}, StartOptions::kPerRobot));
-    if (parsed.help) {
-      std::cout << usage;
-      return kExitOk;
-    }
+  int exit_code = kExitOk;
+  const auto read = [&](const ParsedArguments& parsed) {
     requireOperands(parsed, 0, 0, "operands (everything is an option)");
     robots = parseRobotCount(parsed, "--robots");
     o = parsePlanningOptions(parsed, robots, kPlanTimeLimit);
     if (!parsed.has("--out")) throw UsageError("--out is required");
     out_path = parsed.value("--out");
-  } catch (const UsageError& e) {
-    return reportUsageError(std::cerr, "plan", e.what(), usage);
+  };
+  if (!readCommandLine(args,
+                       withPlanningSpecs({{"--robots", true, false}, {"--out", true, false}}, StartOptions::kPerRobot),
+                       "plan", usage, read, &exit_code)) {
+    return exit_code;
   }
 
   CoverageProblem problem;
@@ -176,19 +174,17 @@ int robotsCommand(const Arguments& args) {
   int max_robots = 0;
   PlanningOptions o;
   RobotCountWeights weights;
-  try {
-    const ParsedArguments parsed = parseArguments(
-        args, withPlanningSpecs({{"--max-robots", true, false}, {"--weights", true, false}}, StartOptions::kShared));
-    if (parsed.help) {
-      std::cout << usage;
-      return kExitOk;
-    }
+  int exit_code = kExitOk;
+  const auto read = [&](const ParsedArguments& parsed) {
     requireOperands(parsed, 0, 0, "operands (everything is an option)");
     max_robots = parseRobotCount(parsed, "--max-robots");
     o = parsePlanningOptions(parsed, 1, kRobotsTimeLimit);
     if (parsed.has("--weights")) weights = parseWeights(parsed.value("--weights"));
-  } catch (const UsageError& e) {
-    return reportUsageError(std::cerr, "robots", e.what(), usage);
+  };
+  if (!readCommandLine(
+          args, withPlanningSpecs({{"--max-robots", true, false}, {"--weights", true, false}}, StartOptions::kShared),
+          "robots", usage, read, &exit_code)) {
+    return exit_code;
   }
   CoverageProblem problem;
   std::string error;
