@@ -40,12 +40,6 @@ std::string planUsage() {
          "Exit codes: 0 ok, 2 bad input (nothing written), 1 internal error.\n";
 }
 
-/// The options of a command: its own specs followed by the shared planning ones.
-std::vector<OptionSpec> withPlanningSpecs(std::vector<OptionSpec> own, StartOptions starts) {
-  for (const OptionSpec& spec : planningOptionSpecs(starts)) own.push_back(spec);
-  return own;
-}
-
 int parseRobotCount(const ParsedArguments& parsed, const std::string& option) {
   if (!parsed.has(option)) throw UsageError(option + " is required");
   return static_cast<int>(parseInteger(option, parsed.value(option), 1, std::numeric_limits<int>::max()));
@@ -66,9 +60,9 @@ int planCommand(const Arguments& args) {
     if (!parsed.has("--out")) throw UsageError("--out is required");
     out_path = parsed.value("--out");
   };
-  if (!readCommandLine(args,
-                       withPlanningSpecs({{"--robots", true, false}, {"--out", true, false}}, StartOptions::kPerRobot),
-                       "plan", usage, read, &exit_code)) {
+  if (!readCommandLine(
+          args, planningOptionSpecs(StartOptions::kPerRobot, {{"--robots", true, false}, {"--out", true, false}}),
+          "plan", usage, read, &exit_code)) {
     return exit_code;
   }
 
@@ -182,7 +176,7 @@ int robotsCommand(const Arguments& args) {
     if (parsed.has("--weights")) weights = parseWeights(parsed.value("--weights"));
   };
   if (!readCommandLine(
-          args, withPlanningSpecs({{"--max-robots", true, false}, {"--weights", true, false}}, StartOptions::kShared),
+          args, planningOptionSpecs(StartOptions::kShared, {{"--max-robots", true, false}, {"--weights", true, false}}),
           "robots", usage, read, &exit_code)) {
     return exit_code;
   }

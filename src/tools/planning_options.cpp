@@ -7,19 +7,18 @@
 namespace swarm_coverage {
 namespace tools {
 
-std::vector<OptionSpec> planningOptionSpecs(StartOptions starts) {
-  std::vector<OptionSpec> specs = {{"--map", true, false}, {"--start", true, false}};
+std::vector<OptionSpec> planningOptionSpecs(StartOptions starts, std::vector<OptionSpec> own) {
+  own.push_back({"--map", true, false});
+  own.push_back({"--start", true, false});
   if (starts == StartOptions::kPerRobot) {
-    specs.push_back({"--starts", true, false});
-    specs.push_back({"--spread-starts", false, false});
+    own.push_back({"--starts", true, false});
+    own.push_back({"--spread-starts", false, false});
   }
-  for (const OptionSpec& spec : std::vector<OptionSpec>{{"--algorithm", true, false},
-                                                        {"--time-limit", true, false},
-                                                        {"--seed", true, false},
-                                                        {"--allow-unreachable", false, false}}) {
-    specs.push_back(spec);
-  }
-  return specs;
+  own.push_back({"--algorithm", true, false});
+  own.push_back({"--time-limit", true, false});
+  own.push_back({"--seed", true, false});
+  own.push_back({"--allow-unreachable", false, false});
+  return own;
 }
 
 PlanningOptions parsePlanningOptions(const ParsedArguments& parsed, int robots, double default_time_limit_s) {

@@ -31,8 +31,8 @@ struct PlanningOptions {
   bool allow_unreachable = false;                            ///< --allow-unreachable
 };
 
-/// The OptionSpecs of the shared options, to be joined with the command's own ones for parseArguments.
-std::vector<OptionSpec> planningOptionSpecs(StartOptions starts);
+/// The OptionSpecs of a planning command for parseArguments: its `own` ones followed by the shared ones.
+std::vector<OptionSpec> planningOptionSpecs(StartOptions starts, std::vector<OptionSpec> own);
 
 /// Reads the shared options from `parsed` (parsed against planningOptionSpecs, so --starts and
 /// --spread-starts are only there for kPerRobot). `robots` is the robot count that `--start` is repeated
