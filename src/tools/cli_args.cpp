@@ -1,5 +1,10 @@
 #include "cli_args.h"
 
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <limits>
 #include <sstream>
 
 namespace swarm_coverage {
@@ -88,6 +93,77 @@ std::vector<VertexId> parseVertexList(const std::string& option, const std::stri
     begin = comma + 1;
   }
   return ids;
+}
+
+std::vector<VertexId> parseStartOptions(const ParsedArguments& parsed, int robots) {
+  if (parsed.has("--start") && parsed.has("--starts")) throw UsageError("give --start or --starts, not both");
+  std::vector<VertexId> starts;
+  if (parsed.has("--start")) starts.assign(robots, parseVertexId("--start", parsed.value("--start")));
+  if (parsed.has("--starts")) {
+    starts = parseVertexList("--starts", parsed.value("--starts"));
+    if (static_cast<int>(starts.size()) != robots) {
+      throw UsageError("--starts lists " + std::to_string(starts.size()) + " vertices for " + std::to_string(robots) +
+                       " robots");
+    }
+  }
+  return starts;
+}
+
+long long parseInteger(const std::string& option, const std::string& text, long long min, long long max) {
+  char* end = nullptr;
+  errno = 0;
+  const long long value = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno != 0 || value < min || value > max) {
+    // A bound as large as INT_MAX is no practical limit: name it only to a value that exceeds it.
+    const bool exceeded = text.size() > 0 && *end == '\0' && (errno != 0 || value > max);
+    const bool unbounded = max >= std::numeric_limits<int>::max() && !exceeded;
+    throw UsageError(
+        option + " '" + text + "' must be an integer " +
+        (unbounded ? ">= " + std::to_string(min) : "in " + std::to_string(min) + ".." + std::to_string(max)));
+  }
+  return value;
+}
+
+double parseNumber(const std::string& option, const std::string& text, double min, double max, bool max_open) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(value) || value < min || value > max ||
+      (max_open && value == max)) {
+    std::ostringstream range;
+    if (std::isinf(max)) {
+      range << ">= " << min;
+    } else {
+      range << "in [" << min << ", " << max << (max_open ? ")" : "]");
+    }
+    throw UsageError(option + " '" + text + "' must be a number " + range.str());
+  }
+  return value;
+}
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> items;
+  std::istringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) items.push_back(item);
+  return items;
+}
+
+bool readCommandLine(const Arguments& args, const std::vector<OptionSpec>& specs, const std::string& command,
+                     const std::string& usage, const std::function<void(const ParsedArguments&)>& read,
+                     int* exit_code) {
+  try {
+    const ParsedArguments parsed = parseArguments(args, specs);
+    if (parsed.help) {
+      std::cout << usage;
+      *exit_code = kExitOk;
+      return false;
+    }
+    read(parsed);
+  } catch (const UsageError& e) {
+    *exit_code = reportUsageError(std::cerr, command, e.what(), usage);
+    return false;
+  }
+  return true;
 }
 
 int reportUsageError(std::ostream& err, const std::string& command, const std::string& message,

@@ -3,6 +3,7 @@
 /// 2 bad input with a clear message on stderr, 1 internal error).
 #pragma once
 
+#include <functional>
 #include <map>
 #include <ostream>
 #include <stdexcept>
@@ -57,6 +58,27 @@ void requireOperands(const ParsedArguments& parsed, std::size_t min, std::size_t
 VertexId parseVertexId(const std::string& option, const std::string& text);
 /// Parses `V1,V2,...` (e.g. `--starts`). @throw UsageError naming `option` for any bad element.
 std::vector<VertexId> parseVertexList(const std::string& option, const std::string& text);
+
+/// The starts of `robots` robots from `--start V` (every robot at V) or `--starts V1,..` (one each; options of
+/// `parsed` when given), or none when neither is given (the caller's default start).
+/// @throw UsageError naming the option for both given, a bad vertex id, or a --starts list not of `robots` ids.
+std::vector<VertexId> parseStartOptions(const ParsedArguments& parsed, int robots);
+
+/// Parses a decimal integer in [min, max]; a `max` of INT_MAX or more is named only to a value above it.
+/// @throw UsageError naming `option` and the range (`--robots 'x' must be an integer in 1..100000`) otherwise.
+long long parseInteger(const std::string& option, const std::string& text, long long min, long long max);
+/// Parses a finite decimal number in [min, max], or [min, max) when `max_open`; `max` may be infinity.
+/// @throw UsageError naming `option` and the range (`--loss '2' must be a number in [0, 1]`) otherwise.
+double parseNumber(const std::string& option, const std::string& text, double min, double max, bool max_open = false);
+/// The comma-separated items of `text` ("" gives none; a trailing comma adds none).
+std::vector<std::string> splitList(const std::string& text);
+
+/// The front of every subcommand: parses `args` against `specs`; on `--help` prints `usage` to stdout;
+/// otherwise runs `read` (the command's own checks, throwing UsageError) on the parsed line.
+/// Returns true when the command goes on; false with `exit_code` = kExitOk after the help, or kExitBadInput
+/// after a UsageError (reported on stderr by reportUsageError with `command` and `usage`).
+bool readCommandLine(const Arguments& args, const std::vector<OptionSpec>& specs, const std::string& command,
+                     const std::string& usage, const std::function<void(const ParsedArguments&)>& read, int* exit_code);
 
 /// Prints `error: coverage COMMAND: MESSAGE` and the usage text to `err`; returns kExitBadInput.
 int reportUsageError(std::ostream& err, const std::string& command, const std::string& message,
