@@ -12,7 +12,7 @@
 #include <string>
 
 #include "swarm_coverage/core/map_io.h"
-#include "swarm_coverage/online/seeded_random.h"
+#include "swarm_coverage/core/seeded_random.h"
 #include "swarm_coverage/online/swarm_simulator.h"
 
 using namespace swarm_coverage;

@@ -11,8 +11,8 @@
 #include "swarm_coverage/core/metrics.h"
 #include "swarm_coverage/core/navigation_graph.h"
 #include "swarm_coverage/core/random_map.h"
+#include "swarm_coverage/core/seeded_random.h"
 #include "swarm_coverage/online/online_algorithm.h"
-#include "swarm_coverage/online/seeded_random.h"
 #include "swarm_coverage/online/swarm_simulator.h"
 
 namespace swarm_coverage {

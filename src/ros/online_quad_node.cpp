@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "swarm_coverage/online/seeded_random.h"
+#include "swarm_coverage/core/seeded_random.h"
 #include "swarm_coverage/ros/conversions.h"
 #include "swarm_coverage/ros/topic_names.h"
 

@@ -4,53 +4,10 @@
 
 #include <memory>
 
-#include "swarm_coverage/online/seeded_random.h"
+#include "swarm_coverage/core/seeded_random.h"
 
 namespace swarm_coverage {
 namespace {
-
-TEST(SeededRandom, SplitMix64MatchesReferenceOutput) {
-  // Reference sequence of SplitMix64 for seed 1234567 (Vigna's splitmix64.c).
-  std::uint64_t state = 1234567;
-  EXPECT_EQ(splitMix64(&state), 6457827717110365317ULL);
-  EXPECT_EQ(splitMix64(&state), 3203168211198807973ULL);
-  EXPECT_EQ(splitMix64(&state), 9817491932198370423ULL);
-}
-
-TEST(SeededRandom, SameSeedSameSequenceDifferentSeedDifferent) {
-  SeededRandom a(42), b(42), c(43);
-  int differences = 0;
-  for (int i = 0; i < 100; ++i) {
-    const std::uint64_t x = a.next();
-    EXPECT_EQ(x, b.next());
-    differences += x != c.next();
-  }
-  EXPECT_GT(differences, 95);
-}
-
-TEST(SeededRandom, BelowIsInRangeAndRoughlyUniform) {
-  SeededRandom r(7);
-  int histogram[3] = {0, 0, 0};
-  const int draws = 30000;
-  for (int i = 0; i < draws; ++i) {
-    const std::uint32_t x = r.below(3);
-    ASSERT_LT(x, 3u);
-    ++histogram[x];
-  }
-  for (int h : histogram) EXPECT_NEAR(h, draws / 3, 500);  // ~ 6 standard deviations
-  EXPECT_THROW(r.below(0), std::invalid_argument);
-  for (int i = 0; i < 1000; ++i) {
-    const double u = r.uniform();
-    ASSERT_GE(u, 0.0);
-    ASSERT_LT(u, 1.0);
-  }
-}
-
-TEST(SeededRandom, RobotSeedsDiffer) {
-  EXPECT_NE(robotSeed(1, 0), robotSeed(1, 1));
-  EXPECT_NE(robotSeed(1, 0), robotSeed(2, 0));
-  EXPECT_EQ(robotSeed(5, 3), robotSeed(5, 3));
-}
 
 // 3x2 grid:  0 1 2 / 3 # 5
 NavigationGraph smallGraph() {
@@ -147,8 +104,7 @@ TEST(UpdateFilter, RandomDuplicatesAreAllRejected) {
       batch.push_back(s);
       batch.push_back(s);
     }
-    for (std::size_t i = batch.size(); i > 1; --i)
-      std::swap(batch[i - 1], batch[r.below(static_cast<std::uint32_t>(i))]);
+    r.shuffle(batch.begin(), batch.end());
     for (std::uint32_t s : batch) {
       const bool ok = filter.accept(0, s);
       EXPECT_NE(ok, accepted[s]) << "seq " << s;

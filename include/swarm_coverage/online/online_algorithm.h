@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "swarm_coverage/core/navigation_graph.h"
+#include "swarm_coverage/core/seeded_random.h"
 #include "swarm_coverage/online/count_map.h"
-#include "swarm_coverage/online/seeded_random.h"
 #include "swarm_coverage/online/transition_matrix.h"
 
 namespace swarm_coverage {
