@@ -11,7 +11,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
-#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -20,6 +19,7 @@
 #include "swarm_coverage/core/grid_map.h"
 #include "swarm_coverage/core/map_io.h"
 #include "swarm_coverage/core/navigation_graph.h"
+#include "swarm_coverage/core/seeded_random.h"
 #include "swarm_coverage/sim/controller_gains.h"
 #include "swarm_coverage/sim/sim_world.h"
 #include "swarm_coverage/sim/waypoint_planner.h"
@@ -89,9 +89,9 @@ int main(int argc, char** argv) {
     params.seed = seed;
     if (!gains_path.empty()) params.gains = loadControllerGains(gains_path);
     SimWorld world(map, params);
-    std::mt19937 rng(seed);
+    SeededRandom rng(seed);
     std::vector<VertexId> shuffled = free_cells;
-    std::shuffle(shuffled.begin(), shuffled.end(), rng);
+    rng.shuffle(shuffled.begin(), shuffled.end());
 
     std::vector<WaypointPlanner> planners;
     std::vector<std::vector<VertexId>> routes(vehicles);  // the rest of each route, next vertex last
@@ -102,7 +102,6 @@ int main(int argc, char** argv) {
       const Eigen::Vector3d p = planners[i].vertexPosition(at[i]);
       world.addVehicle(p.x(), p.y(), p.z());
     }
-    std::uniform_int_distribution<int> pick(0, static_cast<int>(free_cells.size()) - 1);
     long vertices_reached = 0;
     const double control_period = 0.02;  // the planner runs at 50 Hz, like a coverage node
     const auto start = std::chrono::steady_clock::now();
@@ -117,7 +116,8 @@ int main(int argc, char** argv) {
             ++vertices_reached;
           }
           while (routes[i].empty()) {
-            routes[i] = bfsTree(graph, at[i]).pathTo(free_cells[pick(rng)]);
+            routes[i] =
+                bfsTree(graph, at[i]).pathTo(free_cells[rng.below(static_cast<std::uint32_t>(free_cells.size()))]);
             std::reverse(routes[i].begin(), routes[i].end());
             if (!routes[i].empty()) routes[i].pop_back();  // the vertex it is on
           }

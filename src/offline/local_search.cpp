@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <functional>
-#include <random>
 #include <stdexcept>
 #include <utility>
+
+#include "swarm_coverage/core/seeded_random.h"
 
 namespace swarm_coverage {
 namespace {
@@ -235,7 +236,9 @@ class Search {
     return false;
   }
 
-  std::size_t randomBelow(std::size_t bound) { return bound == 0 ? 0 : random_() % bound; }
+  std::size_t randomBelow(std::size_t bound) {
+    return bound == 0 ? 0 : random_.below(static_cast<std::uint32_t>(bound));
+  }
 
   /// Ruin and recreate around a random vertex of a longest tour, then descend; keep the best.
   void perturbUntilDeadline(LocalSearchStats* stats) {
@@ -338,7 +341,7 @@ class Search {
   const ShortestPathSource& paths_;
   LocalSearchOptions options_;
   Clock::time_point deadline_;
-  std::mt19937 random_;
+  SeededRandom random_;
   std::vector<long> lengths_;
   long moves_ = 0;
 };

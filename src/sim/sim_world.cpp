@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <stdexcept>
 #include <string>
 
+#include "swarm_coverage/core/seeded_random.h"
 #include "swarm_coverage/sim/attitude_controller.h"
 #include "swarm_coverage/sim/multirotor.h"
 
@@ -78,8 +78,7 @@ struct SimWorld::Impl {
   long steps = 0;
   double pending = 0.0;
   Eigen::Vector3d gust = Eigen::Vector3d::Zero();
-  std::mt19937_64 rng;
-  std::normal_distribution<double> normal{0.0, 1.0};
+  SeededRandom rng;
 
   void addStatic(btCollisionShape* shape, const btVector3& origin, int index) {
     btTransform transform;
@@ -154,7 +153,7 @@ struct SimWorld::Impl {
     const double decay = std::exp(-step_size / tau);
     const double spread = std::sqrt(1.0 - decay * decay);
     const Eigen::Vector3d sigma(params.wind.gust_stddev, params.wind.gust_stddev, params.wind.gust_stddev_z);
-    for (int k = 0; k < 3; ++k) gust[k] = decay * gust[k] + sigma[k] * spread * normal(rng);
+    for (int k = 0; k < 3; ++k) gust[k] = decay * gust[k] + sigma[k] * spread * rng.normal();
   }
 
   void detectCollisions() {
