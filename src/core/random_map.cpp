@@ -4,22 +4,12 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "swarm_coverage/core/navigation_graph.h"
+#include "swarm_coverage/core/seeded_random.h"
 
 namespace swarm_coverage {
-
-std::uint64_t uniformBelow(std::mt19937_64& rng, std::uint64_t bound) {
-  if (bound == 0) throw std::invalid_argument("uniformBelow: bound must be > 0");
-  // 2^64 mod bound: rejecting the outputs below it leaves a multiple of `bound` equally likely values.
-  const std::uint64_t threshold = (std::uint64_t{0} - bound) % bound;
-  for (;;) {
-    const std::uint64_t x = rng();
-    if (x >= threshold) return x % bound;
-  }
-}
 
 namespace {
 
@@ -32,13 +22,6 @@ constexpr int kRingCol[8] = {0, 1, 1, 1, 0, -1, -1, -1};
 
 bool onBorder(const GridMap& map, int row, int col) {
   return row == 0 || col == 0 || row == map.height() - 1 || col == map.width() - 1;
-}
-
-template <typename T>
-void shuffle(std::vector<T>* items, std::mt19937_64& rng) {
-  for (std::size_t i = items->size(); i > 1; --i) {
-    std::swap((*items)[i - 1], (*items)[uniformBelow(rng, i)]);
-  }
 }
 
 /// Incremental obstacle insertion keeping the invariants of one omega class (see generateRandomMap).
@@ -220,20 +203,20 @@ class ObstacleInserter {
   std::vector<VertexId> queue_;
 };
 
-std::vector<VertexId> shuffledFreeCells(const GridMap& map, std::mt19937_64& rng) {
+std::vector<VertexId> shuffledFreeCells(const GridMap& map, SeededRandom& rng) {
   std::vector<VertexId> cells;
   for (VertexId v = 0; v < map.cellCount(); ++v) {
     if (map.isFree(v)) cells.push_back(v);
   }
-  shuffle(&cells, rng);
+  rng.shuffle(cells.begin(), cells.end());
   return cells;
 }
 
-GridMap tryGenerate(int omega, int width, int height, int target, std::mt19937_64& rng) {
+GridMap tryGenerate(int omega, int width, int height, int target, SeededRandom& rng) {
   ObstacleInserter inserter(omega, width, height);
   if (omega >= 2) {
-    const int row = 1 + static_cast<int>(uniformBelow(rng, height - 2));
-    const int col = 1 + static_cast<int>(uniformBelow(rng, width - 2));
+    const int row = 1 + static_cast<int>(rng.below(static_cast<std::uint32_t>(height - 2)));
+    const int col = 1 + static_cast<int>(rng.below(static_cast<std::uint32_t>(width - 2)));
     inserter.block(inserter.map().idOf(row, col));  // always allowed on a free grid of at least 4x4
   }
   for (int pass = 0; pass < kMaxPasses && inserter.blockedCount() < target; ++pass) {
@@ -326,7 +309,7 @@ GridMap generateRandomMap(int omega, int width, int height, std::uint64_t seed, 
   if (omega == 0) return GridMap(width, height);
   const GridMap probe(width, height);  // overflow check of width * height
   const int target = std::max(1, static_cast<int>(std::lround(obstacle_fraction * probe.cellCount())));
-  std::mt19937_64 rng(seed);
+  SeededRandom rng(seed);
   for (int attempt = 0; attempt < kRestarts; ++attempt) {
     GridMap map = tryGenerate(omega, width, height, target, rng);
     if (omegaOf(map) == omega) return map;

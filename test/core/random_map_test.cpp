@@ -30,35 +30,6 @@ std::string show(const GridMap& map) {
   return s;
 }
 
-TEST(UniformBelow, StaysInRangeAndIsRoughlyUniform) {
-  std::mt19937_64 rng(1);
-  int counts[6] = {0, 0, 0, 0, 0, 0};
-  for (int i = 0; i < 60000; ++i) {
-    const std::uint64_t x = uniformBelow(rng, 6);
-    ASSERT_LT(x, 6u);
-    ++counts[x];
-  }
-  for (int c : counts) {  // expected 10000 each, sd ~91: 5 sd margin
-    EXPECT_GT(c, 9540);
-    EXPECT_LT(c, 10460);
-  }
-  EXPECT_EQ(uniformBelow(rng, 1), 0u);
-  const std::uint64_t huge = (std::uint64_t{1} << 63) + 1;  // rejection rate ~1/2
-  for (int i = 0; i < 100; ++i) ASSERT_LT(uniformBelow(rng, huge), huge);
-  EXPECT_THROW(uniformBelow(rng, 0), std::invalid_argument);
-}
-
-TEST(UniformBelow, DependsOnlyOnTheEngine) {
-  // The same seed gives the same sequence (std::mt19937_64 is fully specified by the standard).
-  std::mt19937_64 a(42);
-  std::mt19937_64 b(42);
-  for (int i = 0; i < 100; ++i) ASSERT_EQ(uniformBelow(a, 1000), uniformBelow(b, 1000));
-  // Small bounds never reject, so the value is the engine output modulo the bound.
-  std::mt19937_64 c(42);
-  std::mt19937_64 d(42);
-  EXPECT_EQ(uniformBelow(c, 10), d() % 10);
-}
-
 TEST(InternalHoles, HandMadeMaps) {
   EXPECT_FALSE(hasInternalHoles(GridMap(5, 5)));
   const GridMap centre = parse({".....", ".....", "..#..", ".....", "....."});

@@ -2,6 +2,7 @@
 // is exactly what the generator gives for the script's arguments (so the script reproduces them).
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <string>
 
 #include "swarm_coverage/core/map_io.h"
@@ -9,6 +10,9 @@
 
 namespace swarm_coverage {
 namespace {
+
+/// The seed scripts/generate-maps passes for the omega maps.
+constexpr std::uint64_t kSampleMapSeed = 32;
 
 std::string mapPath(const std::string& name) { return std::string(SWARM_COVERAGE_SOURCE_DIR) + "/maps/" + name; }
 
@@ -22,7 +26,7 @@ TEST(SampleMaps, OmegaMapsMatchTheirNameAndTheGenerator) {
       EXPECT_EQ(map.width(), size);
       EXPECT_EQ(map.height(), size);
       EXPECT_EQ(omegaOf(map), omega);
-      EXPECT_EQ(map, generateRandomMap(omega, size, size, 1));  // scripts/generate-maps uses seed 1
+      EXPECT_EQ(map, generateRandomMap(omega, size, size, kSampleMapSeed));
     }
   }
 }

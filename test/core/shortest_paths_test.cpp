@@ -4,13 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <set>
 #include <stdexcept>
 #include <vector>
 
 #include "core/path_checker.h"
 #include "swarm_coverage/core/random_map.h"
+#include "swarm_coverage/core/seeded_random.h"
 
 namespace swarm_coverage {
 namespace {
@@ -175,10 +175,10 @@ TEST(FloydWarshall, PrintedLoopOrderIsWrong) {
 }
 
 /// A random map that may be disconnected: each cell blocked with probability ~fraction.
-GridMap randomFill(int width, int height, double fraction, std::mt19937_64& rng) {
+GridMap randomFill(int width, int height, double fraction, SeededRandom& rng) {
   GridMap map(width, height);
   for (VertexId v = 0; v < map.cellCount(); ++v) {
-    if (uniformBelow(rng, 1000) < static_cast<std::uint64_t>(fraction * 1000)) map.setBlocked(v, true);
+    if (rng.bernoulli(fraction)) map.setBlocked(v, true);
   }
   return map;
 }
@@ -192,7 +192,7 @@ std::vector<GridMap> agreementMaps() {
       for (int k = 0; k < 4; ++k) maps.push_back(generateRandomMap(omega, size, std::max(4, size - (k % 2)), seed++));
     }
   }
-  std::mt19937_64 rng(7);
+  SeededRandom rng(7);
   for (int k = 0; k < 20; ++k) maps.push_back(randomFill(4 + k % 9, 12 - k % 7, 0.35, rng));
   return maps;
 }
@@ -285,11 +285,11 @@ TEST(DistanceOracle, SameAnswersWithCapacityOneAndLarge) {
   const NavigationGraph graph(generateRandomMap(3, 12, 10, 5));
   DistanceOracle tiny = DistanceOracle::withRowCapacity(graph, 1);
   DistanceOracle big = DistanceOracle::withRowCapacity(graph, 1000);
-  std::mt19937_64 rng(11);
+  SeededRandom rng(11);
   const std::vector<VertexId>& vs = graph.vertices();
   for (int k = 0; k < 500; ++k) {
-    const VertexId u = vs[uniformBelow(rng, vs.size())];
-    const VertexId v = vs[uniformBelow(rng, vs.size())];
+    const VertexId u = vs[rng.below(static_cast<std::uint32_t>(vs.size()))];
+    const VertexId v = vs[rng.below(static_cast<std::uint32_t>(vs.size()))];
     ASSERT_EQ(tiny.distance(u, v), big.distance(u, v));
     ASSERT_EQ(tiny.path(u, v), big.path(u, v));
     ASSERT_EQ(tiny.cachedRows(), 1u);
@@ -303,12 +303,12 @@ TEST(DistanceOracle, LargeMapWithSmallCache) {
   const NavigationGraph graph(generateRandomMap(3, 256, 256, 2026, 0.3));
   ASSERT_GT(graph.vertexCount(), 40000);
   DistanceOracle oracle = DistanceOracle::withRowCapacity(graph, 8);
-  std::mt19937_64 rng(3);
+  SeededRandom rng(3);
   const std::vector<VertexId>& vs = graph.vertices();
   for (int k = 0; k < 40; ++k) {
-    const VertexId u = vs[uniformBelow(rng, vs.size())];
-    const VertexId v = vs[uniformBelow(rng, vs.size())];
-    const VertexId w = vs[uniformBelow(rng, vs.size())];
+    const VertexId u = vs[rng.below(static_cast<std::uint32_t>(vs.size()))];
+    const VertexId v = vs[rng.below(static_cast<std::uint32_t>(vs.size()))];
+    const VertexId w = vs[rng.below(static_cast<std::uint32_t>(vs.size()))];
     const int uv = oracle.distance(u, v);
     ASSERT_GE(uv, 0);  // one connected component
     ASSERT_EQ(oracle.distance(v, u), uv);

@@ -3,16 +3,10 @@
 #pragma once
 
 #include <cstdint>
-#include <random>
 
 #include "swarm_coverage/core/grid_map.h"
 
 namespace swarm_coverage {
-
-/// A uniformly distributed integer in [0, bound) from `rng`, identical on every standard library (unlike
-/// std::uniform_int_distribution): rejection sampling on the 64-bit output, no modulo bias.
-/// @throw std::invalid_argument if bound == 0.
-std::uint64_t uniformBelow(std::mt19937_64& rng, std::uint64_t bound);
 
 /// Default target fraction of blocked cells for omega 1..3 maps.
 constexpr double kDefaultObstacleFraction = 0.25;
@@ -36,8 +30,8 @@ bool hasInternalHoles(const GridMap& map);
 int omegaOf(const GridMap& map);
 
 /// Generates a random width x height map of obstacle index `omega` (see omegaOf), reproducibly: the same
-/// (omega, width, height, seed, obstacle_fraction) gives the same map on every platform (std::mt19937_64 and
-/// uniformBelow only).
+/// (omega, width, height, seed, obstacle_fraction) gives the same map on every platform (SeededRandom of
+/// seeded_random.h only).
 ///
 /// Method: start from the free grid (omega 2 and 3: block one random cell away from the border, the seed of an
 /// internal hole), then visit the cells in a random order (repeated in new random orders while progress is
