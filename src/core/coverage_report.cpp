@@ -1,5 +1,7 @@
 #include "swarm_coverage/core/coverage_report.h"
 
+#include <stdexcept>
+
 #include "swarm_coverage/core/json_writer.h"
 
 namespace swarm_coverage {
@@ -20,6 +22,13 @@ CoverageReport makeCoverageReport(const NavigationGraph& graph, const std::strin
   r.min_visits = min_visits;
   r.complete = isCoverageComplete(graph, countVisits(graph, paths), min_visits);
   return r;
+}
+
+void addUnreachableCells(CoverageReport* report, int unreachable) {
+  if (unreachable < 0) throw std::invalid_argument("addUnreachableCells: negative count");
+  if (report->unreachable_cells >= 0) throw std::invalid_argument("addUnreachableCells: already recorded");
+  report->unreachable_cells = unreachable;
+  report->free_cells += unreachable;
 }
 
 std::string toJson(const CoverageReport& report) {

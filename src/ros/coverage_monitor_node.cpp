@@ -160,7 +160,7 @@ void CoverageMonitorNode::finish(bool timed_out) {
   report.lower_bound = onlineLowerBound(problem_.graph, problem_.starts, params_.min_visits);
   report.lower_bound_kind = kOnlineLowerBoundKind;
   report.runtime_s = wall_time;
-  if (params_.allow_unreachable) report.unreachable_cells = problem_.unreachable_cells;
+  if (params_.allow_unreachable) addUnreachableCells(&report, problem_.unreachable_cells);
   addSimulatorToReport(params_.sim_service, OwnSimFigures{params_.sim_kind, sim_time, wall_time}, "coverage_monitor",
                        &report);
   const char* ended_by = timed_out ? "timeout" : not_arrived.empty() ? "coverage" : "arrival_timeout";

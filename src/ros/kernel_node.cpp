@@ -296,7 +296,7 @@ void KernelNode::finish(const std::string& ended_by) {
   report.lower_bound = plan_.lower_bound.value;
   report.lower_bound_kind = plan_.lower_bound.kind;
   report.runtime_s = (ros::WallTime::now() - wall_start_).toSec();
-  if (params_.allow_unreachable) report.unreachable_cells = problem_.unreachable_cells;
+  if (params_.allow_unreachable) addUnreachableCells(&report, problem_.unreachable_cells);
 
   addSimulatorToReport(params_.sim_service, OwnSimFigures{params_.sim_kind, sim_time, wall_time}, "kernelNode",
                        &report);

@@ -224,7 +224,7 @@ int onlineCommand(const Arguments& args) {
   report.lower_bound = onlineLowerBound(graph, o.starts, o.min_visits);
   report.lower_bound_kind = kOnlineLowerBoundKind;
   report.runtime_s = runtime;
-  if (o.allow_unreachable) report.unreachable_cells = problem.unreachable;
+  if (o.allow_unreachable) addUnreachableCells(&report, problem.unreachable);
   {
     JsonWriter w;
     w.beginObject();

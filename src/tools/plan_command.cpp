@@ -92,11 +92,10 @@ int planCommand(const Arguments& args) {
   std::vector<RobotResult> robot_results;
   for (int i = 0; i < robots; ++i) robot_results.push_back(RobotResult{i, problem.starts[i], result.plan.walks[i]});
   CoverageReport report = makeCoverageReport(graph, o.map_path, algorithmName(algorithm), robot_results, 1);
-  report.free_cells = problem.free_cells;
   report.lower_bound = result.lower_bound.value;
   report.lower_bound_kind = result.lower_bound.kind;
   report.runtime_s = runtime;
-  if (o.allow_unreachable) report.unreachable_cells = problem.unreachable;
+  if (o.allow_unreachable) addUnreachableCells(&report, problem.unreachable);
   if (!report.complete) {
     std::cerr << "internal error: the plan does not cover every reachable free cell\n";
     return kExitInternalError;

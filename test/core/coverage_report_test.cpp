@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "swarm_coverage/core/atomic_file.h"
 #include "swarm_coverage/core/json_writer.h"
@@ -60,6 +61,23 @@ TEST(CoverageReport, MetricsAndVerdictComeFromThePaths) {
   r.unreachable_cells = 3;
   r.extra.push_back({"sim", "{\"kind\":\"kinematic\"}"});
   EXPECT_NE(toJson(r).find("\"unreachable_cells\":3,\"sim\":{\"kind\":\"kinematic\"}}"), std::string::npos);
+}
+
+TEST(CoverageReport, UnreachableCellsCountAmongTheMapsFreeCells) {
+  // 1 x 3 map ". # ." with the start at 0: the report is made on the reachable part {0}, the map has 2 free cells.
+  GridMap map(3, 1);
+  map.setBlocked(0, 1, true);
+  const NavigationGraph whole(map);
+  const NavigationGraph reachable(blockUnreachable(whole, {0}));
+  CoverageReport r = makeCoverageReport(reachable, "m.txt", "x", {{0, 0, {0}}}, 1);
+  EXPECT_EQ(r.free_cells, 1);
+  addUnreachableCells(&r, 1);
+  EXPECT_EQ(r.free_cells, 2);
+  EXPECT_EQ(r.unreachable_cells, 1);
+  EXPECT_TRUE(r.complete);
+  EXPECT_THROW(addUnreachableCells(&r, 1), std::invalid_argument);
+  CoverageReport fresh = makeCoverageReport(reachable, "m.txt", "x", {{0, 0, {0}}}, 1);
+  EXPECT_THROW(addUnreachableCells(&fresh, -1), std::invalid_argument);
 }
 
 TEST(AtomicFile, WritesAllOrNothing) {

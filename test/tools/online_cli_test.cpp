@@ -148,7 +148,7 @@ TEST(OnlineCommand, UnreachableCellsNeedTheFlag) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const std::string json = slurp(out);
   EXPECT_EQ(intField(json, "unreachable_cells"), 1);
-  EXPECT_EQ(intField(json, "free_cells"), 16);
+  EXPECT_EQ(intField(json, "free_cells"), 17);  // the map's free cells; 16 of them reachable
   EXPECT_TRUE(boolField(json, "complete"));
 }
 

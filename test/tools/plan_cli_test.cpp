@@ -146,6 +146,7 @@ TEST(PlanCli, UnreachableCellsNeedTheFlag) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const std::string json = readPlanFile(out);
   EXPECT_NE(json.find("\"unreachable_cells\":1"), std::string::npos);
+  EXPECT_NE(json.find("\"free_cells\":3"), std::string::npos);  // the map's free cells, the unreachable one too
   EXPECT_NE(json.find("\"complete\":true"), std::string::npos);
   EXPECT_EQ(pathsOf(json), std::vector<Path>({{0, 1, 0}}));
 }
