@@ -11,7 +11,8 @@ Private params: ~report, ~map, ~robots, ~starts (comma list, optional), ~algorit
 (comma list of robot ids, default none), ~kill_robot (-1: none), ~kill_after_travel [m] (default 1.5),
 ~wait (wall seconds to wait for the report, default 60), ~sim (kinematic | bullet, default kinematic: with bullet the
 "sim" figures must be physical with no collisions and "images" must list the three pictures, see report_checks.py),
-~min_image_side (64)."""
+~min_image_side (64), ~frame_period_s (0: no video frames expected; else images_dir/frames must hold one PNG
+frame per that many seconds of the run's sim time)."""
 import math
 import os
 import signal
@@ -29,7 +30,8 @@ import rostest
 from rospy.msg import AnyMsg
 
 from report_checks import (assert_bullet_sim_figures, assert_images_are_pictures, assert_metrics_match_paths,
-                           assert_walks_from_starts, load_free_cells, parse_starts, wait_for_report)
+                           assert_walks_from_starts, load_free_cells, parse_starts, png_size_and_distinct_bytes,
+                           wait_for_report)
 
 PKG = 'swarm_coverage'
 
@@ -81,6 +83,7 @@ class OfflineReportTest(unittest.TestCase):
         cls.kill = int(rospy.get_param('~kill_robot', -1))
         cls.sim = rospy.get_param('~sim', 'kinematic')
         cls.min_side = int(rospy.get_param('~min_image_side', 64))
+        cls.frame_period = float(rospy.get_param('~frame_period_s', 0.0))
         deadline = time.time() + float(rospy.get_param('~wait', 60.0))
         cls.killed_pid = None
         cls.kill_error = None
@@ -126,6 +129,20 @@ class OfflineReportTest(unittest.TestCase):
             assert_images_are_pictures(self, self.report, self.min_side)
         else:
             self.assertNotIn('images', self.report)
+
+    def test_video_frames(self):
+        if self.frame_period <= 0.0:
+            return
+        folder = os.path.join(os.path.dirname(self.report['images'][0]), 'frames')
+        frames = sorted(f for f in os.listdir(folder) if f.startswith('frame_') and f.endswith('.png'))
+        # frames at sim time 0, p, 2p, ... while stepping; the clock may run a little past the report's end
+        expected = int(self.report['sim']['sim_time_s'] / self.frame_period) + 1
+        self.assertGreaterEqual(len(frames), expected - 1, frames)
+        self.assertLessEqual(len(frames), expected + 1, frames)
+        self.assertEqual(frames[0], 'frame_00000.png')
+        width, height, distinct = png_size_and_distinct_bytes(os.path.join(folder, frames[-1]))
+        self.assertGreaterEqual(min(width, height), self.min_side)
+        self.assertGreater(distinct, 2)
 
     def test_complete(self):
         self.assertTrue(self.report['coverage']['complete'])
