@@ -42,6 +42,13 @@ void GridMap::setCellSize(double size) {
   cell_size_ = size;
 }
 
+VertexId GridMap::cellAt(double x, double y) const {
+  const double col = std::floor((x - origin_x_) / cell_size_);
+  const double row_from_bottom = std::floor((y - origin_y_) / cell_size_);
+  if (!(col >= 0.0 && col < width_ && row_from_bottom >= 0.0 && row_from_bottom < height_)) return -1;
+  return idOf(height_ - 1 - static_cast<int>(row_from_bottom), static_cast<int>(col));
+}
+
 void GridMap::setOrigin(double x, double y) {
   origin_x_ = x;
   origin_y_ = y;

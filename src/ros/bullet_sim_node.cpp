@@ -62,6 +62,7 @@ BulletSimParams BulletSimParams::read(const ParameterReader& params) {
   p.sync = params.optionalBool("sync", p.sync);
   p.sync_timeout = params.optionalDouble("sync_timeout", p.sync_timeout);
   p.sync_lag = params.optionalInt("sync_lag", p.sync_lag);
+  p.sync_drop_after = params.optionalDouble("sync_drop_after", p.sync_drop_after);
   p.wait_for_robots = params.optionalBool("wait_for_robots", p.wait_for_robots);
   p.pose_subscribers = params.optionalInt("pose_subscribers", p.pose_subscribers);
   p.settle_time = params.optionalDouble("settle_time", p.settle_time);
@@ -84,6 +85,7 @@ BulletSimParams BulletSimParams::read(const ParameterReader& params) {
   if (p.pose_rate > p.physics_hz) throw ParameterError("parameter ~pose_rate must not exceed ~physics_hz");
   requireNonNegative(p.rate_factor, "rate_factor");
   requirePositive(p.sync_timeout, "sync_timeout");
+  requirePositive(p.sync_drop_after, "sync_drop_after");
   if (p.sync_lag < 0) throw ParameterError("parameter ~sync_lag must be >= 0");
   if (p.pose_subscribers < 0) throw ParameterError("parameter ~pose_subscribers must be >= 0");
   requireNonNegative(p.settle_time, "settle_time");
@@ -134,7 +136,8 @@ BulletSimNode::BulletSimNode(ros::NodeHandle private_node)
       stamp_(params_.start_time),
       poses_sent_(static_cast<std::size_t>(params_.robots), 0),
       targets_received_(static_cast<std::size_t>(params_.robots), 0),
-      answering_(static_cast<std::size_t>(params_.robots), false) {
+      answering_(static_cast<std::size_t>(params_.robots), false),
+      last_answer_(static_cast<std::size_t>(params_.robots)) {
   clock_pub_ = node_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   for (int i = 0; i < params_.robots; ++i) {
     pose_pubs_.push_back(node_.advertise<geometry_msgs::PoseStamped>(poseTopic(i), 10));
@@ -159,6 +162,7 @@ void BulletSimNode::onTarget(int robot, const geometry_msgs::PoseStamped& target
   }
   sim_->setTarget(robot, p, yawOf(target));
   const auto k = static_cast<std::size_t>(robot);
+  last_answer_[k] = ros::WallTime::now();
   if (!answering_[k]) {  // its first target: it answers the latest pose, and the lock step includes it from now on
     answering_[k] = true;
     targets_received_[k] = std::max(targets_received_[k], poses_sent_[k]);
@@ -233,14 +237,22 @@ void BulletSimNode::waitForTargets() {
 }
 
 void BulletSimNode::dropLateRobots() {
+  const ros::WallTime now = ros::WallTime::now();
   for (int i = 0; i < params_.robots; ++i) {
     const auto k = static_cast<std::size_t>(i);
     if (!answering_[k] || targets_received_[k] + params_.sync_lag >= poses_sent_[k]) continue;
+    const double silent = (now - last_answer_[k]).toSec();
+    if (silent < params_.sync_drop_after) {
+      targets_received_[k] = poses_sent_[k] - params_.sync_lag;  // late: forgive this step, wait again at the next
+      ROS_WARN_THROTTLE(5.0, "bullet_sim: robot %d did not answer a pose within %.2f s (wall); stepping on", i,
+                        params_.sync_timeout);
+      continue;
+    }
     answering_[k] = false;
     ROS_WARN(
-        "bullet_sim: robot %d did not answer a pose within %.2f s (wall); stepping on without waiting for it "
-        "until it answers again",
-        i, params_.sync_timeout);
+        "bullet_sim: robot %d has not answered for %.1f s (wall); no longer waiting for it, until it answers "
+        "again",
+        i, silent);
   }
 }
 

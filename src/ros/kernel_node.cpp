@@ -56,6 +56,7 @@ KernelParams KernelParams::read(const ParameterReader& params, const std::vector
   const int seed = params.optionalInt("seed", static_cast<int>(p.planner.seed));
   p.min_visits = params.optionalInt("min_visits", p.min_visits);
   p.timeout = params.optionalDouble("timeout", p.timeout);
+  p.min_wall_silence = params.optionalDouble("min_wall_silence", p.min_wall_silence);
   p.startup_timeout = params.optionalDouble("startup_timeout", p.startup_timeout);
   p.run_timeout = params.optionalDouble("run_timeout", p.run_timeout);
   p.resend_period = params.optionalDouble("resend_period", p.resend_period);
@@ -77,6 +78,7 @@ KernelParams KernelParams::read(const ParameterReader& params, const std::vector
   if (p.min_visits < 1) throw ParameterError("parameter ~min_visits must be at least 1");
   requireNonNegative(p.planner.time_limit_s, "time_limit", "[s]");
   requirePositive(p.timeout, "timeout", "[s]");
+  requireNonNegative(p.min_wall_silence, "min_wall_silence", "[s]");
   requirePositive(p.startup_timeout, "startup_timeout", "[s]");
   requireNonNegative(p.run_timeout, "run_timeout", "[s] (0: none)");
   requirePositive(p.resend_period, "resend_period", "[s]");
@@ -149,6 +151,7 @@ void KernelNode::onHeartbeat(int i) {
   RobotLink& link = links_[static_cast<std::size_t>(i)];
   link.heard = true;
   link.last_heard = ros::Time::now();
+  link.last_heard_wall = ros::WallTime::now();
 }
 
 void KernelNode::onPose(int i, const geometry_msgs::PoseStamped& pose) {
@@ -204,7 +207,8 @@ void KernelNode::onTimer(const ros::WallTimerEvent& /*event*/) {
       mission_->acceptCompletion(i);
       continue;
     }
-    if (link.heard && (now - link.last_heard).toSec() > params_.timeout) {
+    if (link.heard && (now - link.last_heard).toSec() > params_.timeout &&
+        (ros::WallTime::now() - link.last_heard_wall).toSec() > params_.min_wall_silence) {
       std::ostringstream why;
       why << "no heartbeat on " << targetTopic(i) << " for " << params_.timeout << " s";
       fail(i, why.str());

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "swarm_coverage/core/bfs_distances.h"
 #include "swarm_coverage/ros/conversions.h"
 #include "swarm_coverage/ros/offline_network.h"
 #include "swarm_coverage/ros/topic_names.h"
@@ -21,9 +22,12 @@ OfflineQuadParams OfflineQuadParams::read(const ParameterReader& params, const s
   p.frame_id = params.optionalString("frame_id", p.frame_id);
   p.planner.crit_dist = params.optionalDouble("crit_dist", p.planner.crit_dist);
   p.planner.reach_threshold = params.optionalDouble("reach_threshold", p.planner.reach_threshold);
+  p.settle_speed = params.optionalDouble("settle_speed", p.settle_speed);
   p.planner.mode = p.control_mode;
   if (p.robot_id < 0) throw ParameterError("robot id must be non-negative, not " + std::to_string(p.robot_id));
   if (!std::isfinite(p.z)) throw ParameterError("flight height z must be a finite number");
+  if (!(p.settle_speed > 0.0) || !std::isfinite(p.settle_speed))
+    throw ParameterError("parameter ~settle_speed must be a positive speed [m/s]");
   return p;
 }
 
@@ -93,19 +97,41 @@ void OfflineQuadNode::onCommand(const QuadCtrlSignal& signal) {
            path_.size(), path_.front());
 }
 
+void OfflineQuadNode::approachPlanStart(const Eigen::Vector3d& position) {
+  const VertexId here = graph_.map().cellAt(position.x(), position.y());
+  if (here < 0 || here == path_.front() || !graph_.isVertex(here)) return;
+  const Path approach = bfsTree(graph_, here).pathTo(path_.front());
+  if (approach.empty()) return;  // another component: fly straight, as commanded
+  path_.insert(path_.begin(), approach.begin(), approach.end() - 1);
+  ROS_INFO("quadOffline %d: plan %u starts at %d but the vehicle is over %d; reaching it through %zu street cells",
+           params_.robot_id, plan_id_, approach.back(), here, approach.size() - 1);
+}
+
+void OfflineQuadNode::estimateSpeed(const Eigen::Vector3d& position, const ros::Time& stamp) {
+  if (have_last_pose_ && stamp > last_stamp_)
+    speed_ = (position - last_position_).norm() / (stamp - last_stamp_).toSec();
+  have_last_pose_ = true;
+  last_position_ = position;
+  last_stamp_ = stamp;
+}
+
 void OfflineQuadNode::onPose(const geometry_msgs::PoseStamped& pose) {
-  if (!commanded_) return;  // on the ground until the first command (thesis ch. 4)
   const Eigen::Vector3d position = positionOf(pose);
+  estimateSpeed(position, pose.header.stamp);
+  if (!commanded_) return;  // on the ground until the first command (thesis ch. 4)
   if (hold_request_) {
     planner_->setTarget(position, position);
     hold_request_ = false;
   }
   if (new_target_) {
+    approachPlanStart(position);
     planner_->setTargetVertex(path_[index_], position);
     new_target_ = false;
   }
   if (flying_ && planner_->update(position)) {
-    if (index_ + 1 < path_.size()) {
+    if (index_ == 0 && speed_ > params_.settle_speed) {
+      // a new plan: brake at its first vertex before turning, so leftover speed cannot swing the vehicle sideways
+    } else if (index_ + 1 < path_.size()) {
       ++index_;
       planner_->setTargetVertex(path_[index_], position);
     } else {

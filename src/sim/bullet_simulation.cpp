@@ -27,7 +27,7 @@ BulletSimulation::BulletSimulation(const GridMap& map, const SimWorldParams& par
   for (const Eigen::Vector3d& p : spawns) {
     world_.addVehicle(p.x(), p.y(), p.z());
     trails_.push_back({world_.vehicleState(world_.vehicleCount() - 1).position});
-    last_cell_.push_back(cellAt(trails_.back().back()));
+    last_cell_.push_back(map_.cellAt(trails_.back().back().x(), trails_.back().back().y()));
     if (last_cell_.back() >= 0) ++visits_[static_cast<std::size_t>(last_cell_.back())];
   }
 }
@@ -51,20 +51,12 @@ void BulletSimulation::record() {
     const auto k = static_cast<std::size_t>(i);
     if (s.crashed) continue;
     if ((s.position - trails_[k].back()).norm() >= trail_spacing_) trails_[k].push_back(s.position);
-    const VertexId cell = cellAt(s.position);
+    const VertexId cell = map_.cellAt(s.position.x(), s.position.y());
     if (cell != last_cell_[k]) {
       if (cell >= 0) ++visits_[static_cast<std::size_t>(cell)];
       last_cell_[k] = cell;
     }
   }
-}
-
-VertexId BulletSimulation::cellAt(const Eigen::Vector3d& position) const {
-  const double col = std::floor((position.x() - map_.originX()) / map_.cellSize());
-  const double row_from_bottom = std::floor((position.y() - map_.originY()) / map_.cellSize());
-  const double row = static_cast<double>(map_.height()) - 1.0 - row_from_bottom;
-  if (!(col >= 0.0 && col < map_.width() && row >= 0.0 && row < map_.height())) return -1;
-  return map_.idOf(static_cast<int>(row), static_cast<int>(col));
 }
 
 SceneState BulletSimulation::sceneState() const {

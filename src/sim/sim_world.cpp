@@ -34,9 +34,9 @@ struct SimWorld::Impl {
         : multirotor(vehicle),
           position_controller(vehicle, gains.position),
           attitude_controller(vehicle, gains.attitude),
-          shape(std::make_unique<btBoxShape>(btVector3(static_cast<btScalar>(vehicle.collisionHalfWidth()),
-                                                       static_cast<btScalar>(vehicle.collisionHalfWidth()),
-                                                       static_cast<btScalar>(vehicle.body_half_height)))) {}
+          shape(std::make_unique<btCylinderShapeZ>(btVector3(static_cast<btScalar>(vehicle.collisionRadius()),
+                                                             static_cast<btScalar>(vehicle.collisionRadius()),
+                                                             static_cast<btScalar>(vehicle.body_half_height)))) {}
     const MultirotorParams& params() const { return multirotor.params(); }
     Multirotor multirotor;
     PositionController position_controller;
@@ -247,13 +247,15 @@ int SimWorld::addVehicle(double x, double y, double z, double yaw, const Multiro
   const double rest_z = mp.body_half_height + 0.01;
   const bool on_ground = z < rest_z;
   z = std::max(z, rest_z);
-  // Overlap with a building: the vehicle's bounding square against every blocked cell under building height.
-  const double r = mp.collisionHalfWidth();
+  // Overlap with a building: the vehicle's disc against every blocked cell's square under building height.
+  const double r = mp.collisionRadius();
   if (z - mp.body_half_height < w.params.building_height && w.map.cellCount() > 0) {
-    const double cs = w.map.cellSize();
+    const double half_cell = 0.5 * w.map.cellSize();
     for (VertexId id = 0; id < w.map.cellCount(); ++id) {
       if (!w.map.isBlocked(id)) continue;
-      if (std::abs(x - w.map.cellCenterX(id)) < r + 0.5 * cs && std::abs(y - w.map.cellCenterY(id)) < r + 0.5 * cs) {
+      const double dx = std::max(0.0, std::abs(x - w.map.cellCenterX(id)) - half_cell);
+      const double dy = std::max(0.0, std::abs(y - w.map.cellCenterY(id)) - half_cell);
+      if (std::hypot(dx, dy) < r) {
         throw std::invalid_argument("SimWorld::addVehicle: vehicle overlaps the building on cell " +
                                     std::to_string(id));
       }
@@ -261,9 +263,9 @@ int SimWorld::addVehicle(double x, double y, double z, double yaw, const Multiro
   }
   for (const auto& other : w.vehicles) {
     const btVector3 p = other->body->getCenterOfMassPosition();
-    const double rr = r + other->params().collisionHalfWidth();
+    const double rr = r + other->params().collisionRadius();
     const double hh = mp.body_half_height + other->params().body_half_height;
-    if (std::abs(x - p.x()) < rr && std::abs(y - p.y()) < rr && std::abs(z - p.z()) < hh) {
+    if (std::hypot(x - p.x(), y - p.y()) < rr && std::abs(z - p.z()) < hh) {
       throw std::invalid_argument("SimWorld::addVehicle: vehicle overlaps another vehicle");
     }
   }

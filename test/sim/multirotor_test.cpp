@@ -17,7 +17,7 @@ TEST(Multirotor, PelicanDefaultsAreConsistent) {
   EXPECT_NO_THROW(validate(p));
   EXPECT_DOUBLE_EQ(p.maxTotalThrust(), 28.0);
   EXPECT_NEAR(p.hoverThrust(), 14.715, 1e-9);
-  EXPECT_NEAR(p.collisionHalfWidth(), 0.338, 1e-12);
+  EXPECT_NEAR(p.collisionRadius(), 0.338, 1e-12);
 }
 
 TEST(Multirotor, RejectsImpossibleVehicles) {

@@ -54,6 +54,22 @@ TEST(SimWorld, RejectsBadParametersAndPlacements) {
   EXPECT_THROW(world.step(-0.1), std::invalid_argument);
 }
 
+TEST(SimWorld, TheVehicleFootprintIsRoundNotSquare) {
+  // 2 x 2 map, building on the upper-right cell: its corner is at (1, 1). A Firefly's rotor tips reach 0.338 m.
+  GridMap map(2, 2);
+  map.setBlocked(0, 1, true);
+  const double r = SimWorldParams().vehicle.collisionRadius();
+  SimWorld world(map);
+  const double d = 0.32;  // centre at (1 - d, 1 - d): 0.45 m from the corner, inside a square of half width r
+  ASSERT_LT(d, r);
+  ASSERT_GT(std::hypot(d, d), r);
+  EXPECT_NO_THROW(world.addVehicle(1.0 - d, 1.0 - d, 3.0));
+  world.step(2.0);
+  EXPECT_TRUE(world.collisions().empty());  // hovering 0.45 m diagonally off a corner touches nothing
+  SimWorld other(map);
+  EXPECT_THROW(other.addVehicle(1.0 - d, 1.5, 3.0), std::invalid_argument);  // 0.32 m from the wall's face
+}
+
 TEST(SimWorld, StepAdvancesWholeFixedStepsAndCarriesTheRest) {
   SimWorld world(openField());
   EXPECT_DOUBLE_EQ(world.fixedStep(), 0.001);

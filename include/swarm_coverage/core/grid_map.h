@@ -63,6 +63,10 @@ class GridMap {
   double cellCenterX(VertexId id) const { return origin_x_ + (colOf(id) + 0.5) * cell_size_; }
   double cellCenterY(VertexId id) const { return origin_y_ + (height_ - 1 - rowOf(id) + 0.5) * cell_size_; }
 
+  /// The cell whose square contains the map-frame point (x, y) [m] (squares include their lower-left edges), or -1
+  /// outside the map or for a non-finite point. Blocked cells are returned too.
+  VertexId cellAt(double x, double y) const;
+
   /// Cells, row-major, 1 = blocked.
   const std::vector<std::uint8_t>& cells() const { return blocked_; }
 

@@ -33,9 +33,10 @@ constexpr const char* kFinishSimService = "finish_sim";
 /// its poses but the last ~sync_lag (1; 0 = wait for the answer to this very step), or ~sync_timeout wall seconds
 /// (0.5) have passed. So the coverage nodes see the vehicles at every step however fast the sim runs, with a control
 /// delay of about sync_lag pose periods, and with sync_lag >= 1 the physics of the next step overlaps the nodes'
-/// answers. When stepping starts the missing answers are forgiven. A robot still behind after a timeout (its node
-/// died or stalls) is no longer waited for; its next target, if any, counts for the latest pose and makes it a member
-/// of the lock step again); ~wait_for_robots (true: the clock starts only
+/// answers. When stepping starts, and after a timeout, the missing answers are forgiven (a late answer then counts
+/// for a later step). A robot silent for ~sync_drop_after wall seconds (2; its node died) is no longer waited for,
+/// so the clock runs on without it; its next target, if any, counts for the latest pose and makes it a member of the
+/// lock step again); ~wait_for_robots (true: the clock starts only
 /// once every quad_<i>/target has a publisher and every quad_<i>/pose ~pose_subscribers (2: the quad node, and the
 /// coverage monitor or kernelNode)
 /// subscribers, plus ~settle_time wall seconds (0.5), or after ~startup_timeout wall seconds (60)); ~start_time [s] (1:
@@ -57,6 +58,7 @@ struct BulletSimParams {
   bool sync = true;
   double sync_timeout = 0.5;
   int sync_lag = 1;
+  double sync_drop_after = 2.0;
   bool wait_for_robots = true;
   int pose_subscribers = 2;
   double settle_time = 0.5;
@@ -103,20 +105,21 @@ class BulletSimNode {
   void pace();
   /// Counts every missing answer but the last sync_lag ones as received.
   void forgive();
-  /// After a sync timeout: the robots still behind are no longer waited for (until their next target).
+  /// After a sync timeout: forgives the robots still behind, or stops waiting for those silent for sync_drop_after.
   void dropLateRobots();
   void writePictures();
   double wallElapsed() const;
 
   BulletSimParams params_;
   std::unique_ptr<BulletSimulation> sim_;
-  ros::Time stamp_;                     ///< the clock now
-  std::vector<long> poses_sent_;        ///< per robot: poses published
-  std::vector<long> targets_received_;  ///< per robot: targets received, plus the forgiven ones
-  std::vector<bool> answering_;         ///< per robot: it has sent a target (only those are waited for)
-  ros::WallTime wall_start_;            ///< when stepping began
-  double stepped_wall_time_ = -1.0;     ///< wall time at finish (-1: not finished)
-  double next_frame_time_ = 0.0;        ///< [s of sim time]
+  ros::Time stamp_;                         ///< the clock now
+  std::vector<long> poses_sent_;            ///< per robot: poses published
+  std::vector<long> targets_received_;      ///< per robot: targets received, plus the forgiven ones
+  std::vector<bool> answering_;             ///< per robot: it has sent a target (only those are waited for)
+  std::vector<ros::WallTime> last_answer_;  ///< per robot: when its last target came
+  ros::WallTime wall_start_;                ///< when stepping began
+  double stepped_wall_time_ = -1.0;         ///< wall time at finish (-1: not finished)
+  double next_frame_time_ = 0.0;            ///< [s of sim time]
   int frame_index_ = 0;
   bool stepping_ = false;
   bool finished_ = false;

@@ -32,15 +32,16 @@ constexpr int kKernelExitReportFailed = 1;
 /// PlannerOptions' 5), ~seed (planner seed, default 1), ~min_visits (accepted for launch-file symmetry; offline
 /// plans visit every vertex at least once, so a value > 1 only draws a warning and the report states
 /// min_visits 1 with "requested_min_visits"), ~timeout [s of ROS time] (a robot whose heartbeat is silent this
-/// long is declared failed, default 5), ~startup_timeout [s wall] (a robot that never answers its START is
-/// declared failed, default 60), ~run_timeout [s of ROS time] (end with an incomplete report, default 600;
-/// 0 = none), ~resend_period [s of ROS time] (commands are repeated until answered, default 1), ~arrival_tolerance
-/// [m] (x/y distance at which a pose reaches a vertex, default 0.3), ~shutdown_delay [s wall] (between the final
-/// STOP and the shutdown, so it is delivered, default 0.5), ~sim_kind (written as "sim"."kind", default
-/// "kinematic"), ~frame_id ("map"), ~allow_unreachable (false), ~sim_service (empty; else the simulator's FinishSim
-/// service, e.g. bullet_sim's "finish_sim": at the end kernelNode stops the simulator through it and writes its
-/// "sim" figures and "images", see sim_report.h). The thesis's positional arguments (Table 7.1,
-/// offline kernelNode) override the same parameters when given: `MAP ROBOTS`.
+/// long, and at least ~min_wall_silence wall seconds (default 1: at 40x real time 5 s of sim time pass in 0.13 s of
+/// wall time, less than a hiccup of a loaded machine), is declared failed, default 5), ~startup_timeout [s wall] (a
+/// robot that never answers its START is declared failed, default 60), ~run_timeout [s of ROS time] (end with an
+/// incomplete report, default 600; 0 = none), ~resend_period [s of ROS time] (commands are repeated until answered,
+/// default 1), ~arrival_tolerance [m] (x/y distance at which a pose reaches a vertex, default 0.3), ~shutdown_delay [s
+/// wall] (between the final STOP and the shutdown, so it is delivered, default 0.5), ~sim_kind (written as
+/// "sim"."kind", default "kinematic"), ~frame_id ("map"), ~allow_unreachable (false), ~sim_service (empty; else the
+/// simulator's FinishSim service, e.g. bullet_sim's "finish_sim": at the end kernelNode stops the simulator through it
+/// and writes its "sim" figures and "images", see sim_report.h). The thesis's positional arguments (Table 7.1, offline
+/// kernelNode) override the same parameters when given: `MAP ROBOTS`.
 struct KernelParams {
   std::string map_file;
   int robots = 1;
@@ -50,6 +51,7 @@ struct KernelParams {
   PlannerOptions planner;
   int min_visits = 1;
   double timeout = 5.0;
+  double min_wall_silence = 1.0;
   double startup_timeout = 60.0;
   double run_timeout = 600.0;
   double resend_period = 1.0;
@@ -103,6 +105,7 @@ class KernelNode {
   struct RobotLink {
     bool heard = false;  ///< a heartbeat came since the first START
     ros::Time last_heard;
+    ros::WallTime last_heard_wall;
     ros::Time last_sent;    ///< zero: send at the next tick
     ros::Time reported_at;  ///< when its COMPLETED for the current plan came
     double z = 0.0;         ///< last pose height [m] (for the trail)

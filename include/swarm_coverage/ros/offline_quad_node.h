@@ -24,9 +24,10 @@ namespace swarm_coverage {
 /// Private parameters: ~robot_id (required), ~map (required: the cell size and origin that turn the vertex ids
 /// of a path into metres; the same map kernelNode plans on), ~z [m] (flight height, default 1.0),
 /// ~control_mode (sim|field, default sim), ~frame_id ("map"), ~crit_dist, ~reach_threshold [m]
-/// (WaypointPlannerParams). The thesis's positional arguments (Table 7.1, offline robot controller) override the
-/// same parameters when given: `ROBOT_ID Z CONTROL_MODE` (any leading part). The thesis's controller took no
-/// map argument; ours needs ~map for the geometry.
+/// (WaypointPlannerParams), ~settle_speed [m/s] (0.2: a new plan's first vertex counts as reached only once the vehicle
+/// is slower than this, see OfflineQuadNode). The thesis's positional arguments (Table 7.1, offline robot controller)
+/// override the same parameters when given: `ROBOT_ID Z CONTROL_MODE` (any leading part). The thesis's controller took
+/// no map argument; ours needs ~map for the geometry.
 struct OfflineQuadParams {
   int robot_id = 0;
   std::string map_file;
@@ -34,6 +35,7 @@ struct OfflineQuadParams {
   ControlMode control_mode = ControlMode::kSim;
   std::string frame_id = "map";
   WaypointPlannerParams planner;
+  double settle_speed = 0.2;
 
   /// @throw ParameterError for a missing or malformed parameter.
   static OfflineQuadParams read(const ParameterReader& params, const std::vector<std::string>& positional);
@@ -49,8 +51,12 @@ struct OfflineQuadParams {
 /// reports the current one reached; at the end it reports COMPLETED and hovers there. A command with a larger
 /// plan_id replaces the path (the old one, if unfinished, is reported ABORTED); a repeat of the completed plan
 /// is answered with COMPLETED again; older plan_ids are ignored. STOP (to its id or ALL_ROBOTS) hovers where the
-/// vehicle is and reports ABORTED if a path was unfinished. A path that is not a walk on the map is refused with
-/// FAILED. The node never exits by itself (kernelNode ends the run).
+/// vehicle is and reports ABORTED if a path was unfinished. A plan whose first vertex is not the cell under the vehicle
+/// is reached through the streets first (approachPlanStart; kernelNode's records only count the plan's vertices), and
+/// the vehicle brakes there to ~settle_speed before it turns onto the plan: a REPLAN arrives while the vehicle is
+/// flying, and turning at speed swings it sideways by more than the 0.16 m a Firefly has on each side in a 1 m street.
+/// A path that is not a walk on the map is refused with FAILED. The node never exits by itself (kernelNode ends the
+/// run).
 class OfflineQuadNode {
  public:
   /// @throw ParameterError for missing/bad parameters (bad map, negative robot id, bad control mode or z).
@@ -63,15 +69,25 @@ class OfflineQuadNode {
   void onCommand(const QuadCtrlSignal& signal);
   void onPose(const geometry_msgs::PoseStamped& pose);
   void report(std::uint32_t plan_id, std::uint8_t status);
+  /// If the vehicle is over another free cell than the new plan's first vertex (a REPLAN sent while it was between
+  /// vertices, or planned from a vertex kernelNode saw it reach a few poses ago), prepends a shortest street path
+  /// from that cell, so the vehicle never flies diagonally across buildings to reach the plan.
+  void approachPlanStart(const Eigen::Vector3d& position);
+  /// Speed [m/s] from the last two poses (their stamps).
+  void estimateSpeed(const Eigen::Vector3d& position, const ros::Time& stamp);
 
   OfflineQuadParams params_;
   NavigationGraph graph_;
   std::unique_ptr<WaypointPlanner> planner_;
   std::uint32_t plan_id_ = 0;  ///< 0: no command yet
   std::vector<VertexId> path_;
-  std::size_t index_ = 0;      ///< path_[index_] is the vertex being flown to
-  bool commanded_ = false;     ///< a START/REPLAN/STOP was received: targets are published
-  bool flying_ = false;        ///< following path_
+  std::size_t index_ = 0;   ///< path_[index_] is the vertex being flown to
+  bool commanded_ = false;  ///< a START/REPLAN/STOP was received: targets are published
+  bool flying_ = false;     ///< following path_
+  bool have_last_pose_ = false;
+  Eigen::Vector3d last_position_ = Eigen::Vector3d::Zero();
+  ros::Time last_stamp_;
+  double speed_ = 0.0;         ///< [m/s], see estimateSpeed
   bool completed_ = false;     ///< path_ flown to its end
   bool new_target_ = false;    ///< aim at path_[index_] at the next pose
   bool hold_request_ = false;  ///< hover where the next pose is (STOP)

@@ -68,8 +68,6 @@ class BulletSimulation {
 
  private:
   void record();
-  /// The cell id under (x, y), or -1 outside the map.
-  VertexId cellAt(const Eigen::Vector3d& position) const;
   bool ensureRenderer(std::string* error);
 
   GridMap map_;

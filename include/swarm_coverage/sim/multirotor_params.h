@@ -41,8 +41,9 @@ struct MultirotorParams {
 
   /// Sum of the rotors' maximum thrusts [N].
   double maxTotalThrust() const { return max_rotor_thrust * rotor_count; }
-  /// Half width of the square collision box: arm plus propeller [m].
-  double collisionHalfWidth() const { return arm_length + rotor_radius; }
+  /// Radius of the collision shape, a flat cylinder around the rotor tips: arm plus propeller [m]. (A square box of
+  /// that half width would stick out 41% further at its corners than any propeller.)
+  double collisionRadius() const { return arm_length + rotor_radius; }
   /// Hover thrust m g [N].
   double hoverThrust() const { return mass * gravity; }
 };

@@ -62,7 +62,8 @@ struct VehicleState {
 
 /// The simulated world. Frame: the map's metric frame (GridMap: cell centres cellCenterX/Y, cellSize), z up,
 /// ground plane z = 0. Buildings: one static box per blocked cell, cellSize x cellSize x building_height.
-/// Vehicles: Bullet rigid bodies (box collision shape, mass and inertia from MultirotorParams) driven each fixed
+/// Vehicles: Bullet rigid bodies (collision shape: a cylinder of radius collisionRadius() and half height
+/// body_half_height around the rotor tips; mass and inertia from MultirotorParams) driven each fixed
 /// step by PositionController -> AttitudeController -> Multirotor (allocation, motor lag), with linear drag on the
 /// airspeed and rotational drag. Deterministic: Bullet single-threaded with a fixed step, wind from `seed`.
 /// Debian's Bullet is built in single precision, so body states are floats: positions resolve to about 1e-5 m at
