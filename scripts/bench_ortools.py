@@ -21,8 +21,6 @@ import json
 import sys
 import time
 
-from ortools.constraint_solver import pywrapcp, routing_enums_pb2
-
 
 def load_grid(path):
     """Returns (width, height, free) for a thesis text grid (0 free, 1 blocked) or a Moving AI .map file."""
@@ -56,12 +54,25 @@ def bfs(width, height, free, source):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--map", required=True)
-    parser.add_argument("--starts", required=True, help="comma-separated vertex ids row*width+col, one per vehicle")
-    parser.add_argument("--time-limit", type=float, required=True, help="solver time limit [s]")
+    parser.usage = "%(prog)s [-h] --map MAP --starts V1,V2,.. --time-limit S [--first-solution NAME]"
+    parser.add_argument("--map", help="map file (thesis text grid or Moving AI .map); required")
+    parser.add_argument("--starts", help="comma-separated vertex ids row*width+col, one per vehicle; required")
+    parser.add_argument("--time-limit", type=float, help="solver time limit [s]; required")
     parser.add_argument("--first-solution", default="PATH_CHEAPEST_ARC",
                         help="FirstSolutionStrategy name (default PATH_CHEAPEST_ARC)")
-    args = parser.parse_args()
+    args, unknown = parser.parse_known_args()
+    if unknown:  # before the check of the required options, so that a typo is named as such
+        parser.error("unrecognized arguments: %s" % " ".join(unknown))
+    missing = [name for name in ("map", "starts", "time_limit") if getattr(args, name) is None]
+    if missing:
+        parser.error("the following arguments are required: %s"
+                     % ", ".join("--" + name.replace("_", "-") for name in missing))
+    try:  # imported only now, so that --help and argument errors work outside the OR-Tools venv
+        from ortools.constraint_solver import pywrapcp, routing_enums_pb2
+    except ImportError as e:
+        print("error: cannot import OR-Tools (%s); run this in build/venv-ortools (scripts/bench-offline c "
+              "creates it)" % e, file=sys.stderr)
+        return 2
 
     begin = time.monotonic()
     width, height, free = load_grid(args.map)

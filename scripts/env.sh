@@ -5,3 +5,16 @@ SWARM_COVERAGE_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 SWARM_COVERAGE_BUILD="${SWARM_COVERAGE_BUILD:-$SWARM_COVERAGE_ROOT/build}"
 export ROS_HOME="$SWARM_COVERAGE_BUILD/ros_home"
 export ROS_LOG_DIR="$ROS_HOME/log"
+
+# Argument handling shared by the scripts (their header comment, from line 2 to the first line that is not a
+# comment, is their usage text).
+# usage: prints the calling script's header comment without the leading "# ".
+usage() {
+  awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"
+}
+# arg_error MESSAGE...: prints "error: MESSAGE" and a pointer to --help on stderr, exits 2.
+arg_error() {
+  echo "error: $*" >&2
+  echo "(run $0 --help for the usage)" >&2
+  exit 2
+}

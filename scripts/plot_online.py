@@ -14,11 +14,20 @@ import math
 import os
 import sys
 
-import matplotlib
+# matplotlib and numpy are imported by import_plotting() once the arguments are read (--help stays quick).
+plt = None
+np = None
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+
+def import_plotting():
+    global plt, np
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot
+    import numpy
+
+    plt, np = matplotlib.pyplot, numpy
 
 ALGORITHMS = ["nc", "lrta", "ec", "pg"]
 NAMES = {"nc": "Node Counting", "lrta": "LRTA*", "ec": "Edge Counting", "pg": "PatrolGRAPH*"}
@@ -600,6 +609,7 @@ def main():
     parser.add_argument("--thesis", default=os.path.join(root, "scripts/thesis_tables_online.csv"))
     parser.add_argument("--command", default="scripts/experiments-online")
     args = parser.parse_args()
+    import_plotting()
     rows = read_csv(os.path.join(args.data, "online_experiments.csv"))
     loss_path = os.path.join(args.data, "robot_sweep_loss.csv")
     loss_rows = read_csv(loss_path) if os.path.exists(loss_path) else []
