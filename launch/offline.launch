@@ -23,8 +23,10 @@
   <arg name="use_sim_time" default="true" doc="sim:=kinematic: run on sim_clock's /clock (sim:=bullet always does)"/>
   <arg name="rate_factor" default="$(eval 20 if arg('sim') == 'kinematic' else 0)"
        doc="sim seconds per wall second (kinematic: sim_clock's; bullet: at most this, 0 = as fast as possible)"/>
-  <arg name="images_dir" default="$(eval arg('report').rsplit('.', 1)[0] + '_images')"
-       doc="sim:=bullet: the end-of-run pictures go here (listed in the report's images)"/>
+  <arg name="images_dir"
+       default="$(eval (lambda d, s, b: d + s + (b.rpartition('.')[0] or b) + '_images')(*str(arg('report')).rpartition('/')))"
+       doc="sim:=bullet: the end-of-run pictures go here (listed in the report's images); default: the report's path
+            without the extension of its file name, + _images"/>
   <arg name="building_height" default="10.0" doc="sim:=bullet: height of every building [m]"/>
   <arg name="physics_hz" default="500" doc="sim:=bullet: physics rate [Hz]"/>
   <arg name="frame_period_s" default="0" doc="sim:=bullet: a video frame every this many sim seconds (0: none)"/>
@@ -33,6 +35,15 @@
   <arg name="allow_unreachable" default="false" doc="cover only the part the starts reach"/>
   <arg name="required" default="true" doc="kernelNode's exit ends the launch (rostests set false)"/>
   <arg name="output" default="log" doc="screen | log"/>
+
+  <!-- a bad robots, sim or algorithm value ends roslaunch here, before any node starts -->
+  <include file="$(dirname)/include/check_args.launch">
+    <arg name="launch" value="offline.launch"/>
+    <arg name="robots" value="$(arg robots)"/>
+    <arg name="sim" value="$(arg sim)"/>
+    <arg name="algorithm" value="$(arg algorithm)"/>
+    <arg name="algorithms" value=",greedy-nn,greedy-astar,greedy-fw,greedy-fw-fast,improved,partition"/>
+  </include>
 
   <!-- sim:=bullet: bullet_sim is the clock (always sim time) and flies every vehicle -->
   <param unless="$(eval arg('sim') == 'bullet')" name="/use_sim_time" value="$(arg use_sim_time)"/>
