@@ -38,7 +38,8 @@ class JsonWriter {
   bool expecting_value_after_key_ = false;
 };
 
-/// Quotes and escapes `text` as a JSON string.
+/// Quotes and escapes `text` as a JSON string. The result is always valid UTF-8 JSON: well-formed UTF-8 is
+/// copied, each byte that is not part of a well-formed sequence (e.g. a Latin-1 file name) becomes \ufffd.
 std::string jsonQuote(const std::string& text);
 
 }  // namespace swarm_coverage
