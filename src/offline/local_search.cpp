@@ -26,14 +26,22 @@ std::vector<long> sortedDescending(std::vector<long> lengths) {
   return lengths;
 }
 
+/// Now + `seconds` (negative or NaN: now), saturating at the clock's end instead of overflowing.
+Clock::time_point deadlineAfter(double seconds) {
+  const Clock::time_point now = Clock::now();
+  const double limit = seconds > 0.0 ? seconds : 0.0;
+  const double room = std::chrono::duration<double>(Clock::time_point::max() - now).count();
+  if (!(limit < room - 1.0)) return Clock::time_point::max();
+  return now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limit));
+}
+
 class Search {
  public:
   Search(std::vector<Path>* tours, const ShortestPathSource& paths, const LocalSearchOptions& options)
       : tours_(*tours),
         paths_(paths),
         options_(options),
-        deadline_(Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                     std::chrono::duration<double>(std::max(0.0, options.time_limit_s)))),
+        deadline_(deadlineAfter(options.time_limit_s)),
         random_(options.seed) {
     for (const Path& t : tours_) {
       if (t.size() < 2 || t.front() != t.back()) throw std::invalid_argument("improveTours: a tour is not closed");
