@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "swarm_coverage/core/map_io.h"
+#include "swarm_coverage/core/vertex_list.h"
 
 namespace swarm_coverage {
 
@@ -95,34 +96,22 @@ bool ParameterReader::optionalBool(const std::string& name, bool fallback) const
 
 std::vector<VertexId> parseVertexList(const std::string& name, const std::string& text) {
   std::vector<VertexId> ids;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    const auto first = item.find_first_not_of(" \t");
-    const auto last = item.find_last_not_of(" \t");
-    const std::string trimmed = first == std::string::npos ? std::string() : item.substr(first, last - first + 1);
-    bool digits = !trimmed.empty() && trimmed.size() <= 9;
-    for (char ch : trimmed) digits = digits && std::isdigit(static_cast<unsigned char>(ch));
-    if (!digits)
-      throw ParameterError("parameter ~" + name + ": '" + trimmed + "' in '" + text +
-                           "' is not a vertex id (a non-negative integer)");
-    ids.push_back(std::stoi(trimmed));
-  }
-  if (!text.empty() && text.back() == ',')
-    throw ParameterError("parameter ~" + name + ": '" + text + "' ends with a comma");
+  if (text.find_first_not_of(" \t") == std::string::npos) return ids;
+  std::string error;
+  if (!swarm_coverage::parseVertexList(text, &ids, &error)) throw ParameterError("parameter ~" + name + ": " + error);
   return ids;
 }
 
 std::vector<VertexId> resolveStarts(const NavigationGraph& graph, const std::string& starts_text, int robots) {
-  std::vector<VertexId> starts = parseVertexList("starts", starts_text);
-  if (starts.empty()) {
+  if (robots < 1) throw ParameterError("parameter ~robots must be at least 1, not " + std::to_string(robots));
+  const std::vector<VertexId> listed = parseVertexList("starts", starts_text);
+  std::vector<VertexId> starts;
+  if (listed.empty()) {
     if (graph.vertices().empty()) throw ParameterError("the map has no free cell to start on");
     starts.assign(static_cast<std::size_t>(robots), graph.vertices().front());
-  } else if (starts.size() == 1) {
-    starts.assign(static_cast<std::size_t>(robots), starts.front());
-  } else if (static_cast<int>(starts.size()) != robots) {
-    throw ParameterError("parameter ~starts: " + std::to_string(starts.size()) + " starts for " +
-                         std::to_string(robots) + " robots");
+  } else {
+    std::string error;
+    if (!expandStarts(listed, robots, &starts, &error)) throw ParameterError("parameter ~starts: " + error);
   }
   int unreachable = 0;
   const std::string defect = validateStarts(graph, starts, &unreachable);

@@ -49,13 +49,15 @@ class ParameterReader {
   const ros::NodeHandle& node_;
 };
 
-/// Parses a comma list of vertex ids ("3,10,17"; spaces allowed). `name` names the parameter in errors.
-/// @throw ParameterError for an element that is not a non-negative integer.
+/// Parses a comma list of vertex ids ("3,10,17"; spaces around ids allowed) with the core parser
+/// (vertex_list.h); an empty or all-blank text gives no ids. `name` names the parameter in errors ("~starts").
+/// @throw ParameterError for an empty element or an element that is not a vertex id.
 std::vector<VertexId> parseVertexList(const std::string& name, const std::string& text);
 
 /// The start vertex of each of `robots` robots from the text of `~starts`: empty -> every robot at the first
-/// free cell in id order (interfaces.md's default); one id -> every robot there; otherwise exactly `robots` ids.
-/// @throw ParameterError for a wrong count, or a start outside the grid or on an obstacle (says which).
+/// free cell in id order (interfaces.md's default); one id -> every robot there; otherwise exactly `robots` ids
+/// (core expandStarts, the rule the CLI's --starts follows too).
+/// @throw ParameterError for robots < 1, a wrong count, or a start outside the grid or on an obstacle (says which).
 std::vector<VertexId> resolveStarts(const NavigationGraph& graph, const std::string& starts_text, int robots);
 
 /// The map, graph and starts every coverage node of one run agrees on.
