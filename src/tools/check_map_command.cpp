@@ -24,11 +24,13 @@ const char* const kUsage =
     "  --start V            a start vertex (id row*width+col); may be repeated. Checks that every start is a\n"
     "                       free cell and that every free cell is reachable from the starts.\n"
     "  --allow-unreachable  report unreachable free cells instead of failing on them\n"
-    "  --help               this text\n"
+    "  -h, --help           this text\n"
     "\n"
     "Exit codes: 0 ok, 2 bad map / bad start / unreachable cells / bad arguments, 1 internal error.\n";
 
 }  // namespace
+
+std::string checkMapUsage() { return kUsage; }
 
 int checkMapCommand(const Arguments& args) {
   std::string path;

@@ -7,6 +7,8 @@
 #include <limits>
 #include <sstream>
 
+#include "swarm_coverage/core/vertex_list.h"
+
 namespace swarm_coverage {
 namespace tools {
 
@@ -48,7 +50,7 @@ ParsedArguments parseArguments(const Arguments& args, const std::vector<OptionSp
     if (spec->takes_value) {
       if (equals != std::string::npos) {
         value = arg.substr(equals + 1);
-      } else if (i + 1 < args.size()) {
+      } else if (i + 1 < args.size() && args[i + 1].compare(0, 2, "--") != 0) {
         value = args[++i];
       } else {
         throw UsageError("option " + name + " needs a value");
@@ -70,28 +72,16 @@ void requireOperands(const ParsedArguments& parsed, std::size_t min, std::size_t
 }
 
 VertexId parseVertexId(const std::string& option, const std::string& text) {
-  long long value = 0;
-  bool ok = !text.empty() && text.size() <= 10;
-  for (char c : text) {
-    ok = ok && c >= '0' && c <= '9';
-    if (ok) value = value * 10 + (c - '0');
-  }
-  if (!ok || value > 2147483647LL) {
-    throw UsageError(option + " '" + text + "' is not a vertex id (a non-negative integer row*width+col)");
-  }
-  return static_cast<VertexId>(value);
+  VertexId id = 0;
+  std::string error;
+  if (!swarm_coverage::parseVertexId(text, &id, &error)) throw UsageError(option + " " + error);
+  return id;
 }
 
 std::vector<VertexId> parseVertexList(const std::string& option, const std::string& text) {
   std::vector<VertexId> ids;
-  std::size_t begin = 0;
-  while (true) {
-    const std::size_t comma = text.find(',', begin);
-    ids.push_back(
-        parseVertexId(option, text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin)));
-    if (comma == std::string::npos) break;
-    begin = comma + 1;
-  }
+  std::string error;
+  if (!swarm_coverage::parseVertexList(text, &ids, &error)) throw UsageError(option + ": " + error);
   return ids;
 }
 
@@ -100,13 +90,17 @@ std::vector<VertexId> parseStartOptions(const ParsedArguments& parsed, int robot
   std::vector<VertexId> starts;
   if (parsed.has("--start")) starts.assign(robots, parseVertexId("--start", parsed.value("--start")));
   if (parsed.has("--starts")) {
-    starts = parseVertexList("--starts", parsed.value("--starts"));
-    if (static_cast<int>(starts.size()) != robots) {
-      throw UsageError("--starts lists " + std::to_string(starts.size()) + " vertices for " + std::to_string(robots) +
-                       " robots");
+    std::string error;
+    if (!expandStarts(parseVertexList("--starts", parsed.value("--starts")), robots, &starts, &error)) {
+      throw UsageError("--starts '" + parsed.value("--starts") + "': " + error);
     }
   }
   return starts;
+}
+
+int parseRobotCount(const ParsedArguments& parsed, const std::string& option) {
+  if (!parsed.has(option)) throw UsageError(option + " is required");
+  return static_cast<int>(parseInteger(option, parsed.value(option), 1, kMaxRobots));
 }
 
 long long parseInteger(const std::string& option, const std::string& text, long long min, long long max) {

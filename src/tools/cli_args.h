@@ -48,21 +48,36 @@ struct ParsedArguments {
 };
 
 /// Parses `args` against `specs`. `--` ends the options. `--help`/`-h` sets `help` (and stops checking).
+/// An option's value is `--name=VALUE` or the next argument; a next argument that starts with "--" is not
+/// taken as a value (so `--map --robots 3` says "--map needs a value"): write `--map=--odd-name` for such a value.
 /// @throw UsageError for an unknown option, a missing value, or a non-repeatable option given twice.
 ParsedArguments parseArguments(const Arguments& args, const std::vector<OptionSpec>& specs);
 
 /// Throws UsageError unless there are between `min` and `max` operands (`what` names them for the message).
 void requireOperands(const ParsedArguments& parsed, std::size_t min, std::size_t max, const std::string& what);
 
-/// Parses a vertex id (a non-negative decimal integer). @throw UsageError naming `option` otherwise.
+/// Parses a vertex id (core parseVertexId: decimal digits, no sign or spaces, fits VertexId).
+/// @throw UsageError naming `option` otherwise.
 VertexId parseVertexId(const std::string& option, const std::string& text);
-/// Parses `V1,V2,...` (e.g. `--starts`). @throw UsageError naming `option` for any bad element.
+/// Parses `V` or `V1,V2,...` (core parseVertexList: spaces around ids are allowed, "0, 1" is {0, 1}).
+/// @throw UsageError naming `option` for an empty list or any bad element.
 std::vector<VertexId> parseVertexList(const std::string& option, const std::string& text);
 
-/// The starts of `robots` robots from `--start V` (every robot at V) or `--starts V1,..` (one each; options of
-/// `parsed` when given), or none when neither is given (the caller's default start).
-/// @throw UsageError naming the option for both given, a bad vertex id, or a --starts list not of `robots` ids.
+/// The starts of `robots` robots from `--start V` (every robot at V) or `--starts V | V1,..` (one for all or
+/// one per robot, core expandStarts: the rule of interfaces.md), or none when neither is given (the caller's
+/// default start).
+/// @throw UsageError naming the option for both given, a bad vertex id, or a --starts list of neither 1 nor
+/// `robots` ids.
 std::vector<VertexId> parseStartOptions(const ParsedArguments& parsed, int robots);
+
+/// The most robots `plan`, `robots` (--max-robots) and `online` accept. The thesis flies swarms of a few to a
+/// few tens of MAVs; a thousand keeps every command's memory and run time bounded (a count near INT_MAX used
+/// to hang without output) while leaving room for scaling experiments.
+constexpr int kMaxRobots = 1000;
+
+/// The robot count of the required option `option` (e.g. "--robots"): an integer in 1..kMaxRobots.
+/// @throw UsageError naming the option and the range when absent or out of range.
+int parseRobotCount(const ParsedArguments& parsed, const std::string& option);
 
 /// Parses a decimal integer in [min, max]; a `max` of INT_MAX or more is named only to a value above it.
 /// @throw UsageError naming `option` and the range (`--robots 'x' must be an integer in 1..100000`) otherwise.

@@ -12,6 +12,16 @@ namespace tools {
 
 using Arguments = std::vector<std::string>;
 
+/// The `--help` text of each subcommand. Its first lines, up to the first empty line, are the synopsis
+/// ("usage: coverage NAME ..." listing every option), which the top-level `coverage --help` prints.
+std::string checkMapUsage();
+std::string convertUsage();
+std::string experimentsOnlineUsage();
+std::string generateMapUsage();
+std::string planUsage();
+std::string robotsUsage();
+std::string onlineUsage();
+
 int checkMapCommand(const Arguments& args);
 int convertCommand(const Arguments& args);
 int experimentsOnlineCommand(const Arguments& args);

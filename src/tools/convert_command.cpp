@@ -18,11 +18,13 @@ const char* const kUsage =
     "matrix (writes OUT and the sibling .pos file; at most 10000 free cells). Cell size and origin survive\n"
     "only in .yaml. Nothing is written when anything fails.\n"
     "\n"
-    "  --help  this text\n"
+    "  -h, --help  this text\n"
     "\n"
     "Exit codes: 0 ok, 2 bad input map / unsupported output / bad arguments, 1 internal error.\n";
 
 }  // namespace
+
+std::string convertUsage() { return kUsage; }
 
 int convertCommand(const Arguments& args) {
   std::string in;

@@ -26,7 +26,7 @@ namespace {
 const char* const kUsage =
     "usage: coverage experiments-online --out-dir DIR [--samples N] [--seed S] [--algorithms A,B,..]\n"
     "                                   [--sets S,T,..] [--max-steps S] [--lambda L1,L2,L3]\n"
-    "                                   [--heatmap-steps T1,T2,..] [--quiet]\n"
+    "                                   [--heatmap-steps T1,T2,..] [--async-jitter J] [--quiet]\n"
     "\n"
     "Runs the experiments of thesis chapter 5 for the online algorithms on N seeded samples per configuration\n"
     "and writes into DIR (which must exist):\n"
@@ -52,7 +52,7 @@ const char* const kUsage =
     "                       synchronous steps); --max-steps is then a time budget\n"
     "  --heatmap-steps T,.. steps of the count maps (default 100,200; 'none' skips them)\n"
     "  --quiet              no progress on stderr\n"
-    "  --help               this text\n"
+    "  -h, --help           this text\n"
     "\n"
     "pg runs PatrolGRAPH*'s offline phase (epsilon 0.1) once per distinct map. Progress ('configuration k of K')\n"
     "goes to stderr. Exit codes: 0 ok, 2 bad arguments or unwritable DIR (nothing written), 1 internal error.\n";
@@ -205,6 +205,8 @@ std::string countMapsCsv(OnlineExperimentRunner* runner, const Options& o, std::
 }
 
 }  // namespace
+
+std::string experimentsOnlineUsage() { return kUsage; }
 
 int experimentsOnlineCommand(const Arguments& args) {
   Options o;

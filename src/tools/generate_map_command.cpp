@@ -35,7 +35,7 @@ const char* const kUsage =
     "                         give the same map\n"
     "  --obstacle-fraction F  target fraction of blocked cells, 0 <= F < 1 (default 0.25; the invariants may\n"
     "                         stop earlier; omega 1..3 maps have at least one obstacle)\n"
-    "  --help                 this text\n"
+    "  -h, --help             this text\n"
     "\n"
     "Exit codes: 0 ok, 2 bad arguments or unwritable OUT (nothing written), 1 internal error.\n";
 
@@ -85,6 +85,8 @@ Options parse(const ParsedArguments& parsed) {
 }
 
 }  // namespace
+
+std::string generateMapUsage() { return kUsage; }
 
 int generateMapCommand(const Arguments& args) {
   Options options;

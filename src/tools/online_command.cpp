@@ -1,8 +1,13 @@
 // `coverage online`: runs an online coverage algorithm (thesis ch. 3) in the discrete swarm simulator and
 // writes the result JSON of interfaces.md.
+#include <cerrno>
 #include <chrono>
+#include <cstring>
+#include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
+#include <vector>
 
 #include "cli_args.h"
 #include "commands.h"
@@ -33,9 +38,10 @@ const char* const kUsage =
     "the 4-connected graph of MAP until every free cell has been visited C times (thesis eq. 5.1), and writes\n"
     "the result JSON (paths, metrics, a lower bound for open walks) to RUN.json.\n"
     "\n"
+    "  --robots N           number of robots (1..1000)\n"
     "  --min-visits C       visits every free cell needs (default 1)\n"
     "  --start V            every robot starts at vertex V (id row*width+col); default: the first free cell\n"
-    "  --starts V1,V2,..    one start per robot\n"
+    "  --starts V1,V2,..    one start per robot (one value: every robot there)\n"
     "  --seed S             seed of tie-breaking and channel faults (default 1)\n"
     "  --allow-unreachable  cover only the cells reachable from the starts instead of failing\n"
     "  --max-steps S        budget: synchronous steps, or time units with --async (default 10000000)\n"
@@ -49,13 +55,15 @@ const char* const kUsage =
     "  --uniform-p          pg: skip the offline phase, use the uniform P of eq. 3.3\n"
     "  --epsilon E          pg: floor on every edge probability in the offline phase (default 0.1)\n"
     "  --save-transition-matrix FILE  pg: also write the P used (text, see --transition-matrix)\n"
-    "  --help               this text\n"
+    "  -h, --help           this text\n"
     "\n"
     "pg runs the offline phase (thesis 3.4.1) on maps of up to 400 free cells; larger maps use the uniform P\n"
-    "unless --transition-matrix is given. An incomplete run (budget used up) is still written, with\n"
-    "\"complete\": false, and a warning on stderr.\n"
+    "unless --transition-matrix is given. An incomplete run (budget used up, every robot failed, or no robot\n"
+    "could move) is still written, with \"complete\": false, and a warning on stderr that says which.\n"
     "Exit codes: 0 ok, 2 bad map / bad start / unreachable cells / bad arguments (nothing written), 1 internal\n"
     "error.\n";
+
+static_assert(kMaxRobots == 1000, "update the --robots line of kUsage");
 
 struct Options {
   std::string map;
@@ -72,6 +80,35 @@ struct Options {
   TransitionOptimizerOptions offline;
 };
 
+/// One `--fail ROBOT:AT` value; errors name the whole value and what each part must be.
+RobotFailure parseFailure(const std::string& text, int robots) {
+  const std::size_t colon = text.find(':');
+  if (colon == std::string::npos) throw UsageError("--fail '" + text + "' must be ROBOT:AT");
+  const std::string robot = text.substr(0, colon);
+  const std::string at = text.substr(colon + 1);
+  RobotFailure failure;
+  try {
+    failure.robot = static_cast<int>(parseInteger("ROBOT", robot, 0, robots - 1));
+    failure.at = parseNumber("AT", at, 0.0, std::numeric_limits<double>::infinity());
+  } catch (const UsageError& e) {
+    throw UsageError("--fail '" + text + "': " + e.what() +
+                     " (ROBOT: a robot id 0..N-1; AT: the step, or time with --async, it stops at)");
+  }
+  return failure;
+}
+
+/// Whether every robot has failed by the end of the run (all of them in --fail with AT <= the run's end).
+bool allRobotsFailed(const std::vector<RobotFailure>& failures, int robots, double end) {
+  std::vector<bool> failed(static_cast<std::size_t>(robots), false);
+  for (const RobotFailure& f : failures) {
+    if (f.at <= end) failed[static_cast<std::size_t>(f.robot)] = true;
+  }
+  for (bool f : failed) {
+    if (!f) return false;
+  }
+  return true;
+}
+
 Options parse(const ParsedArguments& parsed) {
   Options o;
   for (const char* required : {"--map", "--robots", "--algorithm", "--out"})
@@ -83,7 +120,7 @@ Options parse(const ParsedArguments& parsed) {
   bool known = false;
   for (const std::string& name : onlineAlgorithmNames()) known = known || name == o.algorithm;
   if (!known) throw UsageError("--algorithm '" + o.algorithm + "' is not one of nc, lrta, ec, pg");
-  o.robots = static_cast<int>(parseInteger("--robots", parsed.value("--robots"), 1, 100000));
+  o.robots = parseRobotCount(parsed, "--robots");
   if (parsed.has("--min-visits"))
     o.min_visits = static_cast<int>(parseInteger("--min-visits", parsed.value("--min-visits"), 1, 1000000));
   o.sim.min_visits = o.min_visits;
@@ -104,12 +141,7 @@ Options parse(const ParsedArguments& parsed) {
   if (parsed.has("--jitter"))
     o.sim.move_time_jitter = parseNumber("--jitter", parsed.value("--jitter"), 0.0, 1.0, true);
   for (const std::string& f : parsed.values("--fail")) {
-    const std::size_t colon = f.find(':');
-    if (colon == std::string::npos) throw UsageError("--fail '" + f + "' must be ROBOT:AT");
-    RobotFailure failure;
-    failure.robot = static_cast<int>(parseInteger("--fail", f.substr(0, colon), 0, o.robots - 1));
-    failure.at = parseNumber("--fail", f.substr(colon + 1), 0.0, 1e15, false);
-    o.sim.failures.push_back(failure);
+    o.sim.failures.push_back(parseFailure(f, o.robots));
   }
   if (parsed.has("--transition-matrix") && parsed.has("--uniform-p"))
     throw UsageError("give --transition-matrix or --uniform-p, not both");
@@ -130,6 +162,8 @@ Options parse(const ParsedArguments& parsed) {
 }
 
 }  // namespace
+
+std::string onlineUsage() { return kUsage; }
 
 int onlineCommand(const Arguments& args) {
   Options o;
@@ -174,6 +208,14 @@ int onlineCommand(const Arguments& args) {
     JsonWriter w;
     w.beginObject();
     if (!o.transition_matrix.empty()) {
+      {
+        std::ifstream probe(o.transition_matrix);
+        if (!probe) {
+          const int reason = errno;
+          return reportBadInput(
+              std::cerr, "cannot open --transition-matrix file " + o.transition_matrix + ": " + std::strerror(reason));
+        }
+      }
       try {
         algorithm.reset(new PatrolGraphStar(graph, loadTransitionMatrix(graph, o.transition_matrix)));
       } catch (const std::invalid_argument& e) {
@@ -274,9 +316,21 @@ int onlineCommand(const Arguments& args) {
   } catch (const std::runtime_error& e) {
     return reportBadInput(std::cerr, e.what());
   }
-  if (!report.complete)
-    std::cerr << "warning: coverage incomplete after " << result.steps << " steps (budget --max-steps "
-              << o.sim.max_steps << "); result written with \"complete\": false\n";
+  if (!report.complete) {
+    const bool async = o.sim.mode == SimulationOptions::Mode::kAsynchronous;
+    std::cerr << "warning: coverage incomplete after " << result.steps << " steps";
+    if (async) std::cerr << " (time " << result.time << ")";
+    if (allRobotsFailed(o.sim.failures, o.robots, async ? result.time : static_cast<double>(result.steps))) {
+      std::cerr << ": all " << o.robots << " robots failed (--fail)";
+    } else if (async) {  // the event loop does not say whether the budget or a standstill ended it
+      std::cerr << ": budget --max-steps " << o.sim.max_steps << " used up, or no working robot could move";
+    } else if (result.steps >= o.sim.max_steps) {
+      std::cerr << ": budget --max-steps " << o.sim.max_steps << " used up";
+    } else {
+      std::cerr << ": no working robot could move";
+    }
+    std::cerr << "; result written with \"complete\": false\n";
+  }
   return kExitOk;
 }
 

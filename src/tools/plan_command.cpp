@@ -25,6 +25,8 @@ namespace {
 constexpr double kPlanTimeLimit = 5.0;    // [s], PlannerOptions' default
 constexpr double kRobotsTimeLimit = 1.0;  // [s] per plan of the sweep
 
+}  // namespace
+
 std::string planUsage() {
   return "usage: coverage plan --map MAP --robots N [--start V | --starts V1,V2,.. | --spread-starts]\n"
          "                     [--algorithm NAME] [--time-limit S] [--seed S] [--allow-unreachable] --out PLAN.json\n"
@@ -34,18 +36,12 @@ std::string planUsage() {
          "\"timing\" of the distances, the planner and the bound.\n"
          "\n" +
          planningOptionsHelp(StartOptions::kPerRobot, kPlanTimeLimit,
-                             "  --robots N           number of robots (>= 1)\n"
-                             "  --out PLAN.json      output file (written only on success)\n") +
+                             "  --robots N           number of robots (1.." + std::to_string(kMaxRobots) +
+                                 ")\n"
+                                 "  --out PLAN.json      output file (written only on success)\n") +
          "\n"
          "Exit codes: 0 ok, 2 bad input (nothing written), 1 internal error.\n";
 }
-
-int parseRobotCount(const ParsedArguments& parsed, const std::string& option) {
-  if (!parsed.has(option)) throw UsageError(option + " is required");
-  return static_cast<int>(parseInteger(option, parsed.value(option), 1, std::numeric_limits<int>::max()));
-}
-
-}  // namespace
 
 int planCommand(const Arguments& args) {
   const std::string usage = planUsage();
@@ -131,8 +127,6 @@ int planCommand(const Arguments& args) {
   return kExitOk;
 }
 
-namespace {
-
 std::string robotsUsage() {
   return "usage: coverage robots --map MAP --max-robots N [--start V] [--algorithm NAME] [--time-limit S]\n"
          "                       [--seed S] [--weights L1,L2,L3] [--allow-unreachable]\n"
@@ -143,11 +137,14 @@ std::string robotsUsage() {
          "\n" +
          planningOptionsHelp(
              StartOptions::kShared, kRobotsTimeLimit,
-             "  --max-robots N       largest robot count (>= 1)\n"
-             "  --weights L1,L2,L3   lambda weights (default 1,0.5,0.1; the thesis gives only their order)\n") +
+             "  --max-robots N       largest robot count (1.." + std::to_string(kMaxRobots) +
+                 "); plans N times, --time-limit each\n"
+                 "  --weights L1,L2,L3   lambda weights (default 1,0.5,0.1; the thesis gives only their order)\n") +
          "\n"
          "Exit codes: 0 ok, 2 bad input, 1 internal error.\n";
 }
+
+namespace {
 
 RobotCountWeights parseWeights(const std::string& text) {
   const std::vector<std::string> items = splitList(text);
@@ -157,6 +154,9 @@ RobotCountWeights parseWeights(const std::string& text) {
   weights.max_length = parseNumber("--weights", items[0], 0.0, kNoMax);
   weights.total_length = parseNumber("--weights", items[1], 0.0, kNoMax);
   weights.std_length = parseNumber("--weights", items[2], 0.0, kNoMax);
+  if (weights.max_length == 0.0 && weights.total_length == 0.0 && weights.std_length == 0.0) {
+    throw UsageError("--weights '" + text + "': at least one weight must be positive (all zero make every loss 0)");
+  }
   return weights;
 }
 

@@ -40,8 +40,7 @@ PlanningOptions parsePlanningOptions(const ParsedArguments& parsed, int robots, 
   }
   o.planner.time_limit_s = default_time_limit_s;
   if (parsed.has("--time-limit")) {
-    o.planner.time_limit_s =
-        parseNumber("--time-limit", parsed.value("--time-limit"), 0.0, std::numeric_limits<double>::infinity());
+    o.planner.time_limit_s = parseNumber("--time-limit", parsed.value("--time-limit"), 0.0, kMaxTimeLimit);
   }
   if (parsed.has("--seed")) {
     o.planner.seed = static_cast<std::uint32_t>(
@@ -56,7 +55,7 @@ std::string planningOptionsHelp(StartOptions starts, double default_time_limit_s
   text << "  --map MAP            map file (any format check-map reads)\n" << own_options;
   if (starts == StartOptions::kPerRobot) {
     text << "  --start V            every robot starts at vertex V (id row*width+col)\n"
-            "  --starts V1,..       one start per robot (N values)\n"
+            "  --starts V1,..       one start per robot (N values; one value: every robot there)\n"
             "  --spread-starts      robots start at N well-spread vertices (farthest-point sampling from the\n"
             "                       first cell of the largest component)\n"
             "                       default: every robot at the first free cell in id order\n";
@@ -71,12 +70,14 @@ std::string planningOptionsHelp(StartOptions starts, double default_time_limit_s
        << kMaxAllPairsVertices
        << " free cells, partition above\n"
           "  --time-limit S       search budget of one plan of improved/partition [s] (default "
-       << default_time_limit_s
+       << default_time_limit_s << ", at most " << kMaxTimeLimit
        << ");\n"
           "                       building the distances and the greedy start come on top\n"
           "  --seed S             seed of the local search (default 1)\n"
           "  --allow-unreachable  cover only the free cells reachable from the start"
-       << (starts == StartOptions::kPerRobot ? "s" : "") << "\n";
+       << (starts == StartOptions::kPerRobot ? "s" : "")
+       << "\n"
+          "  -h, --help           this text\n";
   return text.str();
 }
 

@@ -14,6 +14,10 @@
 namespace swarm_coverage {
 namespace tools {
 
+/// The largest --time-limit [s] (about 11.6 days): a longer budget is no budget a user means, and larger
+/// values used to overflow the search's deadline (review item 12).
+constexpr double kMaxTimeLimit = 1e6;
+
 /// Which start options a planning command takes.
 enum class StartOptions {
   kShared,   ///< only `--start V`: one start that every robot shares (`robots`, the thesis's §5.2 setting)
@@ -41,7 +45,7 @@ std::vector<OptionSpec> planningOptionSpecs(StartOptions starts, std::vector<Opt
 PlanningOptions parsePlanningOptions(const ParsedArguments& parsed, int robots, double default_time_limit_s);
 
 /// The --help lines of the shared options (two-space indent, descriptions from column 23, each line ending in
-/// "\n"), with the command's `own_options` lines (same layout) right after the --map line.
+/// "\n"), with the command's `own_options` lines (same layout) right after the --map line, ending with -h/--help.
 std::string planningOptionsHelp(StartOptions starts, double default_time_limit_s, const std::string& own_options);
 
 }  // namespace tools

@@ -190,7 +190,7 @@ TEST(OnlineCommand, BadInputExitsTwoAndWritesNothing) {
       map + " --robots 2 --algorithm astar" + o,                      // unknown algorithm
       map + " --robots 0 --algorithm nc" + o,                         // no robot
       map + " --robots two --algorithm nc" + o,                       // not a number
-      map + " --robots 2 --algorithm nc --starts 0" + o,              // one start for two robots
+      map + " --robots 2 --algorithm nc --starts 0,1,2" + o,          // three starts for two robots
       map + " --robots 2 --algorithm nc --start 3" + o,               // start on an obstacle
       map + " --robots 2 --algorithm nc --start 36" + o,              // start outside the grid
       map + " --robots 2 --algorithm nc --start 0 --starts 0,1" + o,  // both

@@ -156,7 +156,7 @@ TEST(PlanCli, BadInputExitsTwoAndWritesNothing) {
   const std::string out = planTmpDir() + "/bad_plan.json";
   std::remove(out.c_str());
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"--map '" + map + "' --robots 2 --starts 0 --out '" + out + "'", "--starts lists 1 vertices for 2 robots"},
+      {"--map '" + map + "' --robots 2 --starts 0,1,3 --out '" + out + "'", "3 starts for 2 robots"},
       {"--map '" + map + "' --robots 1 --start 2 --out '" + out + "'", "2"},
       {"--map '" + map + "' --robots 1 --algorithm fastest --out '" + out + "'", "unknown --algorithm"},
       {"--map '" + map + "' --robots 0 --out '" + out + "'", "--robots"},
