@@ -37,10 +37,11 @@ void validate(const OnlineCoverageAlgorithm& algorithm, const std::vector<Vertex
       throw std::invalid_argument("simulateSwarm: failure of unknown robot " + std::to_string(f.robot));
 }
 
-/// True visits and the count of vertices still below min_visits.
-class CoverageTracker {
+/// True visits and the count of vertices still below min_visits. The simulator knows the true walks, so it
+/// only counts; CoverageTracker (coverage_tracker.h) is the monitor's reconstruction of walks from messages.
+class VisitTally {
  public:
-  CoverageTracker(const NavigationGraph& graph, int min_visits)
+  VisitTally(const NavigationGraph& graph, int min_visits)
       : visits_(graph.cellCount(), 0), min_visits_(min_visits), remaining_(graph.vertexCount()) {}
   /// Counts a visit; true when coverage became complete with it.
   bool visit(VertexId v) {
@@ -64,7 +65,7 @@ std::vector<double> failureTimes(int robots, const std::vector<RobotFailure>& fa
 
 /// Synchronous mode with one shared count map (perfect channel): the hot loop, O(degree) per move.
 void runSharedSynchronous(const OnlineCoverageAlgorithm& algorithm, const std::vector<VertexId>& starts,
-                          const SimulationOptions& o, CoverageTracker* tracker, SimulationResult* result) {
+                          const SimulationOptions& o, VisitTally* tally, SimulationResult* result) {
   const int robots = static_cast<int>(starts.size());
   CountMap shared = algorithm.makeCountMap();
   shared.countStarts(starts);
@@ -74,7 +75,7 @@ void runSharedSynchronous(const OnlineCoverageAlgorithm& algorithm, const std::v
   std::vector<VertexId> position(starts);
   std::vector<std::uint32_t> seq(robots, 1);
   const std::vector<double> fail_at = failureTimes(robots, o.failures);
-  bool done = tracker->complete();
+  bool done = tally->complete();
   long long step = 0;
   CountUpdate u;
   for (; !done && step < o.max_steps; ++step) {
@@ -89,7 +90,7 @@ void runSharedSynchronous(const OnlineCoverageAlgorithm& algorithm, const std::v
       result->paths[r].push_back(u.to);
       ++result->moves;
       moved = true;
-      done = tracker->visit(u.to);
+      done = tally->visit(u.to);
     }
     if (!moved) break;
   }
@@ -117,7 +118,7 @@ void broadcast(const CountUpdate& u, int robots, const std::vector<bool>& workin
 
 /// Synchronous mode, one count map per robot.
 void runPerRobotSynchronous(const OnlineCoverageAlgorithm& algorithm, const std::vector<VertexId>& starts,
-                            const SimulationOptions& o, CoverageTracker* tracker, SimulationResult* result) {
+                            const SimulationOptions& o, VisitTally* tally, SimulationResult* result) {
   const int robots = static_cast<int>(starts.size());
   std::vector<CoverageAgent> agents;
   agents.reserve(robots);
@@ -129,7 +130,7 @@ void runPerRobotSynchronous(const OnlineCoverageAlgorithm& algorithm, const std:
   std::vector<VertexId> position(starts);
   const std::vector<double> fail_at = failureTimes(robots, o.failures);
   std::vector<bool> working(robots, true);
-  bool done = tracker->complete();
+  bool done = tally->complete();
   long long step = 0;
   CountUpdate u;
   for (; !done && step < o.max_steps; ++step) {
@@ -146,7 +147,7 @@ void runPerRobotSynchronous(const OnlineCoverageAlgorithm& algorithm, const std:
       result->paths[r].push_back(u.to);
       ++result->moves;
       moved = true;
-      done = tracker->visit(u.to);
+      done = tally->visit(u.to);
     }
     if (!moved) break;
   }
@@ -166,7 +167,7 @@ struct Event {
 };
 
 void runAsynchronous(const OnlineCoverageAlgorithm& algorithm, const std::vector<VertexId>& starts,
-                     const SimulationOptions& o, CoverageTracker* tracker, SimulationResult* result) {
+                     const SimulationOptions& o, VisitTally* tally, SimulationResult* result) {
   const int robots = static_cast<int>(starts.size());
   std::vector<CoverageAgent> agents;
   agents.reserve(robots);
@@ -201,9 +202,9 @@ void runAsynchronous(const OnlineCoverageAlgorithm& algorithm, const std::vector
     events.push(Event{t + duration, order++, r, -1});
   };
 
-  if (!tracker->complete())
+  if (!tally->complete())
     for (int r = 0; r < robots; ++r) decide(r, starts[r], 0.0);
-  while (!tracker->complete() && !events.empty()) {
+  while (!tally->complete() && !events.empty()) {
     const Event e = events.top();
     if (e.time > budget) break;
     events.pop();
@@ -217,7 +218,7 @@ void runAsynchronous(const OnlineCoverageAlgorithm& algorithm, const std::vector
     const VertexId at = target[e.robot];
     result->paths[e.robot].push_back(at);
     ++result->moves;
-    if (tracker->visit(at)) break;
+    if (tally->visit(at)) break;
     decide(e.robot, at, e.time);
   }
   int view = 0;
@@ -231,22 +232,22 @@ SimulationResult simulateSwarm(const OnlineCoverageAlgorithm& algorithm, const s
                                const SimulationOptions& options) {
   validate(algorithm, starts, options);
   const NavigationGraph& graph = algorithm.graph();
-  CoverageTracker tracker(graph, options.min_visits);
+  VisitTally tally(graph, options.min_visits);
   SimulationResult result;
   result.paths.resize(starts.size());
   for (std::size_t r = 0; r < starts.size(); ++r) {
     result.paths[r].push_back(starts[r]);
-    tracker.visit(starts[r]);
+    tally.visit(starts[r]);
   }
   if (options.mode == SimulationOptions::Mode::kAsynchronous) {
-    runAsynchronous(algorithm, starts, options, &tracker, &result);
+    runAsynchronous(algorithm, starts, options, &tally, &result);
   } else if (options.shared_view && options.loss_probability == 0.0 && options.duplicate_probability == 0.0) {
-    runSharedSynchronous(algorithm, starts, options, &tracker, &result);
+    runSharedSynchronous(algorithm, starts, options, &tally, &result);
   } else {
-    runPerRobotSynchronous(algorithm, starts, options, &tracker, &result);
+    runPerRobotSynchronous(algorithm, starts, options, &tally, &result);
   }
-  result.complete = tracker.complete();
-  result.visits.swap(tracker.visits());
+  result.complete = tally.complete();
+  result.visits.swap(tally.visits());
   return result;
 }
 

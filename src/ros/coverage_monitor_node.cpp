@@ -6,6 +6,7 @@
 
 #include "swarm_coverage/core/atomic_file.h"
 #include "swarm_coverage/core/json_writer.h"
+#include "swarm_coverage/online/online_lower_bound.h"
 #include "swarm_coverage/ros/conversions.h"
 #include "swarm_coverage/ros/sim_report.h"
 #include "swarm_coverage/ros/topic_names.h"

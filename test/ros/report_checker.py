@@ -85,7 +85,7 @@ class OnlineReportTest(unittest.TestCase):
         n = self.robots
         needed = self.min_visits * len(self.free) - n
         self.assertGreaterEqual(m['lower_bound'], max(0, -(-needed // n)))
-        self.assertIn('online', m['lower_bound_kind'])
+        self.assertTrue(m['lower_bound_kind'].startswith('open-walk: '), m['lower_bound_kind'])  # online_lower_bound.h
 
 
 if __name__ == '__main__':

@@ -12,7 +12,7 @@
 
 #include "swarm_coverage/CountUpdateStamped.h"
 #include "swarm_coverage/core/coverage_report.h"
-#include "swarm_coverage/ros/coverage_tracker.h"
+#include "swarm_coverage/online/coverage_tracker.h"
 #include "swarm_coverage/ros/node_params.h"
 
 namespace swarm_coverage {

@@ -1,13 +1,8 @@
-#include "swarm_coverage/ros/coverage_tracker.h"
+#include "swarm_coverage/online/coverage_tracker.h"
 
-#include <algorithm>
 #include <stdexcept>
 
-#include "swarm_coverage/core/bfs_distances.h"
-
 namespace swarm_coverage {
-
-const char* const kOnlineLowerBoundKind = "online: max(ceil((c|V| - N)/N), max_v min_i d(s_i, v))";
 
 CoverageTracker::CoverageTracker(const NavigationGraph& graph, std::vector<VertexId> starts, int min_visits)
     : graph_(graph), min_visits_(min_visits), visits_(static_cast<std::size_t>(graph.cellCount()), 0) {
@@ -80,21 +75,6 @@ CoverageTracker::Outcome CoverageTracker::applyInOrder(const CountUpdate& update
   path.push_back(update.to);
   if (++visits_[update.to] == min_visits_) ++covered_;
   return Outcome::kApplied;
-}
-
-int onlineLowerBound(const NavigationGraph& graph, const std::vector<VertexId>& starts, int min_visits) {
-  if (starts.empty()) throw std::invalid_argument("onlineLowerBound: no starts");
-  const long n = static_cast<long>(starts.size());
-  const long needed = static_cast<long>(min_visits) * graph.vertexCount() - n;
-  long bound = needed > 0 ? (needed + n - 1) / n : 0;
-  std::vector<int> nearest(static_cast<std::size_t>(graph.cellCount()), -1);
-  for (VertexId s : starts) {
-    const std::vector<int> d = bfsDistances(graph, s);
-    for (VertexId v : graph.vertices())
-      if (d[v] != kUnreachable && (nearest[v] < 0 || d[v] < nearest[v])) nearest[v] = d[v];
-  }
-  for (VertexId v : graph.vertices()) bound = std::max<long>(bound, nearest[v]);
-  return static_cast<int>(bound);
 }
 
 }  // namespace swarm_coverage

@@ -1,6 +1,7 @@
 /// @file coverage_tracker.h
-/// The coverage monitor's bookkeeping without ROS: rebuilds each robot's walk from the count updates on
-/// updateLRTACount and keeps the true visit counts (thesis eq. 5.1). ROS-free (it could move to src/online).
+/// The coverage monitor's bookkeeping (src/ros/coverage_monitor_node.cpp), ROS-free: rebuilds each robot's
+/// walk from the count updates on updateLRTACount (thesis Fig. 3.1) and keeps the true visit counts (eq. 5.1).
+/// The lower bound the monitor reports is onlineLowerBound (online_lower_bound.h).
 #pragma once
 
 #include <cstdint>
@@ -63,14 +64,5 @@ class CoverageTracker {
   int rejected_ = 0;
   int duplicates_ = 0;
 };
-
-/// A lower bound on max_i l_i for online coverage with `min_visits` = c visits from `starts` (N robots):
-/// max(ceil((c |V| - N) / N), max_v min_i d(s_i, v)). The first term: the N walks hold sum_i (l_i + 1) vertex
-/// occurrences and need c |V| of them; the second: some robot must reach every v. Shortest distances by BFS.
-/// @throw std::invalid_argument for a start that is not a vertex or no starts.
-int onlineLowerBound(const NavigationGraph& graph, const std::vector<VertexId>& starts, int min_visits);
-
-/// The lower_bound_kind text of onlineLowerBound.
-extern const char* const kOnlineLowerBoundKind;
 
 }  // namespace swarm_coverage
