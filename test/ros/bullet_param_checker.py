@@ -3,42 +3,27 @@
 ROS_FATAL message naming what is wrong: missing ~map, bad ~robots, a start on a building, vehicles that would
 overlap, an unreadable or wrong gains file, bad rates."""
 import os
-import subprocess
 import sys
 import tempfile
 import unittest
 
-import roslib.packages
 import rospkg
 import rostest
 
-PKG = 'swarm_coverage'
-EXIT_BAD_PARAMETER = 2
+from param_checks import PKG, assert_bad_parameter_exit, run_node
 
 
 class BulletParameterTest(unittest.TestCase):
-    counter = 0
 
     @classmethod
     def setUpClass(cls):
-        cls.exe = roslib.packages.find_node(PKG, 'bullet_sim')[0]
         maps = os.path.join(rospkg.RosPack().get_path(PKG), 'maps')
         cls.free_map = os.path.join(maps, 'omega0_6x6.txt')
         cls.obstacle_map = os.path.join(maps, 'omega2_6x6.txt')  # vertex 3 (row 0, col 3) is blocked
 
-    def run_sim(self, **params):
-        BulletParameterTest.counter += 1
-        args = [self.exe, '__name:=bad_bullet_%d' % BulletParameterTest.counter]
-        args += ['_%s:=%s' % (k, v) for k, v in params.items()]
-        proc = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=30,
-                              universal_newlines=True)
-        return proc.returncode, proc.stdout + proc.stderr
-
     def expect_bad(self, words, **params):
-        code, output = self.run_sim(**params)
-        self.assertEqual(code, EXIT_BAD_PARAMETER, output)
-        for word in words:
-            self.assertIn(word, output)
+        proc = run_node('bullet_sim', ['_%s:=%s' % (k, v) for k, v in params.items()], 'bad_bullet')
+        assert_bad_parameter_exit(self, proc.returncode, proc.stdout + proc.stderr, words, fatal=False)
 
     def test_missing_map(self):
         self.expect_bad(['~map'], robots=1)

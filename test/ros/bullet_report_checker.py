@@ -10,15 +10,15 @@ import sys
 import unittest
 
 import rospy
-import rostest
 
-from report_checks import (assert_bullet_sim_figures, assert_images_are_pictures, assert_metrics_match_paths,
-                           assert_walks_from_starts, load_free_cells, parse_starts, visit_counts, wait_for_report)
+from report_checks import (ReportHeaderTests, assert_images_are_pictures, assert_metrics_match_paths,
+                           assert_walks_from_starts, load_free_cells, parse_starts, run_checker, visit_counts,
+                           wait_for_report)
 
 PKG = 'swarm_coverage'
 
 
-class BulletRunTest(unittest.TestCase):
+class BulletRunTest(ReportHeaderTests, unittest.TestCase):
 
     @classmethod
     def setUpClass(cls):
@@ -32,21 +32,15 @@ class BulletRunTest(unittest.TestCase):
         cls.starts = parse_starts(rospy.get_param('~starts', ''))
         cls.report = wait_for_report(cls.report_path, float(rospy.get_param('~wait', 60.0)))
         cls.width, cls.height, cls.free = load_free_cells(cls.map_path)
+        cls.ended_by = 'coverage'
+        cls.sim = 'bullet'
+        cls.header_extras = {'rejected_updates': 0}
 
     def setUp(self):
         self.assertIsNotNone(self.report, 'no report was written to %s' % self.report_path)
 
-    def test_ended_by_complete_coverage(self):
-        r = self.report
-        self.assertEqual(r['ended_by'], 'coverage')
-        self.assertTrue(r['coverage']['complete'])
-        self.assertEqual(r['coverage']['min_visits'], self.min_visits)
-        self.assertEqual(r['algorithm'], self.algorithm)
-        self.assertEqual(r['map']['free_cells'], len(self.free))
-        self.assertEqual(r['rejected_updates'], 0)
-
-    def test_sim_figures(self):
-        assert_bullet_sim_figures(self, self.report)
+    def test_complete(self):
+        self.assertTrue(self.report['coverage']['complete'])
 
     def test_paths_are_walks_from_the_starts(self):
         assert_walks_from_starts(self, self.report, self.robots, self.starts, self.free, self.width)
@@ -61,5 +55,6 @@ class BulletRunTest(unittest.TestCase):
     def test_images_are_pictures(self):
         assert_images_are_pictures(self, self.report, self.min_side)
 
+
 if __name__ == '__main__':
-    rostest.rosrun(PKG, 'bullet_run', BulletRunTest, sys.argv)
+    run_checker(PKG, 'bullet_run', BulletRunTest, sys.argv)

@@ -7,26 +7,15 @@ import signal
 import subprocess
 import sys
 import tempfile
-import time
 import unittest
 
-import roslib.packages
 import rospkg
 import rostest
 
-PKG = 'swarm_coverage'
-EXIT_BAD_PARAMETER = 2
-
-
-def executable(name):
-    found = roslib.packages.find_node(PKG, name)
-    if not found:
-        raise RuntimeError('executable %s of %s not found (is the package built?)' % (name, PKG))
-    return found[0]
+from param_checks import PKG, assert_bad_parameter_exit, executable, fresh_node_name, run_node
 
 
 class OfflineParameterErrorTest(unittest.TestCase):
-    counter = 0
 
     @classmethod
     def setUpClass(cls):
@@ -34,18 +23,9 @@ class OfflineParameterErrorTest(unittest.TestCase):
         cls.tmp = tempfile.mkdtemp(prefix='offline_param_errors_')
         cls.report = os.path.join(cls.tmp, 'report.json')
 
-    def node_name(self, prefix):
-        OfflineParameterErrorTest.counter += 1  # a fresh name: private params never leak between cases
-        return '__name:=%s_%d' % (prefix, OfflineParameterErrorTest.counter)
-
     def expect_error(self, node, args, *fragments):
-        proc = subprocess.run([executable(node)] + args + [self.node_name('bad_offline')], stdout=subprocess.PIPE,
-                              stderr=subprocess.PIPE, timeout=30, universal_newlines=True)
-        self.assertEqual(proc.returncode, EXIT_BAD_PARAMETER, 'exit code %d, stderr: %s' % (proc.returncode,
-                                                                                           proc.stderr))
-        self.assertIn('FATAL', proc.stderr)
-        for fragment in fragments:
-            self.assertIn(fragment, proc.stderr)
+        proc = run_node(node, args, 'bad_offline')
+        assert_bad_parameter_exit(self, proc.returncode, proc.stderr, fragments)
         self.assertFalse(os.path.exists(self.report), 'a report was written')
 
     def kernel_error(self, args, *fragments):
@@ -103,12 +83,12 @@ class OfflineParameterErrorTest(unittest.TestCase):
 
     def test_positional_arguments_start_the_nodes(self):
         out = self.run_until_interrupted([executable('kernelNode'), self.map, '2', '_report:=' + self.report,
-                                          '_algorithm:=greedy-fw', self.node_name('positional_kernel')])
+                                          '_algorithm:=greedy-fw', fresh_node_name('positional_kernel')])
         self.assertIn('greedy-fw planned 2 robots on ' + self.map, out)
         self.assertIn('waiting for 2 robots', out)
         self.assertFalse(os.path.exists(self.report), 'no robot ever completed, yet a report was written')
         out = self.run_until_interrupted([executable('quadOffline'), '1', '2.5', 'field', '_map:=' + self.map,
-                                          self.node_name('positional_quad')], seconds=2.0)
+                                          fresh_node_name('positional_quad')], seconds=2.0)
         self.assertIn('quadOffline 1 on ' + self.map + ': z 2.50 m, field mode', out)
 
 

@@ -26,12 +26,11 @@ import xmlrpc.client
 import rosgraph
 import rosnode
 import rospy
-import rostest
 from rospy.msg import AnyMsg
 
-from report_checks import (assert_bullet_sim_figures, assert_images_are_pictures, assert_metrics_match_paths,
+from report_checks import (ReportHeaderTests, assert_images_are_pictures, assert_metrics_match_paths,
                            assert_walks_from_starts, load_free_cells, parse_starts, png_size_and_distinct_bytes,
-                           wait_for_report)
+                           run_checker, wait_for_report)
 
 PKG = 'swarm_coverage'
 
@@ -69,7 +68,7 @@ def kill_robot(robot, travel, deadline):
     return pid
 
 
-class OfflineReportTest(unittest.TestCase):
+class OfflineReportTest(ReportHeaderTests, unittest.TestCase):
 
     @classmethod
     def setUpClass(cls):
@@ -94,6 +93,9 @@ class OfflineReportTest(unittest.TestCase):
                 cls.kill_error = str(e)
         cls.report = wait_for_report(cls.report_path, max(0.0, deadline - time.time()))
         cls.width, cls.height, cls.free = load_free_cells(cls.map_path)
+        cls.min_visits = 1
+        cls.ended_by = 'coverage'
+        cls.header_extras = {'paths_from': 'pose'}
 
     def setUp(self):
         self.assertIsNotNone(self.report, 'no report was written to %s' % self.report_path)
@@ -102,27 +104,10 @@ class OfflineReportTest(unittest.TestCase):
         return sorted(f['robot'] for f in self.report['failures'])
 
     def test_kill_happened(self):
-        if self.kill >= 0:
-            self.assertIsNone(self.kill_error)
-            self.assertIsNotNone(self.killed_pid)
-
-    def test_header_fields(self):
-        r = self.report
-        self.assertEqual(r['map']['width'], self.width)
-        self.assertEqual(r['map']['height'], self.height)
-        self.assertEqual(r['map']['free_cells'], len(self.free))
-        if self.algorithm:
-            self.assertEqual(r['algorithm'], self.algorithm)
-        self.assertEqual(r['coverage']['min_visits'], 1)
-        self.assertEqual(r['ended_by'], 'coverage')
-        self.assertEqual(r['paths_from'], 'pose')
-        sim = r['sim']
-        self.assertEqual(sim['kind'], self.sim)
-        self.assertGreater(sim['sim_time_s'], 0.0)
-        self.assertGreater(sim['wall_time_s'], 0.0)
-        self.assertEqual(sim['collisions'], 0)
-        if self.sim == 'bullet':
-            assert_bullet_sim_figures(self, r)
+        if self.kill < 0:
+            self.skip('no ~kill_robot given: no robot is killed')
+        self.assertIsNone(self.kill_error)
+        self.assertIsNotNone(self.killed_pid)
 
     def test_images(self):
         if self.sim == 'bullet':
@@ -132,7 +117,7 @@ class OfflineReportTest(unittest.TestCase):
 
     def test_video_frames(self):
         if self.frame_period <= 0.0:
-            return
+            self.skip('no ~frame_period_s given: no video frames are expected')
         folder = os.path.join(os.path.dirname(self.report['images'][0]), 'frames')
         frames = sorted(f for f in os.listdir(folder) if f.startswith('frame_') and f.endswith('.png'))
         # frames at sim time 0, p, 2p, ... while stepping; the clock may run a little past the report's end
@@ -184,4 +169,4 @@ class OfflineReportTest(unittest.TestCase):
 
 
 if __name__ == '__main__':
-    rostest.rosrun(PKG, 'offline_report', OfflineReportTest, sys.argv)
+    run_checker(PKG, 'offline_report', OfflineReportTest, sys.argv)

@@ -9,42 +9,22 @@ import tempfile
 import time
 import unittest
 
-import roslib.packages
 import rospkg
 import rostest
 
-PKG = 'swarm_coverage'
-EXIT_BAD_PARAMETER = 2
-
-
-def executable(name):
-    found = roslib.packages.find_node(PKG, name)
-    if not found:
-        raise RuntimeError('executable %s of %s not found (is the package built?)' % (name, PKG))
-    return found[0]
+from param_checks import PKG, assert_bad_parameter_exit, executable, fresh_node_name, run_node
 
 
 class ParameterErrorTest(unittest.TestCase):
-    counter = 0
 
     @classmethod
     def setUpClass(cls):
         cls.maps = os.path.join(rospkg.RosPack().get_path(PKG), 'maps')
         cls.obstacle_map = os.path.join(cls.maps, 'omega2_6x6.txt')  # vertex 3 (row 0, col 3) is blocked
 
-    def run_node(self, node, args, timeout=30):
-        ParameterErrorTest.counter += 1
-        name = '__name:=bad_params_%d' % ParameterErrorTest.counter
-        proc = subprocess.run([executable(node)] + args + [name], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                              timeout=timeout, universal_newlines=True)
-        return proc.returncode, proc.stderr
-
     def expect_error(self, node, args, *fragments):
-        code, err = self.run_node(node, args)
-        self.assertEqual(code, EXIT_BAD_PARAMETER, 'exit code %d, stderr: %s' % (code, err))
-        self.assertIn('FATAL', err)
-        for fragment in fragments:
-            self.assertIn(fragment, err)
+        proc = run_node(node, args, 'bad_params')
+        assert_bad_parameter_exit(self, proc.returncode, proc.stderr, fragments)
 
     def test_missing_map_file(self):
         self.expect_error('quadNodeCount', ['_robot_id:=0', '_robots:=3', '_map:=/nonexistent/none.txt'],
@@ -89,9 +69,8 @@ class ParameterErrorTest(unittest.TestCase):
         self.expect_error('kinematic_vehicle', ['_robot_id:=0', '_map:=' + self.obstacle_map, '_speed:=-1'], '~speed')
 
     def test_positional_arguments_start_a_node(self):
-        ParameterErrorTest.counter += 1
         args = [executable('quadNodeCount'), '0', self.obstacle_map, '1.0', 'sim', '0', '1', '_robots:=1',
-                '_wait_for_monitor:=false', '__name:=positional_%d' % ParameterErrorTest.counter]
+                '_wait_for_monitor:=false', fresh_node_name('positional')]
         proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True)
         time.sleep(2.0)
         if proc.poll() is not None:

@@ -11,15 +11,14 @@ import sys
 import unittest
 
 import rospy
-import rostest
 
-from report_checks import (assert_metrics_match_paths, assert_walks_from_starts, load_free_cells, parse_starts,
-                           visit_counts, wait_for_report)
+from report_checks import (ReportHeaderTests, assert_metrics_match_paths, assert_walks_from_starts, load_free_cells,
+                           parse_starts, run_checker, visit_counts, wait_for_report)
 
 PKG = 'swarm_coverage'
 
 
-class OnlineReportTest(unittest.TestCase):
+class OnlineReportTest(ReportHeaderTests, unittest.TestCase):
 
     @classmethod
     def setUpClass(cls):
@@ -35,25 +34,11 @@ class OnlineReportTest(unittest.TestCase):
         cls.max_moves = int(rospy.get_param('~max_moves', -1))
         cls.report = wait_for_report(cls.report_path, float(rospy.get_param('~wait', 60.0)))
         cls.width, cls.height, cls.free = load_free_cells(cls.map_path)
+        cls.sim = 'kinematic'
+        cls.header_extras = {'rejected_updates': 0}
 
     def setUp(self):
         self.assertIsNotNone(self.report, 'no report was written to %s' % self.report_path)
-
-    def test_header_fields(self):
-        r = self.report
-        self.assertEqual(r['map']['width'], self.width)
-        self.assertEqual(r['map']['height'], self.height)
-        self.assertEqual(r['map']['free_cells'], len(self.free))
-        self.assertEqual(r['algorithm'], self.algorithm)
-        self.assertEqual(r['coverage']['min_visits'], self.min_visits)
-        self.assertEqual(r['ended_by'], self.ended_by)
-        self.assertEqual(r['rejected_updates'], 0)
-        sim = r['sim']
-        self.assertEqual(sim['kind'], 'kinematic')
-        self.assertGreater(sim['sim_time_s'], 0.0)
-        self.assertGreater(sim['wall_time_s'], 0.0)
-        self.assertAlmostEqual(sim['real_time_factor'], sim['sim_time_s'] / sim['wall_time_s'], places=6)
-        self.assertEqual(sim['collisions'], 0)
 
     def test_complete(self):
         self.assertEqual(self.report['coverage']['complete'], self.ended_by == 'coverage')
@@ -63,7 +48,7 @@ class OnlineReportTest(unittest.TestCase):
 
     def test_short_robot(self):
         if self.short_robot < 0:
-            return
+            self.skip('no ~short_robot given: every robot runs to the end')
         moves = len(self.report['robots'][self.short_robot]['path']) - 1
         self.assertLessEqual(moves, self.max_moves, 'robot %d kept going' % self.short_robot)
         others = [len(rb['path']) - 1 for rb in self.report['robots'] if rb['id'] != self.short_robot]
@@ -71,7 +56,7 @@ class OnlineReportTest(unittest.TestCase):
 
     def test_every_free_cell_covered(self):
         if self.ended_by != 'coverage':
-            return
+            self.skip('the run ended by %s: coverage is incomplete (test_complete checks that)' % self.ended_by)
         visits = visit_counts(self.report)
         under = sorted(v for v in self.free if visits.get(v, 0) < self.min_visits)
         self.assertEqual(under, [], 'cells visited fewer than %d times' % self.min_visits)
@@ -89,4 +74,4 @@ class OnlineReportTest(unittest.TestCase):
 
 
 if __name__ == '__main__':
-    rostest.rosrun(PKG, 'online_report', OnlineReportTest, sys.argv)
+    run_checker(PKG, 'online_report', OnlineReportTest, sys.argv)

@@ -1,11 +1,16 @@
 """Checks shared by the rostest report checkers (report_checker.py, bullet_report_checker.py,
-offline_report_checker.py): the result JSON of interfaces.md against the map it was run on."""
+offline_report_checker.py): the result JSON of interfaces.md against the map it was run on; the header test
+they share (ReportHeaderTests); and run_checker, which makes skipped checks visible."""
 import json
 import math
 import os
 import struct
+import sys
 import time
+import xml.etree.ElementTree as ET
 import zlib
+
+XML_OUTPUT_FLAG = '--gtest_output=xml:'  # how rostest passes the result file to a test node
 
 
 def load_free_cells(path):
@@ -101,17 +106,26 @@ def png_size_and_distinct_bytes(path):
     return width, height, len(set(raw))
 
 
-def assert_bullet_sim_figures(test, report):
-    """The "sim" object of a run flown in bullet_sim: kind bullet, consistent times, no collisions, and a sim time
-    that is physical: flying one cell (1 m) takes the controller well over 0.3 s."""
+def assert_map_header(test, report, width, height, free):
+    """"map" says the width, height and free-cell count of the map the run was checked against."""
+    test.assertEqual(report['map']['width'], width)
+    test.assertEqual(report['map']['height'], height)
+    test.assertEqual(report['map']['free_cells'], len(free))
+
+
+def assert_sim_figures(test, report, kind):
+    """The "sim" object: `kind` (kinematic | bullet), no collisions, positive sim and wall times and
+    real_time_factor = sim / wall. With bullet the sim time must also be physical: flying one cell (1 m) takes
+    the controller well over 0.3 s."""
     sim = report['sim']
-    test.assertEqual(sim['kind'], 'bullet')
+    test.assertEqual(sim['kind'], kind)
     test.assertEqual(sim['collisions'], 0)
     test.assertGreater(sim['sim_time_s'], 0.0)
     test.assertGreater(sim['wall_time_s'], 0.0)
     test.assertAlmostEqual(sim['real_time_factor'], sim['sim_time_s'] / sim['wall_time_s'], places=6)
-    moves = max(len(rb['path']) - 1 for rb in report['robots'])
-    test.assertGreater(sim['sim_time_s'], 0.3 * moves)
+    if kind == 'bullet':
+        moves = max(len(rb['path']) - 1 for rb in report['robots'])
+        test.assertGreater(sim['sim_time_s'], 0.3 * moves)
 
 
 def assert_images_are_pictures(test, report, min_side):
@@ -127,3 +141,64 @@ def assert_images_are_pictures(test, report, min_side):
         width, height, distinct = png_size_and_distinct_bytes(path)
         test.assertGreaterEqual(min(width, height), min_side, path)
         test.assertGreater(distinct, 2, '%s is a blank picture' % path)
+
+
+class VisibleSkips(object):
+    """Mixin of a checker's unittest.TestCase: skip(reason) skips the running test (unittest's skipTest) and
+    records it for run_checker, because rosunit's XML runner reports a skipped test as passed."""
+    skipped = []  # (test method, reason) of every skip(), in order
+
+    def skip(self, reason):
+        VisibleSkips.skipped.append((self._testMethodName, reason))
+        self.skipTest(reason)
+
+
+class ReportHeaderTests(VisibleSkips):
+    """The header test every report checker runs. The TestCase's setUpClass sets: report, width, height, free
+    (of the map), algorithm ('' = not given: skipped), min_visits, ended_by, sim ('kinematic' | 'bullet') and
+    header_extras (top-level key -> expected value, e.g. rejected_updates 0)."""
+
+    def test_header_fields(self):
+        r = self.report
+        assert_map_header(self, r, self.width, self.height, self.free)
+        self.assertEqual(r['coverage']['min_visits'], self.min_visits)
+        self.assertEqual(r['ended_by'], self.ended_by)
+        for key, value in sorted(self.header_extras.items()):
+            self.assertEqual(r[key], value, key)
+        assert_sim_figures(self, r, self.sim)
+
+    def test_algorithm(self):
+        if not self.algorithm:
+            self.skip('no ~algorithm given: the launch file\'s default planner is not checked')
+        self.assertEqual(self.report['algorithm'], self.algorithm)
+
+
+def _mark_skips_in_xml(path, skipped):
+    """Adds <skipped message=reason/> to the skipped testcases of the JUnit file `path` and a skipped count to
+    its testsuite (catkin_test_results counts it)."""
+    tree = ET.parse(path)
+    suite = tree.getroot()
+    reasons = dict(skipped)
+    marked = 0
+    for case in suite.iter('testcase'):
+        reason = reasons.get(case.get('name'))
+        if reason is not None:
+            ET.SubElement(case, 'skipped', {'message': reason})
+            marked += 1
+    suite.set('skipped', str(marked))
+    tree.write(path, encoding='utf-8', xml_declaration=True)
+
+
+def run_checker(package, test_name, case, argv):
+    """rostest.rosrun(package, test_name, case, argv), then shows the tests that case.skip()ped: one line
+    "SKIPPED <test>: <reason>" each on stdout, and <skipped> entries in the result XML."""
+    import rostest
+    try:
+        rostest.rosrun(package, test_name, case, argv)
+    finally:
+        for name, reason in VisibleSkips.skipped:
+            print('SKIPPED %s.%s: %s' % (case.__name__, name, reason))
+        sys.stdout.flush()
+        results = [a[len(XML_OUTPUT_FLAG):] for a in argv if a.startswith(XML_OUTPUT_FLAG)]
+        if VisibleSkips.skipped and results and os.path.isfile(results[0]):
+            _mark_skips_in_xml(results[0], VisibleSkips.skipped)
