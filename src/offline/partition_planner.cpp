@@ -15,6 +15,7 @@
 #include "swarm_coverage/core/bfs_distances.h"
 #include "swarm_coverage/core/floyd_warshall.h"
 #include "swarm_coverage/offline/shortest_path_source.h"
+#include "swarm_coverage/offline/tour_search.h"
 
 namespace swarm_coverage {
 namespace {
@@ -23,6 +24,10 @@ using Clock = std::chrono::steady_clock;
 
 /// Regions up to this factor above the mean size are left as grown (cell moves make ragged regions).
 constexpr double kRebalanceTolerance = 1.03;
+/// Budget of one continuation of the longest tour [s].
+constexpr double kSliceSeconds = 0.25;
+/// Region matrices kept for continuing tours (up to 64 MB each, kMaxRegionMatrixVertices^2 ints).
+constexpr std::size_t kCachedMatrices = 3;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
@@ -40,7 +45,19 @@ struct RegionTour {
   Path tour;
   Path walk;
   long length = 0;
+  std::vector<Path> piece_tours;  ///< a split region: the tour of each piece (to continue from)
 };
+
+/// How much search planRegion spends on one region.
+struct RegionSearch {
+  double seconds = 0.0;        ///< wall-clock budget of the kicks [s]
+  long kicks_per_vertex = -1;  ///< cap on kicks per region vertex (-1: the budget only)
+  std::uint32_t seed = 1;      ///< seed of the kicks
+};
+
+/// The lower bound of one robot's closed walk over `cells` vertices of a bipartite grid graph: every vertex
+/// once, rounded up to even (closed walks on a 4-connected grid have even length).
+long singleRobotBound(std::size_t cells) { return cells <= 1 ? 0 : static_cast<long>(cells + cells % 2); }
 
 NavigationGraph inducedGraph(const NavigationGraph& graph, const std::vector<VertexId>& region) {
   GridMap map(graph.map().width(), graph.map().height(), true);
@@ -49,19 +66,85 @@ NavigationGraph inducedGraph(const NavigationGraph& graph, const std::vector<Ver
   return NavigationGraph(map);
 }
 
+/// A region's induced subgraph with its all-pairs matrix (AllPairsPaths keeps a reference: never moved).
+struct RegionMatrix {
+  RegionMatrix(const NavigationGraph& graph, const std::vector<VertexId>& region)
+      : sub(inducedGraph(graph, region)), paths(sub) {}
+  NavigationGraph sub;
+  AllPairsPaths paths;
+};
+
+/// The matrices of the most recently planned regions (by region index), so that continuing a tour in a later
+/// slice does not rebuild its matrix; older ones are dropped to bound the memory.
+class RegionMatrixCache {
+ public:
+  explicit RegionMatrixCache(std::size_t capacity) : capacity_(capacity) {}
+
+  const RegionMatrix& get(int key, const NavigationGraph& graph, const std::vector<VertexId>& region) {
+    for (std::size_t k = 0; k < entries_.size(); ++k) {
+      if (entries_[k].first == key) {
+        std::rotate(entries_.begin() + k, entries_.begin() + k + 1, entries_.end());  // most recent last
+        return *entries_.back().second;
+      }
+    }
+    if (entries_.size() >= capacity_ && !entries_.empty()) entries_.erase(entries_.begin());
+    entries_.emplace_back(key, std::unique_ptr<RegionMatrix>(new RegionMatrix(graph, region)));
+    return *entries_.back().second;
+  }
+
+ private:
+  std::size_t capacity_;
+  std::vector<std::pair<int, std::unique_ptr<RegionMatrix>>> entries_;
+};
+
+/// Preorder of a depth-first search from `start` (neighbours in increasing id order), closed at the start: the
+/// first tour of a region (shorter than 2 |R|, as each step back up the search tree becomes a shortcut).
+Path depthFirstTour(const NavigationGraph& graph, VertexId start) {
+  std::vector<char> seen(graph.cellCount(), 0);
+  std::vector<std::pair<VertexId, int>> stack{{start, 0}};
+  Path tour{start};
+  seen[start] = 1;
+  while (!stack.empty()) {
+    std::pair<VertexId, int>& top = stack.back();
+    const VertexRange next = graph.neighbours(top.first);
+    if (top.second >= next.size()) {
+      stack.pop_back();
+      continue;
+    }
+    const VertexId w = next[top.second++];
+    if (seen[w]) continue;
+    seen[w] = 1;
+    tour.push_back(w);
+    stack.emplace_back(w, 0);
+  }
+  tour.push_back(start);
+  return tour;
+}
+
+/// Plans (previous == nullptr: from depthFirstTour) or continues (from previous's tour) the closed tour of one
+/// region from `start` with improveSingleTour on the region's own matrix (from `cache` under `key` when given).
 RegionTour planRegion(const NavigationGraph& graph, const std::vector<VertexId>& region, VertexId start,
-                      double search_seconds, std::uint32_t seed) {
-  const NavigationGraph sub = inducedGraph(graph, region);
-  if (sub.vertexCount() > kMaxRegionMatrixVertices) {
+                      const RegionSearch& search, const RegionTour* previous, RegionMatrixCache* cache = nullptr,
+                      int key = -1) {
+  if (static_cast<int>(region.size()) > kMaxRegionMatrixVertices) {
     // Too large for one matrix: split into sub-regions seeded at the start and at farthest points, and chain
     // their closed tours through the start.
+    const NavigationGraph sub = inducedGraph(graph, region);
     const int parts = (sub.vertexCount() + kMaxRegionMatrixVertices - 1) / kMaxRegionMatrixVertices + 1;
     const std::vector<VertexId> seeds = farthestPointStarts(sub, parts, start);
     const std::vector<std::vector<VertexId>> pieces = growBalancedRegions(sub, seeds, std::vector<double>(parts, 1.0));
     const ShortestPathTree from_start = bfsTree(sub, start);
     RegionTour result;
     for (int j = 0; j < parts; ++j) {
-      const RegionTour piece = planRegion(sub, pieces[j], seeds[j], search_seconds / parts, seed + j);
+      RegionSearch piece_search = search;
+      piece_search.seconds = search.seconds / parts;
+      piece_search.seed = search.seed + static_cast<std::uint32_t>(j);
+      RegionTour piece_previous;
+      const bool has_previous = previous != nullptr && static_cast<int>(previous->piece_tours.size()) == parts;
+      if (has_previous) piece_previous.tour = previous->piece_tours[j];
+      const RegionTour piece =
+          planRegion(sub, pieces[j], seeds[j], piece_search, has_previous ? &piece_previous : nullptr);
+      result.piece_tours.push_back(piece.tour);
       const Path there = from_start.pathTo(seeds[j]);  // start .. seed
       Path walk = there;
       walk.insert(walk.end(), piece.walk.begin() + 1, piece.walk.end());
@@ -78,17 +161,22 @@ RegionTour planRegion(const NavigationGraph& graph, const std::vector<VertexId>&
     result.length = pathLength(result.walk);
     return result;
   }
-  const AllPairsPaths paths(sub);
-  OfflinePlan plan = planGreedyFloydWarshallFast(sub, {start}, paths);
-  LocalSearchOptions options;
-  options.time_limit_s = search_seconds;
-  options.seed = seed;
-  options.perturb = search_seconds > 0.0;
-  options.max_rounds = 200 + 20 * sub.vertexCount();  // small regions stop long before the budget
-  improveTours(&plan.tours, paths, options);
+  std::unique_ptr<RegionMatrix> own;
+  const RegionMatrix* matrix = nullptr;
+  if (cache != nullptr) {
+    matrix = &cache->get(key, graph, region);
+  } else {
+    own.reset(new RegionMatrix(graph, region));
+    matrix = own.get();
+  }
   RegionTour result;
-  result.tour = plan.tours[0];
-  result.walk = expandTour(result.tour, paths);
+  result.tour = previous != nullptr ? previous->tour : depthFirstTour(matrix->sub, start);
+  TourSearchOptions options;
+  options.time_limit_s = search.seconds;
+  options.max_kicks = search.kicks_per_vertex < 0 ? -1 : search.kicks_per_vertex * matrix->sub.vertexCount();
+  options.seed = search.seed;
+  improveSingleTour(&result.tour, matrix->paths, options);
+  result.walk = expandTour(result.tour, matrix->paths);
   result.length = pathLength(result.walk);
   return result;
 }
@@ -316,18 +404,33 @@ OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<Vert
   // Growth cannot shrink a region that sealed others in: move boundary cells towards the smaller neighbours.
   rebalanceRegions(graph, starts, std::vector<double>(robots, 1.0), kRebalanceTolerance, &best_regions,
                    graph.vertexCount());
+  // First tours: greedy, descent and a fixed number of kicks per vertex, so that the result does not depend
+  // on the machine's speed unless the budget runs out first (each region gets an equal share of what is left).
   std::vector<RegionTour> best;
-  for (int i = 0; i < robots; ++i) best.push_back(planRegion(graph, best_regions[i], starts[i], 0.0, options.seed));
-  // Spend what is left of the budget on the longest tours first (ruin-and-recreate within each region).
-  std::vector<int> by_length(robots);
-  std::iota(by_length.begin(), by_length.end(), 0);
-  std::stable_sort(by_length.begin(), by_length.end(), [&](int a, int b) { return best[a].length > best[b].length; });
-  for (int rank = 0; rank < robots; ++rank) {
-    const int i = by_length[rank];
+  RegionMatrixCache matrices(kCachedMatrices);
+  for (int i = 0; i < robots; ++i) {
+    RegionSearch search;
+    search.seconds = std::max(0.0, options.time_limit_s - secondsSince(begin)) / (robots - i);
+    search.kicks_per_vertex = options.kicks_per_vertex;
+    search.seed = options.seed + static_cast<std::uint32_t>(i);
+    best.push_back(planRegion(graph, best_regions[i], starts[i], search, nullptr, &matrices, i));
+  }
+  // The rest of the budget, in slices, on whichever tour is longest (the min-max objective), continuing from
+  // it; stops early when the longest tour meets its region's bound.
+  for (std::uint32_t slice = 1;; ++slice) {
     const double left = options.time_limit_s - secondsSince(begin);
-    if (left <= 0.0 || best[i].tour.size() <= 3) continue;
-    const double share = left / (robots - rank) * 0.9;
-    RegionTour improved = planRegion(graph, best_regions[i], starts[i], share, options.seed + i);
+    if (left <= 0.0) break;
+    int i = 0;
+    for (int r = 1; r < robots; ++r) {
+      if (best[r].length > best[i].length) i = r;
+    }
+    if (best[i].length <= singleRobotBound(best_regions[i].size())) break;
+    RegionSearch search;
+    // Split regions rebuild their pieces' matrices every time: longer slices for them.
+    const double pieces = static_cast<double>(best_regions[i].size()) / kMaxRegionMatrixVertices;
+    search.seconds = std::min(left, kSliceSeconds * std::max(1.0, 2.0 * pieces));
+    search.seed = options.seed + static_cast<std::uint32_t>(i) + 7919u * slice;
+    RegionTour improved = planRegion(graph, best_regions[i], starts[i], search, &best[i], &matrices, i);
     if (improved.length <= best[i].length) best[i] = std::move(improved);
   }
   OfflinePlan plan;

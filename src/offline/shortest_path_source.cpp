@@ -3,8 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
-
-#include "swarm_coverage/core/bfs_distances.h"
+#include <vector>
 
 namespace swarm_coverage {
 namespace {
@@ -44,10 +43,33 @@ AllPairsPaths::AllPairsPaths(const NavigationGraph& graph) : graph_(graph), n_(g
                                 " vertices exceed the dense-matrix limit of " +
                                 std::to_string(FloydWarshall::kMaxVertices));
   }
+  // Dense adjacency (CSR over dense indices), then one BFS per vertex written straight into its row: no
+  // per-source array over all cells (a region of a large map has few vertices among many cells).
+  std::vector<int> offsets{0};
+  std::vector<int> adjacency;
+  for (VertexId v : graph.vertices()) {
+    for (VertexId w : graph.neighbours(v)) adjacency.push_back(graph.denseIndex(w));
+    offsets.push_back(static_cast<int>(adjacency.size()));
+  }
   dist_.assign(n_ * n_, -1);
+  std::vector<int> queue(n_);
   for (std::size_t i = 0; i < n_; ++i) {
-    const std::vector<int> row = bfsDistances(graph, graph.vertices()[i]);
-    for (std::size_t j = 0; j < n_; ++j) dist_[i * n_ + j] = row[graph.vertices()[j]];
+    int* row = &dist_[i * n_];
+    row[i] = 0;
+    queue[0] = static_cast<int>(i);
+    std::size_t head = 0;
+    std::size_t tail = 1;
+    while (head < tail) {
+      const int u = queue[head++];
+      const int next = row[u] + 1;
+      for (int k = offsets[u]; k < offsets[u + 1]; ++k) {
+        const int w = adjacency[k];
+        if (row[w] < 0) {
+          row[w] = next;
+          queue[tail++] = w;
+        }
+      }
+    }
   }
 }
 

@@ -38,20 +38,25 @@ struct PartitionOptions {
   double time_limit_s = 30.0;   ///< overall budget [s] (regions, tours and their local search)
   int balance_iterations = 24;  ///< regrowths with weights corrected towards equal region sizes
   std::uint32_t seed = 1;       ///< seed of the per-region local search
+  long kicks_per_vertex = 4;    ///< kicks of each region's first tour per region vertex (tour_search.h)
 };
 
 /// Partition-first planner: grows regions (growBalancedRegions), regrowing `balance_iterations` times with
 /// the weights corrected towards equal sizes and keeping the most even partition; then moves boundary cells
 /// from the largest regions to smaller neighbours while both stay connected (regions sealed in by others
-/// cannot be fixed by growth alone). Each region's tour is planned on the subgraph induced by the region with
-/// the incremental Floyd–Warshall greedy (one robot, BFS distances of the region only: O(sum |R_i|^2) memory
-/// instead of |V|^2); the rest of the budget goes to ruin-and-recreate local search inside each region,
-/// longest tour first. (Balancing by measured tour length per cell instead was tried and did worse: the
-/// greedy's ratios are noisy and the local search changes them.) A region larger than
-/// kMaxRegionMatrixVertices is split the same way into sub-regions seeded at its start and at farthest
-/// points; its tour is the closed tour of the start's sub-region followed, for each other sub-region, by the
-/// shortest walk from the start to its seed, its closed tour and the walk back.
-/// Vertices no start reaches are left out (status kStuck, `unvisited` counts them).
+/// cannot be fixed by growth alone). Each region's tour is planned on the subgraph induced by the region, with
+/// the BFS distances of the region only (O(sum |R_i|^2) memory instead of |V|^2): a depth-first preorder tour
+/// improved by improveSingleTour (tour_search.h) with `kicks_per_vertex` x |R_i| kicks, so that these first
+/// tours do not depend on the machine's speed unless the budget runs out first (each region may use an
+/// equal share of what is left). The rest of the budget goes in slices to whichever tour is longest,
+/// continuing its search (the min-max objective: only the longest tour counts), until the budget ends or
+/// the longest tour meets its region's bound (|R_i| rounded up to even). (Balancing the regions by measured
+/// tour length per cell instead of cell count was tried with the greedy tours of an earlier version and did
+/// worse: their ratios were noisy.) A region larger than kMaxRegionMatrixVertices is split the same way into
+/// sub-regions seeded at its start and at farthest points; its tour is the closed tour of the start's
+/// sub-region followed, for each other sub-region, by the shortest walk from the start to its seed, its
+/// closed tour and the walk back. Vertices no start reaches are left out (status kStuck, `unvisited` counts
+/// them).
 /// @throw std::invalid_argument if there are no starts or a start is not a vertex.
 OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<VertexId>& starts,
                             const PartitionOptions& options = PartitionOptions());

@@ -51,6 +51,8 @@ class AllPairsPaths : public ShortestPathSource {
   explicit AllPairsPaths(const NavigationGraph& graph);
   int distance(VertexId from, VertexId to) const override;
   Path shortestPath(VertexId from, VertexId to) const override;
+  /// The graph the matrix was built on (its dense indices index the matrix).
+  const NavigationGraph& graph() const { return graph_; }
   /// d between dense indices (NavigationGraph::denseIndex), unchecked.
   int denseDistance(int from, int to) const { return dist_[static_cast<std::size_t>(from) * n_ + to]; }
 
