@@ -26,6 +26,9 @@ using Clock = std::chrono::steady_clock;
 constexpr double kRebalanceTolerance = 1.03;
 /// Budget of one continuation of the longest tour [s].
 constexpr double kSliceSeconds = 0.25;
+/// The rebalancing by measured tour lengths runs only when the first tours took less than this share of the
+/// budget.
+constexpr double kRebalanceBudgetShare = 0.5;
 /// Region matrices kept for continuing tours (up to 64 MB each, kMaxRegionMatrixVertices^2 ints).
 constexpr std::size_t kCachedMatrices = 3;
 
@@ -404,16 +407,55 @@ OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<Vert
   // Growth cannot shrink a region that sealed others in: move boundary cells towards the smaller neighbours.
   rebalanceRegions(graph, starts, std::vector<double>(robots, 1.0), kRebalanceTolerance, &best_regions,
                    graph.vertexCount());
-  // First tours: greedy, descent and a fixed number of kicks per vertex, so that the result does not depend
-  // on the machine's speed unless the budget runs out first (each region gets an equal share of what is left).
-  std::vector<RegionTour> best;
+  // First tours: depth-first tour, descent and a fixed number of kicks per vertex, so that the result does not
+  // depend on the machine's speed unless the budget runs out first (each region gets an equal share of what is
+  // left).
+  std::vector<RegionTour> best(robots);
   RegionMatrixCache matrices(kCachedMatrices);
-  for (int i = 0; i < robots; ++i) {
-    RegionSearch search;
-    search.seconds = std::max(0.0, options.time_limit_s - secondsSince(begin)) / (robots - i);
-    search.kicks_per_vertex = options.kicks_per_vertex;
-    search.seed = options.seed + static_cast<std::uint32_t>(i);
-    best.push_back(planRegion(graph, best_regions[i], starts[i], search, nullptr, &matrices, i));
+  std::vector<int> keys(robots);  // cache key of each region's current cells
+  auto firstTours = [&](const std::vector<std::vector<VertexId>>& regions, const std::vector<int>& which, int key_base,
+                        std::vector<RegionTour>* tours) {
+    for (std::size_t k = 0; k < which.size(); ++k) {
+      const int i = which[k];
+      RegionSearch search;
+      search.seconds =
+          std::max(0.0, options.time_limit_s - secondsSince(begin)) / static_cast<double>(which.size() - k);
+      search.kicks_per_vertex = options.kicks_per_vertex;
+      search.seed = options.seed + static_cast<std::uint32_t>(i);
+      (*tours)[i] = planRegion(graph, regions[i], starts[i], search, nullptr, &matrices, key_base + i);
+    }
+  };
+  auto longest = [&](const std::vector<RegionTour>& tours) {
+    long value = 0;
+    for (const RegionTour& t : tours) value = std::max(value, t.length);
+    return value;
+  };
+  std::vector<int> everyone(robots);
+  std::iota(everyone.begin(), everyone.end(), 0);
+  firstTours(best_regions, everyone, 0, &best);
+  keys = everyone;
+  // Dead ends and ragged borders cost extra moves per cell: balance once more by the loads the tours measured
+  // (length per cell x cells), re-plan the regions that changed, and keep the new partition if its longest
+  // tour is shorter. Only when enough of the budget is left for it.
+  if (options.rebalance_by_length && secondsSince(begin) < kRebalanceBudgetShare * options.time_limit_s) {
+    std::vector<double> ratio(robots, 1.0);
+    for (int i = 0; i < robots; ++i) {
+      if (best_regions[i].size() > 1)
+        ratio[i] = std::max(1.0, static_cast<double>(best[i].length) / best_regions[i].size());
+    }
+    std::vector<std::vector<VertexId>> regions = best_regions;
+    rebalanceRegions(graph, starts, ratio, kRebalanceTolerance, &regions, graph.vertexCount());
+    std::vector<int> changed;
+    for (int i = 0; i < robots; ++i) {
+      if (regions[i] != best_regions[i]) changed.push_back(i);
+    }
+    std::vector<RegionTour> tours = best;
+    firstTours(regions, changed, robots, &tours);
+    if (!changed.empty() && longest(tours) < longest(best)) {
+      best_regions = std::move(regions);
+      best = std::move(tours);
+      for (int i : changed) keys[i] = robots + i;
+    }
   }
   // The rest of the budget, in slices, on whichever tour is longest (the min-max objective), continuing from
   // it; stops early when the longest tour meets its region's bound.
@@ -430,7 +472,7 @@ OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<Vert
     const double pieces = static_cast<double>(best_regions[i].size()) / kMaxRegionMatrixVertices;
     search.seconds = std::min(left, kSliceSeconds * std::max(1.0, 2.0 * pieces));
     search.seed = options.seed + static_cast<std::uint32_t>(i) + 7919u * slice;
-    RegionTour improved = planRegion(graph, best_regions[i], starts[i], search, &best[i], &matrices, i);
+    RegionTour improved = planRegion(graph, best_regions[i], starts[i], search, &best[i], &matrices, keys[i]);
     if (improved.length <= best[i].length) best[i] = std::move(improved);
   }
   OfflinePlan plan;

@@ -91,11 +91,21 @@ TEST(PlanPartitioned, MovesCellsIntoARegionSealedInByGrowth) {
   EXPECT_GE(grown[0].size(), 25u);
   PartitionOptions options;
   options.time_limit_s = 0.05;
+  options.rebalance_by_length = false;
   const OfflinePlan plan = planPartitioned(graph, starts, options);
   EXPECT_EQ(plan.status, PlanStatus::kComplete);
   EXPECT_TRUE(isValidClosedCoverage(graph, starts, plan.walks));
   const std::set<VertexId> robot1(plan.walks[1].begin(), plan.walks[1].end());
   EXPECT_GE(robot1.size(), 15u);
+  // Balanced by tour length instead, the corridor's cells count double (each is passed twice): robot 1 gets
+  // fewer cells than with equal counts, and the longest walk is shorter (the new partition is kept only then).
+  options.rebalance_by_length = true;
+  const OfflinePlan by_length = planPartitioned(graph, starts, options);
+  EXPECT_TRUE(isValidClosedCoverage(graph, starts, by_length.walks));
+  const std::set<VertexId> robot1_by_length(by_length.walks[1].begin(), by_length.walks[1].end());
+  EXPECT_LT(robot1_by_length.size(), robot1.size());
+  EXPECT_GT(robot1_by_length.size(), 8u);  // still more than the corridor and the room's first column cell
+  EXPECT_LT(computePathMetrics(by_length.walks).max_length, computePathMetrics(plan.walks).max_length);
 }
 
 TEST(PlanPartitioned, SplitsARegionTooLargeForOneMatrix) {

@@ -35,10 +35,11 @@ constexpr int kMaxRegionMatrixVertices = 4000;
 
 /// Options of planPartitioned.
 struct PartitionOptions {
-  double time_limit_s = 30.0;   ///< overall budget [s] (regions, tours and their local search)
-  int balance_iterations = 24;  ///< regrowths with weights corrected towards equal region sizes
-  std::uint32_t seed = 1;       ///< seed of the per-region local search
-  long kicks_per_vertex = 4;    ///< kicks of each region's first tour per region vertex (tour_search.h)
+  double time_limit_s = 30.0;       ///< overall budget [s] (regions, tours and their local search)
+  int balance_iterations = 24;      ///< regrowths with weights corrected towards equal region sizes
+  std::uint32_t seed = 1;           ///< seed of the per-region local search
+  long kicks_per_vertex = 4;        ///< kicks of each region's first tour per region vertex (tour_search.h)
+  bool rebalance_by_length = true;  ///< rebalance once by the first tours' lengths per cell
 };
 
 /// Partition-first planner: grows regions (growBalancedRegions), regrowing `balance_iterations` times with
@@ -48,15 +49,16 @@ struct PartitionOptions {
 /// the BFS distances of the region only (O(sum |R_i|^2) memory instead of |V|^2): a depth-first preorder tour
 /// improved by improveSingleTour (tour_search.h) with `kicks_per_vertex` x |R_i| kicks, so that these first
 /// tours do not depend on the machine's speed unless the budget runs out first (each region may use an
-/// equal share of what is left). The rest of the budget goes in slices to whichever tour is longest,
-/// continuing its search (the min-max objective: only the longest tour counts), until the budget ends or
-/// the longest tour meets its region's bound (|R_i| rounded up to even). (Balancing the regions by measured
-/// tour length per cell instead of cell count was tried with the greedy tours of an earlier version and did
-/// worse: their ratios were noisy.) A region larger than kMaxRegionMatrixVertices is split the same way into
-/// sub-regions seeded at its start and at farthest points; its tour is the closed tour of the start's
-/// sub-region followed, for each other sub-region, by the shortest walk from the start to its seed, its
-/// closed tour and the walk back. Vertices no start reaches are left out (status kStuck, `unvisited` counts
-/// them).
+/// equal share of what is left). With `rebalance_by_length`, and if these took less than half the budget,
+/// the boundary moves run once more with each region's load = its tour's length per cell x its cells (dead
+/// ends and ragged borders cost extra moves), the regions that changed get new first tours, and the new
+/// partition is kept only if its longest tour is shorter. The rest of the budget goes in slices to whichever
+/// tour is longest, continuing its search (the min-max objective: only the longest tour counts), until the
+/// budget ends or the longest tour meets its region's bound (|R_i| rounded up to even). A region larger than
+/// kMaxRegionMatrixVertices is split the same way into sub-regions seeded at its start and at farthest points; its tour
+/// is the closed tour of the start's sub-region followed, for each other sub-region, by the shortest walk from the
+/// start to its seed, its closed tour and the walk back. Vertices no start reaches are left out (status kStuck,
+/// `unvisited` counts them).
 /// @throw std::invalid_argument if there are no starts or a start is not a vertex.
 OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<VertexId>& starts,
                             const PartitionOptions& options = PartitionOptions());
