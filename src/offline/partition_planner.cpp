@@ -1,14 +1,17 @@
 #include "swarm_coverage/offline/partition_planner.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <functional>
 #include <memory>
 #include <numeric>
 #include <queue>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <tuple>
 #include <utility>
 
@@ -24,11 +27,15 @@ using Clock = std::chrono::steady_clock;
 
 /// Regions up to this factor above the mean size are left as grown (cell moves make ragged regions).
 constexpr double kRebalanceTolerance = 1.03;
+/// How far below the most loaded other region a region may go in one batch of boundary moves [share of the
+/// mean load].
+constexpr double kBatchSlack = 0.01;
 /// Budget of one continuation of the longest tour [s].
 constexpr double kSliceSeconds = 0.25;
-/// The rebalancing by measured tour lengths runs only when the first tours took less than this share of the
-/// budget.
-constexpr double kRebalanceBudgetShare = 0.5;
+/// Rounds of rebalancing by measured tour lengths, each expected (by the last round's duration) to end before
+/// this share of the budget.
+constexpr int kRebalanceRounds = 3;
+constexpr double kRebalanceBudgetShare = 0.8;
 /// Region matrices kept for continuing tours (up to 64 MB each, kMaxRegionMatrixVertices^2 ints).
 constexpr std::size_t kCachedMatrices = 3;
 
@@ -253,9 +260,11 @@ void rebalanceRegions(const NavigationGraph& graph, const std::vector<VertexId>&
       if (!stuck[i] && (a < 0 || load(i) > load(a))) a = i;
     }
     if (a < 0 || load(a) <= tolerance * mean) break;  // cell moves make ragged regions: only fix outliers
-    VertexId best_v = -1;
-    int best_b = -1;
     auto inside_a = [&](VertexId u) { return owner[u] == a || u == starts[a]; };
+    // One scan of a's cells collects the candidate moves, least loaded receiver first; they are applied in
+    // that order (each re-checked against the regions as they are by then) while a stays about the most loaded
+    // (within kBatchSlack of the mean: one scan per cell would cost O(|R|) per move).
+    std::vector<std::pair<double, VertexId>> candidates;
     std::vector<VertexId> kept;
     for (VertexId v : members[a]) {
       if (owner[v] != a) continue;
@@ -266,22 +275,49 @@ void rebalanceRegions(const NavigationGraph& graph, const std::vector<VertexId>&
         const int o = owner[w];
         if (o >= 0 && o != a && (b < 0 || load(o) < load(b))) b = o;
       }
-      if (b < 0 || load(b) + ratio[b] >= load(a)) continue;
-      if (best_b >= 0 && load(b) >= load(best_b)) continue;
-      if (!isSimplePoint(map, v, inside_a)) continue;
-      best_v = v;
-      best_b = b;
+      if (b >= 0 && load(b) + ratio[b] < load(a)) candidates.emplace_back(load(b), v);
     }
     members[a] = std::move(kept);
-    if (best_v < 0) {
+    std::stable_sort(
+        candidates.begin(), candidates.end(),
+        [](const std::pair<double, VertexId>& x, const std::pair<double, VertexId>& y) { return x.first < y.first; });
+    double other_max = 0.0;
+    for (int i = 0; i < robots; ++i) {
+      if (i != a && !stuck[i]) other_max = std::max(other_max, load(i));
+    }
+    long applied = 0;
+    for (const auto& candidate : candidates) {
+      if (move + applied >= max_moves || load(a) <= tolerance * mean) break;
+      if (applied > 0 && load(a) + kBatchSlack * mean < other_max) break;
+      const VertexId v = candidate.second;
+      if (owner[v] != a) continue;
+      int b = -1;
+      for (VertexId w : graph.neighbours(v)) {
+        const int o = owner[w];
+        if (o >= 0 && o != a && (b < 0 || load(o) < load(b))) b = o;
+      }
+      if (b < 0 || load(b) + ratio[b] >= load(a) || !isSimplePoint(map, v, inside_a)) continue;
+      owner[v] = b;
+      --size[a];
+      ++size[b];
+      members[b].push_back(v);
+      other_max = std::max(other_max, load(b));
+      stuck[b] = 0;  // its shape changed
+      ++applied;
+    }
+    if (applied == 0) {
       stuck[a] = 1;  // nothing can leave the most loaded region; try the next one
       continue;
     }
-    owner[best_v] = best_b;
-    --size[a];
-    ++size[best_b];
-    members[best_b].push_back(best_v);
-    std::fill(stuck.begin(), stuck.end(), 0);
+    move += applied - 1;
+    // a got lighter: only its neighbours may now have a move into it (re-scanning every stuck region after
+    // each batch made this quadratic on maps with many sealed regions).
+    for (VertexId v : members[a]) {
+      if (owner[v] != a) continue;
+      for (VertexId w : graph.neighbours(v)) {
+        if (owner[w] >= 0) stuck[owner[w]] = 0;
+      }
+    }
   }
   for (int i = 0; i < robots; ++i) {
     std::vector<VertexId> region;
@@ -413,16 +449,35 @@ OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<Vert
   std::vector<RegionTour> best(robots);
   RegionMatrixCache matrices(kCachedMatrices);
   std::vector<int> keys(robots);  // cache key of each region's current cells
-  auto firstTours = [&](const std::vector<std::vector<VertexId>>& regions, const std::vector<int>& which, int key_base,
+  // The regions are independent: planned by a few threads (each with its own matrices; the cache is not
+  // shared), each region's search depending only on its seed unless the time share cuts it.
+  const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  auto firstTours = [&](const std::vector<std::vector<VertexId>>& regions, const std::vector<int>& which,
                         std::vector<RegionTour>* tours) {
-    for (std::size_t k = 0; k < which.size(); ++k) {
-      const int i = which[k];
-      RegionSearch search;
-      search.seconds =
-          std::max(0.0, options.time_limit_s - secondsSince(begin)) / static_cast<double>(which.size() - k);
-      search.kicks_per_vertex = options.kicks_per_vertex;
-      search.seed = options.seed + static_cast<std::uint32_t>(i);
-      (*tours)[i] = planRegion(graph, regions[i], starts[i], search, nullptr, &matrices, key_base + i);
+    const int workers = std::max(1, std::min(threads, static_cast<int>(which.size())));
+    std::atomic<std::size_t> next(0);
+    std::vector<std::exception_ptr> errors(workers);
+    auto work = [&](int worker) {
+      try {
+        for (std::size_t k = next++; k < which.size(); k = next++) {
+          const int i = which[k];
+          const double left = std::max(0.0, options.time_limit_s - secondsSince(begin));
+          RegionSearch search;
+          search.seconds = std::min(left, left * workers / static_cast<double>(which.size() - k));
+          search.kicks_per_vertex = options.kicks_per_vertex;
+          search.seed = options.seed + static_cast<std::uint32_t>(i);
+          (*tours)[i] = planRegion(graph, regions[i], starts[i], search, nullptr);
+        }
+      } catch (...) {
+        errors[worker] = std::current_exception();
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int worker = 1; worker < workers; ++worker) pool.emplace_back(work, worker);
+    work(0);
+    for (std::thread& t : pool) t.join();
+    for (const std::exception_ptr& error : errors) {
+      if (error) std::rethrow_exception(error);
     }
   };
   auto longest = [&](const std::vector<RegionTour>& tours) {
@@ -432,16 +487,22 @@ OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<Vert
   };
   std::vector<int> everyone(robots);
   std::iota(everyone.begin(), everyone.end(), 0);
-  firstTours(best_regions, everyone, 0, &best);
+  const double tours_began = secondsSince(begin);
+  firstTours(best_regions, everyone, &best);
   keys = everyone;
-  // Dead ends and ragged borders cost extra moves per cell: balance once more by the loads the tours measured
+  // Dead ends and ragged borders cost extra moves per cell: balance again by the loads the tours measured
   // (length per cell x cells), re-plan the regions that changed, and keep the new partition if its longest
-  // tour is shorter. Only when enough of the budget is left for it.
-  if (options.rebalance_by_length && secondsSince(begin) < kRebalanceBudgetShare * options.time_limit_s) {
+  // tour is shorter; up to kRebalanceRounds times, while the last round's duration still fits before
+  // kRebalanceBudgetShare of the budget.
+  double round_seconds = secondsSince(begin) - tours_began;
+  for (int round = 1; options.rebalance_by_length && round <= kRebalanceRounds; ++round) {
+    const double round_began = secondsSince(begin);
+    if (round_began + round_seconds > kRebalanceBudgetShare * options.time_limit_s) break;
     std::vector<double> ratio(robots, 1.0);
     for (int i = 0; i < robots; ++i) {
-      if (best_regions[i].size() > 1)
+      if (best_regions[i].size() > 1) {
         ratio[i] = std::max(1.0, static_cast<double>(best[i].length) / best_regions[i].size());
+      }
     }
     std::vector<std::vector<VertexId>> regions = best_regions;
     rebalanceRegions(graph, starts, ratio, kRebalanceTolerance, &regions, graph.vertexCount());
@@ -450,12 +511,12 @@ OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<Vert
       if (regions[i] != best_regions[i]) changed.push_back(i);
     }
     std::vector<RegionTour> tours = best;
-    firstTours(regions, changed, robots, &tours);
-    if (!changed.empty() && longest(tours) < longest(best)) {
-      best_regions = std::move(regions);
-      best = std::move(tours);
-      for (int i : changed) keys[i] = robots + i;
-    }
+    firstTours(regions, changed, &tours);
+    round_seconds = secondsSince(begin) - round_began;
+    if (changed.empty() || longest(tours) >= longest(best)) break;
+    best_regions = std::move(regions);
+    best = std::move(tours);
+    for (int i : changed) keys[i] = robots * round + i;
   }
   // The rest of the budget, in slices, on whichever tour is longest (the min-max objective), continuing from
   // it; stops early when the longest tour meets its region's bound.

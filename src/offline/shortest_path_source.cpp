@@ -1,6 +1,7 @@
 #include "swarm_coverage/offline/shortest_path_source.h"
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -37,6 +38,8 @@ Path FloydWarshallPaths::shortestPath(VertexId from, VertexId to) const {
   return requireReachable(all_pairs_.path(from, to), from, to);
 }
 
+constexpr std::uint16_t AllPairsPaths::kNoPath;
+
 AllPairsPaths::AllPairsPaths(const NavigationGraph& graph) : graph_(graph), n_(graph.vertexCount()) {
   if (graph.vertexCount() > FloydWarshall::kMaxVertices) {
     throw std::invalid_argument("AllPairsPaths: " + std::to_string(graph.vertexCount()) +
@@ -51,20 +54,20 @@ AllPairsPaths::AllPairsPaths(const NavigationGraph& graph) : graph_(graph), n_(g
     for (VertexId w : graph.neighbours(v)) adjacency.push_back(graph.denseIndex(w));
     offsets.push_back(static_cast<int>(adjacency.size()));
   }
-  dist_.assign(n_ * n_, -1);
+  dist_.assign(n_ * n_, kNoPath);
   std::vector<int> queue(n_);
   for (std::size_t i = 0; i < n_; ++i) {
-    int* row = &dist_[i * n_];
+    std::uint16_t* row = &dist_[i * n_];
     row[i] = 0;
     queue[0] = static_cast<int>(i);
     std::size_t head = 0;
     std::size_t tail = 1;
     while (head < tail) {
       const int u = queue[head++];
-      const int next = row[u] + 1;
+      const std::uint16_t next = static_cast<std::uint16_t>(row[u] + 1);
       for (int k = offsets[u]; k < offsets[u + 1]; ++k) {
         const int w = adjacency[k];
-        if (row[w] < 0) {
+        if (row[w] == kNoPath) {
           row[w] = next;
           queue[tail++] = w;
         }

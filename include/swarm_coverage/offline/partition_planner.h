@@ -38,8 +38,9 @@ struct PartitionOptions {
   double time_limit_s = 30.0;       ///< overall budget [s] (regions, tours and their local search)
   int balance_iterations = 24;      ///< regrowths with weights corrected towards equal region sizes
   std::uint32_t seed = 1;           ///< seed of the per-region local search
-  long kicks_per_vertex = 4;        ///< kicks of each region's first tour per region vertex (tour_search.h)
+  long kicks_per_vertex = 1;        ///< kicks of each region's first tour per region vertex (tour_search.h)
   bool rebalance_by_length = true;  ///< rebalance once by the first tours' lengths per cell
+  int threads = 0;                  ///< threads planning the first tours (0: std::thread::hardware_concurrency())
 };
 
 /// Partition-first planner: grows regions (growBalancedRegions), regrowing `balance_iterations` times with
@@ -49,11 +50,12 @@ struct PartitionOptions {
 /// the BFS distances of the region only (O(sum |R_i|^2) memory instead of |V|^2): a depth-first preorder tour
 /// improved by improveSingleTour (tour_search.h) with `kicks_per_vertex` x |R_i| kicks, so that these first
 /// tours do not depend on the machine's speed unless the budget runs out first (each region may use an
-/// equal share of what is left). With `rebalance_by_length`, and if these took less than half the budget,
-/// the boundary moves run once more with each region's load = its tour's length per cell x its cells (dead
-/// ends and ragged borders cost extra moves), the regions that changed get new first tours, and the new
-/// partition is kept only if its longest tour is shorter. The rest of the budget goes in slices to whichever
-/// tour is longest, continuing its search (the min-max objective: only the longest tour counts), until the
+/// equal share of what is left); `threads` regions at a time. With `rebalance_by_length`, the boundary moves run again
+/// with each region's load = its tour's length per cell x its cells (dead ends and ragged borders cost extra moves),
+/// the regions that changed get new first tours, and the new partition is kept only if its longest tour is shorter;
+/// up to 3 rounds, each only if the previous round's duration still fits before 80 % of the budget. Boundary moves
+/// are applied in batches (one scan of the most loaded region per batch). The rest of the budget goes in slices to
+/// whichever tour is longest, continuing its search (the min-max objective: only the longest tour counts), until the
 /// budget ends or the longest tour meets its region's bound (|R_i| rounded up to even). A region larger than
 /// kMaxRegionMatrixVertices is split the same way into sub-regions seeded at its start and at farthest points; its tour
 /// is the closed tour of the start's sub-region followed, for each other sub-region, by the shortest walk from the

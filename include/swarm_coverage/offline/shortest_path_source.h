@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "swarm_coverage/core/distance_oracle.h"
@@ -42,7 +43,7 @@ class FloydWarshallPaths : public ShortestPathSource {
   FloydWarshall all_pairs_;
 };
 
-/// All-pairs distances by one BFS per vertex in one dense int matrix (O(|V| |E|) to build, 4 |V|^2 bytes);
+/// All-pairs distances by one BFS per vertex in one dense 16-bit matrix (O(|V| |E|) to build, 2 |V|^2 bytes);
 /// a shortest walk steps each time to the smallest-id neighbour one move closer to the target.
 /// At most FloydWarshall::kMaxVertices vertices. Keeps a reference to `graph`.
 class AllPairsPaths : public ShortestPathSource {
@@ -54,12 +55,16 @@ class AllPairsPaths : public ShortestPathSource {
   /// The graph the matrix was built on (its dense indices index the matrix).
   const NavigationGraph& graph() const { return graph_; }
   /// d between dense indices (NavigationGraph::denseIndex), unchecked.
-  int denseDistance(int from, int to) const { return dist_[static_cast<std::size_t>(from) * n_ + to]; }
+  int denseDistance(int from, int to) const {
+    const std::uint16_t d = dist_[static_cast<std::size_t>(from) * n_ + to];
+    return d == kNoPath ? -1 : d;
+  }
 
  private:
   const NavigationGraph& graph_;
+  static constexpr std::uint16_t kNoPath = 0xFFFF;  // distances are < kMaxVertices < 0xFFFF
   std::size_t n_;
-  std::vector<int> dist_;
+  std::vector<std::uint16_t> dist_;  // 2 bytes per pair: half the memory traffic of int
 };
 
 /// Distances from BFS rows computed on demand and kept in a bounded LRU cache (core DistanceOracle), for maps
