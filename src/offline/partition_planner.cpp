@@ -30,13 +30,15 @@ constexpr double kRebalanceTolerance = 1.03;
 /// How far below the most loaded other region a region may go in one batch of boundary moves [share of the
 /// mean load].
 constexpr double kBatchSlack = 0.01;
-/// Budget of one continuation of the longest tour [s].
-constexpr double kSliceSeconds = 0.25;
+/// Kicks per region vertex of one continuation of the longest tour.
+constexpr long kSliceKicksPerVertex = 4;
+/// Continuations in a row that may leave their tour as long as it was before the search stops.
+constexpr int kMaxStalledSlices = 4;
 /// Rounds of rebalancing by measured tour lengths, each expected (by the last round's duration) to end before
 /// this share of the budget.
 constexpr int kRebalanceRounds = 3;
-constexpr double kRebalanceBudgetShare = 0.8;
-/// Region matrices kept for continuing tours (up to 64 MB each, kMaxRegionMatrixVertices^2 ints).
+constexpr double kRebalanceBudgetShare = 0.95;
+/// Region matrices kept for continuing tours (up to 32 MB each, kMaxRegionMatrixVertices^2 16-bit entries).
 constexpr std::size_t kCachedMatrices = 3;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
@@ -518,9 +520,12 @@ OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<Vert
     best = std::move(tours);
     for (int i : changed) keys[i] = robots * round + i;
   }
-  // The rest of the budget, in slices, on whichever tour is longest (the min-max objective), continuing from
-  // it; stops early when the longest tour meets its region's bound.
-  for (std::uint32_t slice = 1;; ++slice) {
+  // The rest of the budget, in slices of kSliceKicksPerVertex kicks per vertex, on whichever tour is longest
+  // (the min-max objective), continuing from it; stops early when the longest tour meets its region's bound
+  // or kMaxStalledSlices slices in a row did not shorten the tour they worked on (so that a small map's plan
+  // depends only on the seed, as long as the budget does not end first).
+  int stalled = 0;
+  for (std::uint32_t slice = 1; stalled < kMaxStalledSlices; ++slice) {
     const double left = options.time_limit_s - secondsSince(begin);
     if (left <= 0.0) break;
     int i = 0;
@@ -529,11 +534,11 @@ OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<Vert
     }
     if (best[i].length <= singleRobotBound(best_regions[i].size())) break;
     RegionSearch search;
-    // Split regions rebuild their pieces' matrices every time: longer slices for them.
-    const double pieces = static_cast<double>(best_regions[i].size()) / kMaxRegionMatrixVertices;
-    search.seconds = std::min(left, kSliceSeconds * std::max(1.0, 2.0 * pieces));
+    search.seconds = left;
+    search.kicks_per_vertex = kSliceKicksPerVertex;
     search.seed = options.seed + static_cast<std::uint32_t>(i) + 7919u * slice;
     RegionTour improved = planRegion(graph, best_regions[i], starts[i], search, &best[i], &matrices, keys[i]);
+    stalled = improved.length < best[i].length ? 0 : stalled + 1;
     if (improved.length <= best[i].length) best[i] = std::move(improved);
   }
   OfflinePlan plan;

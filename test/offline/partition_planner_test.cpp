@@ -125,6 +125,24 @@ TEST(PlanPartitioned, SplitsARegionTooLargeForOneMatrix) {
   EXPECT_THROW(farthestPointStarts(NavigationGraph(gridFromRows({".#"})), 1, 1), std::invalid_argument);
 }
 
+TEST(PlanPartitioned, SmallMapsDependOnlyOnTheSeedAndComeCloseToTheBound) {
+  // A free 20x20 room with 4 spread starts: the search ends long before the generous budget (the longest tour
+  // reaches its region's bound or stops improving), so two runs with one seed give the same walks; the longest
+  // walk is within 10 % of the proven bound (400 cells / 4 robots: at least 100 moves each).
+  const NavigationGraph graph(GridMap(20, 20));
+  const AllPairsPaths d(graph);
+  const std::vector<VertexId> starts = farthestPointStarts(graph, 4);
+  PartitionOptions options;
+  options.time_limit_s = 30.0;
+  const OfflinePlan first = planPartitioned(graph, starts, options);
+  const OfflinePlan second = planPartitioned(graph, starts, options);
+  EXPECT_TRUE(isValidClosedCoverage(graph, starts, first.walks));
+  EXPECT_EQ(first.walks, second.walks);
+  const int bound = closedWalkLowerBound(graph, starts, d).value;
+  EXPECT_GE(bound, 100);
+  EXPECT_LE(computePathMetrics(first.walks).max_length, 1.10 * bound);
+}
+
 TEST(PlanPartitioned, ReportsUnreachableCells) {
   const NavigationGraph graph(gridFromRows({"..#."}));
   const OfflinePlan plan = planPartitioned(graph, {0});

@@ -53,14 +53,15 @@ struct PartitionOptions {
 /// equal share of what is left); `threads` regions at a time. With `rebalance_by_length`, the boundary moves run again
 /// with each region's load = its tour's length per cell x its cells (dead ends and ragged borders cost extra moves),
 /// the regions that changed get new first tours, and the new partition is kept only if its longest tour is shorter;
-/// up to 3 rounds, each only if the previous round's duration still fits before 80 % of the budget. Boundary moves
-/// are applied in batches (one scan of the most loaded region per batch). The rest of the budget goes in slices to
-/// whichever tour is longest, continuing its search (the min-max objective: only the longest tour counts), until the
-/// budget ends or the longest tour meets its region's bound (|R_i| rounded up to even). A region larger than
-/// kMaxRegionMatrixVertices is split the same way into sub-regions seeded at its start and at farthest points; its tour
-/// is the closed tour of the start's sub-region followed, for each other sub-region, by the shortest walk from the
-/// start to its seed, its closed tour and the walk back. Vertices no start reaches are left out (status kStuck,
-/// `unvisited` counts them).
+/// up to 3 rounds, each only if the previous round's duration still fits before 95 % of the budget. Boundary moves
+/// are applied in batches (one scan of the most loaded region per batch). The rest of the budget goes in slices (4
+/// kicks per vertex) to whichever tour is longest, continuing its search (the min-max objective: only the longest tour
+/// counts), until the budget ends, the longest tour meets its region's bound (|R_i| rounded up to even) or 4 slices in
+/// a row did not shorten their tour; a small map's plan thus depends only on the seed unless the budget ends first. A
+/// region larger than kMaxRegionMatrixVertices is split the same way into sub-regions seeded at its start and at
+/// farthest points; its tour is the closed tour of the start's sub-region followed, for each other sub-region, by the
+/// shortest walk from the start to its seed, its closed tour and the walk back. Vertices no start reaches are left out
+/// (status kStuck, `unvisited` counts them).
 /// @throw std::invalid_argument if there are no starts or a start is not a vertex.
 OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<VertexId>& starts,
                             const PartitionOptions& options = PartitionOptions());
