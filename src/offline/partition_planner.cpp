@@ -38,10 +38,17 @@ constexpr int kMaxStalledSlices = 4;
 /// this share of the budget.
 constexpr int kRebalanceRounds = 3;
 constexpr double kRebalanceBudgetShare = 0.95;
+/// Longest a round of boundary moves may take [share of the budget] (on maps with many sealed regions the
+/// moves by measured lengths can go on for thousands of one-cell batches).
+constexpr double kMovesBudgetShare = 0.15;
 /// Region matrices kept for continuing tours (up to 32 MB each, kMaxRegionMatrixVertices^2 16-bit entries).
 constexpr std::size_t kCachedMatrices = 3;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+Clock::time_point deadlineAfter(double seconds) {
+  return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
 
 void checkStarts(const NavigationGraph& graph, const std::vector<VertexId>& starts, const char* who) {
   if (starts.empty()) throw std::invalid_argument(std::string(who) + ": no robots");
@@ -232,11 +239,11 @@ bool isSimplePoint(const GridMap& map, VertexId v, const Inside& inside) {
 
 /// Moves boundary cells from the region with the largest load (ratio_i * |R_i|) to its least loaded
 /// neighbouring region while that load exceeds `tolerance` times the mean, the move lowers the pair's maximum
-/// and both regions stay connected (isSimplePoint); starts never move. Fixes what growth cannot: a region sealed in by
-/// its neighbours early.
+/// and both regions stay connected (isSimplePoint); starts never move; stops at `deadline` at the latest. Fixes what
+/// growth cannot: a region sealed in by its neighbours early.
 void rebalanceRegions(const NavigationGraph& graph, const std::vector<VertexId>& starts,
                       const std::vector<double>& ratio, double tolerance, std::vector<std::vector<VertexId>>* regions,
-                      long max_moves) {
+                      long max_moves, Clock::time_point deadline) {
   const int robots = static_cast<int>(starts.size());
   const GridMap& map = graph.map();
   std::vector<int> owner(graph.cellCount(), -1);
@@ -256,7 +263,7 @@ void rebalanceRegions(const NavigationGraph& graph, const std::vector<VertexId>&
   double mean = 0.0;
   for (int i = 0; i < robots; ++i) mean += load(i) / robots;
   std::vector<char> stuck(robots, 0);
-  for (long move = 0; move < max_moves; ++move) {
+  for (long move = 0; move < max_moves && Clock::now() < deadline; ++move) {
     int a = -1;
     for (int i = 0; i < robots; ++i) {
       if (!stuck[i] && (a < 0 || load(i) > load(a))) a = i;
@@ -444,7 +451,7 @@ OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<Vert
   }
   // Growth cannot shrink a region that sealed others in: move boundary cells towards the smaller neighbours.
   rebalanceRegions(graph, starts, std::vector<double>(robots, 1.0), kRebalanceTolerance, &best_regions,
-                   graph.vertexCount());
+                   graph.vertexCount(), deadlineAfter(kMovesBudgetShare * options.time_limit_s));
   // First tours: depth-first tour, descent and a fixed number of kicks per vertex, so that the result does not
   // depend on the machine's speed unless the budget runs out first (each region gets an equal share of what is
   // left).
@@ -507,7 +514,8 @@ OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<Vert
       }
     }
     std::vector<std::vector<VertexId>> regions = best_regions;
-    rebalanceRegions(graph, starts, ratio, kRebalanceTolerance, &regions, graph.vertexCount());
+    rebalanceRegions(graph, starts, ratio, kRebalanceTolerance, &regions, graph.vertexCount(),
+                     deadlineAfter(kMovesBudgetShare * options.time_limit_s));
     std::vector<int> changed;
     for (int i = 0; i < robots; ++i) {
       if (regions[i] != best_regions[i]) changed.push_back(i);

@@ -54,7 +54,8 @@ struct PartitionOptions {
 /// with each region's load = its tour's length per cell x its cells (dead ends and ragged borders cost extra moves),
 /// the regions that changed get new first tours, and the new partition is kept only if its longest tour is shorter;
 /// up to 3 rounds, each only if the previous round's duration still fits before 95 % of the budget. Boundary moves
-/// are applied in batches (one scan of the most loaded region per batch). The rest of the budget goes in slices (4
+/// are applied in batches (one scan of the most loaded region per batch), each round of them for at most 15 % of
+/// the budget. The rest of the budget goes in slices (4
 /// kicks per vertex) to whichever tour is longest, continuing its search (the min-max objective: only the longest tour
 /// counts), until the budget ends, the longest tour meets its region's bound (|R_i| rounded up to even) or 4 slices in
 /// a row did not shorten their tour; a small map's plan thus depends only on the seed unless the budget ends first. A
