@@ -41,6 +41,9 @@ constexpr double kRebalanceBudgetShare = 0.95;
 /// Longest a round of boundary moves may take [share of the budget] (on maps with many sealed regions the
 /// moves by measured lengths can go on for thousands of one-cell batches).
 constexpr double kMovesBudgetShare = 0.15;
+/// A round of boundary moves by measured lengths moves at most |V| / this many cells (a cap that, unlike the
+/// time limit, does not depend on the machine's speed).
+constexpr long kLengthMovesDivisor = 10;
 /// Region matrices kept for continuing tours (up to 32 MB each, kMaxRegionMatrixVertices^2 16-bit entries).
 constexpr std::size_t kCachedMatrices = 3;
 
@@ -514,7 +517,7 @@ OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<Vert
       }
     }
     std::vector<std::vector<VertexId>> regions = best_regions;
-    rebalanceRegions(graph, starts, ratio, kRebalanceTolerance, &regions, graph.vertexCount(),
+    rebalanceRegions(graph, starts, ratio, kRebalanceTolerance, &regions, graph.vertexCount() / kLengthMovesDivisor,
                      deadlineAfter(kMovesBudgetShare * options.time_limit_s));
     std::vector<int> changed;
     for (int i = 0; i < robots; ++i) {
