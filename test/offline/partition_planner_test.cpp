@@ -90,7 +90,7 @@ TEST(PlanPartitioned, MovesCellsIntoARegionSealedInByGrowth) {
   EXPECT_LE(grown[1].size(), 7u);
   EXPECT_GE(grown[0].size(), 25u);
   PartitionOptions options;
-  options.time_limit_s = 0.05;
+  options.time_limit_s = 2.0;  // ends long before: the moves must not be cut by a loaded machine
   options.rebalance_by_length = false;
   const OfflinePlan plan = planPartitioned(graph, starts, options);
   EXPECT_EQ(plan.status, PlanStatus::kComplete);

@@ -30,7 +30,7 @@ std::vector<std::vector<VertexId>> growBalancedRegions(const NavigationGraph& gr
 /// @throw std::invalid_argument also if `first` >= 0 is not a vertex.
 std::vector<VertexId> farthestPointStarts(const NavigationGraph& graph, int count, VertexId first = -1);
 
-/// Largest region planned with one dense distance matrix (4 bytes per pair: 64 MB).
+/// Largest region planned with one dense distance matrix (2 bytes per pair: 32 MB).
 constexpr int kMaxRegionMatrixVertices = 4000;
 
 /// Options of planPartitioned.
@@ -39,7 +39,7 @@ struct PartitionOptions {
   int balance_iterations = 24;      ///< regrowths with weights corrected towards equal region sizes
   std::uint32_t seed = 1;           ///< seed of the per-region local search
   long kicks_per_vertex = 1;        ///< kicks of each region's first tour per region vertex (tour_search.h)
-  bool rebalance_by_length = true;  ///< rebalance once by the first tours' lengths per cell
+  bool rebalance_by_length = true;  ///< rebalance (up to 3 rounds) by the tours' measured lengths per cell
   int threads = 0;                  ///< threads planning the first tours (0: std::thread::hardware_concurrency())
 };
 
