@@ -1,20 +1,24 @@
 #include "swarm_coverage/offline/partition_planner.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <functional>
 #include <memory>
 #include <numeric>
 #include <queue>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <tuple>
 #include <utility>
 
 #include "swarm_coverage/core/bfs_distances.h"
 #include "swarm_coverage/core/floyd_warshall.h"
 #include "swarm_coverage/offline/shortest_path_source.h"
+#include "swarm_coverage/offline/tour_search.h"
 
 namespace swarm_coverage {
 namespace {
@@ -23,8 +27,31 @@ using Clock = std::chrono::steady_clock;
 
 /// Regions up to this factor above the mean size are left as grown (cell moves make ragged regions).
 constexpr double kRebalanceTolerance = 1.03;
+/// How far below the most loaded other region a region may go in one batch of boundary moves [share of the
+/// mean load].
+constexpr double kBatchSlack = 0.01;
+/// Kicks per region vertex of one continuation of the longest tour.
+constexpr long kSliceKicksPerVertex = 4;
+/// Continuations in a row that may leave their tour as long as it was before the search stops.
+constexpr int kMaxStalledSlices = 4;
+/// Rounds of rebalancing by measured tour lengths, each expected (by the last round's duration) to end before
+/// this share of the budget.
+constexpr int kRebalanceRounds = 3;
+constexpr double kRebalanceBudgetShare = 0.95;
+/// Longest a round of boundary moves may take [share of the budget] (on maps with many sealed regions the
+/// moves by measured lengths can go on for thousands of one-cell batches).
+constexpr double kMovesBudgetShare = 0.15;
+/// A round of boundary moves by measured lengths moves at most |V| / this many cells (a cap that, unlike the
+/// time limit, does not depend on the machine's speed).
+constexpr long kLengthMovesDivisor = 10;
+/// Region matrices kept for continuing tours (up to 32 MB each, kMaxRegionMatrixVertices^2 16-bit entries).
+constexpr std::size_t kCachedMatrices = 3;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+Clock::time_point deadlineAfter(double seconds) {
+  return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
 
 void checkStarts(const NavigationGraph& graph, const std::vector<VertexId>& starts, const char* who) {
   if (starts.empty()) throw std::invalid_argument(std::string(who) + ": no robots");
@@ -40,7 +67,19 @@ struct RegionTour {
   Path tour;
   Path walk;
   long length = 0;
+  std::vector<Path> piece_tours;  ///< a split region: the tour of each piece (to continue from)
 };
+
+/// How much search planRegion spends on one region.
+struct RegionSearch {
+  double seconds = 0.0;        ///< wall-clock budget of the kicks [s]
+  long kicks_per_vertex = -1;  ///< cap on kicks per region vertex (-1: the budget only)
+  std::uint32_t seed = 1;      ///< seed of the kicks
+};
+
+/// The lower bound of one robot's closed walk over `cells` vertices of a bipartite grid graph: every vertex
+/// once, rounded up to even (closed walks on a 4-connected grid have even length).
+long singleRobotBound(std::size_t cells) { return cells <= 1 ? 0 : static_cast<long>(cells + cells % 2); }
 
 NavigationGraph inducedGraph(const NavigationGraph& graph, const std::vector<VertexId>& region) {
   GridMap map(graph.map().width(), graph.map().height(), true);
@@ -49,19 +88,85 @@ NavigationGraph inducedGraph(const NavigationGraph& graph, const std::vector<Ver
   return NavigationGraph(map);
 }
 
+/// A region's induced subgraph with its all-pairs matrix (AllPairsPaths keeps a reference: never moved).
+struct RegionMatrix {
+  RegionMatrix(const NavigationGraph& graph, const std::vector<VertexId>& region)
+      : sub(inducedGraph(graph, region)), paths(sub) {}
+  NavigationGraph sub;
+  AllPairsPaths paths;
+};
+
+/// The matrices of the most recently planned regions (by region index), so that continuing a tour in a later
+/// slice does not rebuild its matrix; older ones are dropped to bound the memory.
+class RegionMatrixCache {
+ public:
+  explicit RegionMatrixCache(std::size_t capacity) : capacity_(capacity) {}
+
+  const RegionMatrix& get(int key, const NavigationGraph& graph, const std::vector<VertexId>& region) {
+    for (std::size_t k = 0; k < entries_.size(); ++k) {
+      if (entries_[k].first == key) {
+        std::rotate(entries_.begin() + k, entries_.begin() + k + 1, entries_.end());  // most recent last
+        return *entries_.back().second;
+      }
+    }
+    if (entries_.size() >= capacity_ && !entries_.empty()) entries_.erase(entries_.begin());
+    entries_.emplace_back(key, std::unique_ptr<RegionMatrix>(new RegionMatrix(graph, region)));
+    return *entries_.back().second;
+  }
+
+ private:
+  std::size_t capacity_;
+  std::vector<std::pair<int, std::unique_ptr<RegionMatrix>>> entries_;
+};
+
+/// Preorder of a depth-first search from `start` (neighbours in increasing id order), closed at the start: the
+/// first tour of a region (shorter than 2 |R|, as each step back up the search tree becomes a shortcut).
+Path depthFirstTour(const NavigationGraph& graph, VertexId start) {
+  std::vector<char> seen(graph.cellCount(), 0);
+  std::vector<std::pair<VertexId, int>> stack{{start, 0}};
+  Path tour{start};
+  seen[start] = 1;
+  while (!stack.empty()) {
+    std::pair<VertexId, int>& top = stack.back();
+    const VertexRange next = graph.neighbours(top.first);
+    if (top.second >= next.size()) {
+      stack.pop_back();
+      continue;
+    }
+    const VertexId w = next[top.second++];
+    if (seen[w]) continue;
+    seen[w] = 1;
+    tour.push_back(w);
+    stack.emplace_back(w, 0);
+  }
+  tour.push_back(start);
+  return tour;
+}
+
+/// Plans (previous == nullptr: from depthFirstTour) or continues (from previous's tour) the closed tour of one
+/// region from `start` with improveSingleTour on the region's own matrix (from `cache` under `key` when given).
 RegionTour planRegion(const NavigationGraph& graph, const std::vector<VertexId>& region, VertexId start,
-                      double search_seconds, std::uint32_t seed) {
-  const NavigationGraph sub = inducedGraph(graph, region);
-  if (sub.vertexCount() > kMaxRegionMatrixVertices) {
+                      const RegionSearch& search, const RegionTour* previous, RegionMatrixCache* cache = nullptr,
+                      int key = -1) {
+  if (static_cast<int>(region.size()) > kMaxRegionMatrixVertices) {
     // Too large for one matrix: split into sub-regions seeded at the start and at farthest points, and chain
     // their closed tours through the start.
+    const NavigationGraph sub = inducedGraph(graph, region);
     const int parts = (sub.vertexCount() + kMaxRegionMatrixVertices - 1) / kMaxRegionMatrixVertices + 1;
     const std::vector<VertexId> seeds = farthestPointStarts(sub, parts, start);
     const std::vector<std::vector<VertexId>> pieces = growBalancedRegions(sub, seeds, std::vector<double>(parts, 1.0));
     const ShortestPathTree from_start = bfsTree(sub, start);
     RegionTour result;
     for (int j = 0; j < parts; ++j) {
-      const RegionTour piece = planRegion(sub, pieces[j], seeds[j], search_seconds / parts, seed + j);
+      RegionSearch piece_search = search;
+      piece_search.seconds = search.seconds / parts;
+      piece_search.seed = search.seed + static_cast<std::uint32_t>(j);
+      RegionTour piece_previous;
+      const bool has_previous = previous != nullptr && static_cast<int>(previous->piece_tours.size()) == parts;
+      if (has_previous) piece_previous.tour = previous->piece_tours[j];
+      const RegionTour piece =
+          planRegion(sub, pieces[j], seeds[j], piece_search, has_previous ? &piece_previous : nullptr);
+      result.piece_tours.push_back(piece.tour);
       const Path there = from_start.pathTo(seeds[j]);  // start .. seed
       Path walk = there;
       walk.insert(walk.end(), piece.walk.begin() + 1, piece.walk.end());
@@ -78,17 +183,22 @@ RegionTour planRegion(const NavigationGraph& graph, const std::vector<VertexId>&
     result.length = pathLength(result.walk);
     return result;
   }
-  const AllPairsPaths paths(sub);
-  OfflinePlan plan = planGreedyFloydWarshallFast(sub, {start}, paths);
-  LocalSearchOptions options;
-  options.time_limit_s = search_seconds;
-  options.seed = seed;
-  options.perturb = search_seconds > 0.0;
-  options.max_rounds = 200 + 20 * sub.vertexCount();  // small regions stop long before the budget
-  improveTours(&plan.tours, paths, options);
+  std::unique_ptr<RegionMatrix> own;
+  const RegionMatrix* matrix = nullptr;
+  if (cache != nullptr) {
+    matrix = &cache->get(key, graph, region);
+  } else {
+    own.reset(new RegionMatrix(graph, region));
+    matrix = own.get();
+  }
   RegionTour result;
-  result.tour = plan.tours[0];
-  result.walk = expandTour(result.tour, paths);
+  result.tour = previous != nullptr ? previous->tour : depthFirstTour(matrix->sub, start);
+  TourSearchOptions options;
+  options.time_limit_s = search.seconds;
+  options.max_kicks = search.kicks_per_vertex < 0 ? -1 : search.kicks_per_vertex * matrix->sub.vertexCount();
+  options.seed = search.seed;
+  improveSingleTour(&result.tour, matrix->paths, options);
+  result.walk = expandTour(result.tour, matrix->paths);
   result.length = pathLength(result.walk);
   return result;
 }
@@ -132,11 +242,11 @@ bool isSimplePoint(const GridMap& map, VertexId v, const Inside& inside) {
 
 /// Moves boundary cells from the region with the largest load (ratio_i * |R_i|) to its least loaded
 /// neighbouring region while that load exceeds `tolerance` times the mean, the move lowers the pair's maximum
-/// and both regions stay connected (isSimplePoint); starts never move. Fixes what growth cannot: a region sealed in by
-/// its neighbours early.
+/// and both regions stay connected (isSimplePoint); starts never move; stops at `deadline` at the latest. Fixes what
+/// growth cannot: a region sealed in by its neighbours early.
 void rebalanceRegions(const NavigationGraph& graph, const std::vector<VertexId>& starts,
                       const std::vector<double>& ratio, double tolerance, std::vector<std::vector<VertexId>>* regions,
-                      long max_moves) {
+                      long max_moves, Clock::time_point deadline) {
   const int robots = static_cast<int>(starts.size());
   const GridMap& map = graph.map();
   std::vector<int> owner(graph.cellCount(), -1);
@@ -156,15 +266,17 @@ void rebalanceRegions(const NavigationGraph& graph, const std::vector<VertexId>&
   double mean = 0.0;
   for (int i = 0; i < robots; ++i) mean += load(i) / robots;
   std::vector<char> stuck(robots, 0);
-  for (long move = 0; move < max_moves; ++move) {
+  for (long move = 0; move < max_moves && Clock::now() < deadline; ++move) {
     int a = -1;
     for (int i = 0; i < robots; ++i) {
       if (!stuck[i] && (a < 0 || load(i) > load(a))) a = i;
     }
     if (a < 0 || load(a) <= tolerance * mean) break;  // cell moves make ragged regions: only fix outliers
-    VertexId best_v = -1;
-    int best_b = -1;
     auto inside_a = [&](VertexId u) { return owner[u] == a || u == starts[a]; };
+    // One scan of a's cells collects the candidate moves, least loaded receiver first; they are applied in
+    // that order (each re-checked against the regions as they are by then) while a stays about the most loaded
+    // (within kBatchSlack of the mean: one scan per cell would cost O(|R|) per move).
+    std::vector<std::pair<double, VertexId>> candidates;
     std::vector<VertexId> kept;
     for (VertexId v : members[a]) {
       if (owner[v] != a) continue;
@@ -175,22 +287,49 @@ void rebalanceRegions(const NavigationGraph& graph, const std::vector<VertexId>&
         const int o = owner[w];
         if (o >= 0 && o != a && (b < 0 || load(o) < load(b))) b = o;
       }
-      if (b < 0 || load(b) + ratio[b] >= load(a)) continue;
-      if (best_b >= 0 && load(b) >= load(best_b)) continue;
-      if (!isSimplePoint(map, v, inside_a)) continue;
-      best_v = v;
-      best_b = b;
+      if (b >= 0 && load(b) + ratio[b] < load(a)) candidates.emplace_back(load(b), v);
     }
     members[a] = std::move(kept);
-    if (best_v < 0) {
+    std::stable_sort(
+        candidates.begin(), candidates.end(),
+        [](const std::pair<double, VertexId>& x, const std::pair<double, VertexId>& y) { return x.first < y.first; });
+    double other_max = 0.0;
+    for (int i = 0; i < robots; ++i) {
+      if (i != a && !stuck[i]) other_max = std::max(other_max, load(i));
+    }
+    long applied = 0;
+    for (const auto& candidate : candidates) {
+      if (move + applied >= max_moves || load(a) <= tolerance * mean) break;
+      if (applied > 0 && load(a) + kBatchSlack * mean < other_max) break;
+      const VertexId v = candidate.second;
+      if (owner[v] != a) continue;
+      int b = -1;
+      for (VertexId w : graph.neighbours(v)) {
+        const int o = owner[w];
+        if (o >= 0 && o != a && (b < 0 || load(o) < load(b))) b = o;
+      }
+      if (b < 0 || load(b) + ratio[b] >= load(a) || !isSimplePoint(map, v, inside_a)) continue;
+      owner[v] = b;
+      --size[a];
+      ++size[b];
+      members[b].push_back(v);
+      other_max = std::max(other_max, load(b));
+      stuck[b] = 0;  // its shape changed
+      ++applied;
+    }
+    if (applied == 0) {
       stuck[a] = 1;  // nothing can leave the most loaded region; try the next one
       continue;
     }
-    owner[best_v] = best_b;
-    --size[a];
-    ++size[best_b];
-    members[best_b].push_back(best_v);
-    std::fill(stuck.begin(), stuck.end(), 0);
+    move += applied - 1;
+    // a got lighter: only its neighbours may now have a move into it (re-scanning every stuck region after
+    // each batch made this quadratic on maps with many sealed regions).
+    for (VertexId v : members[a]) {
+      if (owner[v] != a) continue;
+      for (VertexId w : graph.neighbours(v)) {
+        if (owner[w] >= 0) stuck[owner[w]] = 0;
+      }
+    }
   }
   for (int i = 0; i < robots; ++i) {
     std::vector<VertexId> region;
@@ -315,19 +454,102 @@ OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<Vert
   }
   // Growth cannot shrink a region that sealed others in: move boundary cells towards the smaller neighbours.
   rebalanceRegions(graph, starts, std::vector<double>(robots, 1.0), kRebalanceTolerance, &best_regions,
-                   graph.vertexCount());
-  std::vector<RegionTour> best;
-  for (int i = 0; i < robots; ++i) best.push_back(planRegion(graph, best_regions[i], starts[i], 0.0, options.seed));
-  // Spend what is left of the budget on the longest tours first (ruin-and-recreate within each region).
-  std::vector<int> by_length(robots);
-  std::iota(by_length.begin(), by_length.end(), 0);
-  std::stable_sort(by_length.begin(), by_length.end(), [&](int a, int b) { return best[a].length > best[b].length; });
-  for (int rank = 0; rank < robots; ++rank) {
-    const int i = by_length[rank];
+                   graph.vertexCount(), deadlineAfter(kMovesBudgetShare * options.time_limit_s));
+  // First tours: depth-first tour, descent and a fixed number of kicks per vertex, so that the result does not
+  // depend on the machine's speed unless the budget runs out first (each region gets an equal share of what is
+  // left).
+  std::vector<RegionTour> best(robots);
+  RegionMatrixCache matrices(kCachedMatrices);
+  std::vector<int> keys(robots);  // cache key of each region's current cells
+  // The regions are independent: planned by a few threads (each with its own matrices; the cache is not
+  // shared), each region's search depending only on its seed unless the time share cuts it.
+  const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  auto firstTours = [&](const std::vector<std::vector<VertexId>>& regions, const std::vector<int>& which,
+                        std::vector<RegionTour>* tours) {
+    const int workers = std::max(1, std::min(threads, static_cast<int>(which.size())));
+    std::atomic<std::size_t> next(0);
+    std::vector<std::exception_ptr> errors(workers);
+    auto work = [&](int worker) {
+      try {
+        for (std::size_t k = next++; k < which.size(); k = next++) {
+          const int i = which[k];
+          const double left = std::max(0.0, options.time_limit_s - secondsSince(begin));
+          RegionSearch search;
+          search.seconds = std::min(left, left * workers / static_cast<double>(which.size() - k));
+          search.kicks_per_vertex = options.kicks_per_vertex;
+          search.seed = options.seed + static_cast<std::uint32_t>(i);
+          (*tours)[i] = planRegion(graph, regions[i], starts[i], search, nullptr);
+        }
+      } catch (...) {
+        errors[worker] = std::current_exception();
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int worker = 1; worker < workers; ++worker) pool.emplace_back(work, worker);
+    work(0);
+    for (std::thread& t : pool) t.join();
+    for (const std::exception_ptr& error : errors) {
+      if (error) std::rethrow_exception(error);
+    }
+  };
+  auto longest = [&](const std::vector<RegionTour>& tours) {
+    long value = 0;
+    for (const RegionTour& t : tours) value = std::max(value, t.length);
+    return value;
+  };
+  std::vector<int> everyone(robots);
+  std::iota(everyone.begin(), everyone.end(), 0);
+  const double tours_began = secondsSince(begin);
+  firstTours(best_regions, everyone, &best);
+  keys = everyone;
+  // Dead ends and ragged borders cost extra moves per cell: balance again by the loads the tours measured
+  // (length per cell x cells), re-plan the regions that changed, and keep the new partition if its longest
+  // tour is shorter; up to kRebalanceRounds times, while the last round's duration still fits before
+  // kRebalanceBudgetShare of the budget.
+  double round_seconds = secondsSince(begin) - tours_began;
+  for (int round = 1; options.rebalance_by_length && round <= kRebalanceRounds; ++round) {
+    const double round_began = secondsSince(begin);
+    if (round_began + round_seconds > kRebalanceBudgetShare * options.time_limit_s) break;
+    std::vector<double> ratio(robots, 1.0);
+    for (int i = 0; i < robots; ++i) {
+      if (best_regions[i].size() > 1) {
+        ratio[i] = std::max(1.0, static_cast<double>(best[i].length) / best_regions[i].size());
+      }
+    }
+    std::vector<std::vector<VertexId>> regions = best_regions;
+    rebalanceRegions(graph, starts, ratio, kRebalanceTolerance, &regions, graph.vertexCount() / kLengthMovesDivisor,
+                     deadlineAfter(kMovesBudgetShare * options.time_limit_s));
+    std::vector<int> changed;
+    for (int i = 0; i < robots; ++i) {
+      if (regions[i] != best_regions[i]) changed.push_back(i);
+    }
+    std::vector<RegionTour> tours = best;
+    firstTours(regions, changed, &tours);
+    round_seconds = secondsSince(begin) - round_began;
+    if (changed.empty() || longest(tours) >= longest(best)) break;
+    best_regions = std::move(regions);
+    best = std::move(tours);
+    for (int i : changed) keys[i] = robots * round + i;
+  }
+  // The rest of the budget, in slices of kSliceKicksPerVertex kicks per vertex, on whichever tour is longest
+  // (the min-max objective), continuing from it; stops early when the longest tour meets its region's bound
+  // or kMaxStalledSlices slices in a row did not shorten the tour they worked on (so that a small map's plan
+  // depends only on the seed, as long as the budget does not end first).
+  int stalled = 0;
+  for (std::uint32_t slice = 1; stalled < kMaxStalledSlices; ++slice) {
     const double left = options.time_limit_s - secondsSince(begin);
-    if (left <= 0.0 || best[i].tour.size() <= 3) continue;
-    const double share = left / (robots - rank) * 0.9;
-    RegionTour improved = planRegion(graph, best_regions[i], starts[i], share, options.seed + i);
+    if (left <= 0.0) break;
+    int i = 0;
+    for (int r = 1; r < robots; ++r) {
+      if (best[r].length > best[i].length) i = r;
+    }
+    if (best[i].length <= singleRobotBound(best_regions[i].size())) break;
+    RegionSearch search;
+    search.seconds = left;
+    search.kicks_per_vertex = kSliceKicksPerVertex;
+    search.seed = options.seed + static_cast<std::uint32_t>(i) + 7919u * slice;
+    RegionTour improved = planRegion(graph, best_regions[i], starts[i], search, &best[i], &matrices, keys[i]);
+    stalled = improved.length < best[i].length ? 0 : stalled + 1;
     if (improved.length <= best[i].length) best[i] = std::move(improved);
   }
   OfflinePlan plan;

@@ -1,10 +1,10 @@
 #include "swarm_coverage/offline/shortest_path_source.h"
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
-
-#include "swarm_coverage/core/bfs_distances.h"
+#include <vector>
 
 namespace swarm_coverage {
 namespace {
@@ -38,16 +38,41 @@ Path FloydWarshallPaths::shortestPath(VertexId from, VertexId to) const {
   return requireReachable(all_pairs_.path(from, to), from, to);
 }
 
+constexpr std::uint16_t AllPairsPaths::kNoPath;
+
 AllPairsPaths::AllPairsPaths(const NavigationGraph& graph) : graph_(graph), n_(graph.vertexCount()) {
   if (graph.vertexCount() > FloydWarshall::kMaxVertices) {
     throw std::invalid_argument("AllPairsPaths: " + std::to_string(graph.vertexCount()) +
                                 " vertices exceed the dense-matrix limit of " +
                                 std::to_string(FloydWarshall::kMaxVertices));
   }
-  dist_.assign(n_ * n_, -1);
+  // Dense adjacency (CSR over dense indices), then one BFS per vertex written straight into its row: no
+  // per-source array over all cells (a region of a large map has few vertices among many cells).
+  std::vector<int> offsets{0};
+  std::vector<int> adjacency;
+  for (VertexId v : graph.vertices()) {
+    for (VertexId w : graph.neighbours(v)) adjacency.push_back(graph.denseIndex(w));
+    offsets.push_back(static_cast<int>(adjacency.size()));
+  }
+  dist_.assign(n_ * n_, kNoPath);
+  std::vector<int> queue(n_);
   for (std::size_t i = 0; i < n_; ++i) {
-    const std::vector<int> row = bfsDistances(graph, graph.vertices()[i]);
-    for (std::size_t j = 0; j < n_; ++j) dist_[i * n_ + j] = row[graph.vertices()[j]];
+    std::uint16_t* row = &dist_[i * n_];
+    row[i] = 0;
+    queue[0] = static_cast<int>(i);
+    std::size_t head = 0;
+    std::size_t tail = 1;
+    while (head < tail) {
+      const int u = queue[head++];
+      const std::uint16_t next = static_cast<std::uint16_t>(row[u] + 1);
+      for (int k = offsets[u]; k < offsets[u + 1]; ++k) {
+        const int w = adjacency[k];
+        if (row[w] == kNoPath) {
+          row[w] = next;
+          queue[tail++] = w;
+        }
+      }
+    }
   }
 }
 

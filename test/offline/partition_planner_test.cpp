@@ -90,12 +90,22 @@ TEST(PlanPartitioned, MovesCellsIntoARegionSealedInByGrowth) {
   EXPECT_LE(grown[1].size(), 7u);
   EXPECT_GE(grown[0].size(), 25u);
   PartitionOptions options;
-  options.time_limit_s = 0.05;
+  options.time_limit_s = 2.0;  // ends long before: the moves must not be cut by a loaded machine
+  options.rebalance_by_length = false;
   const OfflinePlan plan = planPartitioned(graph, starts, options);
   EXPECT_EQ(plan.status, PlanStatus::kComplete);
   EXPECT_TRUE(isValidClosedCoverage(graph, starts, plan.walks));
   const std::set<VertexId> robot1(plan.walks[1].begin(), plan.walks[1].end());
   EXPECT_GE(robot1.size(), 15u);
+  // Balanced by tour length instead, the corridor's cells count double (each is passed twice): robot 1 gets
+  // fewer cells than with equal counts, and the longest walk is shorter (the new partition is kept only then).
+  options.rebalance_by_length = true;
+  const OfflinePlan by_length = planPartitioned(graph, starts, options);
+  EXPECT_TRUE(isValidClosedCoverage(graph, starts, by_length.walks));
+  const std::set<VertexId> robot1_by_length(by_length.walks[1].begin(), by_length.walks[1].end());
+  EXPECT_LT(robot1_by_length.size(), robot1.size());
+  EXPECT_GT(robot1_by_length.size(), 8u);  // still more than the corridor and the room's first column cell
+  EXPECT_LT(computePathMetrics(by_length.walks).max_length, computePathMetrics(plan.walks).max_length);
 }
 
 TEST(PlanPartitioned, SplitsARegionTooLargeForOneMatrix) {
@@ -113,6 +123,24 @@ TEST(PlanPartitioned, SplitsARegionTooLargeForOneMatrix) {
   EXPECT_LT(pathLength(plan.walks[0]), 2 * 4900);  // better than a depth-first tree walk
   EXPECT_EQ(farthestPointStarts(graph, 2, 35 * 70 + 35)[0], 35 * 70 + 35);
   EXPECT_THROW(farthestPointStarts(NavigationGraph(gridFromRows({".#"})), 1, 1), std::invalid_argument);
+}
+
+TEST(PlanPartitioned, SmallMapsDependOnlyOnTheSeedAndComeCloseToTheBound) {
+  // A free 20x20 room with 4 spread starts: the search ends long before the generous budget (the longest tour
+  // reaches its region's bound or stops improving), so two runs with one seed give the same walks; the longest
+  // walk is within 10 % of the proven bound (400 cells / 4 robots: at least 100 moves each).
+  const NavigationGraph graph(GridMap(20, 20));
+  const AllPairsPaths d(graph);
+  const std::vector<VertexId> starts = farthestPointStarts(graph, 4);
+  PartitionOptions options;
+  options.time_limit_s = 30.0;
+  const OfflinePlan first = planPartitioned(graph, starts, options);
+  const OfflinePlan second = planPartitioned(graph, starts, options);
+  EXPECT_TRUE(isValidClosedCoverage(graph, starts, first.walks));
+  EXPECT_EQ(first.walks, second.walks);
+  const int bound = closedWalkLowerBound(graph, starts, d).value;
+  EXPECT_GE(bound, 100);
+  EXPECT_LE(computePathMetrics(first.walks).max_length, 1.10 * bound);
 }
 
 TEST(PlanPartitioned, ReportsUnreachableCells) {

@@ -30,28 +30,39 @@ std::vector<std::vector<VertexId>> growBalancedRegions(const NavigationGraph& gr
 /// @throw std::invalid_argument also if `first` >= 0 is not a vertex.
 std::vector<VertexId> farthestPointStarts(const NavigationGraph& graph, int count, VertexId first = -1);
 
-/// Largest region planned with one dense distance matrix (4 bytes per pair: 64 MB).
+/// Largest region planned with one dense distance matrix (2 bytes per pair: 32 MB).
 constexpr int kMaxRegionMatrixVertices = 4000;
 
 /// Options of planPartitioned.
 struct PartitionOptions {
-  double time_limit_s = 30.0;   ///< overall budget [s] (regions, tours and their local search)
-  int balance_iterations = 24;  ///< regrowths with weights corrected towards equal region sizes
-  std::uint32_t seed = 1;       ///< seed of the per-region local search
+  double time_limit_s = 30.0;       ///< overall budget [s] (regions, tours and their local search)
+  int balance_iterations = 24;      ///< regrowths with weights corrected towards equal region sizes
+  std::uint32_t seed = 1;           ///< seed of the per-region local search
+  long kicks_per_vertex = 1;        ///< kicks of each region's first tour per region vertex (tour_search.h)
+  bool rebalance_by_length = true;  ///< rebalance (up to 3 rounds) by the tours' measured lengths per cell
+  int threads = 0;                  ///< threads planning the first tours (0: std::thread::hardware_concurrency())
 };
 
 /// Partition-first planner: grows regions (growBalancedRegions), regrowing `balance_iterations` times with
 /// the weights corrected towards equal sizes and keeping the most even partition; then moves boundary cells
 /// from the largest regions to smaller neighbours while both stay connected (regions sealed in by others
-/// cannot be fixed by growth alone). Each region's tour is planned on the subgraph induced by the region with
-/// the incremental Floyd–Warshall greedy (one robot, BFS distances of the region only: O(sum |R_i|^2) memory
-/// instead of |V|^2); the rest of the budget goes to ruin-and-recreate local search inside each region,
-/// longest tour first. (Balancing by measured tour length per cell instead was tried and did worse: the
-/// greedy's ratios are noisy and the local search changes them.) A region larger than
-/// kMaxRegionMatrixVertices is split the same way into sub-regions seeded at its start and at farthest
-/// points; its tour is the closed tour of the start's sub-region followed, for each other sub-region, by the
-/// shortest walk from the start to its seed, its closed tour and the walk back.
-/// Vertices no start reaches are left out (status kStuck, `unvisited` counts them).
+/// cannot be fixed by growth alone). Each region's tour is planned on the subgraph induced by the region, with
+/// the BFS distances of the region only (O(sum |R_i|^2) memory instead of |V|^2): a depth-first preorder tour
+/// improved by improveSingleTour (tour_search.h) with `kicks_per_vertex` x |R_i| kicks, so that these first
+/// tours do not depend on the machine's speed unless the budget runs out first (each region may use an
+/// equal share of what is left); `threads` regions at a time. With `rebalance_by_length`, the boundary moves run again
+/// with each region's load = its tour's length per cell x its cells (dead ends and ragged borders cost extra moves),
+/// the regions that changed get new first tours, and the new partition is kept only if its longest tour is shorter;
+/// up to 3 rounds, each only if the previous round's duration still fits before 95 % of the budget. Boundary moves
+/// are applied in batches (one scan of the most loaded region per batch), each round of them for at most 15 % of
+/// the budget. The rest of the budget goes in slices (4
+/// kicks per vertex) to whichever tour is longest, continuing its search (the min-max objective: only the longest tour
+/// counts), until the budget ends, the longest tour meets its region's bound (|R_i| rounded up to even) or 4 slices in
+/// a row did not shorten their tour; a small map's plan thus depends only on the seed unless the budget ends first. A
+/// region larger than kMaxRegionMatrixVertices is split the same way into sub-regions seeded at its start and at
+/// farthest points; its tour is the closed tour of the start's sub-region followed, for each other sub-region, by the
+/// shortest walk from the start to its seed, its closed tour and the walk back. Vertices no start reaches are left out
+/// (status kStuck, `unvisited` counts them).
 /// @throw std::invalid_argument if there are no starts or a start is not a vertex.
 OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<VertexId>& starts,
                             const PartitionOptions& options = PartitionOptions());
