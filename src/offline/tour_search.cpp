@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "swarm_coverage/online/seeded_random.h"
+#include "swarm_coverage/core/seeded_random.h"
 
 namespace swarm_coverage {
 namespace {
