@@ -35,7 +35,9 @@ OnlineQuadParams OnlineQuadParams::read(const ParameterReader& params, const std
   if (p.robot_id < 0 || p.robot_id >= p.robots)
     throw ParameterError("robot id " + std::to_string(p.robot_id) + " is out of range 0.." +
                          std::to_string(p.robots - 1) + " (~robots is " + std::to_string(p.robots) + ")");
-  if (p.min_visits < 1) throw ParameterError("min visits must be at least 1, not " + std::to_string(p.min_visits));
+  if (p.min_visits < 1)
+    throw ParameterError("parameter ~min_visits (positional argument 6) must be at least 1, not " +
+                         std::to_string(p.min_visits));
   if (!std::isfinite(p.z)) throw ParameterError("flight height z must be a finite number");
   if (p.seed < 0) throw ParameterError("parameter ~seed must be non-negative");
   return p;
