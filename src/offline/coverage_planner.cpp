@@ -10,6 +10,8 @@
 #include "swarm_coverage/offline/local_search.h"
 #include "swarm_coverage/offline/partition_planner.h"
 #include "swarm_coverage/offline/shortest_path_source.h"
+#include "swarm_coverage/offline/tour_search.h"
+#include "swarm_coverage/offline/tour_split.h"
 
 namespace swarm_coverage {
 namespace {
@@ -43,10 +45,48 @@ std::vector<long> leximaxKey(const std::vector<Path>& tours, const ShortestPathS
   return key;
 }
 
-/// Greedy + local search; with several robots also partition-first + local search, keeping the better.
-/// Stops searching once the longest tour meets `bound` (it cannot get shorter).
+/// True when there are several robots and all share one start.
+bool sharedStart(const std::vector<VertexId>& starts) {
+  return starts.size() > 1 && std::all_of(starts.begin(), starts.end(), [&](VertexId s) { return s == starts[0]; });
+}
+
+/// Route first, cluster second (tour_split.h): one robot's greedy walk, reduced to first visits and shortened
+/// by improveSingleTour, cut optimally into starts.size() tours.
+std::vector<Path> splitGiantTour(const NavigationGraph& graph, const std::vector<VertexId>& starts,
+                                 const ShortestPathSource& paths, const PlannerOptions& options, double budget_s) {
+  const OfflinePlan single = planGreedyFloydWarshallFast(graph, {starts[0]}, paths);
+  const Path& walk = single.walks.at(0);
+  std::vector<bool> seen(graph.vertices().size(), false);  // by dense index
+  Path giant{starts[0]};
+  seen[static_cast<std::size_t>(graph.denseIndex(starts[0]))] = true;
+  for (VertexId v : walk) {
+    const std::size_t index = static_cast<std::size_t>(graph.denseIndex(v));
+    if (seen[index]) continue;
+    seen[index] = true;
+    giant.push_back(v);
+  }
+  giant.push_back(starts[0]);
+  const AllPairsPaths* matrix = dynamic_cast<const AllPairsPaths*>(&paths);
+  if (matrix != nullptr && giant.size() > 3) {
+    TourSearchOptions tour;
+    tour.time_limit_s = budget_s;
+    tour.max_kicks = 20L * static_cast<long>(giant.size());  // deterministic on small maps
+    tour.seed = options.seed;
+    improveSingleTour(&giant, *matrix, tour);
+  }
+  std::vector<Path> best = splitClosedTour(giant, static_cast<int>(starts.size()), paths);
+  std::reverse(giant.begin(), giant.end());  // the other direction cuts at other places
+  std::vector<Path> other = splitClosedTour(giant, static_cast<int>(starts.size()), paths);
+  if (leximaxKey(other, paths) < leximaxKey(best, paths)) best.swap(other);
+  return best;
+}
+
+/// Greedy + local search; with several robots also partition-first + local search, and with a shared start
+/// also giant-tour split + local search, keeping the best (leximax). Stops searching once the longest tour
+/// meets `bound` (it cannot get shorter).
 OfflinePlan planImproved(const NavigationGraph& graph, const std::vector<VertexId>& starts,
                          const ShortestPathSource& paths, const PlannerOptions& options, int bound) {
+  const auto began = std::chrono::steady_clock::now();
   OfflinePlan greedy = planGreedyFloydWarshallFast(graph, starts, paths);
   LocalSearchOptions search;
   search.seed = options.seed;
@@ -54,7 +94,8 @@ OfflinePlan planImproved(const NavigationGraph& graph, const std::vector<VertexI
   search.max_rounds = 100 + 10 * graph.vertexCount();  // small maps finish well before the budget
   search.time_limit_s = starts.size() > 1 ? 0.4 * options.time_limit_s : options.time_limit_s;
   improveTours(&greedy.tours, paths, search);
-  if (starts.size() > 1 && greedy.status == PlanStatus::kComplete && leximaxKey(greedy.tours, paths)[0] > bound) {
+  const bool complete = greedy.status == PlanStatus::kComplete;
+  if (starts.size() > 1 && complete && leximaxKey(greedy.tours, paths)[0] > bound) {
     PartitionOptions partition;
     partition.time_limit_s = 0.2 * options.time_limit_s;
     partition.balance_iterations = 8;
@@ -62,6 +103,15 @@ OfflinePlan planImproved(const NavigationGraph& graph, const std::vector<VertexI
     OfflinePlan regions = planPartitioned(graph, starts, partition);
     improveTours(&regions.tours, paths, search);
     if (leximaxKey(regions.tours, paths) < leximaxKey(greedy.tours, paths)) greedy.tours = regions.tours;
+  }
+  // The split gets what is left of the budget (the searches above end early on small maps).
+  const double left_s =
+      0.95 * options.time_limit_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  if (sharedStart(starts) && complete && left_s > 0.0 && leximaxKey(greedy.tours, paths)[0] > bound) {
+    std::vector<Path> pieces = splitGiantTour(graph, starts, paths, options, 0.2 * left_s);
+    search.time_limit_s = 0.8 * left_s;
+    improveTours(&pieces, paths, search);
+    if (leximaxKey(pieces, paths) < leximaxKey(greedy.tours, paths)) greedy.tours = pieces;
   }
   greedy.walks.clear();
   for (const Path& tour : greedy.tours) greedy.walks.push_back(expandTour(tour, paths));

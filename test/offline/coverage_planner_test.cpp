@@ -53,6 +53,26 @@ TEST(CoveragePlanner, EveryAlgorithmPlansAValidCoverageAboveTheBound) {
   }
 }
 
+TEST(CoveragePlanner, ImprovedWithASharedStartIsValidAndSeedDeterministic) {
+  // A shared start takes the giant-tour split path of planImproved as well; the round cap ends the search long
+  // before the budget on this map, so two runs with one seed agree.
+  const NavigationGraph graph(
+      gridFromRows({"..##....", "...#....", ".#......", ".##...#.", "...##...", "..#...#.", "##.##.#.", "........"}));
+  for (int robots : {2, 3, 5}) {
+    const std::vector<VertexId> starts(static_cast<std::size_t>(robots), 0);
+    PlannerOptions options;
+    options.time_limit_s = 5.0;
+    const CoveragePlanResult first = planCoverage(graph, starts, PlannerAlgorithm::kImproved, options);
+    const CoveragePlanResult second = planCoverage(graph, starts, PlannerAlgorithm::kImproved, options);
+    const CoveragePlanResult greedy = planCoverage(graph, starts, PlannerAlgorithm::kGreedyFloydWarshallFast, options);
+    EXPECT_TRUE(isValidClosedCoverage(graph, starts, first.plan.walks)) << robots;
+    EXPECT_EQ(first.plan.walks, second.plan.walks) << robots;
+    const int longest = computePathMetrics(first.plan.walks).max_length;
+    EXPECT_GE(longest, first.lower_bound.value) << robots;
+    EXPECT_LE(longest, computePathMetrics(greedy.plan.walks).max_length) << robots;
+  }
+}
+
 TEST(CoveragePlanner, MatrixPlannersRefuseHugeMaps) {
   const NavigationGraph graph(GridMap(80, 80));
   EXPECT_THROW(planCoverage(graph, {0}, PlannerAlgorithm::kGreedyFloydWarshallFast), std::invalid_argument);

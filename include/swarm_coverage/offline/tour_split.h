@@ -1,0 +1,24 @@
+/// @file tour_split.h
+/// Route-first, cluster-second construction for robots sharing one start: one closed "giant" tour through
+/// every vertex is cut into consecutive pieces, each closed through the start, so that the longest piece is as
+/// short as possible (the min-max split; an extension of thesis ch. 4, whose greedy planners build the tours
+/// simultaneously, §4.5, and have no post-optimisation, §5.1.7).
+#pragma once
+
+#include <vector>
+
+#include "swarm_coverage/core/metrics.h"
+#include "swarm_coverage/offline/shortest_path_source.h"
+
+namespace swarm_coverage {
+
+/// Cuts the closed tour `giant` (s, v_1, ..., v_n, s) into at most `count` closed tours s, v_i, ..., v_j, s of
+/// consecutive vertices, minimising the longest (lengths by `paths`, in moves). The split is optimal for the
+/// given order: a piece's length never shrinks when it is extended by one vertex nor grows when its first vertex
+/// is dropped (triangle inequality), so for a limit L the greedy "extend while <= L" cut is feasible iff any cut
+/// is, and L is found by bisection. Always returns `count` tours; unused robots get {s, s}.
+/// @throw std::invalid_argument if count < 1, the tour is not closed, or two consecutive vertices (or a vertex
+/// and the start) are not connected.
+std::vector<Path> splitClosedTour(const Path& giant, int count, const ShortestPathSource& paths);
+
+}  // namespace swarm_coverage

@@ -1,0 +1,119 @@
+#include "swarm_coverage/offline/tour_split.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <stdexcept>
+
+#include "offline/plan_checker.h"
+#include "swarm_coverage/offline/vrp_greedy.h"
+
+namespace swarm_coverage {
+namespace {
+
+using testing_support::gridFromRows;
+
+long longest(const std::vector<Path>& tours, const ShortestPathSource& d) {
+  long best = 0;
+  for (const Path& t : tours) best = std::max(best, tourLength(t, d));
+  return best;
+}
+
+/// Length of the closed tour start, inner[i..j-1], start (0 when empty).
+long piece(const Path& inner, std::size_t i, std::size_t j, VertexId start, const ShortestPathSource& d) {
+  if (i == j) return 0;
+  long length = d.distance(start, inner[i]) + d.distance(inner[j - 1], start);
+  for (std::size_t q = i + 1; q < j; ++q) length += d.distance(inner[q - 1], inner[q]);
+  return length;
+}
+
+TEST(TourSplit, CutsAPlusIntoItsArms) {
+  // A plus: 1 above, 3 4 5 across, 7 below; start at the centre 4. Giant tour 4 1 5 7 3 4 (length 8).
+  const NavigationGraph graph(gridFromRows({"#.#", "...", "#.#"}));
+  const AllPairsPaths d(graph);
+  const Path giant = {4, 1, 5, 7, 3, 4};
+  const std::vector<Path> two = splitClosedTour(giant, 2, d);
+  // Cuts after 1 (2 and 6), after 5 (4 and 4), after 7 (6 and 2): the middle one is the optimum.
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[0], (Path{4, 1, 5, 4}));
+  EXPECT_EQ(two[1], (Path{4, 7, 3, 4}));
+  const std::vector<Path> four = splitClosedTour(giant, 4, d);
+  ASSERT_EQ(four.size(), 4u);
+  for (const Path& t : four) EXPECT_EQ(tourLength(t, d), 2);
+  const std::vector<Path> one = splitClosedTour(giant, 1, d);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0], giant);
+}
+
+TEST(TourSplit, UnusedRobotsStayAtTheStart) {
+  const NavigationGraph graph(gridFromRows({"..."}));
+  const AllPairsPaths d(graph);
+  // Three robots, two vertices: 0 2 0 alone is as long as 0 1 2 0 (4), so one piece holds both vertices and
+  // the robots left over get {0, 0}.
+  const std::vector<Path> tours = splitClosedTour({0, 1, 2, 0}, 3, d);
+  ASSERT_EQ(tours.size(), 3u);
+  EXPECT_EQ(longest(tours, d), 4);
+  int empty = 0;
+  for (const Path& t : tours) {
+    EXPECT_EQ(t.front(), 0);
+    EXPECT_EQ(t.back(), 0);
+    if (t.size() == 2) ++empty;
+  }
+  EXPECT_GE(empty, 1);
+  EXPECT_EQ(splitClosedTour({0, 0}, 2, d), (std::vector<Path>{{0, 0}, {0, 0}}));
+}
+
+TEST(TourSplit, MatchesExhaustiveCutsOnRandomOrders) {
+  const NavigationGraph graph(gridFromRows({".....", ".#.#.", ".....", "..#.."}));
+  const AllPairsPaths d(graph);
+  std::mt19937 random(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    const VertexId start = graph.vertices()[static_cast<std::size_t>(trial) % graph.vertices().size()];
+    Path inner;
+    for (VertexId v : graph.vertices()) {
+      if (v != start) inner.push_back(v);
+    }
+    std::shuffle(inner.begin(), inner.end(), random);
+    Path giant{start};
+    giant.insert(giant.end(), inner.begin(), inner.end());
+    giant.push_back(start);
+    const std::size_t n = inner.size();
+    for (int count = 1; count <= 3; ++count) {
+      // Every way of cutting into at most `count` consecutive pieces (cuts a <= b, empty pieces allowed).
+      long best = -1;
+      for (std::size_t a = 0; a <= n; ++a) {
+        for (std::size_t b = a; b <= n; ++b) {
+          if (count < 3 && b != n) continue;
+          if (count < 2 && a != n) continue;
+          const long value =
+              std::max({piece(inner, 0, a, start, d), piece(inner, a, b, start, d), piece(inner, b, n, start, d)});
+          if (best < 0 || value < best) best = value;
+        }
+      }
+      const std::vector<Path> tours = splitClosedTour(giant, count, d);
+      ASSERT_EQ(tours.size(), static_cast<std::size_t>(count));
+      EXPECT_EQ(longest(tours, d), best) << "trial " << trial << " count " << count;
+      // The pieces, joined, give back the giant tour's order.
+      Path joined;
+      for (const Path& t : tours) {
+        EXPECT_EQ(t.front(), start);
+        EXPECT_EQ(t.back(), start);
+        joined.insert(joined.end(), t.begin() + 1, t.end() - 1);
+      }
+      EXPECT_EQ(joined, inner);
+    }
+  }
+}
+
+TEST(TourSplit, RejectsBrokenInput) {
+  const NavigationGraph graph(gridFromRows({"..#.."}));
+  const AllPairsPaths d(graph);
+  EXPECT_THROW(splitClosedTour({0, 1, 0}, 0, d), std::invalid_argument);
+  EXPECT_THROW(splitClosedTour({0, 1}, 2, d), std::invalid_argument);
+  EXPECT_THROW(splitClosedTour({}, 2, d), std::invalid_argument);
+  EXPECT_THROW(splitClosedTour({0, 3, 0}, 2, d), std::invalid_argument);  // 3 is across the wall
+}
+
+}  // namespace
+}  // namespace swarm_coverage
