@@ -19,7 +19,8 @@ enum class PlannerAlgorithm {
   kGreedyFloydWarshall,      ///< "greedy-fw": VRP Greedy with Floyd–Warshall, faithful (§4.5)
   kGreedyFloydWarshallFast,  ///< "greedy-fw-fast": the same result, incremental
   kImproved,                 ///< "improved": local search (local_search.h) from greedy-fw-fast and, for
-                             ///< several robots, also from a partition-first plan; the better one is kept
+                             ///< several robots, also from a partition-first plan and, for robots sharing
+                             ///< one start, from a split single tour (tour_split.h); the best one is kept
   kPartition,                ///< "partition": partition-first for large maps (partition_planner.h)
 };
 
