@@ -33,6 +33,17 @@ void requireNonNegative(double value, const std::string& name, const std::string
   if (!(value >= 0.0) || !std::isfinite(value)) throw ParameterError("parameter ~" + name + " must be >= 0 " + unit);
 }
 
+/// The point of the segment (ax, ay) - (bx, by) nearest to (px, py) [m], in *cx, *cy; returns its distance [m].
+double nearestOnSegment(double px, double py, double ax, double ay, double bx, double by, double* cx, double* cy) {
+  const double ux = bx - ax, uy = by - ay;
+  const double length2 = ux * ux + uy * uy;
+  double t = length2 > 0.0 ? ((px - ax) * ux + (py - ay) * uy) / length2 : 0.0;
+  t = std::min(1.0, std::max(0.0, t));
+  *cx = ax + t * ux;
+  *cy = ay + t * uy;
+  return std::hypot(px - *cx, py - *cy);
+}
+
 std::string knownAlgorithms() {
   std::string names;
   for (const std::string& name : algorithmNames()) names += (names.empty() ? "" : ", ") + name;
@@ -156,14 +167,34 @@ void KernelNode::onHeartbeat(int i) {
 
 void KernelNode::onPose(int i, const geometry_msgs::PoseStamped& pose) {
   if (done_) return;
-  links_[static_cast<std::size_t>(i)].z = pose.pose.position.z;
-  const VertexId next = mission_->nextVertex(i);
-  if (next < 0 || !mission_->alive(i)) return;
+  RobotLink& link = links_[static_cast<std::size_t>(i)];
+  link.z = pose.pose.position.z;
+  const double x = pose.pose.position.x, y = pose.pose.position.y;
+  if (!link.has_xy) {
+    link.x = x;
+    link.y = y;
+    link.has_xy = true;
+  }
+  // The flight since the last pose is the segment (link.x, link.y) -> (x, y): at many times real time, or when this
+  // node falls behind and poses are dropped, no single pose may come within the tolerance of a vertex it passed.
+  // Vertices are matched in plan order along the segment, each on the part after the previous match.
   const GridMap& map = problem_.graph.map();
-  const double dx = pose.pose.position.x - map.cellCenterX(next);
-  const double dy = pose.pose.position.y - map.cellCenterY(next);
-  if (std::hypot(dx, dy) >= params_.arrival_tolerance) return;
-  mission_->advance(i);
+  bool advanced = false;
+  double from_x = link.x, from_y = link.y;
+  while (mission_->alive(i)) {
+    const VertexId next = mission_->nextVertex(i);
+    double cx = 0.0, cy = 0.0;
+    if (next < 0 || nearestOnSegment(map.cellCenterX(next), map.cellCenterY(next), from_x, from_y, x, y, &cx, &cy) >=
+                        params_.arrival_tolerance)
+      break;
+    if (!mission_->advance(i)) break;
+    advanced = true;
+    from_x = cx;
+    from_y = cy;
+  }
+  link.x = x;
+  link.y = y;
+  if (!advanced) return;
   dirty_ = true;
   if (mission_->done(i)) checkDone();
 }

@@ -109,6 +109,9 @@ class KernelNode {
     ros::Time last_sent;    ///< zero: send at the next tick
     ros::Time reported_at;  ///< when its COMPLETED for the current plan came
     double z = 0.0;         ///< last pose height [m] (for the trail)
+    bool has_xy = false;    ///< x, y hold the last pose
+    double x = 0.0;         ///< last pose [m]: a vertex counts as reached when the flight since passes near it
+    double y = 0.0;
   };
 
   void onCompleted(const PathCompleted& report);
