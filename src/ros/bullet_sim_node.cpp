@@ -15,16 +15,6 @@ namespace swarm_coverage {
 
 namespace {
 
-void requirePositive(double value, const char* name) {
-  if (!(value > 0.0) || !std::isfinite(value))
-    throw ParameterError(std::string("parameter ~") + name + " must be positive");
-}
-
-void requireNonNegative(double value, const char* name) {
-  if (!(value >= 0.0) || !std::isfinite(value))
-    throw ParameterError(std::string("parameter ~") + name + " must be >= 0");
-}
-
 const char* contactName(ContactKind kind) {
   switch (kind) {
     case ContactKind::kBuilding:

@@ -25,14 +25,6 @@ constexpr double kTickPeriod = 0.05;
 /// Replans allowed beyond one per robot failure (for vertices whose poses were missed).
 constexpr int kExtraReplans = 5;
 
-void requirePositive(double value, const std::string& name, const std::string& unit) {
-  if (!(value > 0.0) || !std::isfinite(value)) throw ParameterError("parameter ~" + name + " must be positive " + unit);
-}
-
-void requireNonNegative(double value, const std::string& name, const std::string& unit) {
-  if (!(value >= 0.0) || !std::isfinite(value)) throw ParameterError("parameter ~" + name + " must be >= 0 " + unit);
-}
-
 /// The point of the segment (ax, ay) - (bx, by) nearest to (px, py) [m], in *cx, *cy; returns its distance [m].
 double nearestOnSegment(double px, double py, double ax, double ay, double bx, double by, double* cx, double* cy) {
   const double ux = bx - ax, uy = by - ay;

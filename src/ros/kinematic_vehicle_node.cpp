@@ -31,8 +31,8 @@ KinematicVehicleParams KinematicVehicleParams::read(const ParameterReader& param
   p.rate = params.optionalDouble("rate", p.rate);
   p.frame_id = params.optionalString("frame_id", p.frame_id);
   if (p.robot_id < 0) throw ParameterError("parameter ~robot_id must be non-negative");
-  if (!(p.speed > 0.0) || !std::isfinite(p.speed)) throw ParameterError("parameter ~speed must be positive [m/s]");
-  if (!(p.rate > 0.0) || !std::isfinite(p.rate)) throw ParameterError("parameter ~rate must be positive [Hz]");
+  requirePositive(p.speed, "speed", "[m/s]");
+  requirePositive(p.rate, "rate", "[Hz]");
   if (!std::isfinite(p.start_z)) throw ParameterError("parameter ~start_z must be finite");
   return p;
 }

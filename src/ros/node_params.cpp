@@ -3,6 +3,7 @@
 #include <XmlRpcValue.h>
 
 #include <cctype>
+#include <cmath>
 #include <sstream>
 
 #include "swarm_coverage/core/map_io.h"
@@ -147,6 +148,16 @@ ControlMode parseControlMode(const std::string& text) {
   if (text == "sim") return ControlMode::kSim;
   if (text == "field") return ControlMode::kField;
   throw ParameterError("control mode '" + text + "' is neither 'sim' nor 'field'");
+}
+
+void requirePositive(double value, const std::string& name, const std::string& unit) {
+  if (!(value > 0.0) || !std::isfinite(value))
+    throw ParameterError("parameter ~" + name + " must be positive" + (unit.empty() ? "" : " " + unit));
+}
+
+void requireNonNegative(double value, const std::string& name, const std::string& unit) {
+  if (!(value >= 0.0) || !std::isfinite(value))
+    throw ParameterError("parameter ~" + name + " must be >= 0" + (unit.empty() ? "" : " " + unit));
 }
 
 int parsePositionalInt(const std::string& what, const std::string& text) {

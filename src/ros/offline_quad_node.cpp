@@ -26,8 +26,7 @@ OfflineQuadParams OfflineQuadParams::read(const ParameterReader& params, const s
   p.planner.mode = p.control_mode;
   if (p.robot_id < 0) throw ParameterError("robot id must be non-negative, not " + std::to_string(p.robot_id));
   if (!std::isfinite(p.z)) throw ParameterError("flight height z must be a finite number");
-  if (!(p.settle_speed > 0.0) || !std::isfinite(p.settle_speed))
-    throw ParameterError("parameter ~settle_speed must be a positive speed [m/s]");
+  requirePositive(p.settle_speed, "settle_speed", "[m/s]");
   return p;
 }
 

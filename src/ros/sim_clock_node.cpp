@@ -11,10 +11,8 @@ SimClockParams SimClockParams::read(const ParameterReader& params) {
   p.rate_factor = params.optionalDouble("rate_factor", p.rate_factor);
   p.publish_rate = params.optionalDouble("publish_rate", p.publish_rate);
   p.start_time = params.optionalDouble("start_time", p.start_time);
-  if (!(p.rate_factor > 0.0) || !std::isfinite(p.rate_factor))
-    throw ParameterError("parameter ~rate_factor must be positive");
-  if (!(p.publish_rate > 0.0) || !std::isfinite(p.publish_rate))
-    throw ParameterError("parameter ~publish_rate must be positive [Hz]");
+  requirePositive(p.rate_factor, "rate_factor");
+  requirePositive(p.publish_rate, "publish_rate", "[Hz]");
   if (!(p.start_time >= 0.0) || !std::isfinite(p.start_time))
     throw ParameterError("parameter ~start_time must be non-negative [s]");
   return p;

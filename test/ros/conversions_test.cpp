@@ -2,26 +2,14 @@
 #include "swarm_coverage/ros/conversions.h"
 
 #include <gtest/gtest.h>
-#include <ros/serialization.h>
 
 #include <stdexcept>
 #include <vector>
 
+#include "message_round_trip.h"
+
 namespace swarm_coverage {
 namespace {
-
-// Serialises a message to bytes and back, as TCPROS does.
-template <class Message>
-Message throughTheWire(const Message& message) {
-  namespace ser = ros::serialization;
-  std::vector<std::uint8_t> buffer(ser::serializationLength(message));
-  ser::OStream out(buffer.data(), static_cast<std::uint32_t>(buffer.size()));
-  ser::serialize(out, message);
-  Message back;
-  ser::IStream in(buffer.data(), static_cast<std::uint32_t>(buffer.size()));
-  ser::deserialize(in, back);
-  return back;
-}
 
 // 3 wide, 2 high: row 0 = "0 1 0" (top), row 1 = "1 0 0" (bottom).
 GridMap smallMap() {

@@ -79,6 +79,11 @@ GridMap loadMapParameter(const std::string& path);
 /// "sim" -> ControlMode::kSim, "field" -> ControlMode::kField. @throw ParameterError otherwise.
 ControlMode parseControlMode(const std::string& text);
 
+/// Range checks of a number parameter `~name`: finite and > 0 / >= 0. The message is "parameter ~NAME must be
+/// positive UNIT" / "... must be >= 0 UNIT" (`unit` e.g. "[s]"; empty: none). @throw ParameterError otherwise.
+void requirePositive(double value, const std::string& name, const std::string& unit = "");
+void requireNonNegative(double value, const std::string& name, const std::string& unit = "");
+
 /// One of the thesis's positional arguments (Table 7.1) as an integer / a number; `what` names it in the
 /// message (e.g. "1 (robot id)"). @throw ParameterError when `text` is not entirely one.
 int parsePositionalInt(const std::string& what, const std::string& text);
