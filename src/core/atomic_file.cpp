@@ -9,20 +9,11 @@
 #include <cstring>
 #include <memory>
 
+#include "swarm_coverage/core/file_paths.h"
+
 namespace swarm_coverage {
 
 namespace {
-
-std::string directoryOf(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  if (slash == std::string::npos) return ".";
-  return slash == 0 ? "/" : path.substr(0, slash);
-}
-
-std::string baseNameOf(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
 
 // A temporary file next to `target`, removed on destruction unless renamed onto the target.
 class TemporaryFile {

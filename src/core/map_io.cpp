@@ -3,8 +3,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <algorithm>
-#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -16,6 +14,7 @@
 #include "map_io_text.h"
 #include "swarm_coverage/core/adjacency_graph_format.h"
 #include "swarm_coverage/core/atomic_file.h"
+#include "swarm_coverage/core/file_paths.h"
 #include "swarm_coverage/core/map_server_format.h"
 #include "swarm_coverage/core/moving_ai_format.h"
 #include "swarm_coverage/core/thesis_grid_format.h"
@@ -23,28 +22,6 @@
 namespace swarm_coverage {
 
 namespace {
-
-std::string extensionOf(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  const std::size_t dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return std::string();
-  std::string ext = path.substr(dot);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  return ext;
-}
-
-std::string withoutExtension(const std::string& path) { return path.substr(0, path.size() - extensionOf(path).size()); }
-
-std::string directoryOf(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  if (slash == std::string::npos) return ".";
-  return slash == 0 ? "/" : path.substr(0, slash);
-}
-
-std::string baseNameOf(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
 
 std::string readOrThrow(const std::string& path) {
   std::string content;

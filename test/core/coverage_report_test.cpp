@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/test_folders.h"
 #include "swarm_coverage/core/atomic_file.h"
 #include "swarm_coverage/core/json_writer.h"
 
@@ -81,8 +82,7 @@ TEST(CoverageReport, UnreachableCellsCountAmongTheMapsFreeCells) {
 }
 
 TEST(AtomicFile, WritesAllOrNothing) {
-  const std::string dir = SWARM_COVERAGE_TEST_TMP;
-  ASSERT_EQ(std::system(("mkdir -p " + dir).c_str()), 0);
+  const std::string dir = testing_support::freshTestDir("atomic_file");
   const std::string good = dir + "/atomic_good.txt";
   writeFileAtomically(good, "hello\n");
   std::ifstream in(good);

@@ -18,14 +18,6 @@ inline std::string mapData(const std::string& name) {
   return std::string(SWARM_COVERAGE_SOURCE_DIR) + "/test/data/maps/" + name;
 }
 
-/// A fresh (emptied) scratch folder under SWARM_COVERAGE_TEST_TMP.
-inline std::string scratchDir(const std::string& name) {
-  const std::string dir = std::string(SWARM_COVERAGE_TEST_TMP) + "/" + name;
-  const std::string command = "rm -rf '" + dir + "' && mkdir -p '" + dir + "'";
-  EXPECT_EQ(std::system(command.c_str()), 0);
-  return dir;
-}
-
 inline bool fileExists(const std::string& path) {
   struct stat info;
   return ::stat(path.c_str(), &info) == 0;

@@ -7,7 +7,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/test_folders.h"
 #include "format_test_helpers.h"
+#include "swarm_coverage/core/file_paths.h"
 
 namespace swarm_coverage {
 namespace {
@@ -15,7 +17,7 @@ namespace {
 using test::blockedCells;
 using test::fileExists;
 using test::mapData;
-using test::scratchDir;
+using testing_support::freshTestDir;
 
 std::vector<std::string> listDir(const std::string& dir) {
   std::vector<std::string> names;
@@ -189,19 +191,19 @@ TEST(MapIo, EveryMalformedTestFileGivesItsFileLineAndReason) {
 
 TEST(MapIo, MissingFilesAndDirectories) {
   EXPECT_MAP_ERROR(loadMap(mapData("no_such_map.txt")), "no_such_map.txt", 0, "cannot read");
-  const std::string dir = scratchDir("map_io_dir.map");
+  const std::string dir = freshTestDir("map_io_dir.map");
   EXPECT_MAP_ERROR(loadMap(dir), "map_io_dir.map", 0, "is a directory");
 }
 
 TEST(MapIo, ImagePathsAreRelativeToTheYamlOrAbsolute) {
-  const std::string dir = scratchDir("map_io_absolute");
+  const std::string dir = freshTestDir("map_io_absolute");
   writeText(dir + "/abs.yaml", "image: " + mapData("server_gray.png") +
                                    "\nresolution: 1\norigin: [0, 0, 0]\noccupied_thresh: 0.65\nfree_thresh: 0.2\n");
   EXPECT_EQ(blockedCells(loadMap(dir + "/abs.yaml")), (std::vector<VertexId>{1, 3}));
 }
 
 TEST(MapIo, RoundTripThroughEveryFormat) {
-  const std::string dir = scratchDir("map_io_round_trip");
+  const std::string dir = freshTestDir("map_io_round_trip");
   const GridMap map = sampleMap();
   for (const char* name : {"/m.txt", "/m.grid", "/m.map", "/m.adj"}) {
     saveMap(map, dir + name);
@@ -217,7 +219,7 @@ TEST(MapIo, RoundTripThroughEveryFormat) {
 }
 
 TEST(MapIo, AdjacencyRoundTripKeepsBlockedBorders) {
-  const std::string dir = scratchDir("map_io_borders");
+  const std::string dir = freshTestDir("map_io_borders");
   GridMap map(4, 4, true);
   map.setBlocked(1, 1, false);
   map.setBlocked(1, 2, false);
@@ -226,7 +228,7 @@ TEST(MapIo, AdjacencyRoundTripKeepsBlockedBorders) {
 }
 
 TEST(MapIo, FailedSavesLeaveNothingBehind) {
-  const std::string dir = scratchDir("map_io_failures");
+  const std::string dir = freshTestDir("map_io_failures");
   // Too many free cells for the dense adjacency matrix: no .adj, no .pos, no temporaries.
   EXPECT_MAP_ERROR(saveMap(GridMap(200, 100), dir + "/big.adj"), "big.adj", 0, "at most 10000 free cells");
   EXPECT_TRUE(listDir(dir).empty());
@@ -242,7 +244,7 @@ TEST(MapIo, FailedSavesLeaveNothingBehind) {
   EXPECT_MAP_ERROR(saveMap(GridMap(), dir + "/e.txt"), "e.txt", 0, "no cells");
   EXPECT_EQ(listDir(dir), (std::vector<std::string>{"keep.adj"}));
   // The target is a directory: the rename fails and both temporaries of the map_server pair are removed.
-  ASSERT_EQ(std::system(("mkdir -p '" + dir + "/d.yaml'").c_str()), 0);
+  makeDirectories(dir + "/d.yaml");
   EXPECT_MAP_ERROR(saveMap(sampleMap(), dir + "/d.yaml"), "d.yaml", 0, "cannot rename");
   EXPECT_EQ(listDir(dir), (std::vector<std::string>{"d.yaml", "keep.adj"}));
 }

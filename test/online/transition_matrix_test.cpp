@@ -8,6 +8,7 @@
 #include <fstream>
 #include <string>
 
+#include "common/test_folders.h"
 #include "swarm_coverage/online/online_algorithm.h"
 
 namespace swarm_coverage {
@@ -188,16 +189,10 @@ TEST(OfflinePhase, RejectsBadEpsilonAndLargeGraphs) {
   EXPECT_THROW(optimizeTransitionMatrix(g, {}, options), std::invalid_argument);
 }
 
-std::string tmpPath(const std::string& name) {
-  const std::string dir = SWARM_COVERAGE_TEST_TMP;
-  std::system(("mkdir -p '" + dir + "'").c_str());
-  return dir + "/" + name;
-}
-
 TEST(TransitionMatrixFile, RoundTripsExactly) {
   const NavigationGraph g = deadEnds();
   const TransitionOptimizationResult r = optimizeTransitionMatrix(g);
-  const std::string path = tmpPath("dead_ends.ptm");
+  const std::string path = testing_support::testTmpPath("dead_ends.ptm");
   saveTransitionMatrix(r.p, g, path);
   const TransitionMatrix back = loadTransitionMatrix(g, path);
   EXPECT_EQ(back.probabilities(), r.p.probabilities());
@@ -205,7 +200,7 @@ TEST(TransitionMatrixFile, RoundTripsExactly) {
 
 TEST(TransitionMatrixFile, RejectsOtherMapsAndBrokenFiles) {
   const NavigationGraph g = ring8();
-  const std::string path = tmpPath("ring.ptm");
+  const std::string path = testing_support::testTmpPath("ring.ptm");
   saveTransitionMatrix(TransitionMatrix::uniform(g), g, path);
   EXPECT_THROW(loadTransitionMatrix(NavigationGraph(GridMap(3, 3)), path), std::invalid_argument);
   {
@@ -218,7 +213,7 @@ TEST(TransitionMatrixFile, RejectsOtherMapsAndBrokenFiles) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find(":5:"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(loadTransitionMatrix(g, tmpPath("missing.ptm")), std::runtime_error);
+  EXPECT_THROW(loadTransitionMatrix(g, testing_support::testTmpPath("missing.ptm")), std::runtime_error);
 }
 
 TEST(PatrolGraphStar, UsesTheGivenMatrixAndRejectsAnotherGraphs) {

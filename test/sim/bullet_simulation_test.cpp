@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "common/test_folders.h"
+
 namespace swarm_coverage {
 namespace {
 
@@ -111,9 +113,7 @@ TEST(BulletSimulation, WritesTheThreePictures) {
   BulletSimulation sim(row3(true), worldParams(), {Eigen::Vector3d(0.5, 0.5, 1.0), Eigen::Vector3d(2.5, 0.5, 1.5)});
   sim.setTarget(0, Eigen::Vector3d(0.5, 0.5, 2.0));
   sim.advance(2.0);
-  const std::string root = SWARM_COVERAGE_TEST_TMP;
-  ::mkdir(root.c_str(), 0755);
-  const std::string folder = root + "/bullet_sim_pictures";
+  const std::string folder = testing_support::testTmpPath("bullet_sim_pictures");
   std::vector<std::string> written;
   std::string error;
   ASSERT_TRUE(sim.writeImages(folder, &written, &error)) << error;

@@ -1,7 +1,6 @@
 #include "swarm_coverage/sim/scene_renderer.h"
 
 #include <dirent.h>
-#include <ftw.h>
 #include <gtest/gtest.h>
 #include <png.h>
 #include <sys/stat.h>
@@ -16,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "common/test_folders.h"
 #include "swarm_coverage/core/map_io.h"
 #include "swarm_coverage/sim/png_image.h"
 
@@ -58,17 +58,8 @@ std::set<std::string> listFolder(const std::string& folder) {
   return names;
 }
 
-int removeEntry(const char* path, const struct stat*, int, struct FTW*) { return ::remove(path); }
-
 /// A fresh empty folder for one test.
-std::string freshFolder(const std::string& name) {
-  const std::string root = SWARM_COVERAGE_TEST_TMP;
-  ::mkdir(root.c_str(), 0755);
-  const std::string folder = root + "/scene_renderer_" + name;
-  ::nftw(folder.c_str(), removeEntry, 16, FTW_DEPTH | FTW_PHYS);
-  ::mkdir(folder.c_str(), 0755);
-  return folder;
-}
+std::string freshFolder(const std::string& name) { return testing_support::freshTestDir("scene_renderer_" + name); }
 
 ::testing::AssertionResult hasColour(const RgbImage& image, int x, int y, Rgb expected) {
   if (!image.contains(x, y)) return ::testing::AssertionFailure() << "pixel (" << x << ", " << y << ") is outside";

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include "common/test_folders.h"
+
 namespace swarm_coverage {
 namespace testing_support {
 
@@ -19,12 +21,6 @@ struct CommandResult {
   std::string out;     ///< everything it printed on stdout
   std::string err;     ///< everything it printed on stderr
 };
-
-/// SWARM_COVERAGE_TEST_TMP/name (the folder is created when missing).
-inline std::string testTmpPath(const std::string& name) {
-  ::mkdir(SWARM_COVERAGE_TEST_TMP, 0755);
-  return std::string(SWARM_COVERAGE_TEST_TMP) + "/" + name;
-}
 
 /// The whole content of a file ("" when it cannot be read).
 inline std::string readText(const std::string& path) {

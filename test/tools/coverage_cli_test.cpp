@@ -20,11 +20,7 @@ struct CliRun {
   std::string err;
 };
 
-std::string tmpDir() {
-  const std::string dir = std::string(SWARM_COVERAGE_TEST_TMP) + "/coverage_cli";
-  EXPECT_EQ(std::system(("mkdir -p '" + dir + "'").c_str()), 0);
-  return dir;
-}
+std::string tmpDir() { return swarm_coverage::testing_support::testDir("coverage_cli"); }
 
 std::string readText(const std::string& path) { return swarm_coverage::testing_support::readText(path); }
 bool exists(const std::string& path) { return swarm_coverage::testing_support::fileExists(path); }

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "common/test_folders.h"
+
 namespace swarm_coverage {
 namespace {
 
@@ -18,10 +20,7 @@ struct CommandResult {
 };
 
 std::string tmpDir(const std::string& name) {
-  ::mkdir(SWARM_COVERAGE_TEST_TMP, 0755);
-  const std::string dir = std::string(SWARM_COVERAGE_TEST_TMP) + "/experiments_online_" + name;
-  ::mkdir(dir.c_str(), 0755);
-  return dir;
+  return swarm_coverage::testing_support::testDir("experiments_online_" + name);
 }
 
 std::string slurp(const std::string& path) {
@@ -48,7 +47,7 @@ std::vector<std::string> fields(const std::string& line) {
 }
 
 CommandResult run(const std::string& args) {
-  const std::string err = std::string(SWARM_COVERAGE_TEST_TMP) + "/experiments_online_stderr";
+  const std::string err = swarm_coverage::testing_support::testTmpPath("experiments_online_stderr");
   const std::string command =
       std::string("'") + COVERAGE_EXECUTABLE + "' experiments-online " + args + " >/dev/null 2>'" + err + "'";
   const int status = std::system(command.c_str());

@@ -15,11 +15,7 @@
 namespace swarm_coverage {
 namespace {
 
-std::string planTmpDir() {
-  const std::string dir = std::string(SWARM_COVERAGE_TEST_TMP) + "/plan_cli";
-  EXPECT_EQ(std::system(("mkdir -p '" + dir + "'").c_str()), 0);
-  return dir;
-}
+std::string planTmpDir() { return swarm_coverage::testing_support::testDir("plan_cli"); }
 
 std::string writePlanMap(const std::string& name, const std::vector<std::string>& rows) {
   const std::string path = planTmpDir() + "/" + name;
