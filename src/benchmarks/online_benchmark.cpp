@@ -13,6 +13,7 @@
 
 #include "swarm_coverage/core/map_io.h"
 #include "swarm_coverage/core/seeded_random.h"
+#include "swarm_coverage/online/online_algorithm_factory.h"
 #include "swarm_coverage/online/swarm_simulator.h"
 
 using namespace swarm_coverage;

@@ -12,7 +12,9 @@
 #include "swarm_coverage/core/navigation_graph.h"
 #include "swarm_coverage/core/random_map.h"
 #include "swarm_coverage/core/seeded_random.h"
-#include "swarm_coverage/online/online_algorithm.h"
+#include "swarm_coverage/online/coverage_agent.h"
+#include "swarm_coverage/online/online_algorithm_factory.h"
+#include "swarm_coverage/online/patrol_graph_star.h"
 #include "swarm_coverage/online/swarm_simulator.h"
 
 namespace swarm_coverage {

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "swarm_coverage/online/coverage_agent.h"
+
 namespace swarm_coverage {
 
 namespace {

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "swarm_coverage/core/seeded_random.h"
+#include "swarm_coverage/online/online_algorithm_factory.h"
 #include "swarm_coverage/ros/conversions.h"
 #include "swarm_coverage/ros/topic_names.h"
 

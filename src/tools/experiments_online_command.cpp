@@ -16,7 +16,7 @@
 #include "swarm_coverage/core/atomic_file.h"
 #include "swarm_coverage/core/json_writer.h"
 #include "swarm_coverage/online/experiment.h"
-#include "swarm_coverage/online/online_algorithm.h"
+#include "swarm_coverage/online/online_algorithm_factory.h"
 
 namespace swarm_coverage {
 namespace tools {

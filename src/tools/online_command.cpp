@@ -15,7 +15,9 @@
 #include "swarm_coverage/core/atomic_file.h"
 #include "swarm_coverage/core/coverage_report.h"
 #include "swarm_coverage/core/json_writer.h"
+#include "swarm_coverage/online/online_algorithm_factory.h"
 #include "swarm_coverage/online/online_lower_bound.h"
+#include "swarm_coverage/online/patrol_graph_star.h"
 #include "swarm_coverage/online/swarm_simulator.h"
 #include "swarm_coverage/online/transition_matrix.h"
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "swarm_coverage/core/random_map.h"
+#include "swarm_coverage/online/online_algorithm_factory.h"
 #include "swarm_coverage/online/swarm_simulator.h"
 
 namespace swarm_coverage {

@@ -7,6 +7,11 @@
 #include <string>
 
 #include "swarm_coverage/core/random_map.h"
+#include "swarm_coverage/online/edge_counting.h"
+#include "swarm_coverage/online/lrta.h"
+#include "swarm_coverage/online/node_counting.h"
+#include "swarm_coverage/online/online_algorithm_factory.h"
+#include "swarm_coverage/online/patrol_graph_star.h"
 #include "swarm_coverage/online/transition_matrix.h"
 
 namespace swarm_coverage {

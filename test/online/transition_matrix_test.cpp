@@ -9,7 +9,7 @@
 #include <string>
 
 #include "common/test_folders.h"
-#include "swarm_coverage/online/online_algorithm.h"
+#include "swarm_coverage/online/patrol_graph_star.h"
 
 namespace swarm_coverage {
 namespace {

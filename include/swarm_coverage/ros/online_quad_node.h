@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "swarm_coverage/CountUpdateStamped.h"
+#include "swarm_coverage/online/coverage_agent.h"
 #include "swarm_coverage/online/online_algorithm.h"
 #include "swarm_coverage/ros/node_params.h"
 #include "swarm_coverage/sim/waypoint_planner.h"
