@@ -18,10 +18,11 @@ find_package(Bullet REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED osmesa)
 find_package(Threads REQUIRED)
+find_package(yaml-cpp REQUIRED)  # Debian libyaml-cpp-dev: the flat YAML reader of core (flat_yaml.cpp)
 
 # Third-party libraries each ROS-free layer links, besides the layers before it.
 set(layer_system_includes_core ${EIGEN3_INCLUDE_DIRS} ${PNG_INCLUDE_DIRS})
-set(layer_libraries_core ${PNG_LIBRARIES})
+set(layer_libraries_core ${PNG_LIBRARIES} ${YAML_CPP_LIBRARIES})
 set(layer_libraries_offline Threads::Threads)  # the partition planner searches its regions' tours in parallel
 set(layer_system_includes_sim ${BULLET_INCLUDE_DIRS} ${OSMESA_INCLUDE_DIRS})
 set(layer_libraries_sim ${BULLET_LIBRARIES} ${OSMESA_LIBRARIES})

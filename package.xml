@@ -22,6 +22,7 @@
   <depend>libpng-dev</depend>
   <depend>bullet</depend>
   <depend>libosmesa6-dev</depend>
+  <depend>yaml-cpp</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>

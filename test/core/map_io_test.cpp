@@ -154,7 +154,7 @@ const BadFile kBadFiles[] = {
     {"server_no_colon.yaml", "server_no_colon.yaml", 7, "expected 'key: value'"},
     {"server_unterminated_list.yaml", "server_unterminated_list.yaml", 3, "unterminated list"},
     {"server_unterminated_quote.yaml", "server_unterminated_quote.yaml", 1, "unterminated quoted"},
-    {"server_random_bytes.yaml", "server_random_bytes.yaml", 2, "expected 'key: value'"},
+    {"server_random_bytes.yaml", "server_random_bytes.yaml", 2, "invalid YAML"},  // yaml-cpp's own message
     {"server_missing_image_file.yaml", "server_missing_image_file.yaml", 1, "cannot read image"},
     {"server_image_bad_header.yaml", "server_bad_header.pgm", 2, "bad PGM height 'x'"},
     {"server_image_bad_maxval.yaml", "server_bad_maxval.pgm", 3, "maxval"},

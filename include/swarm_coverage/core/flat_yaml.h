@@ -1,7 +1,12 @@
 /// @file flat_yaml.h
-/// The one YAML reader: flat `key: value` files (ROS map_server map files, the controller gains file).
-/// Comments, `---`, quoted scalars and one-line `[a, b]` lists are understood; nested mappings,
-/// multi-line values, anchors and tags are refused with a clear error rather than misread.
+/// The package's reader of flat YAML files (ROS map_server map files, the controller gains file): one
+/// document whose top level is a mapping of `key: value` lines, each value a scalar or a list of scalars
+/// (`[a, b]`, or `- a` lines below the key).
+/// Parsing is yaml-cpp's (the library map_server itself reads these files with); this layer keeps the
+/// line of every value (yaml-cpp's marks) and refuses, with FILE:LINE, what a flat file cannot hold
+/// (indented or duplicate keys, nested mappings or lists, aliases, a key without a value, a quoted value
+/// that does not end on its line) rather than misread it. yaml-cpp stays inside core: no public header
+/// includes it.
 #pragma once
 
 #include <map>
@@ -22,8 +27,9 @@ struct YamlValue {
 /// Keys (unquoted) to values.
 using YamlMapping = std::map<std::string, YamlValue>;
 
-/// Parses flat YAML text. `file` names the source in errors.
-/// @throw FileFormatError (file, line, reason) for indentation, duplicate keys, missing values, bad quoting.
+/// Parses flat YAML text (the first document). `file` names the source in errors.
+/// @throw FileFormatError (file, line, reason) for YAML syntax errors (yaml-cpp's message and line) and for
+///        indentation, duplicate keys, missing values, nesting, bad quoting.
 YamlMapping parseYamlMapping(const std::string& text, const std::string& file);
 
 /// A flat YAML file whose values are all finite numbers (e.g. config/controller_gains.yaml).
