@@ -6,6 +6,7 @@
 #include <iostream>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "swarm_coverage/core/vertex_list.h"
 
@@ -140,6 +141,80 @@ std::vector<std::string> splitList(const std::string& text) {
   std::string item;
   while (std::getline(in, item, ',')) items.push_back(item);
   return items;
+}
+
+std::vector<OptionSpec> optionSpecs(const std::vector<CommandOption>& options) {
+  std::vector<OptionSpec> specs;
+  for (const CommandOption& o : options) specs.push_back({o.name, !o.value.empty(), o.repeatable});
+  return specs;
+}
+
+namespace {
+
+std::string nameAndValue(const CommandOption& o) { return o.value.empty() ? o.name : o.name + " " + o.value; }
+
+// The optional items of the usage line: "[--x X]", "[--a A | --b B]" for a group, "[--f F]..." if repeatable.
+std::vector<std::string> optionalUsageItems(const std::vector<CommandOption>& options) {
+  std::vector<std::string> items;
+  std::string open_group;
+  for (const CommandOption& o : options) {
+    if (o.required) continue;
+    if (!o.group.empty() && o.group == open_group) {
+      items.back().insert(items.back().size() - 1, " | " + nameAndValue(o));
+      continue;
+    }
+    items.push_back("[" + nameAndValue(o) + "]" + (o.repeatable ? "..." : ""));
+    open_group = o.group;
+  }
+  return items;
+}
+
+}  // namespace
+
+std::string usageSynopsis(const std::string& command, const std::vector<CommandOption>& options) {
+  const std::string lead = "usage: coverage " + command;
+  std::string text = lead;
+  for (const CommandOption& o : options) {
+    if (o.required) text += " " + nameAndValue(o);
+  }
+  const std::string indent(lead.size() + 1, ' ');
+  std::string line;
+  for (const std::string& item : optionalUsageItems(options)) {
+    if (!line.empty() && indent.size() + line.size() + 1 + item.size() >= kUsageWidth) {
+      text += "\n" + indent + line;
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + item;
+  }
+  if (!line.empty()) text += "\n" + indent + line;
+  return text + "\n";
+}
+
+std::string optionHelp(const std::vector<CommandOption>& options) {
+  std::vector<std::pair<std::string, std::string>> rows;
+  for (const CommandOption& o : options) {
+    if (!o.help.empty()) rows.emplace_back(nameAndValue(o), o.help);
+  }
+  rows.emplace_back("-h, --help", "this text");
+  std::string text;
+  for (const auto& row : rows) {
+    std::string lead = "  " + row.first;
+    lead += lead.size() + 2 <= kHelpColumn ? std::string(kHelpColumn - lead.size(), ' ') : std::string("  ");
+    std::istringstream help(row.second);
+    std::string line;
+    bool first = true;
+    while (std::getline(help, line)) {
+      text += (first ? lead : std::string(kHelpColumn, ' ')) + line + "\n";
+      first = false;
+    }
+  }
+  return text;
+}
+
+void requireOptions(const ParsedArguments& parsed, const std::vector<CommandOption>& options) {
+  for (const CommandOption& o : options) {
+    if (o.required && !parsed.has(o.name)) throw UsageError(o.name + " is required");
+  }
 }
 
 bool readCommandLine(const Arguments& args, const std::vector<OptionSpec>& specs, const std::string& command,

@@ -34,6 +34,34 @@ struct OptionSpec {
   bool repeatable = false;   ///< may be given more than once (values are kept in order)
 };
 
+/// One option of a subcommand, declared once: the parser's OptionSpec, its item in the usage line and its
+/// line in --help all come from it (optionSpecs, usageSynopsis, optionHelp, requireOptions).
+struct CommandOption {
+  std::string name;         ///< with the dashes, e.g. "--robots"
+  std::string value;        ///< placeholder of its value in usage and help, e.g. "N"; "" for a flag
+  std::string help;         ///< its --help text ("" leaves it out of the list); a '\n' goes on at the help column
+  bool required = false;    ///< on the usage line's first line, unbracketed; requireOptions checks it
+  bool repeatable = false;  ///< may be given more than once: "[--name V]..." on the usage line
+  std::string group = "";   ///< consecutive options of one non-empty group are one "[--a A | --b B]" item
+};
+
+/// The usage line's optional items are wrapped so that every line stays under this many columns.
+constexpr std::size_t kUsageWidth = 120;
+/// Column (0-based) where the help texts of optionHelp start.
+constexpr std::size_t kHelpColumn = 23;
+
+/// The parser's specs of `options`, in order.
+std::vector<OptionSpec> optionSpecs(const std::vector<CommandOption>& options);
+
+/// "usage: coverage COMMAND" with the required options on the first line, then the optional ones ("[--x X]",
+/// groups "[--a A | --b B]", repeatable "[--f F]...") wrapped below kUsageWidth on lines aligned after
+/// "usage: coverage COMMAND "; each line ends in "\n".
+std::string usageSynopsis(const std::string& command, const std::vector<CommandOption>& options);
+
+/// The --help lines of the options with a help text, then "-h, --help": two spaces, "--name VALUE", the text
+/// from kHelpColumn (or two spaces after a longer name); each line ends in "\n".
+std::string optionHelp(const std::vector<CommandOption>& options);
+
 /// The parsed command line of one subcommand.
 struct ParsedArguments {
   std::vector<std::string> positional;                      ///< operands, in order
@@ -52,6 +80,9 @@ struct ParsedArguments {
 /// taken as a value (so `--map --robots 3` says "--map needs a value"): write `--map=--odd-name` for such a value.
 /// @throw UsageError for an unknown option, a missing value, or a non-repeatable option given twice.
 ParsedArguments parseArguments(const Arguments& args, const std::vector<OptionSpec>& specs);
+
+/// @throw UsageError "NAME is required" for the first required option (in table order) absent from `parsed`.
+void requireOptions(const ParsedArguments& parsed, const std::vector<CommandOption>& options);
 
 /// Throws UsageError unless there are between `min` and `max` operands (`what` names them for the message).
 void requireOperands(const ParsedArguments& parsed, std::size_t min, std::size_t max, const std::string& what);

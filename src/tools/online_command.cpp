@@ -29,43 +29,45 @@ namespace {
 /// Graphs up to this many vertices get PatrolGRAPH*'s offline phase by default (seconds at this size).
 constexpr int kOfflinePhaseVertexLimit = 400;
 
-const char* const kUsage =
-    "usage: coverage online --map MAP --robots N --algorithm nc|lrta|ec|pg --out RUN.json\n"
-    "                       [--min-visits C] [--start V | --starts V1,V2,..] [--seed S] [--allow-unreachable]\n"
-    "                       [--max-steps S] [--async] [--loss P] [--duplicates P] [--delay D] [--jitter J]\n"
-    "                       [--fail ROBOT:AT]... [--transition-matrix FILE | --uniform-p] [--epsilon E]\n"
-    "                       [--save-transition-matrix FILE]\n"
-    "\n"
+/// The options of `coverage online`, in the order of its usage line and --help.
+std::vector<CommandOption> onlineOptions() {
+  return {
+      {"--map", "MAP", "", true},
+      {"--robots", "N", "number of robots (1.." + std::to_string(kMaxRobots) + ")", true},
+      {"--algorithm", "nc|lrta|ec|pg", "", true},
+      {"--out", "RUN.json", "", true},
+      {"--min-visits", "C", "visits every free cell needs (default 1)"},
+      {"--start", "V", "every robot starts at vertex V (id row*width+col); default: the first free cell", false, false,
+       "start"},
+      {"--starts", "V1,V2,..", "one start per robot (one value: every robot there)", false, false, "start"},
+      {"--seed", "S", "seed of tie-breaking and channel faults (default 1)"},
+      {"--allow-unreachable", "", "cover only the cells reachable from the starts instead of failing"},
+      {"--max-steps", "S", "budget: synchronous steps, or time units with --async (default 10000000)"},
+      {"--async", "", "asynchronous simulation (continuous time, delayed deliveries)"},
+      {"--loss", "P", "probability that a message to another robot is lost (default 0)"},
+      {"--duplicates", "P", "probability that a delivered message arrives twice (default 0)"},
+      {"--delay", "D", "--async: mean message delay [moves] (default 0)"},
+      {"--jitter", "J", "--async: a move takes 1 +- J time units, 0 <= J < 1 (default 0)"},
+      {"--fail", "ROBOT:AT", "robot ROBOT stops at step (time) AT; may be repeated", false, true},
+      {"--transition-matrix", "FILE", "pg: use this P (written by the offline phase) instead of computing it", false,
+       false, "p"},
+      {"--uniform-p", "", "pg: skip the offline phase, use the uniform P of eq. 3.3", false, false, "p"},
+      {"--epsilon", "E", "pg: floor on every edge probability in the offline phase (default 0.1)"},
+      {"--save-transition-matrix", "FILE", "pg: also write the P used (text, see --transition-matrix)"},
+  };
+}
+
+const char* const kDescription =
     "Simulates N robots running Node Counting (nc), LRTA* (lrta), Edge Counting (ec) or PatrolGRAPH* (pg) on\n"
     "the 4-connected graph of MAP until every free cell has been visited C times (thesis eq. 5.1), and writes\n"
-    "the result JSON (paths, metrics, a lower bound for open walks) to RUN.json.\n"
-    "\n"
-    "  --robots N           number of robots (1..1000)\n"
-    "  --min-visits C       visits every free cell needs (default 1)\n"
-    "  --start V            every robot starts at vertex V (id row*width+col); default: the first free cell\n"
-    "  --starts V1,V2,..    one start per robot (one value: every robot there)\n"
-    "  --seed S             seed of tie-breaking and channel faults (default 1)\n"
-    "  --allow-unreachable  cover only the cells reachable from the starts instead of failing\n"
-    "  --max-steps S        budget: synchronous steps, or time units with --async (default 10000000)\n"
-    "  --async              asynchronous simulation (continuous time, delayed deliveries)\n"
-    "  --loss P             probability that a message to another robot is lost (default 0)\n"
-    "  --duplicates P       probability that a delivered message arrives twice (default 0)\n"
-    "  --delay D            --async: mean message delay [moves] (default 0)\n"
-    "  --jitter J           --async: a move takes 1 +- J time units, 0 <= J < 1 (default 0)\n"
-    "  --fail ROBOT:AT      robot ROBOT stops at step (time) AT; may be repeated\n"
-    "  --transition-matrix FILE  pg: use this P (written by the offline phase) instead of computing it\n"
-    "  --uniform-p          pg: skip the offline phase, use the uniform P of eq. 3.3\n"
-    "  --epsilon E          pg: floor on every edge probability in the offline phase (default 0.1)\n"
-    "  --save-transition-matrix FILE  pg: also write the P used (text, see --transition-matrix)\n"
-    "  -h, --help           this text\n"
-    "\n"
+    "the result JSON (paths, metrics, a lower bound for open walks) to RUN.json.\n";
+
+const char* const kNotes =
     "pg runs the offline phase (thesis 3.4.1) on maps of up to 400 free cells; larger maps use the uniform P\n"
     "unless --transition-matrix is given. An incomplete run (budget used up, every robot failed, or no robot\n"
     "could move) is still written, with \"complete\": false, and a warning on stderr that says which.\n"
     "Exit codes: 0 ok, 2 bad map / bad start / unreachable cells / bad arguments (nothing written), 1 internal\n"
     "error.\n";
-
-static_assert(kMaxRobots == 1000, "update the --robots line of kUsage");
 
 struct Options {
   std::string map;
@@ -113,8 +115,7 @@ bool allRobotsFailed(const std::vector<RobotFailure>& failures, int robots, doub
 
 Options parse(const ParsedArguments& parsed) {
   Options o;
-  for (const char* required : {"--map", "--robots", "--algorithm", "--out"})
-    if (!parsed.has(required)) throw UsageError(std::string(required) + " is required");
+  requireOptions(parsed, onlineOptions());
   requireOperands(parsed, 0, 0, "");
   o.map = parsed.value("--map");
   o.out = parsed.value("--out");
@@ -163,176 +164,192 @@ Options parse(const ParsedArguments& parsed) {
   return o;
 }
 
+/// Bad input found after the command line was read (a --transition-matrix file that cannot be used):
+/// reported as "error: MESSAGE", exit 2.
+class BadInput : public std::runtime_error {
+ public:
+  explicit BadInput(const std::string& what) : std::runtime_error(what) {}
+};
+
+/// PatrolGRAPH* with the P the options ask for: read from --transition-matrix, uniform (--uniform-p, maps over
+/// kOfflinePhaseVertexLimit free cells, disconnected graphs), or from the offline phase (thesis 3.4.1).
+/// Describes the P used in `transition_json` (the report's "transition_matrix" section).
+/// @throw BadInput when the --transition-matrix file cannot be opened or does not fit the graph.
+std::unique_ptr<OnlineCoverageAlgorithm> makePatrolGraph(const Options& o, const NavigationGraph& graph,
+                                                         std::string* transition_json) {
+  std::unique_ptr<OnlineCoverageAlgorithm> algorithm;
+  JsonWriter w;
+  w.beginObject();
+  if (!o.transition_matrix.empty()) {
+    {
+      std::ifstream probe(o.transition_matrix);
+      if (!probe) {
+        const int reason = errno;
+        throw BadInput("cannot open --transition-matrix file " + o.transition_matrix + ": " + std::strerror(reason));
+      }
+    }
+    try {
+      algorithm.reset(new PatrolGraphStar(graph, loadTransitionMatrix(graph, o.transition_matrix)));
+    } catch (const std::invalid_argument& e) {
+      throw BadInput(e.what());
+    } catch (const std::runtime_error& e) {
+      throw BadInput(e.what());
+    }
+    w.key("kind");
+    w.value("file");
+    w.key("file");
+    w.value(o.transition_matrix);
+  } else if (o.uniform_p || graph.vertexCount() > kOfflinePhaseVertexLimit || graph.components().count() != 1) {
+    algorithm.reset(new PatrolGraphStar(graph));
+    w.key("kind");
+    w.value("uniform");
+    if (!o.uniform_p) {
+      w.key("reason");
+      w.value(graph.components().count() != 1 ? "graph not connected: no irreducible P"
+                                              : "more than 400 free cells: offline phase skipped");
+    }
+  } else {
+    const TransitionOptimizationResult r = optimizeTransitionMatrix(graph, {}, o.offline);
+    algorithm.reset(new PatrolGraphStar(graph, r.p));
+    w.key("kind");
+    w.value("optimised");
+    w.key("epsilon");
+    w.value(o.offline.epsilon);
+    w.key("residual");
+    w.value(r.residual);
+    w.key("uniform_residual");
+    w.value(r.uniform_residual);
+    w.key("iterations");
+    w.value(r.iterations);
+    w.key("converged");
+    w.value(r.converged);
+  }
+  w.endObject();
+  *transition_json = w.str();
+  return algorithm;
+}
+
+/// The report's "simulation" section: mode, seed, the run's steps and time, and what the channel did.
+std::string simulationSection(const SimulationOptions& sim, const SimulationResult& result) {
+  JsonWriter w;
+  w.beginObject();
+  w.key("mode");
+  w.value(sim.mode == SimulationOptions::Mode::kAsynchronous ? "asynchronous" : "synchronous");
+  w.key("seed");
+  w.value(static_cast<long long>(sim.seed));
+  w.key("steps");
+  w.value(result.steps);
+  w.key("time");
+  w.value(result.time);
+  w.key("max_steps");
+  w.value(sim.max_steps);
+  w.key("messages_sent");
+  w.value(result.messages_sent);
+  w.key("deliveries");
+  w.value(result.deliveries);
+  w.key("lost");
+  w.value(result.lost);
+  w.key("duplicates_ignored");
+  w.value(result.duplicates_ignored);
+  w.endObject();
+  return w.str();
+}
+
+/// The report's "failures" section: the --fail values, in order.
+std::string failuresSection(const std::vector<RobotFailure>& failures) {
+  JsonWriter w;
+  w.beginArray();
+  for (const RobotFailure& f : failures) {
+    w.beginObject();
+    w.key("robot");
+    w.value(f.robot);
+    w.key("at");
+    w.value(f.at);
+    w.endObject();
+  }
+  w.endArray();
+  return w.str();
+}
+
+/// The result JSON of interfaces.md for this run, with the online command's extra sections.
+CoverageReport makeOnlineReport(const Options& o, const CoverageProblem& problem, const SimulationResult& result,
+                                double runtime_s, const std::string& transition_json) {
+  std::vector<RobotResult> robots;
+  for (int r = 0; r < o.robots; ++r) robots.push_back(RobotResult{r, o.starts[r], result.paths[r]});
+  CoverageReport report = makeCoverageReport(problem.graph, o.map, o.algorithm, std::move(robots), o.min_visits);
+  report.lower_bound = onlineLowerBound(problem.graph, o.starts, o.min_visits);
+  report.lower_bound_kind = kOnlineLowerBoundKind;
+  report.runtime_s = runtime_s;
+  if (o.allow_unreachable) addUnreachableCells(&report, problem.unreachable);
+  report.extra.emplace_back("simulation", simulationSection(o.sim, result));
+  if (!transition_json.empty()) report.extra.emplace_back("transition_matrix", transition_json);
+  if (!o.sim.failures.empty()) report.extra.emplace_back("failures", failuresSection(o.sim.failures));
+  return report;
+}
+
+/// Says on stderr why an incomplete run ended: every robot failed, the budget, or a standstill.
+void warnIncomplete(const Options& o, const SimulationResult& result) {
+  const bool async = o.sim.mode == SimulationOptions::Mode::kAsynchronous;
+  std::cerr << "warning: coverage incomplete after " << result.steps << " steps";
+  if (async) std::cerr << " (time " << result.time << ")";
+  if (allRobotsFailed(o.sim.failures, o.robots, async ? result.time : static_cast<double>(result.steps))) {
+    std::cerr << ": all " << o.robots << " robots failed (--fail)";
+  } else if (async) {  // the event loop does not say whether the budget or a standstill ended it
+    std::cerr << ": budget --max-steps " << o.sim.max_steps << " used up, or no working robot could move";
+  } else if (result.steps >= o.sim.max_steps) {
+    std::cerr << ": budget --max-steps " << o.sim.max_steps << " used up";
+  } else {
+    std::cerr << ": no working robot could move";
+  }
+  std::cerr << "; result written with \"complete\": false\n";
+}
+
 }  // namespace
 
-std::string onlineUsage() { return kUsage; }
+std::string onlineUsage() {
+  const std::vector<CommandOption> options = onlineOptions();
+  return usageSynopsis("online", options) + "\n" + kDescription + "\n" + optionHelp(options) + "\n" + kNotes;
+}
 
 int onlineCommand(const Arguments& args) {
   Options o;
   int exit_code = kExitOk;
-  const std::vector<OptionSpec> specs = {{"--map", true, false},
-                                         {"--robots", true, false},
-                                         {"--algorithm", true, false},
-                                         {"--out", true, false},
-                                         {"--min-visits", true, false},
-                                         {"--start", true, false},
-                                         {"--starts", true, false},
-                                         {"--seed", true, false},
-                                         {"--allow-unreachable", false, false},
-                                         {"--max-steps", true, false},
-                                         {"--async", false, false},
-                                         {"--loss", true, false},
-                                         {"--duplicates", true, false},
-                                         {"--delay", true, false},
-                                         {"--jitter", true, false},
-                                         {"--fail", true, true},
-                                         {"--transition-matrix", true, false},
-                                         {"--uniform-p", false, false},
-                                         {"--epsilon", true, false},
-                                         {"--save-transition-matrix", true, false}};
   if (!readCommandLine(
-          args, specs, "online", kUsage, [&o](const ParsedArguments& parsed) { o = parse(parsed); }, &exit_code)) {
+          args, optionSpecs(onlineOptions()), "online", onlineUsage(),
+          [&o](const ParsedArguments& parsed) { o = parse(parsed); }, &exit_code)) {
     return exit_code;
   }
-
   CoverageProblem problem;
   std::string error;
   if (!loadCoverageProblem(o.map, o.robots, o.starts, false, o.allow_unreachable, &problem, &error)) {
     return reportBadInput(std::cerr, error);
   }
-  const NavigationGraph& graph = problem.graph;
   o.starts = problem.starts;
 
   const auto t0 = std::chrono::steady_clock::now();
   std::unique_ptr<OnlineCoverageAlgorithm> algorithm;
   std::string transition_json;
-  if (o.algorithm == "pg") {
-    JsonWriter w;
-    w.beginObject();
-    if (!o.transition_matrix.empty()) {
-      {
-        std::ifstream probe(o.transition_matrix);
-        if (!probe) {
-          const int reason = errno;
-          return reportBadInput(
-              std::cerr, "cannot open --transition-matrix file " + o.transition_matrix + ": " + std::strerror(reason));
-        }
-      }
-      try {
-        algorithm.reset(new PatrolGraphStar(graph, loadTransitionMatrix(graph, o.transition_matrix)));
-      } catch (const std::invalid_argument& e) {
-        return reportBadInput(std::cerr, e.what());
-      } catch (const std::runtime_error& e) {
-        return reportBadInput(std::cerr, e.what());
-      }
-      w.key("kind");
-      w.value("file");
-      w.key("file");
-      w.value(o.transition_matrix);
-    } else if (o.uniform_p || graph.vertexCount() > kOfflinePhaseVertexLimit || graph.components().count() != 1) {
-      algorithm.reset(new PatrolGraphStar(graph));
-      w.key("kind");
-      w.value("uniform");
-      if (!o.uniform_p) {
-        w.key("reason");
-        w.value(graph.components().count() != 1 ? "graph not connected: no irreducible P"
-                                                : "more than 400 free cells: offline phase skipped");
-      }
-    } else {
-      const TransitionOptimizationResult r = optimizeTransitionMatrix(graph, {}, o.offline);
-      algorithm.reset(new PatrolGraphStar(graph, r.p));
-      w.key("kind");
-      w.value("optimised");
-      w.key("epsilon");
-      w.value(o.offline.epsilon);
-      w.key("residual");
-      w.value(r.residual);
-      w.key("uniform_residual");
-      w.value(r.uniform_residual);
-      w.key("iterations");
-      w.value(r.iterations);
-      w.key("converged");
-      w.value(r.converged);
-    }
-    w.endObject();
-    transition_json = w.str();
-  } else {
-    algorithm = makeOnlineAlgorithm(o.algorithm, graph);
+  try {
+    algorithm = o.algorithm == "pg" ? makePatrolGraph(o, problem.graph, &transition_json)
+                                    : makeOnlineAlgorithm(o.algorithm, problem.graph);
+  } catch (const BadInput& e) {
+    return reportBadInput(std::cerr, e.what());
   }
   const SimulationResult result = simulateSwarm(*algorithm, o.starts, o.sim);
   const double runtime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const CoverageReport report = makeOnlineReport(o, problem, result, runtime, transition_json);
 
-  std::vector<RobotResult> robots;
-  for (int r = 0; r < o.robots; ++r) robots.push_back(RobotResult{r, o.starts[r], result.paths[r]});
-  CoverageReport report = makeCoverageReport(graph, o.map, o.algorithm, std::move(robots), o.min_visits);
-  report.lower_bound = onlineLowerBound(graph, o.starts, o.min_visits);
-  report.lower_bound_kind = kOnlineLowerBoundKind;
-  report.runtime_s = runtime;
-  if (o.allow_unreachable) addUnreachableCells(&report, problem.unreachable);
-  {
-    JsonWriter w;
-    w.beginObject();
-    w.key("mode");
-    w.value(o.sim.mode == SimulationOptions::Mode::kAsynchronous ? "asynchronous" : "synchronous");
-    w.key("seed");
-    w.value(static_cast<long long>(o.sim.seed));
-    w.key("steps");
-    w.value(result.steps);
-    w.key("time");
-    w.value(result.time);
-    w.key("max_steps");
-    w.value(o.sim.max_steps);
-    w.key("messages_sent");
-    w.value(result.messages_sent);
-    w.key("deliveries");
-    w.value(result.deliveries);
-    w.key("lost");
-    w.value(result.lost);
-    w.key("duplicates_ignored");
-    w.value(result.duplicates_ignored);
-    w.endObject();
-    report.extra.emplace_back("simulation", w.str());
-  }
-  if (!transition_json.empty()) report.extra.emplace_back("transition_matrix", transition_json);
-  if (!o.sim.failures.empty()) {
-    JsonWriter w;
-    w.beginArray();
-    for (const RobotFailure& f : o.sim.failures) {
-      w.beginObject();
-      w.key("robot");
-      w.value(f.robot);
-      w.key("at");
-      w.value(f.at);
-      w.endObject();
-    }
-    w.endArray();
-    report.extra.emplace_back("failures", w.str());
-  }
   try {
     std::vector<std::pair<std::string, std::string>> files = {{o.out, toJson(report)}};
     if (!o.save_transition_matrix.empty()) {
       const auto& pg = static_cast<const PatrolGraphStar&>(*algorithm);
-      files.emplace_back(o.save_transition_matrix, formatTransitionMatrix(pg.transitionMatrix(), graph));
+      files.emplace_back(o.save_transition_matrix, formatTransitionMatrix(pg.transitionMatrix(), problem.graph));
     }
     writeFilesAtomically(files);
   } catch (const std::runtime_error& e) {
     return reportBadInput(std::cerr, e.what());
   }
-  if (!report.complete) {
-    const bool async = o.sim.mode == SimulationOptions::Mode::kAsynchronous;
-    std::cerr << "warning: coverage incomplete after " << result.steps << " steps";
-    if (async) std::cerr << " (time " << result.time << ")";
-    if (allRobotsFailed(o.sim.failures, o.robots, async ? result.time : static_cast<double>(result.steps))) {
-      std::cerr << ": all " << o.robots << " robots failed (--fail)";
-    } else if (async) {  // the event loop does not say whether the budget or a standstill ended it
-      std::cerr << ": budget --max-steps " << o.sim.max_steps << " used up, or no working robot could move";
-    } else if (result.steps >= o.sim.max_steps) {
-      std::cerr << ": budget --max-steps " << o.sim.max_steps << " used up";
-    } else {
-      std::cerr << ": no working robot could move";
-    }
-    std::cerr << "; result written with \"complete\": false\n";
-  }
+  if (!report.complete) warnIncomplete(o, result);
   return kExitOk;
 }
 
