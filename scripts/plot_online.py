@@ -213,118 +213,191 @@ def thesis_as_rows(thesis_rows):
     return out
 
 
-def claims(ours, loss_rows, thesis):
-    """The thesis's qualitative conclusions of chapter 5 checked on our rows: (claim, thesis says, ours, verdict)."""
-    out = []
+SHORT = {"nc": "NC", "lrta": "LRTA*", "ec": "EC", "pg": "PG*"}
 
-    def paired(a, b, sets=("1", "2", "3", "4"), col="max", src=ours):
-        pairs = []
-        for k in set_keys(src, a, sets):
-            kb = (b,) + k[1:]
-            if kb in src:
-                pairs.append((mean_of(src, k, col), mean_of(src, kb, col)))
-        return pairs
 
-    def verdict(hit, total, strict=True):
-        if total == 0:
-            return "not run"
-        if hit == total:
-            return "holds"
-        return "holds mostly" if hit >= 0.75 * total else ("partly" if hit > 0 else "does not hold")
+def thesis_number(thesis_rows, k, col="max"):
+    """The thesis's value of configuration k = (algorithm, set, size, omega, robots, min c) in column col of
+    scripts/thesis_tables_online.csv (None when the extracted text lost it)."""
+    for t in thesis_rows:
+        if t["table"] != "5.2-robots" and key(t) == k:
+            return num(t[col])
+    return None
 
-    single = lambda a, c: ("%s" % a, "single", 4, 0, 1, c)  # noqa: E731
-    if all(single(a, 1) in ours for a in ("nc", "lrta")):
-        pairs = [(mean_of(ours, single("lrta", c)), mean_of(ours, single("nc", c)) + 1e-9) for c in (1, 2, 5, 10)]
-        hit, n = fraction(pairs)
-        values = ", ".join(f"c={c}: {mean_of(ours, single('lrta', c)):.0f} vs {mean_of(ours, single('nc', c)):.0f}"
-                           for c in (10, 5, 2, 1))
-        out.append(("5.1.1 single robot: LRTA* always equal or better than NC",
-                    "LRTA* 160/79/35/17 vs NC 178/98/51/17 (c = 10/5/2/1)",
-                    f"LRTA* vs NC {values}", verdict(hit, n)
-                    + ("" if hit == n else "; with LRTA* stopped on its values (set single_lrta_values) it holds"
-                       if all(mean_of(ours, ("lrta", "single_lrta_values", 4, 0, 1, c)) is not None and
-                              mean_of(ours, ("lrta", "single_lrta_values", 4, 0, 1, c)) <=
-                              mean_of(ours, single("nc", c)) + ci_of(ours, single("nc", c)) for c in (1, 2, 5, 10))
-                       else "")))
-    if all(single(a, 1) in ours for a in ("ec", "pg")):
-        multi = [(mean_of(ours, single("pg", c)), mean_of(ours, single("ec", c))) for c in (2, 5, 10)]
-        hit, n = fraction(multi)
-        once = mean_of(ours, single("ec", 1)) < mean_of(ours, single("pg", 1))
-        out.append(("5.1.1 single robot: PG* fewer steps than EC for min c > 1, EC better for min c = 1",
-                    "(values lost in the extraction)",
-                    ", ".join(f"c={c}: PG* {mean_of(ours, single('pg', c)):.0f} vs EC {mean_of(ours, single('ec', c)):.0f}"
-                              for c in (10, 5, 2, 1)),
-                    verdict(hit + once, n + 1)))
-    vertex, edge = [], []
-    for k in set_keys(ours, "nc", ("1", "2", "3", "4", "single")):
+
+def thesis_text(thesis_rows, keys, col="max", digits=None):
+    """The thesis's values of `keys` joined by '/', as printed ('%g', or `digits` decimals)."""
+    values = [thesis_number(thesis_rows, k, col) for k in keys]
+    return "/".join("?" if v is None else (f"{v:.{digits}f}" if digits is not None else f"{v:g}") for v in values)
+
+
+def thesis_r_best(thesis_rows):
+    """§5.2: the thesis's R_best of Node Counting per free n x n grid, {n: R_best} (rows of table 5.2-robots)."""
+    return {int(t["size"]): int(t["robots"]) for t in thesis_rows if t["table"] == "5.2-robots"}
+
+
+def verdict(hit, total):
+    if total == 0:
+        return "not run"
+    if hit == total:
+        return "holds"
+    return "holds mostly" if hit >= 0.75 * total else ("partly" if hit > 0 else "does not hold")
+
+
+def paired(src, a, b, sets=("1", "2", "3", "4"), col="max"):
+    """(a's mean, b's mean) of every configuration of `sets` that both algorithms ran."""
+    pairs = []
+    for k in set_keys(src, a, sets):
+        kb = (b,) + k[1:]
+        if kb in src:
+            pairs.append((mean_of(src, k, col), mean_of(src, kb, col)))
+    return pairs
+
+
+def single(algorithm, min_c):
+    """The Table 5.1 configuration: one robot on the 4x4 free grid."""
+    return (algorithm, "single", 4, 0, 1, min_c)
+
+
+def claim_single_lrta_beats_nc(ours, loss_rows, thesis, thesis_rows):
+    if not all(single(a, 1) in ours for a in ("nc", "lrta")):
+        return None
+    pairs = [(mean_of(ours, single("lrta", c)), mean_of(ours, single("nc", c)) + 1e-9) for c in (1, 2, 5, 10)]
+    hit, n = fraction(pairs)
+    values = ", ".join(f"c={c}: {mean_of(ours, single('lrta', c)):.0f} vs {mean_of(ours, single('nc', c)):.0f}"
+                       for c in (10, 5, 2, 1))
+    on_values = all(mean_of(ours, ("lrta", "single_lrta_values", 4, 0, 1, c)) is not None and
+                    mean_of(ours, ("lrta", "single_lrta_values", 4, 0, 1, c)) <=
+                    mean_of(ours, single("nc", c)) + ci_of(ours, single("nc", c)) for c in (1, 2, 5, 10))
+    note = "" if hit == n else ("; with LRTA* stopped on its values (set single_lrta_values) it holds" if on_values
+                                else "")
+    said = (f"LRTA* {thesis_text(thesis_rows, [single('lrta', c) for c in (10, 5, 2, 1)])} vs "
+            f"NC {thesis_text(thesis_rows, [single('nc', c) for c in (10, 5, 2, 1)])} (c = 10/5/2/1)")
+    return ("5.1.1 single robot: LRTA* always equal or better than NC", said, f"LRTA* vs NC {values}",
+            verdict(hit, n) + note)
+
+
+def claim_single_pg_beats_ec(ours, loss_rows, thesis, thesis_rows):
+    if not all(single(a, 1) in ours for a in ("ec", "pg")):
+        return None
+    hit, n = fraction([(mean_of(ours, single("pg", c)), mean_of(ours, single("ec", c))) for c in (2, 5, 10)])
+    once = mean_of(ours, single("ec", 1)) < mean_of(ours, single("pg", 1))
+    return ("5.1.1 single robot: PG* fewer steps than EC for min c > 1, EC better for min c = 1",
+            "(values lost in the extraction)",
+            ", ".join(f"c={c}: PG* {mean_of(ours, single('pg', c)):.0f} vs EC {mean_of(ours, single('ec', c)):.0f}"
+                      for c in (10, 5, 2, 1)),
+            verdict(hit + once, n + 1))
+
+
+def vertex_vs_edge(src):
+    """(max(NC, LRTA*), min(EC, PG*), key) of every configuration of Sets 1-4 and Table 5.1 all four ran."""
+    rows = []
+    for k in set_keys(src, "nc", ("1", "2", "3", "4", "single")):
         others = [(a,) + k[1:] for a in ("lrta", "ec", "pg")]
-        if all(o in ours for o in others):
-            vertex.append((max(mean_of(ours, k), mean_of(ours, others[0])),
-                           min(mean_of(ours, others[1]), mean_of(ours, others[2])), k))
-    if vertex:
-        hit, n = fraction([(x, y) for x, y, _ in vertex])
-        misses = ", ".join(f"set {k[1]} {k[2]}x{k[2]} omega {k[3]} {k[4]} robots min c {k[5]}"
-                           for x, y, k in vertex if not x < y)
-        tv = []
-        for k in set_keys(thesis, "nc", ("1", "2", "3", "4", "single")):
-            others = [(a,) + k[1:] for a in ("lrta", "ec", "pg")]
-            if all(o in thesis for o in others):
-                tv.append((max(mean_of(thesis, k), mean_of(thesis, others[0])),
-                           min(mean_of(thesis, others[1]), mean_of(thesis, others[2]))))
-        th, tn = fraction(tv)
-        out.append(("5.1.1/5.3 NC and LRTA* paths always shorter than EC and PG*", f"{th} of {tn} rows",
-                    f"max(NC, LRTA*) < min(EC, PG*) in {hit} of {n} rows (Sets 1-4 and Table 5.1)"
-                    + (f"; not in: {misses}" if misses else ""), verdict(hit, n)))
-    pairs = paired("nc", "lrta")
-    if pairs:
-        hit, n = fraction(pairs)
-        hit_t, n_t = fraction(paired("nc", "lrta", col="total"))
-        th, tn = fraction(paired("nc", "lrta", src=thesis))
-        out.append(("5.1.3 multi-robot: NC better than LRTA* in almost all cases",
-                    f"NC shorter max in {th} of {tn} rows", f"NC shorter max in {hit} of {n} rows, shorter total in "
-                    f"{hit_t} of {n_t}", verdict(hit, n)))
-    k10 = ("nc", "4", 6, 1, 3, 10)
-    if k10 in ours and ("lrta",) + k10[1:] in ours:
-        out.append(("5.1.3 Set 4, min c = 10: total energy NC far below LRTA*", "NC 338 vs LRTA* 456",
-                    f"NC {mean_of(ours, k10, 'total'):.0f} ± {ci_of(ours, k10, 'total'):.0f} vs LRTA* "
-                    f"{mean_of(ours, ('lrta',) + k10[1:], 'total'):.0f} ± {ci_of(ours, ('lrta',) + k10[1:], 'total'):.0f}",
-                    verdict(*fraction([(mean_of(ours, k10, 'total'), mean_of(ours, ('lrta',) + k10[1:], 'total'))]))))
-    pairs = paired("ec", "pg", sets=("1", "2", "3"))
-    if pairs:
-        hit, n = fraction(pairs)
-        th, tn = fraction(paired("ec", "pg", sets=("1", "2", "3"), src=thesis))
-        out.append(("5.1.4 single coverage (Sets 1-3): EC on average faster than PG*",
-                    f"EC shorter max in {th} of {tn} rows",
-                    f"EC shorter max in {hit} of {n} rows", verdict(hit, n)))
-    if all(("pg", "2", 6, w_, 3, 1) in ours for w_ in (1, 2, 3)):
-        trend = {a: [mean_of(ours, (a, "2", 6, w_, 3, 1)) for w_ in (1, 2, 3)] for a in ALGORITHMS
-                 if (a, "2", 6, 1, 3, 1) in ours}
-        text = "; ".join(f"{NAMES[a]} {' / '.join(f'{v:.0f}' for v in vals)}" for a, vals in trend.items())
-        pg = trend["pg"]
-        if pg[0] < pg[1] < pg[2]:
-            pg_verdict = "holds for PG*"
-        elif pg[2] > max(pg[0], pg[1]):
-            pg_verdict = "partly: PG* longest at omega 3 (dead ends, delta(G) = 1), not increasing from omega 1 to 2"
-        else:
-            pg_verdict = "does not hold"
-        out.append(("5.1.5 Set 2: PG* longer paths for growing omega (smaller delta(G)), unlike the others",
-                    "PG* 61/66/69; NC 20/16/19, LRTA* 23/20/16, EC 59/56/46 (omega 1/2/3)",
-                    f"max for omega 1/2/3: {text}", pg_verdict))
-    k = ("pg", "4", 6, 1, 3, 10)
-    if k in ours and ("ec",) + k[1:] in ours:
-        pg, ec = mean_of(ours, k), mean_of(ours, ("ec",) + k[1:])
-        out.append(("5.1.5 Set 4, min c = 10: PG* better than EC in the long run", "PG* 180 vs EC 205",
-                    f"PG* {pg:.1f} ± {ci_of(ours, k):.1f} vs EC {ec:.1f} ± {ci_of(ours, ('ec',) + k[1:]):.1f}",
-                    ("holds" if pg < ec else "does not hold")
-                    + (" (difference within the 95% intervals)" if abs(pg - ec) <= ci_of(ours, k) + ci_of(ours, ("ec",) + k[1:])
-                       else "")))
+        if all(o in src for o in others):
+            rows.append((max(mean_of(src, k), mean_of(src, others[0])),
+                         min(mean_of(src, others[1]), mean_of(src, others[2])), k))
+    return rows
+
+
+def claim_vertex_counting_shorter(ours, loss_rows, thesis, thesis_rows):
+    vertex = vertex_vs_edge(ours)
+    if not vertex:
+        return None
+    hit, n = fraction([(x, y) for x, y, _ in vertex])
+    misses = ", ".join(f"set {k[1]} {k[2]}x{k[2]} omega {k[3]} {k[4]} robots min c {k[5]}"
+                       for x, y, k in vertex if not x < y)
+    th, tn = fraction([(x, y) for x, y, _ in vertex_vs_edge(thesis)])
+    return ("5.1.1/5.3 NC and LRTA* paths always shorter than EC and PG*", f"{th} of {tn} rows",
+            f"max(NC, LRTA*) < min(EC, PG*) in {hit} of {n} rows (Sets 1-4 and Table 5.1)"
+            + (f"; not in: {misses}" if misses else ""), verdict(hit, n))
+
+
+def claim_nc_beats_lrta(ours, loss_rows, thesis, thesis_rows):
+    pairs = paired(ours, "nc", "lrta")
+    if not pairs:
+        return None
+    hit, n = fraction(pairs)
+    hit_t, n_t = fraction(paired(ours, "nc", "lrta", col="total"))
+    th, tn = fraction(paired(thesis, "nc", "lrta"))
+    return ("5.1.3 multi-robot: NC better than LRTA* in almost all cases", f"NC shorter max in {th} of {tn} rows",
+            f"NC shorter max in {hit} of {n} rows, shorter total in {hit_t} of {n_t}", verdict(hit, n))
+
+
+def claim_set4_nc_energy(ours, loss_rows, thesis, thesis_rows):
+    nc, lrta = ("nc", "4", 6, 1, 3, 10), ("lrta", "4", 6, 1, 3, 10)
+    if nc not in ours or lrta not in ours:
+        return None
+    return ("5.1.3 Set 4, min c = 10: total energy NC far below LRTA*",
+            f"NC {thesis_text(thesis_rows, [nc], 'total')} vs LRTA* {thesis_text(thesis_rows, [lrta], 'total')}",
+            f"NC {mean_of(ours, nc, 'total'):.0f} ± {ci_of(ours, nc, 'total'):.0f} vs LRTA* "
+            f"{mean_of(ours, lrta, 'total'):.0f} ± {ci_of(ours, lrta, 'total'):.0f}",
+            verdict(*fraction([(mean_of(ours, nc, "total"), mean_of(ours, lrta, "total"))])))
+
+
+def claim_ec_beats_pg_single_coverage(ours, loss_rows, thesis, thesis_rows):
+    pairs = paired(ours, "ec", "pg", sets=("1", "2", "3"))
+    if not pairs:
+        return None
+    hit, n = fraction(pairs)
+    th, tn = fraction(paired(thesis, "ec", "pg", sets=("1", "2", "3")))
+    return ("5.1.4 single coverage (Sets 1-3): EC on average faster than PG*", f"EC shorter max in {th} of {tn} rows",
+            f"EC shorter max in {hit} of {n} rows", verdict(hit, n))
+
+
+def claim_pg_longer_with_omega(ours, loss_rows, thesis, thesis_rows):
+    if not all(("pg", "2", 6, w_, 3, 1) in ours for w_ in (1, 2, 3)):
+        return None
+    set2 = lambda a: [(a, "2", 6, w_, 3, 1) for w_ in (1, 2, 3)]  # noqa: E731
+    trend = {a: [mean_of(ours, k) for k in set2(a)] for a in ALGORITHMS if (a, "2", 6, 1, 3, 1) in ours}
+    text = "; ".join(f"{NAMES[a]} {' / '.join(f'{v:.0f}' for v in vals)}" for a, vals in trend.items())
+    pg = trend["pg"]
+    if pg[0] < pg[1] < pg[2]:
+        pg_verdict = "holds for PG*"
+    elif pg[2] > max(pg[0], pg[1]):
+        pg_verdict = "partly: PG* longest at omega 3 (dead ends, delta(G) = 1), not increasing from omega 1 to 2"
+    else:
+        pg_verdict = "does not hold"
+    said = (f"PG* {thesis_text(thesis_rows, set2('pg'))}; "
+            + ", ".join(f"{SHORT[a]} {thesis_text(thesis_rows, set2(a))}" for a in ("nc", "lrta", "ec"))
+            + " (omega 1/2/3)")
+    return ("5.1.5 Set 2: PG* longer paths for growing omega (smaller delta(G)), unlike the others", said,
+            f"max for omega 1/2/3: {text}", pg_verdict)
+
+
+def claim_set4_pg_beats_ec(ours, loss_rows, thesis, thesis_rows):
+    k, kec = ("pg", "4", 6, 1, 3, 10), ("ec", "4", 6, 1, 3, 10)
+    if k not in ours or kec not in ours:
+        return None
+    pg, ec = mean_of(ours, k), mean_of(ours, kec)
+    within = abs(pg - ec) <= ci_of(ours, k) + ci_of(ours, kec)
+    return ("5.1.5 Set 4, min c = 10: PG* better than EC in the long run",
+            f"PG* {thesis_text(thesis_rows, [k])} vs EC {thesis_text(thesis_rows, [kec])}",
+            f"PG* {pg:.1f} ± {ci_of(ours, k):.1f} vs EC {ec:.1f} ± {ci_of(ours, kec):.1f}",
+            ("holds" if pg < ec else "does not hold") + (" (difference within the 95% intervals)" if within else ""))
+
+
+def claim_r_best_grows(ours, loss_rows, thesis, thesis_rows):
     best = {int(r["size"]): int(r["r_best"]) for r in loss_rows if r["algorithm"] == "nc"}
-    if best:
-        out.append(("5.2 NC: R_best grows with the map", "6 / 7 / 10 (5x5 / 10x10 / 15x15)",
-                    " / ".join(str(best[s]) for s in sorted(best)),
-                    "holds" if all(best[a] <= best[b] for a, b in zip(sorted(best), sorted(best)[1:])) else
-                    "does not hold"))
-    return out
+    if not best:
+        return None
+    theirs = thesis_r_best(thesis_rows)
+    said = (" / ".join(str(theirs[s]) for s in sorted(theirs)) + " ("
+            + " / ".join(f"{s}x{s}" for s in sorted(theirs)) + ")")
+    return ("5.2 NC: R_best grows with the map", said, " / ".join(str(best[s]) for s in sorted(best)),
+            "holds" if all(best[a] <= best[b] for a, b in zip(sorted(best), sorted(best)[1:])) else "does not hold")
+
+
+CLAIMS = [claim_single_lrta_beats_nc, claim_single_pg_beats_ec, claim_vertex_counting_shorter, claim_nc_beats_lrta,
+          claim_set4_nc_energy, claim_ec_beats_pg_single_coverage, claim_pg_longer_with_omega, claim_set4_pg_beats_ec,
+          claim_r_best_grows]
+
+
+def claims(ours, loss_rows, thesis, thesis_rows):
+    """The thesis's qualitative conclusions of chapter 5 checked on our rows: (claim, thesis says, ours, verdict),
+    one function per conclusion (CLAIMS); the thesis's numbers come from scripts/thesis_tables_online.csv."""
+    found = (check(ours, loss_rows, thesis, thesis_rows) for check in CLAIMS)
+    return [c for c in found if c is not None]
 
 
 def cell(thesis_value, ours, col, digits):
@@ -336,6 +409,7 @@ def cell(thesis_value, ours, col, digits):
 def write_sigma_section(w, ours, async_rows, async_meta, thesis_rows):
     """sigma(l_i): thesis vs our synchronous and asynchronous runs (Sets 1-4)."""
     asy = {key(r): r for r in async_rows}
+    sigma_c10 = ", ".join(thesis_text(thesis_rows, [(a, "4", 6, 1, 3, 10)], "std", 2) for a in ("ec", "pg"))
     jitter = async_meta.get("move_time_jitter", 0)
     w("## sigma(l_i) in asynchronous time\n")
     w(f"Sets 1-4 again with `--async-jitter {jitter:g}`: event-driven time, every move lasts U[1 - {jitter:g}, "
@@ -364,22 +438,27 @@ def write_sigma_section(w, ours, async_rows, async_meta, thesis_rows):
           f"{fmt(float(a['max_mean']), float(a['max_ci95']), 1)} |")
     w("")
     w(f"With asynchronous timing {within[0]} of {within[1]} thesis sigma values lie within the combined 95% "
-      f"interval (synchronous: {within_sync} of {within[1]}). The remaining gap, largest at min c = 10 for Edge Counting and "
-      "PatrolGRAPH* (thesis 4.08, 3.37), needs more drift than this jitter gives: V-REP flight times also vary "
+      f"interval (synchronous: {within_sync} of {within[1]}). The remaining gap, largest at min c = 10 for Edge "
+      "Counting and "
+      f"PatrolGRAPH* (thesis {sigma_c10}), needs more drift than this jitter gives: V-REP flight times also vary "
       "with the waypoint planner and the controller, which our model does not represent.\n")
 
 
-def write_markdown(rows, loss_rows, thesis_rows, meta, images, md_path, command, async_rows=(), async_meta=None):
-    ours = {key(r): r for r in rows}
-    out = []
-    w = out.append
+def write_intro(w, rows, meta, command):
+    """Title, how to regenerate the page and what the run was."""
     w("# Online coverage: thesis chapter 5 reproduced\n")
     w("<!-- generated by scripts/plot_online.py from docs/data/online/*.csv; do not edit by hand -->\n")
     w(f"Regenerate everything (build check, run, plots, this page) with one command:\n\n    {command}\n")
     w(f"Run: `coverage experiments-online --samples {meta['samples']} --seed {meta['seed']}` "
       f"({len(rows)} configurations, {meta['runtime_s']:.1f} s wall-clock as measured by the runner; "
       "data in `docs/data/online/`).\n")
+
+
+def write_setup(w, rows, meta, thesis_rows):
+    """How our runs differ from the thesis's: samples, seeds, maps, starts, time, lengths, PG*, loss, agreement."""
     w("## Setup and how it differs from the thesis\n")
+    repeats = ", ".join(thesis_text(thesis_rows, [k]) + "/" + thesis_text(thesis_rows, [k], "total")
+                        for k in (("nc", "1", 6, 1, 3, 1), ("nc", "2", 6, 1, 3, 1), ("nc", "4", 6, 1, 3, 1)))
     w(f"- **Samples**: {meta['samples']} per configuration (the thesis used 5). Cells show mean ± half-width of "
       "the two-sided 95% Student-t confidence interval of the mean.")
     w("- **Seeds**: sample k of every configuration uses the map `generateRandomMap(omega, size, size, "
@@ -387,7 +466,8 @@ def write_markdown(rows, loss_rows, thesis_rows, meta, images, md_path, command,
       "the parts, see `include/swarm_coverage/online/experiment.h`), so all four algorithms, robot counts and "
       "min c values see the same k-th map (a paired comparison). Configurations shared by several sets (6x6, "
       "omega 1, 3 robots, min c 1 is in Sets 1, 2 and 4) therefore give identical rows; the thesis drew new maps for "
-      "each set, and its own repeats of that configuration differ (NC: 20/60, 20/58, 15/44).")
+      "each set, and its own repeats of that configuration differ "
+      f"(NC: {repeats}).")
     free = {}
     for r in rows:
         if r["set"] in ("1", "2") and int(r["omega"]) > 0:
@@ -419,11 +499,15 @@ def write_markdown(rows, loss_rows, thesis_rows, meta, images, md_path, command,
       "sqrt(ci_ours^2 + ci_thesis^2), where ci_thesis is the 95% half-width a 5-sample mean would have with our "
       "sample spread. Other rows get a one-line explanation.\n")
 
+
+def write_headline(w, ours, loss_rows, thesis_rows):
+    """The thesis's conclusions checked on our numbers, and how many thesis values ours match."""
     w("## Headline: the thesis's conclusions on our numbers\n")
     w("Mean values over our samples (see the tables below for the 95% intervals).\n")
     w("| thesis claim (section) | thesis | ours | verdict |")
     w("|---|---|---|---|")
-    for claim, thesis_says, ours_says, verdict_text in claims(ours, loss_rows, thesis_as_rows(thesis_rows)):
+    checked = claims(ours, loss_rows, thesis_as_rows(thesis_rows), thesis_rows)
+    for claim, thesis_says, ours_says, verdict_text in checked:
         w(f"| {claim} | {thesis_says} | {ours_says} | {verdict_text} |")
     matched = {"max": [0, 0], "total": [0, 0]}
     for t in thesis_rows:
@@ -452,7 +536,9 @@ def write_markdown(rows, loss_rows, thesis_rows, meta, images, md_path, command,
     if ratios:
         w("Ours / thesis max(l_i) over the Set 1-4 rows (geometric mean): " + ", ".join(ratios) + ".\n")
 
-    # Table 5.1
+
+def write_table_5_1(w, ours, thesis_rows):
+    """Table 5.1: one robot on the 4x4 free grid, with LRTA* also stopped on its c_LRTA values."""
     w("## Table 5.1: single robot, 4x4 free grid (omega 0)\n")
     w("The last column is LRTA* stopped when every LRTA value c_LRTA(v) >= min c instead of on true visits "
       "(`lrta_value_stopping`, set `single_lrta_values`): the rule the thesis's LRTA* numbers point to.\n")
@@ -482,40 +568,43 @@ def write_markdown(rows, loss_rows, thesis_rows, meta, images, md_path, command,
         w(f"| {NAMES[t['algorithm']]} | {t['min_c']} | {th} | {oc} | {note} | {alt_cell} |")
     w("")
 
-    for algorithm in ALGORITHMS:
-        table = TABLE_OF[algorithm]
-        w(f"## Table {table}: {NAMES[algorithm]}, Sets 1-4\n")
-        w("| set | omega | robots | grid | min c | thesis max | ours max | thesis sum | ours sum | "
-          "thesis sigma | ours sigma | note |")
-        w("|---|---|---|---|---|---|---|---|---|---|---|---|")
-        for t in thesis_rows:
-            if t["table"] != table:
-                continue
-            k = (algorithm, t["set"], int(t["size"]), int(t["omega"]), int(t["robots"]), int(t["min_c"]))
-            if k not in ours:
-                continue
-            o = ours[k]
-            cells, flags = [], {}
-            for col, digits in (("max", 1), ("total", 1), ("std", 2)):
-                tv = num(t[col])
-                th, oc = cell(tv, o, col, digits)
-                cells += [th, oc]
-                flags[col] = compare(tv, o, col)
-            parts = [f"{c}: {flags[c]}" for c in ("max", "total") if flags[c]]
-            if not parts and num(t["max"]):
-                parts = [f"max and sum within the intervals (ours/thesis max x{float(o['max_mean']) / num(t['max']):.2f})"]
-            why = explain(t, flags)
-            note = "; ".join(parts + ([why] if why else []))
-            w(f"| {t['set']} | {t['omega']} | {t['robots']} | {t['size']}x{t['size']} | {t['min_c']} | "
-              + " | ".join(cells) + f" | {note} |")
-        w("")
 
-    # Sweep
-    w("## §5.2: number of robots (free grids, min c 1)\n")
-    w("R_best by eq. 5.3 with the lambda above. The thesis ran this for Node Counting only and found 6 (5x5), "
-      "7 (10x10) and 10 (15x15); we run all four algorithms.\n")
-    sizes = sorted({int(r["size"]) for r in loss_rows})
-    thesis_best = {5: 6, 10: 7, 15: 10}
+def write_algorithm_table(w, ours, thesis_rows, algorithm):
+    """Tables 5.2-5.5: one algorithm on Sets 1-4, thesis beside ours, each difference explained."""
+    table = TABLE_OF[algorithm]
+    w(f"## Table {table}: {NAMES[algorithm]}, Sets 1-4\n")
+    w("| set | omega | robots | grid | min c | thesis max | ours max | thesis sum | ours sum | "
+      "thesis sigma | ours sigma | note |")
+    w("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for t in thesis_rows:
+        if t["table"] != table:
+            continue
+        k = (algorithm, t["set"], int(t["size"]), int(t["omega"]), int(t["robots"]), int(t["min_c"]))
+        if k not in ours:
+            continue
+        o = ours[k]
+        cells, flags = [], {}
+        for col, digits in (("max", 1), ("total", 1), ("std", 2)):
+            tv = num(t[col])
+            th, oc = cell(tv, o, col, digits)
+            cells += [th, oc]
+            flags[col] = compare(tv, o, col)
+        parts = [f"{c}: {flags[c]}" for c in ("max", "total") if flags[c]]
+        if not parts and num(t["max"]):
+            parts = [f"max and sum within the intervals (ours/thesis max x{float(o['max_mean']) / num(t['max']):.2f})"]
+        why = explain(t, flags)
+        note = "; ".join(parts + ([why] if why else []))
+        w(f"| {t['set']} | {t['omega']} | {t['robots']} | {t['size']}x{t['size']} | {t['min_c']} | "
+          + " | ".join(cells) + f" | {note} |")
+    w("")
+
+
+def write_r_best(w, loss_rows, thesis_rows, sizes):
+    """§5.2: R_best per grid, the thesis's (Node Counting) and ours (all four algorithms)."""
+    thesis_best = thesis_r_best(thesis_rows)
+    found = [f"{thesis_best[s]} ({s}x{s})" for s in sorted(thesis_best)]
+    w("R_best by eq. 5.3 with the lambda above. The thesis ran this for Node Counting only and found "
+      f"{', '.join(found[:-1])} and {found[-1]}; we run all four algorithms.\n")
     w("| algorithm | " + " | ".join(f"R_best {s}x{s}" for s in sizes) + " |")
     w("|---|" + "---|" * len(sizes))
     w("| thesis, Node Counting | " + " | ".join(str(thesis_best.get(s, "—")) for s in sizes) + " |")
@@ -527,6 +616,10 @@ def write_markdown(rows, loss_rows, thesis_rows, meta, images, md_path, command,
         if any(b != "—" for b in best):
             w(f"| ours, {NAMES[algorithm]} | " + " | ".join(best) + " |")
     w("")
+
+
+def write_lambda_sensitivity(w, loss_rows, sizes):
+    """R_best recomputed for other loss weights lambda; checks that the runner's own lambda gives its R_best."""
     w("Sensitivity to the unpublished weights (the same normalised means, R_best recomputed here for other "
       "lambda = (lambda_1, lambda_2, lambda_3); the first line is the runner's choice):\n")
     w("| lambda | " + " | ".join(f"{NAMES[a]} {s}x{s}" for a in ALGORITHMS for s in sizes
@@ -546,6 +639,39 @@ def write_markdown(rows, loss_rows, thesis_rows, meta, images, md_path, command,
             cells.append(str(best))
         w(f"| ({lam[0]:g}, {lam[1]:g}, {lam[2]:g}) | " + " | ".join(cells) + " |")
     w("")
+
+
+def write_sweep_size(w, ours, loss_rows, size, images):
+    """One grid of the §5.2 sweep: max / sum / loss per robot count, and its plot."""
+    w(f"### {size}x{size}\n")
+    w("| R | " + " | ".join(f"{NAMES[a]} max / sum / loss" for a in ALGORITHMS
+                           if any(r['algorithm'] == a for r in loss_rows)) + " |")
+    present = [a for a in ALGORITHMS if any(r["algorithm"] == a for r in loss_rows)]
+    w("|---|" + "---|" * len(present))
+    for robots in range(1, 11):
+        line = [str(robots)]
+        for a in present:
+            o = ours.get((a, "sweep", size, 0, robots, 1))
+            lr = [r for r in loss_rows if r["algorithm"] == a and int(r["size"]) == size and int(r["robots"]) == robots]
+            if o is None or not lr:
+                line.append("—")
+                continue
+            star = " **(R_best)**" if int(lr[0]["r_best"]) == robots else ""
+            line.append(f"{fmt(float(o['max_mean']), float(o['max_ci95']), 1)} / "
+                        f"{fmt(float(o['total_mean']), float(o['total_ci95']), 0)} / {float(lr[0]['loss']):.3f}{star}")
+        w("| " + " | ".join(line) + " |")
+    w("")
+    name = f"sweep_{size}x{size}.png"
+    if name in images:
+        w(f"![indexes vs robots, {size}x{size}](img/online/{name})\n")
+
+
+def write_sweep(w, ours, loss_rows, thesis_rows, images):
+    """§5.2: the number of robots on free grids (min c 1)."""
+    w("## §5.2: number of robots (free grids, min c 1)\n")
+    sizes = sorted({int(r["size"]) for r in loss_rows})
+    write_r_best(w, loss_rows, thesis_rows, sizes)
+    write_lambda_sensitivity(w, loss_rows, sizes)
     w("Where our R_best differs from the thesis: the loss is flat near its minimum (see the loss panels), so it "
       "moves with the unpublished lambda values and normalisation; with synchronous steps the sigma term is "
       "almost constant. All robots start in corner cell 0, so max(l_i) can never fall below the distance to the "
@@ -553,47 +679,44 @@ def write_markdown(rows, loss_rows, thesis_rows, meta, images, md_path, command,
       "from 8 robots on, and more robots then only add to the total. PatrolGRAPH* with its optimised P is almost "
       "deterministic on a free grid (every sample has the same map and exact ties of Delta p, the only random "
       "choices, are rare), hence its near-zero intervals.\n")
-    for s in sizes:
-        w(f"### {s}x{s}\n")
-        w("| R | " + " | ".join(f"{NAMES[a]} max / sum / loss" for a in ALGORITHMS
-                               if any(r['algorithm'] == a for r in loss_rows)) + " |")
-        present = [a for a in ALGORITHMS if any(r["algorithm"] == a for r in loss_rows)]
-        w("|---|" + "---|" * len(present))
-        for robots in range(1, 11):
-            line = [str(robots)]
-            for a in present:
-                o = ours.get((a, "sweep", s, 0, robots, 1))
-                lr = [r for r in loss_rows if r["algorithm"] == a and int(r["size"]) == s and int(r["robots"]) == robots]
-                if o is None or not lr:
-                    line.append("—")
-                    continue
-                star = " **(R_best)**" if int(lr[0]["r_best"]) == robots else ""
-                line.append(f"{fmt(float(o['max_mean']), float(o['max_ci95']), 1)} / "
-                            f"{fmt(float(o['total_mean']), float(o['total_ci95']), 0)} / {float(lr[0]['loss']):.3f}{star}")
-            w("| " + " | ".join(line) + " |")
-        w("")
-        name = f"sweep_{s}x{s}.png"
-        if name in images:
-            w(f"![indexes vs robots, {s}x{s}](img/online/{name})\n")
+    for size in sizes:
+        write_sweep_size(w, ours, loss_rows, size, images)
 
+
+def write_count_maps(w, cm, images):
+    """Figs. 3.2-3.5: mean visits per cell after T steps, and the offline phase's residuals."""
+    w("## Count maps (Figs. 3.2-3.5)\n")
+    w(f"5x5 free grid, {cm['robots']} robots all starting at cell (row 2, col 0) = id {cm['start']} (the thesis's "
+      "'(2,0)'; reading it as (x 2, y 0) gives the transposed picture), mean visits per cell over "
+      f"{cm['samples']} runs after T synchronous steps (T = 100 and 200 stand in for the thesis's 10 and 20 "
+      "minutes of V-REP patrolling). The data are `docs/data/online/count_maps.csv` (one line per cell id, "
+      "written by `coverage experiments-online`; `--heatmap-steps` picks T). "
+      f"Offline phase on this grid: residual ||lambda* - lambda(P)|| = {cm['optimised_residual']:.3g} "
+      f"(uniform P: {cm['uniform_residual']:.3g}); a 5x5 grid has 13 and 12 cells in its two checkerboard classes, "
+      "so a uniform lambda* is not exactly attainable (see `optimizeTransitionMatrix`). As in the thesis, the "
+      "uniform P under-visits the corners (fewest in-going edges) and the optimised P evens the counts out "
+      "(CV = coefficient of variation of the counts).\n")
+    if images.get("count_maps"):
+        w(f"![count maps](img/online/{images['count_maps']})\n")
+
+
+def write_markdown(rows, loss_rows, thesis_rows, meta, images, md_path, command, async_rows=(), async_meta=None):
+    """docs/results-online.md: intro, setup, the claims, Tables 5.1-5.5, §5.2, sigma in asynchronous time and the
+    count maps, in that order."""
+    ours = {key(r): r for r in rows}
+    out = []
+    w = out.append
+    write_intro(w, rows, meta, command)
+    write_setup(w, rows, meta, thesis_rows)
+    write_headline(w, ours, loss_rows, thesis_rows)
+    write_table_5_1(w, ours, thesis_rows)
+    for algorithm in ALGORITHMS:
+        write_algorithm_table(w, ours, thesis_rows, algorithm)
+    write_sweep(w, ours, loss_rows, thesis_rows, images)
     if async_rows and async_meta:
         write_sigma_section(w, ours, async_rows, async_meta, thesis_rows)
-
     if meta.get("count_maps"):
-        cm = meta["count_maps"]
-        w("## Count maps (Figs. 3.2-3.5)\n")
-        w(f"5x5 free grid, {cm['robots']} robots all starting at cell (row 2, col 0) = id {cm['start']} (the thesis's "
-          "'(2,0)'; reading it as (x 2, y 0) gives the transposed picture), mean visits per cell over "
-          f"{cm['samples']} runs after T synchronous steps (T = 100 and 200 stand in for the thesis's 10 and 20 "
-          "minutes of V-REP patrolling). The data are `docs/data/online/count_maps.csv` (one line per cell id, "
-          "written by `coverage experiments-online`; `--heatmap-steps` picks T). "
-          f"Offline phase on this grid: residual ||lambda* - lambda(P)|| = {cm['optimised_residual']:.3g} "
-          f"(uniform P: {cm['uniform_residual']:.3g}); a 5x5 grid has 13 and 12 cells in its two checkerboard classes, "
-          "so a uniform lambda* is not exactly attainable (see `optimizeTransitionMatrix`). As in the thesis, the "
-          "uniform P under-visits the corners (fewest in-going edges) and the optimised P evens the counts out "
-          "(CV = coefficient of variation of the counts).\n")
-        if images.get("count_maps"):
-            w(f"![count maps](img/online/{images['count_maps']})\n")
+        write_count_maps(w, meta["count_maps"], images)
     with open(md_path, "w") as f:
         f.write("\n".join(out) + "\n")
 
