@@ -25,6 +25,22 @@ namespace {
 constexpr double kPlanTimeLimit = 5.0;    // [s], PlannerOptions' default
 constexpr double kRobotsTimeLimit = 1.0;  // [s] per plan of the sweep
 
+/// The options of `coverage plan`, in --help order.
+std::vector<CommandOption> planOptions() {
+  return planningOptions(StartOptions::kPerRobot, kPlanTimeLimit,
+                         {{"--robots", "N", "number of robots (1.." + std::to_string(kMaxRobots) + ")"},
+                          {"--out", "PLAN.json", "output file (written only on success)"}});
+}
+
+/// The options of `coverage robots`, in --help order.
+std::vector<CommandOption> robotsOptions() {
+  return planningOptions(
+      StartOptions::kShared, kRobotsTimeLimit,
+      {{"--max-robots", "N",
+        "largest robot count (1.." + std::to_string(kMaxRobots) + "); plans N times, --time-limit each"},
+       {"--weights", "L1,L2,L3", "lambda weights (default 1,0.5,0.1; the thesis gives only their order)"}});
+}
+
 }  // namespace
 
 std::string planUsage() {
@@ -35,10 +51,7 @@ std::string planUsage() {
          "the result JSON with max_length, a proven lower_bound, gap = max_length / lower_bound and the\n"
          "\"timing\" of the distances, the planner and the bound.\n"
          "\n" +
-         planningOptionsHelp(StartOptions::kPerRobot, kPlanTimeLimit,
-                             "  --robots N           number of robots (1.." + std::to_string(kMaxRobots) +
-                                 ")\n"
-                                 "  --out PLAN.json      output file (written only on success)\n") +
+         optionHelp(planOptions()) +
          "\n"
          "Exit codes: 0 ok, 2 bad input (nothing written), 1 internal error.\n";
 }
@@ -56,9 +69,7 @@ int planCommand(const Arguments& args) {
     if (!parsed.has("--out")) throw UsageError("--out is required");
     out_path = parsed.value("--out");
   };
-  if (!readCommandLine(
-          args, planningOptionSpecs(StartOptions::kPerRobot, {{"--robots", true, false}, {"--out", true, false}}),
-          "plan", usage, read, &exit_code)) {
+  if (!readCommandLine(args, optionSpecs(planOptions()), "plan", usage, read, &exit_code)) {
     return exit_code;
   }
 
@@ -135,11 +146,7 @@ std::string robotsUsage() {
          "bound and the loss L_R = L1 max_N + L2 sum_N + L3 sigma_N of thesis eq. 5.2 (each index divided by its\n"
          "maximum over the sweep), then R_best = argmin L_R (eq. 5.3) and the weights used.\n"
          "\n" +
-         planningOptionsHelp(
-             StartOptions::kShared, kRobotsTimeLimit,
-             "  --max-robots N       largest robot count (1.." + std::to_string(kMaxRobots) +
-                 "); plans N times, --time-limit each\n"
-                 "  --weights L1,L2,L3   lambda weights (default 1,0.5,0.1; the thesis gives only their order)\n") +
+         optionHelp(robotsOptions()) +
          "\n"
          "Exit codes: 0 ok, 2 bad input, 1 internal error.\n";
 }
@@ -174,9 +181,7 @@ int robotsCommand(const Arguments& args) {
     o = parsePlanningOptions(parsed, 1, kRobotsTimeLimit);
     if (parsed.has("--weights")) weights = parseWeights(parsed.value("--weights"));
   };
-  if (!readCommandLine(
-          args, planningOptionSpecs(StartOptions::kShared, {{"--max-robots", true, false}, {"--weights", true, false}}),
-          "robots", usage, read, &exit_code)) {
+  if (!readCommandLine(args, optionSpecs(robotsOptions()), "robots", usage, read, &exit_code)) {
     return exit_code;
   }
   CoverageProblem problem;

@@ -7,18 +7,46 @@
 namespace swarm_coverage {
 namespace tools {
 
-std::vector<OptionSpec> planningOptionSpecs(StartOptions starts, std::vector<OptionSpec> own) {
-  own.push_back({"--map", true, false});
-  own.push_back({"--start", true, false});
+namespace {
+
+std::string numberText(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
+}  // namespace
+
+std::vector<CommandOption> planningOptions(StartOptions starts, double default_time_limit_s,
+                                           const std::vector<CommandOption>& own) {
+  std::vector<CommandOption> options = {{"--map", "MAP", "map file (any format check-map reads)"}};
+  options.insert(options.end(), own.begin(), own.end());
   if (starts == StartOptions::kPerRobot) {
-    own.push_back({"--starts", true, false});
-    own.push_back({"--spread-starts", false, false});
+    options.push_back({"--start", "V", "every robot starts at vertex V (id row*width+col)"});
+    options.push_back({"--starts", "V1,..", "one start per robot (N values; one value: every robot there)"});
+    options.push_back({"--spread-starts", "",
+                       "robots start at N well-spread vertices (farthest-point sampling from the\n"
+                       "first cell of the largest component)\n"
+                       "default: every robot at the first free cell in id order"});
+  } else {
+    options.push_back({"--start", "V",
+                       "the start every robot shares (id row*width+col)\n"
+                       "default: the first free cell in id order"});
   }
-  own.push_back({"--algorithm", true, false});
-  own.push_back({"--time-limit", true, false});
-  own.push_back({"--seed", true, false});
-  own.push_back({"--allow-unreachable", false, false});
-  return own;
+  std::string names;
+  for (const std::string& name : algorithmNames()) names += " " + name;
+  options.push_back({"--algorithm", "NAME",
+                     "one of:" + names + "\ndefault: improved up to " + std::to_string(kMaxAllPairsVertices) +
+                         " free cells, partition above"});
+  options.push_back({"--time-limit", "S",
+                     "search budget of one plan of improved/partition [s] (default " +
+                         numberText(default_time_limit_s) + ", at most " + numberText(kMaxTimeLimit) +
+                         ");\nbuilding the distances and the greedy start come on top"});
+  options.push_back({"--seed", "S", "seed of the local search (default 1)"});
+  options.push_back({"--allow-unreachable", "",
+                     std::string("cover only the free cells reachable from the start") +
+                         (starts == StartOptions::kPerRobot ? "s" : "")});
+  return options;
 }
 
 PlanningOptions parsePlanningOptions(const ParsedArguments& parsed, int robots, double default_time_limit_s) {
@@ -48,37 +76,6 @@ PlanningOptions parsePlanningOptions(const ParsedArguments& parsed, int robots, 
   }
   o.allow_unreachable = parsed.has("--allow-unreachable");
   return o;
-}
-
-std::string planningOptionsHelp(StartOptions starts, double default_time_limit_s, const std::string& own_options) {
-  std::ostringstream text;
-  text << "  --map MAP            map file (any format check-map reads)\n" << own_options;
-  if (starts == StartOptions::kPerRobot) {
-    text << "  --start V            every robot starts at vertex V (id row*width+col)\n"
-            "  --starts V1,..       one start per robot (N values; one value: every robot there)\n"
-            "  --spread-starts      robots start at N well-spread vertices (farthest-point sampling from the\n"
-            "                       first cell of the largest component)\n"
-            "                       default: every robot at the first free cell in id order\n";
-  } else {
-    text << "  --start V            the start every robot shares (id row*width+col)\n"
-            "                       default: the first free cell in id order\n";
-  }
-  text << "  --algorithm NAME     one of:";
-  for (const std::string& name : algorithmNames()) text << " " << name;
-  text << "\n"
-          "                       default: improved up to "
-       << kMaxAllPairsVertices
-       << " free cells, partition above\n"
-          "  --time-limit S       search budget of one plan of improved/partition [s] (default "
-       << default_time_limit_s << ", at most " << kMaxTimeLimit
-       << ");\n"
-          "                       building the distances and the greedy start come on top\n"
-          "  --seed S             seed of the local search (default 1)\n"
-          "  --allow-unreachable  cover only the free cells reachable from the start"
-       << (starts == StartOptions::kPerRobot ? "s" : "")
-       << "\n"
-          "  -h, --help           this text\n";
-  return text.str();
 }
 
 }  // namespace tools

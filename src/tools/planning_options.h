@@ -1,7 +1,7 @@
 /// @file planning_options.h
 /// The options that `coverage plan` and `coverage robots` share (the offline planners of thesis ch. 4):
-/// --map, the start options, --algorithm, --time-limit, --seed and --allow-unreachable. Each is declared,
-/// parsed and described in --help here, once.
+/// --map, the start options, --algorithm, --time-limit, --seed and --allow-unreachable. Each is declared with
+/// its --help text in planningOptions() and parsed in parsePlanningOptions(), once.
 #pragma once
 
 #include <string>
@@ -35,18 +35,18 @@ struct PlanningOptions {
   bool allow_unreachable = false;                            ///< --allow-unreachable
 };
 
-/// The OptionSpecs of a planning command for parseArguments: its `own` ones followed by the shared ones.
-std::vector<OptionSpec> planningOptionSpecs(StartOptions starts, std::vector<OptionSpec> own);
+/// The option table of a planning command, in --help order: --map, the command's `own` options, then the
+/// shared ones (the start options of `starts`, --algorithm, --time-limit with its default
+/// `default_time_limit_s` [s], --seed, --allow-unreachable). cli_args.h's optionSpecs() gives the parser's
+/// specs and optionHelp() the --help lines.
+std::vector<CommandOption> planningOptions(StartOptions starts, double default_time_limit_s,
+                                           const std::vector<CommandOption>& own);
 
 /// Reads the shared options from `parsed` (parsed against planningOptionSpecs, so --starts and
 /// --spread-starts are only there for kPerRobot). `robots` is the robot count that `--start` is repeated
 /// for and that `--starts` must list (1 for kShared); `default_time_limit_s` [s] applies without --time-limit.
 /// @throw UsageError naming the option for a missing --map, a bad or unknown value, or conflicting start options.
 PlanningOptions parsePlanningOptions(const ParsedArguments& parsed, int robots, double default_time_limit_s);
-
-/// The --help lines of the shared options (two-space indent, descriptions from column 23, each line ending in
-/// "\n"), with the command's `own_options` lines (same layout) right after the --map line, ending with -h/--help.
-std::string planningOptionsHelp(StartOptions starts, double default_time_limit_s, const std::string& own_options);
 
 }  // namespace tools
 }  // namespace swarm_coverage
