@@ -10,11 +10,7 @@
 namespace swarm_coverage {
 namespace {
 
-using testing_support::CountGrid;
-using testing_support::free4x4;
-using testing_support::runScript;
-using testing_support::ScriptedRun;
-using testing_support::ScriptedTieBreaker;
+using namespace testing_support;  // NOLINT: the scripted-walk helpers of scripted_run.h
 
 TEST(AppendixA, EdgeCountingStartsLikeFigureA15) {
   const NavigationGraph g = free4x4();

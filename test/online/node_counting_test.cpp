@@ -10,11 +10,7 @@
 namespace swarm_coverage {
 namespace {
 
-using testing_support::CountGrid;
-using testing_support::free4x4;
-using testing_support::runScript;
-using testing_support::ScriptedRun;
-using testing_support::ScriptedTieBreaker;
+using namespace testing_support;  // NOLINT: the scripted-walk helpers of scripted_run.h
 
 TEST(AppendixA, NodeCountingReproducesFiguresA1ToA4) {
   const NavigationGraph g = free4x4();
@@ -35,17 +31,10 @@ TEST(AppendixA, NodeCountingReproducesFiguresA1ToA4) {
 TEST(AppendixA, NodeCountingRejectsANonMinimalMove) {
   const NavigationGraph g = free4x4();
   NodeCounting nc(g);
-  CountMap counts = nc.makeCountMap();
-  counts.countStarts({0});
-  ScriptedTieBreaker ties;
-  CountUpdate u;
-  ties.wanted = 1;
-  ASSERT_TRUE(nc.decide(counts, 0, 0, 1, ties, &u));
-  counts.apply(u);
-  ties.wanted = 0;  // back to the start (count 1) while 2 and 5 have count 0: not allowed
-  ASSERT_TRUE(nc.decide(counts, 1, 0, 2, ties, &u));
-  EXPECT_FALSE(ties.wanted_was_candidate);
-  EXPECT_NE(u.to, 0);
+  // After 0 -> 1: back to the start (count 1) while 2 and 5 have count 0 is not allowed.
+  VertexId chosen = -1;
+  EXPECT_FALSE(wouldChoose(nc, {0, 1}, 0, &chosen));
+  EXPECT_NE(chosen, 0);
 }
 
 }  // namespace

@@ -11,11 +11,7 @@
 namespace swarm_coverage {
 namespace {
 
-using testing_support::CountGrid;
-using testing_support::free4x4;
-using testing_support::runScript;
-using testing_support::ScriptedRun;
-using testing_support::ScriptedTieBreaker;
+using namespace testing_support;  // NOLINT: the scripted-walk helpers of scripted_run.h
 
 TEST(AppendixA, PatrolGraphStarUniformReproducesFiguresA19ToA21) {
   const NavigationGraph g = free4x4();
@@ -34,21 +30,9 @@ TEST(AppendixA, PatrolGraphStarRefusesToRepeatAnOverservedEdge) {
   // At 1 after 0->1->0->4->0->1: c(1) = 2 with k(1,0) = 1: Delta p = 1/2 - 1/3 > -1/3, so 1->0 is not best.
   const NavigationGraph g = free4x4();
   PatrolGraphStar pg(g);
-  CountMap counts = pg.makeCountMap();
-  counts.countStarts({0});
-  ScriptedTieBreaker ties;
-  const std::vector<VertexId> script = {0, 1, 0, 4, 0, 1};
-  CountUpdate u;
-  for (std::size_t t = 1; t < script.size(); ++t) {
-    ties.wanted = script[t];
-    ASSERT_TRUE(pg.decide(counts, script[t - 1], 0, static_cast<std::uint32_t>(t), ties, &u));
-    counts.apply(u);
-  }
-  ties.wanted = 0;
-  ties.wanted_was_candidate = true;
-  ASSERT_TRUE(pg.decide(counts, 1, 0, 6, ties, &u));
-  EXPECT_FALSE(ties.wanted_was_candidate);
-  EXPECT_TRUE(u.to == 2 || u.to == 5);
+  VertexId chosen = -1;
+  EXPECT_FALSE(wouldChoose(pg, {0, 1, 0, 4, 0, 1}, 0, &chosen));
+  EXPECT_TRUE(chosen == 2 || chosen == 5) << chosen;
 }
 
 }  // namespace

@@ -67,5 +67,25 @@ inline ScriptedRun runScript(const OnlineCoverageAlgorithm& algorithm, const std
   return run;
 }
 
+/// Plays `walk` (walk[0] = start, each next vertex forced through the tie breaker), then lets `algorithm`
+/// choose at walk.back() preferring `next`: whether `next` was among its best choices; its choice in *chosen.
+inline bool wouldChoose(const OnlineCoverageAlgorithm& algorithm, const std::vector<VertexId>& walk, VertexId next,
+                        VertexId* chosen) {
+  CountMap counts = algorithm.makeCountMap();
+  counts.countStarts({walk[0]});
+  ScriptedTieBreaker ties;
+  CountUpdate u;
+  for (std::size_t t = 1; t < walk.size(); ++t) {
+    ties.wanted = walk[t];
+    EXPECT_TRUE(algorithm.decide(counts, walk[t - 1], 0, static_cast<std::uint32_t>(t), ties, &u));
+    counts.apply(u);
+  }
+  ties.wanted = next;
+  ties.wanted_was_candidate = true;
+  EXPECT_TRUE(algorithm.decide(counts, walk.back(), 0, static_cast<std::uint32_t>(walk.size()), ties, &u));
+  *chosen = u.to;
+  return ties.wanted_was_candidate;
+}
+
 }  // namespace testing_support
 }  // namespace swarm_coverage
