@@ -19,21 +19,37 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED osmesa)
 find_package(Threads REQUIRED)
 
-# Third-party libraries each ROS-free layer links, besides the layers before it.
+# The ROS-free layers (house style), each a library that links only the layers it really uses, so that a wrong
+# include (sim using online, online using offline, ...) fails to link, in its unit tests first. One entry per
+# layer, "NAME:DEPENDENCY,DEPENDENCY": adding a layer (src/NAME, include/swarm_coverage/NAME) is one entry here,
+# plus its third-party libraries below if any. A listed layer without sources is skipped.
+set(SWARM_COVERAGE_LAYERS core online:core offline:core sim:core)
+
+# Third-party libraries of each layer (besides its layer dependencies).
 set(layer_system_includes_core ${EIGEN3_INCLUDE_DIRS} ${PNG_INCLUDE_DIRS})
 set(layer_libraries_core ${PNG_LIBRARIES})
 set(layer_libraries_offline Threads::Threads)  # the partition planner searches its regions' tours in parallel
 set(layer_system_includes_sim ${BULLET_INCLUDE_DIRS} ${OSMESA_INCLUDE_DIRS})
 set(layer_libraries_sim ${BULLET_LIBRARIES} ${OSMESA_LIBRARIES})
 
-# The ROS-free layers, each a library depending only on the layers before it (house style):
-# core -> online, offline -> sim -> field. A layer exists once it has sources.
-set(SWARM_COVERAGE_LAYERS core online offline sim field)
 set(SWARM_COVERAGE_LIBRARIES "")
-foreach(layer ${SWARM_COVERAGE_LAYERS})
-  file(GLOB layer_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${layer}/*.cpp)
-  if(layer_sources)
+set(SWARM_COVERAGE_LAYER_NAMES "")
+foreach(entry ${SWARM_COVERAGE_LAYERS})
+  string(REPLACE ":" ";" entry "${entry}")
+  list(GET entry 0 layer)
+  list(LENGTH entry entry_length)
+  set(layer_depends_${layer} "")
+  if(entry_length GREATER 1)
+    list(GET entry 1 depends)
+    string(REPLACE "," ";" depends "${depends}")
+    foreach(dependency ${depends})
+      list(APPEND layer_depends_${layer} swarm_coverage_${dependency})
+    endforeach()
+  endif()
+  file(GLOB layer_sources_${layer} CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${layer}/*.cpp)
+  if(layer_sources_${layer})
     list(APPEND SWARM_COVERAGE_LIBRARIES swarm_coverage_${layer})
+    list(APPEND SWARM_COVERAGE_LAYER_NAMES ${layer})
   endif()
 endforeach()
 
@@ -48,27 +64,23 @@ catkin_package(
   CATKIN_DEPENDS message_runtime ${SWARM_COVERAGE_ROS_DEPENDENCIES}
 )
 
-set(lower_layers "")
-foreach(layer ${SWARM_COVERAGE_LAYERS})
-  file(GLOB layer_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${layer}/*.cpp)
-  if(layer_sources)
-    add_library(swarm_coverage_${layer} ${layer_sources})
-    target_include_directories(swarm_coverage_${layer} PUBLIC ${PROJECT_SOURCE_DIR}/include)
-    target_include_directories(swarm_coverage_${layer} SYSTEM PUBLIC ${layer_system_includes_${layer}})
-    target_link_libraries(swarm_coverage_${layer} ${lower_layers} ${layer_libraries_${layer}})
-    list(APPEND lower_layers swarm_coverage_${layer})
-  endif()
+foreach(layer ${SWARM_COVERAGE_LAYER_NAMES})
+  add_library(swarm_coverage_${layer} ${layer_sources_${layer}})
+  target_include_directories(swarm_coverage_${layer} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_include_directories(swarm_coverage_${layer} SYSTEM PUBLIC ${layer_system_includes_${layer}})
+  target_link_libraries(swarm_coverage_${layer} ${layer_depends_${layer}} ${layer_libraries_${layer}})
 endforeach()
 
 # The `coverage` command line (interfaces.md).
 file(GLOB tool_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/tools/*.cpp)
 add_executable(coverage ${tool_sources})
-target_link_libraries(coverage ${SWARM_COVERAGE_LIBRARIES})
+set(tool_libraries swarm_coverage_core swarm_coverage_online swarm_coverage_offline)
+target_link_libraries(coverage ${tool_libraries})
 
 # Robot-steps/s benchmark of the online swarm simulator (issue 3), not a test:
 # `online_benchmark [--map MAP] [--robots N] [--algorithm nc] [--min-visits C] [--repeat K]`.
 add_executable(online_benchmark src/benchmarks/online_benchmark.cpp)
-target_link_libraries(online_benchmark ${SWARM_COVERAGE_LIBRARIES})
+target_link_libraries(online_benchmark swarm_coverage_online)
 
 # The ROS layer: conversions and node classes in swarm_coverage_ros (every src/ros/*.cpp except the
 # *_main.cpp files), one executable per node main. Only these targets see ROS headers.
@@ -77,7 +89,8 @@ list(FILTER ros_sources EXCLUDE REGEX "_main\\.cpp$")
 add_library(swarm_coverage_ros ${ros_sources})
 target_include_directories(swarm_coverage_ros PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(swarm_coverage_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
-target_link_libraries(swarm_coverage_ros ${SWARM_COVERAGE_LIBRARIES} ${catkin_LIBRARIES})
+target_link_libraries(swarm_coverage_ros swarm_coverage_core swarm_coverage_online swarm_coverage_offline
+                      swarm_coverage_sim ${catkin_LIBRARIES})
 add_dependencies(swarm_coverage_ros ${PROJECT_NAME}_generate_messages_cpp ${catkin_EXPORTED_TARGETS})
 # executable name -> main file (thesis ch. 7 names for the quad nodes)
 set(ros_nodes
@@ -110,7 +123,7 @@ endforeach()
 if(CATKIN_ENABLE_TESTING)
   # One gtest executable per source area: test/<area>/*_test.cpp. Tests of a ROS-free layer link that
   # layer only, so no ROS symbol can creep into the core.
-  foreach(area ${SWARM_COVERAGE_LAYERS} tools ros)
+  foreach(area ${SWARM_COVERAGE_LAYER_NAMES} tools ros)
     file(GLOB area_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/${area}/*_test.cpp)
     file(GLOB area_helpers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/${area}/*_checker.cpp
          ${PROJECT_SOURCE_DIR}/test/common/*.cpp)
@@ -122,10 +135,10 @@ if(CATKIN_ENABLE_TESTING)
         SWARM_COVERAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         SWARM_COVERAGE_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/test_tmp")
       if(area STREQUAL "tools")
-        target_link_libraries(${area}_test ${SWARM_COVERAGE_LIBRARIES})
+        target_link_libraries(${area}_test ${tool_libraries})
         add_dependencies(${area}_test coverage)
         target_compile_definitions(${area}_test PRIVATE COVERAGE_EXECUTABLE="$<TARGET_FILE:coverage>")
-      else()
+      else()  # a layer's tests link that layer (and, through it, its dependencies) only
         target_link_libraries(${area}_test swarm_coverage_${area})
       endif()
     endif()

@@ -120,7 +120,6 @@ class CountMap {
   /// Whole arrays (per cell id / per directed edge id), e.g. for count-map pictures.
   const std::vector<int>& visitCounts() const { return visits_; }
   const std::vector<int>& lrtaValues() const { return lrta_; }
-  const std::vector<int>& edgeCounts() const { return edges_; }
   const EdgeIndex& edgeIndex() const { return *index_; }
   const CountFields& fields() const { return fields_; }
 

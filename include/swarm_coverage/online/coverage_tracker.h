@@ -45,7 +45,6 @@ class CoverageTracker {
   double coverageFraction() const;
   /// Every free vertex visited at least min_visits times.
   bool complete() const { return covered_ == graph_.vertexCount(); }
-  int minVisits() const { return min_visits_; }
   /// Updates waiting for an earlier seq of their robot.
   int bufferedCount() const;
   int rejectedCount() const { return rejected_; }

@@ -51,7 +51,6 @@ class BulletSimulation {
   VehicleState state(int i) const { return world_.vehicleState(i); }
   /// Crashed (disabled) vehicles so far.
   int collisions() const { return world_.crashedCount(); }
-  const std::vector<CollisionEvent>& collisionEvents() const { return world_.collisions(); }
   const SimWorld& world() const { return world_; }
 
   /// Trails, current positions and visit counts (size map.cellCount()) for SceneRenderer.

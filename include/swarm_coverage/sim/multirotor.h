@@ -25,7 +25,6 @@ class Multirotor {
   void setCommand(double thrust, const Eigen::Vector3d& torque);
   /// Motors off: commands are ignored and every rotor spins down (a crashed vehicle).
   void setMotorsEnabled(bool enabled) { motors_enabled_ = enabled; }
-  bool motorsEnabled() const { return motors_enabled_; }
   /// Sets every rotor's current thrust so they produce `thrust` [N] in total, with no lag transient
   /// (a vehicle that starts hovering). @throw std::invalid_argument if not in [0, maxTotalThrust()].
   void resetRotors(double thrust);

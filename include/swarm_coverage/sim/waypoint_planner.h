@@ -44,7 +44,6 @@ class WaypointPlanner {
   WaypointPlanner(const GridMap& map, double flight_height, const WaypointPlannerParams& params = {});
 
   const WaypointPlannerParams& params() const { return params_; }
-  double flightHeight() const { return flight_height_; }
 
   /// The target point of vertex v: its cell centre at the flight height [m].
   /// @throw std::out_of_range if v is not a cell of the map.
