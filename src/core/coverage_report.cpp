@@ -31,65 +31,173 @@ void addUnreachableCells(CoverageReport* report, int unreachable) {
   report->free_cells += unreachable;
 }
 
+void addExtraField(CoverageReport* report, const std::string& key, const std::string& text) {
+  report->extra.emplace_back(key, jsonQuote(text));
+}
+
+void addExtraField(CoverageReport* report, const std::string& key, const char* text) {
+  addExtraField(report, key, std::string(text));
+}
+
+void addExtraField(CoverageReport* report, const std::string& key, int number) {
+  addExtraField(report, key, static_cast<long long>(number));
+}
+
+void addExtraField(CoverageReport* report, const std::string& key, long long number) {
+  JsonWriter w;
+  w.value(number);
+  report->extra.emplace_back(key, w.str());
+}
+
+void addExtraField(CoverageReport* report, const std::string& key, double number) {
+  JsonWriter w;
+  w.value(number);
+  report->extra.emplace_back(key, w.str());
+}
+
+void addExtraField(CoverageReport* report, const std::string& key, const std::vector<int>& numbers) {
+  JsonWriter w;
+  w.beginArray();
+  for (int n : numbers) w.value(n);
+  w.endArray();
+  report->extra.emplace_back(key, w.str());
+}
+
+void addExtraJson(CoverageReport* report, const std::string& key, const std::string& json) {
+  report->extra.emplace_back(key, json);
+}
+
+namespace {
+
+// One function per section of the result JSON (interfaces.md); each writes its key and value.
+
+void writeMap(JsonWriter* w, const CoverageReport& report) {
+  w->key("map");
+  w->beginObject();
+  w->key("file");
+  w->value(report.map_file);
+  w->key("width");
+  w->value(report.width);
+  w->key("height");
+  w->value(report.height);
+  w->key("free_cells");
+  w->value(report.free_cells);
+  w->endObject();
+}
+
+void writeRobots(JsonWriter* w, const std::vector<RobotResult>& robots) {
+  w->key("robots");
+  w->beginArray();
+  for (const RobotResult& robot : robots) {
+    w->beginObject();
+    w->key("id");
+    w->value(robot.id);
+    w->key("start");
+    w->value(robot.start);
+    w->key("path");
+    w->beginArray();
+    for (VertexId v : robot.path) w->value(v);
+    w->endArray();
+    w->endObject();
+  }
+  w->endArray();
+}
+
+void writeMetrics(JsonWriter* w, const CoverageReport& report) {
+  w->key("metrics");
+  w->beginObject();
+  w->key("max_length");
+  w->value(report.metrics.max_length);
+  w->key("total_length");
+  w->value(report.metrics.total_length);
+  w->key("std_length");
+  w->value(report.metrics.std_length);
+  w->key("lower_bound");
+  w->value(report.lower_bound);
+  if (!report.lower_bound_kind.empty()) {
+    w->key("lower_bound_kind");
+    w->value(report.lower_bound_kind);
+  }
+  w->endObject();
+}
+
+void writeCoverage(JsonWriter* w, const CoverageReport& report) {
+  w->key("coverage");
+  w->beginObject();
+  w->key("min_visits");
+  w->value(report.min_visits);
+  w->key("complete");
+  w->value(report.complete);
+  w->endObject();
+}
+
+void writeSim(JsonWriter* w, const SimFigures& sim) {
+  w->key("sim");
+  w->beginObject();
+  w->key("kind");
+  w->value(sim.kind);
+  w->key("sim_time_s");
+  w->value(sim.sim_time_s);
+  w->key("wall_time_s");
+  w->value(sim.wall_time_s);
+  w->key("real_time_factor");
+  w->value(sim.real_time_factor);
+  w->key("collisions");
+  w->value(sim.collisions);
+  w->endObject();
+}
+
+void writeImages(JsonWriter* w, const std::vector<std::string>& paths) {
+  w->key("images");
+  w->beginArray();
+  for (const std::string& path : paths) w->value(path);
+  w->endArray();
+}
+
+void writeFailures(JsonWriter* w, const std::vector<FailureRecord>& failures) {
+  w->key("failures");
+  w->beginArray();
+  for (const FailureRecord& failure : failures) {
+    w->beginObject();
+    w->key("robot");
+    w->value(failure.robot);
+    w->key("time_s");
+    w->value(failure.time_s);
+    w->key("reason");
+    w->value(failure.reason);
+    w->endObject();
+  }
+  w->endArray();
+}
+
+}  // namespace
+
 std::string toJson(const CoverageReport& report) {
   JsonWriter w;
   w.beginObject();
-  w.key("map");
-  w.beginObject();
-  w.key("file");
-  w.value(report.map_file);
-  w.key("width");
-  w.value(report.width);
-  w.key("height");
-  w.value(report.height);
-  w.key("free_cells");
-  w.value(report.free_cells);
-  w.endObject();
+  writeMap(&w, report);
   w.key("algorithm");
   w.value(report.algorithm);
-  w.key("robots");
-  w.beginArray();
-  for (const RobotResult& robot : report.robots) {
-    w.beginObject();
-    w.key("id");
-    w.value(robot.id);
-    w.key("start");
-    w.value(robot.start);
-    w.key("path");
-    w.beginArray();
-    for (VertexId v : robot.path) w.value(v);
-    w.endArray();
-    w.endObject();
-  }
-  w.endArray();
-  w.key("metrics");
-  w.beginObject();
-  w.key("max_length");
-  w.value(report.metrics.max_length);
-  w.key("total_length");
-  w.value(report.metrics.total_length);
-  w.key("std_length");
-  w.value(report.metrics.std_length);
-  w.key("lower_bound");
-  w.value(report.lower_bound);
-  if (!report.lower_bound_kind.empty()) {
-    w.key("lower_bound_kind");
-    w.value(report.lower_bound_kind);
-  }
-  w.endObject();
-  w.key("coverage");
-  w.beginObject();
-  w.key("min_visits");
-  w.value(report.min_visits);
-  w.key("complete");
-  w.value(report.complete);
-  w.endObject();
+  writeRobots(&w, report.robots);
+  writeMetrics(&w, report);
+  writeCoverage(&w, report);
   w.key("runtime_s");
   w.value(report.runtime_s);
   if (report.unreachable_cells >= 0) {
     w.key("unreachable_cells");
     w.value(report.unreachable_cells);
   }
+  if (report.has_sim) writeSim(&w, report.sim);
+  if (report.has_images) writeImages(&w, report.images);
+  if (!report.images_error.empty()) {
+    w.key("images_error");
+    w.value(report.images_error);
+  }
+  if (!report.ended_by.empty()) {
+    w.key("ended_by");
+    w.value(report.ended_by);
+  }
+  if (report.has_failures) writeFailures(&w, report.failures);
   for (const auto& field : report.extra) {
     w.key(field.first);
     w.rawValue(field.second);

@@ -1,11 +1,28 @@
 #include "swarm_coverage/offline/replan_mission.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "swarm_coverage/offline/coverage_planner.h"
 #include "swarm_coverage/offline/replan.h"
 
 namespace swarm_coverage {
+
+namespace {
+
+/// The point of the segment (ax, ay) - (bx, by) nearest to (px, py) [m], in *cx, *cy; returns its distance [m].
+double nearestOnSegment(double px, double py, double ax, double ay, double bx, double by, double* cx, double* cy) {
+  const double ux = bx - ax, uy = by - ay;
+  const double length2 = ux * ux + uy * uy;
+  double t = length2 > 0.0 ? ((px - ax) * ux + (py - ay) * uy) / length2 : 0.0;
+  t = std::min(1.0, std::max(0.0, t));
+  *cx = ax + t * ux;
+  *cy = ay + t * uy;
+  return std::hypot(px - *cx, py - *cy);
+}
+
+}  // namespace
 
 ReplanningMission::ReplanningMission(const NavigationGraph& graph, std::vector<VertexId> starts,
                                      std::vector<Path> walks, int max_replans)
@@ -51,6 +68,32 @@ bool ReplanningMission::advance(int robot) {
   r.flown.push_back(r.plan[r.reached]);
   if (r.reported && r.reached + 1 == r.plan.size()) r.done = true;
   return true;
+}
+
+bool ReplanningMission::observePosition(int robot, double x, double y, double tolerance) {
+  Robot& r = at(robot);
+  if (!r.seen) {
+    r.last_x = x;
+    r.last_y = y;
+    r.seen = true;
+  }
+  const GridMap& map = graph_.map();
+  bool advanced = false;
+  double from_x = r.last_x, from_y = r.last_y;
+  while (r.alive) {
+    const VertexId next = nextVertex(robot);
+    double cx = 0.0, cy = 0.0;
+    if (next < 0 ||
+        nearestOnSegment(map.cellCenterX(next), map.cellCenterY(next), from_x, from_y, x, y, &cx, &cy) >= tolerance)
+      break;
+    if (!advance(robot)) break;
+    advanced = true;
+    from_x = cx;
+    from_y = cy;
+  }
+  r.last_x = x;
+  r.last_y = y;
+  return advanced;
 }
 
 std::vector<Path> ReplanningMission::flownPaths() const {

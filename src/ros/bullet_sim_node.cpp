@@ -27,14 +27,6 @@ const char* contactName(ContactKind kind) {
   return "something";
 }
 
-/// Yaw [rad] of a pose's orientation; 0 for a zero (unset) quaternion.
-double yawOf(const geometry_msgs::PoseStamped& pose) {
-  const auto& q = pose.pose.orientation;
-  const double norm = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
-  if (!(norm > 1e-9)) return 0.0;
-  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
-}
-
 }  // namespace
 
 BulletSimParams BulletSimParams::read(const ParameterReader& params) {
@@ -124,10 +116,7 @@ BulletSimNode::BulletSimNode(ros::NodeHandle private_node)
     : params_(BulletSimParams::read(ParameterReader(private_node))),
       sim_(makeSimulation(params_)),
       stamp_(params_.start_time),
-      poses_sent_(static_cast<std::size_t>(params_.robots), 0),
-      targets_received_(static_cast<std::size_t>(params_.robots), 0),
-      answering_(static_cast<std::size_t>(params_.robots), false),
-      last_answer_(static_cast<std::size_t>(params_.robots)) {
+      lock_step_(params_.robots, params_.sync_lag, params_.sync_drop_after) {
   clock_pub_ = node_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   for (int i = 0; i < params_.robots; ++i) {
     pose_pubs_.push_back(node_.advertise<geometry_msgs::PoseStamped>(poseTopic(i), 10));
@@ -151,14 +140,7 @@ void BulletSimNode::onTarget(int robot, const geometry_msgs::PoseStamped& target
     return;
   }
   sim_->setTarget(robot, p, yawOf(target));
-  const auto k = static_cast<std::size_t>(robot);
-  last_answer_[k] = ros::WallTime::now();
-  if (!answering_[k]) {  // its first target: it answers the latest pose, and the lock step includes it from now on
-    answering_[k] = true;
-    targets_received_[k] = std::max(targets_received_[k], poses_sent_[k]);
-    return;
-  }
-  ++targets_received_[k];
+  lock_step_.targetReceived(robot, ros::WallTime::now().toSec());
 }
 
 bool BulletSimNode::robotsConnected() const {
@@ -196,13 +178,8 @@ void BulletSimNode::publishClockAndPoses() {
   for (int i = 0; i < params_.robots; ++i) {
     const VehicleState s = sim_->state(i);
     if (s.crashed) continue;
-    geometry_msgs::PoseStamped pose = toPoseStamped(s.position, params_.frame_id, stamp_);
-    pose.pose.orientation.w = s.orientation.w();
-    pose.pose.orientation.x = s.orientation.x();
-    pose.pose.orientation.y = s.orientation.y();
-    pose.pose.orientation.z = s.orientation.z();
-    pose_pubs_[static_cast<std::size_t>(i)].publish(pose);
-    ++poses_sent_[static_cast<std::size_t>(i)];
+    pose_pubs_[static_cast<std::size_t>(i)].publish(toPoseStamped(s.position, s.orientation, params_.frame_id, stamp_));
+    lock_step_.posePublished(i);
   }
 }
 
@@ -212,9 +189,8 @@ void BulletSimNode::waitForTargets() {
   while (ros::ok()) {
     bool all = true;
     for (int i = 0; i < params_.robots && all; ++i) {
-      const auto k = static_cast<std::size_t>(i);
-      if (!answering_[k] || sim_->state(i).crashed || target_subs_[k].getNumPublishers() < 1) continue;
-      all = targets_received_[k] + params_.sync_lag >= poses_sent_[k];
+      if (sim_->state(i).crashed || target_subs_[static_cast<std::size_t>(i)].getNumPublishers() < 1) continue;
+      all = !lock_step_.awaiting(i);
     }
     if (all || finished_) return;
     const ros::WallTime now = ros::WallTime::now();
@@ -227,28 +203,17 @@ void BulletSimNode::waitForTargets() {
 }
 
 void BulletSimNode::dropLateRobots() {
-  const ros::WallTime now = ros::WallTime::now();
-  for (int i = 0; i < params_.robots; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    if (!answering_[k] || targets_received_[k] + params_.sync_lag >= poses_sent_[k]) continue;
-    const double silent = (now - last_answer_[k]).toSec();
-    if (silent < params_.sync_drop_after) {
-      targets_received_[k] = poses_sent_[k] - params_.sync_lag;  // late: forgive this step, wait again at the next
-      ROS_WARN_THROTTLE(5.0, "bullet_sim: robot %d did not answer a pose within %.2f s (wall); stepping on", i,
+  for (const LockStep::Late& late : lock_step_.timeOut(ros::WallTime::now().toSec())) {
+    if (!late.dropped) {
+      ROS_WARN_THROTTLE(5.0, "bullet_sim: robot %d did not answer a pose within %.2f s (wall); stepping on", late.robot,
                         params_.sync_timeout);
       continue;
     }
-    answering_[k] = false;
     ROS_WARN(
         "bullet_sim: robot %d has not answered for %.1f s (wall); no longer waiting for it, until it answers "
         "again",
-        i, silent);
+        late.robot, late.silent_s);
   }
-}
-
-void BulletSimNode::forgive() {
-  for (std::size_t k = 0; k < poses_sent_.size(); ++k)
-    targets_received_[k] = std::max(targets_received_[k], poses_sent_[k] - params_.sync_lag);
 }
 
 void BulletSimNode::pace() {
@@ -271,7 +236,7 @@ double BulletSimNode::wallElapsed() const {
 
 void BulletSimNode::run() {
   waitForRobots();
-  forgive();  // the start-up poses need no answer
+  lock_step_.forgive();  // the start-up poses need no answer
   wall_start_ = ros::WallTime::now();
   stepping_ = true;
   next_frame_time_ = 0.0;

@@ -140,4 +140,26 @@ geometry_msgs::PoseStamped toPoseStamped(const Eigen::Vector3d& position, const 
   return pose;
 }
 
+geometry_msgs::PoseStamped toPoseStamped(const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
+                                         const std::string& frame_id, const ros::Time& stamp) {
+  geometry_msgs::PoseStamped pose = toPoseStamped(position, frame_id, stamp);
+  pose.pose.orientation.w = orientation.w();
+  pose.pose.orientation.x = orientation.x();
+  pose.pose.orientation.y = orientation.y();
+  pose.pose.orientation.z = orientation.z();
+  return pose;
+}
+
+Eigen::Quaterniond orientationOf(const geometry_msgs::PoseStamped& pose) {
+  const auto& q = pose.pose.orientation;
+  return Eigen::Quaterniond(q.w, q.x, q.y, q.z);
+}
+
+double yawOf(const geometry_msgs::PoseStamped& pose) {
+  const auto& q = pose.pose.orientation;
+  const double norm = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+  if (!(norm > 1e-9)) return 0.0;
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+
 }  // namespace swarm_coverage

@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "swarm_coverage/core/atomic_file.h"
-#include "swarm_coverage/core/json_writer.h"
 #include "swarm_coverage/online/online_lower_bound.h"
 #include "swarm_coverage/ros/conversions.h"
 #include "swarm_coverage/ros/sim_report.h"
@@ -40,7 +39,8 @@ CoverageMonitorParams CoverageMonitorParams::read(const ParameterReader& params)
 
 CoverageMonitorNode::CoverageMonitorNode(ros::NodeHandle private_node)
     : params_(CoverageMonitorParams::read(ParameterReader(private_node))),
-      problem_(loadCoverageProblem(params_.map_file, params_.starts_text, params_.robots, params_.allow_unreachable)),
+      problem_(loadCoverageProblemParameters(params_.map_file, params_.starts_text, params_.robots,
+                                             params_.allow_unreachable)),
       tracker_(std::make_unique<CoverageTracker>(problem_.graph, problem_.starts, params_.min_visits)),
       has_pose_(static_cast<std::size_t>(params_.robots), false),
       poses_(static_cast<std::size_t>(params_.robots)),
@@ -146,13 +146,13 @@ void CoverageMonitorNode::finish(bool timed_out) {
   const double sim_time = elapsed();
   const double wall_time = (ros::WallTime::now() - wall_start_).toSec();
   std::vector<RobotResult> robots;
-  std::string not_arrived;  // JSON array of the robots whose last move was dropped
+  std::vector<int> not_arrived;  // the robots whose last move was dropped
   for (int i = 0; i < params_.robots; ++i) {
     const auto r = static_cast<std::size_t>(i);
     Path path = tracker_->paths()[r];
     if (!arrived(i)) {
       path.pop_back();
-      not_arrived += (not_arrived.empty() ? "" : ",") + std::to_string(i);
+      not_arrived.push_back(i);
     }
     robots.push_back(RobotResult{i, problem_.starts[r], path});
   }
@@ -165,10 +165,10 @@ void CoverageMonitorNode::finish(bool timed_out) {
   addSimulatorToReport(params_.sim_service, OwnSimFigures{params_.sim_kind, sim_time, wall_time}, "coverage_monitor",
                        &report);
   const char* ended_by = timed_out ? "timeout" : not_arrived.empty() ? "coverage" : "arrival_timeout";
-  report.extra.emplace_back("ended_by", jsonQuote(ended_by));
-  report.extra.emplace_back("not_arrived", "[" + not_arrived + "]");
-  report.extra.emplace_back("rejected_updates", std::to_string(tracker_->rejectedCount()));
-  report.extra.emplace_back("duplicate_updates", std::to_string(tracker_->duplicateCount()));
+  report.ended_by = ended_by;
+  addExtraField(&report, "not_arrived", not_arrived);
+  addExtraField(&report, "rejected_updates", tracker_->rejectedCount());
+  addExtraField(&report, "duplicate_updates", tracker_->duplicateCount());
   publishState();
   exit_code_ = report.complete ? 0 : kExitTimeout;
   try {

@@ -25,17 +25,6 @@ constexpr double kTickPeriod = 0.05;
 /// Replans allowed beyond one per robot failure (for vertices whose poses were missed).
 constexpr int kExtraReplans = 5;
 
-/// The point of the segment (ax, ay) - (bx, by) nearest to (px, py) [m], in *cx, *cy; returns its distance [m].
-double nearestOnSegment(double px, double py, double ax, double ay, double bx, double by, double* cx, double* cy) {
-  const double ux = bx - ax, uy = by - ay;
-  const double length2 = ux * ux + uy * uy;
-  double t = length2 > 0.0 ? ((px - ax) * ux + (py - ay) * uy) / length2 : 0.0;
-  t = std::min(1.0, std::max(0.0, t));
-  *cx = ax + t * ux;
-  *cy = ay + t * uy;
-  return std::hypot(px - *cx, py - *cy);
-}
-
 std::string knownAlgorithms() {
   std::string names;
   for (const std::string& name : algorithmNames()) names += (names.empty() ? "" : ", ") + name;
@@ -92,7 +81,8 @@ KernelParams KernelParams::read(const ParameterReader& params, const std::vector
 
 KernelNode::KernelNode(ros::NodeHandle private_node, const std::vector<std::string>& positional)
     : params_(KernelParams::read(ParameterReader(private_node), positional)),
-      problem_(loadCoverageProblem(params_.map_file, params_.starts_text, params_.robots, params_.allow_unreachable)),
+      problem_(loadCoverageProblemParameters(params_.map_file, params_.starts_text, params_.robots,
+                                             params_.allow_unreachable)),
       wall_start_(ros::WallTime::now()) {
   PlannerAlgorithm algorithm = defaultAlgorithm(problem_.graph.vertexCount());
   if (!params_.algorithm.empty()) parseAlgorithm(params_.algorithm, &algorithm);
@@ -159,34 +149,8 @@ void KernelNode::onHeartbeat(int i) {
 
 void KernelNode::onPose(int i, const geometry_msgs::PoseStamped& pose) {
   if (done_) return;
-  RobotLink& link = links_[static_cast<std::size_t>(i)];
-  link.z = pose.pose.position.z;
-  const double x = pose.pose.position.x, y = pose.pose.position.y;
-  if (!link.has_xy) {
-    link.x = x;
-    link.y = y;
-    link.has_xy = true;
-  }
-  // The flight since the last pose is the segment (link.x, link.y) -> (x, y): at many times real time, or when this
-  // node falls behind and poses are dropped, no single pose may come within the tolerance of a vertex it passed.
-  // Vertices are matched in plan order along the segment, each on the part after the previous match.
-  const GridMap& map = problem_.graph.map();
-  bool advanced = false;
-  double from_x = link.x, from_y = link.y;
-  while (mission_->alive(i)) {
-    const VertexId next = mission_->nextVertex(i);
-    double cx = 0.0, cy = 0.0;
-    if (next < 0 || nearestOnSegment(map.cellCenterX(next), map.cellCenterY(next), from_x, from_y, x, y, &cx, &cy) >=
-                        params_.arrival_tolerance)
-      break;
-    if (!mission_->advance(i)) break;
-    advanced = true;
-    from_x = cx;
-    from_y = cy;
-  }
-  link.x = x;
-  link.y = y;
-  if (!advanced) return;
+  links_[static_cast<std::size_t>(i)].z = pose.pose.position.z;
+  if (!mission_->observePosition(i, pose.pose.position.x, pose.pose.position.y, params_.arrival_tolerance)) return;
   dirty_ = true;
   if (mission_->done(i)) checkDone();
 }
@@ -327,22 +291,11 @@ void KernelNode::finish(const std::string& ended_by) {
 
   addSimulatorToReport(params_.sim_service, OwnSimFigures{params_.sim_kind, sim_time, wall_time}, "kernelNode",
                        &report);
-  report.extra.emplace_back("ended_by", jsonQuote(ended_by));
-  JsonWriter failures;
-  failures.beginArray();
-  for (const ReplanningMission::Failure& failure : mission_->failures()) {
-    failures.beginObject();
-    failures.key("robot");
-    failures.value(failure.robot);
-    failures.key("time_s");
-    failures.value(failure.time_s);
-    failures.key("reason");
-    failures.value(failure.reason);
-    failures.endObject();
-  }
-  failures.endArray();
-  report.extra.emplace_back("failures", failures.str());
-  report.extra.emplace_back("replans", std::to_string(mission_->replans()));
+  report.ended_by = ended_by;
+  report.has_failures = true;
+  for (const ReplanningMission::Failure& failure : mission_->failures())
+    report.failures.push_back(FailureRecord{failure.robot, failure.time_s, failure.reason});
+  addExtraField(&report, "replans", mission_->replans());
   const PathMetrics planned = computePathMetrics(plan_.plan.walks);
   JsonWriter first_plan;
   first_plan.beginObject();
@@ -353,9 +306,9 @@ void KernelNode::finish(const std::string& ended_by) {
   first_plan.key("runtime_s");
   first_plan.value(plan_runtime_s_);
   first_plan.endObject();
-  report.extra.emplace_back("plan", first_plan.str());
-  report.extra.emplace_back("paths_from", jsonQuote("pose"));
-  if (params_.min_visits > 1) report.extra.emplace_back("requested_min_visits", std::to_string(params_.min_visits));
+  addExtraJson(&report, "plan", first_plan.str());
+  addExtraField(&report, "paths_from", "pose");
+  if (params_.min_visits > 1) addExtraField(&report, "requested_min_visits", params_.min_visits);
 
   publishState();
   exit_code_ = report.complete ? 0 : kKernelExitIncomplete;

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "swarm_coverage/core/map_io.h"
 #include "swarm_coverage/core/vertex_list.h"
@@ -103,21 +104,38 @@ std::vector<VertexId> parseVertexList(const std::string& name, const std::string
   return ids;
 }
 
-std::vector<VertexId> resolveStarts(const NavigationGraph& graph, const std::string& starts_text, int robots) {
-  if (robots < 1) throw ParameterError("parameter ~robots must be at least 1, not " + std::to_string(robots));
-  const std::vector<VertexId> listed = parseVertexList("starts", starts_text);
-  std::vector<VertexId> starts;
-  if (listed.empty()) {
-    if (graph.vertices().empty()) throw ParameterError("the map has no free cell to start on");
-    starts.assign(static_cast<std::size_t>(robots), graph.vertices().front());
-  } else {
-    std::string error;
-    if (!expandStarts(listed, robots, &starts, &error)) throw ParameterError("parameter ~starts: " + error);
+namespace {
+
+/// A core refusal in the words of the node parameters (`map_file` names the map).
+ParameterError parameterError(const CoverageProblemError& e, const std::string& map_file) {
+  switch (e.reason()) {
+    case CoverageProblemError::Reason::kNoFreeCell:
+      return ParameterError("the map has no free cell to start on");
+    case CoverageProblemError::Reason::kStartCount:
+      return ParameterError(std::string("parameter ~starts: ") + e.what());
+    case CoverageProblemError::Reason::kBadStart:
+      return ParameterError(std::string("bad start vertex: ") + e.what());
+    case CoverageProblemError::Reason::kUnreachable:
+      break;
   }
-  int unreachable = 0;
-  const std::string defect = validateStarts(graph, starts, &unreachable);
-  if (!defect.empty()) throw ParameterError("bad start vertex: " + defect);
-  return starts;
+  return ParameterError(std::to_string(e.unreachableCells()) + " free cells of " + map_file +
+                        " are unreachable from the starts (set ~allow_unreachable to cover the rest)");
+}
+
+void requireRobots(int robots) {
+  if (robots < 1) throw ParameterError("parameter ~robots must be at least 1, not " + std::to_string(robots));
+}
+
+}  // namespace
+
+std::vector<VertexId> resolveStarts(const NavigationGraph& graph, const std::string& starts_text, int robots) {
+  requireRobots(robots);
+  const std::vector<VertexId> listed = parseVertexList("starts", starts_text);
+  try {
+    return settleStarts(graph, listed, robots);
+  } catch (const CoverageProblemError& e) {
+    throw parameterError(e, "");
+  }
 }
 
 GridMap loadMapParameter(const std::string& path) {
@@ -128,20 +146,16 @@ GridMap loadMapParameter(const std::string& path) {
   }
 }
 
-CoverageProblem loadCoverageProblem(const std::string& map_file, const std::string& starts_text, int robots,
-                                    bool allow_unreachable) {
-  if (robots < 1) throw ParameterError("parameter ~robots must be at least 1, not " + std::to_string(robots));
-  CoverageProblem problem;
-  problem.graph = NavigationGraph(loadMapParameter(map_file));
-  problem.starts = resolveStarts(problem.graph, starts_text, robots);
-  validateStarts(problem.graph, problem.starts, &problem.unreachable_cells);
-  if (problem.unreachable_cells > 0) {
-    if (!allow_unreachable)
-      throw ParameterError(std::to_string(problem.unreachable_cells) + " free cells of " + map_file +
-                           " are unreachable from the starts (set ~allow_unreachable to cover the rest)");
-    problem.graph = NavigationGraph(blockUnreachable(problem.graph, problem.starts));
+CoverageProblem loadCoverageProblemParameters(const std::string& map_file, const std::string& starts_text, int robots,
+                                              bool allow_unreachable) {
+  requireRobots(robots);
+  NavigationGraph graph(loadMapParameter(map_file));
+  const std::vector<VertexId> listed = parseVertexList("starts", starts_text);
+  try {
+    return makeCoverageProblem(std::move(graph), listed, robots, allow_unreachable);
+  } catch (const CoverageProblemError& e) {
+    throw parameterError(e, map_file);
   }
-  return problem;
 }
 
 ControlMode parseControlMode(const std::string& text) {

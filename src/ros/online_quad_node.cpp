@@ -54,7 +54,7 @@ OnlineQuadNode::OnlineQuadNode(ros::NodeHandle private_node, const std::string& 
                params_.start);
     starts_text = std::to_string(params_.start);
   }
-  problem_ = loadCoverageProblem(params_.map_file, starts_text, params_.robots, params_.allow_unreachable);
+  problem_ = loadCoverageProblemParameters(params_.map_file, starts_text, params_.robots, params_.allow_unreachable);
   start_ = problem_.starts[static_cast<std::size_t>(params_.robot_id)];
   if (params_.start >= 0 && params_.start != start_)
     throw ParameterError("start vertex " + std::to_string(params_.start) + " of robot " +

@@ -3,7 +3,6 @@
 #include <ros/ros.h>
 
 #include "swarm_coverage/FinishSim.h"
-#include "swarm_coverage/core/json_writer.h"
 
 namespace swarm_coverage {
 
@@ -28,29 +27,15 @@ void addSimulatorToReport(const std::string& service, const OwnSimFigures& own, 
     ROS_ERROR("%s: the simulator's %s service did not answer", node_name, service.c_str());
     finish.response.error = "the simulator's " + service + " service did not answer";
   }
-  JsonWriter sim;
-  sim.beginObject();
-  sim.key("kind");
-  sim.value(finish.response.kind);
-  sim.key("sim_time_s");
-  sim.value(finish.response.sim_time_s);
-  sim.key("wall_time_s");
-  sim.value(finish.response.wall_time_s);
-  sim.key("real_time_factor");
-  sim.value(finish.response.real_time_factor);
-  sim.key("collisions");
-  sim.value(finish.response.collisions);
-  sim.endObject();
-  report->extra.emplace_back("sim", sim.str());
+  report->has_sim = true;
+  report->sim = SimFigures{finish.response.kind, finish.response.sim_time_s, finish.response.wall_time_s,
+                           finish.response.real_time_factor, finish.response.collisions};
   if (service.empty()) return;
   if (asked) {
-    JsonWriter images;
-    images.beginArray();
-    for (const std::string& path : finish.response.images) images.value(path);
-    images.endArray();
-    report->extra.emplace_back("images", images.str());
+    report->has_images = true;
+    report->images = finish.response.images;
   }
-  if (!finish.response.error.empty()) report->extra.emplace_back("images_error", jsonQuote(finish.response.error));
+  report->images_error = finish.response.error;
 }
 
 }  // namespace swarm_coverage

@@ -1,7 +1,6 @@
 #include "coverage_problem.h"
 
 #include <sstream>
-#include <utility>
 
 #include "swarm_coverage/core/map_io.h"
 #include "swarm_coverage/offline/partition_planner.h"
@@ -9,38 +8,22 @@
 namespace swarm_coverage {
 namespace tools {
 
-bool loadCoverageProblem(const std::string& map_path, int robots, const std::vector<VertexId>& starts,
-                         bool spread_starts, bool allow_unreachable, CoverageProblem* problem, std::string* error) {
-  GridMap map;
+bool loadCoverageProblemForCli(const std::string& map_path, int robots, const std::vector<VertexId>& starts,
+                               bool spread_starts, bool allow_unreachable, CoverageProblem* problem,
+                               std::string* error) {
+  StartChooser spread;
+  if (spread_starts) spread = [](const NavigationGraph& graph, int count) { return farthestPointStarts(graph, count); };
   try {
-    map = loadMap(map_path);
+    *problem = loadCoverageProblem(map_path, starts, robots, allow_unreachable, spread);
   } catch (const MapFormatError& e) {
     *error = e.what();
     return false;
-  }
-  NavigationGraph graph(std::move(map));
-  if (graph.vertexCount() == 0) {
-    *error = map_path + ": the map has no free cell";
+  } catch (const CoverageProblemError& e) {
+    *error = e.reason() == CoverageProblemError::Reason::kUnreachable
+                 ? unreachableMessage(map_path, e.unreachableCells(), e.freeCells(), robots == 1)
+                 : map_path + ": " + e.what();
     return false;
   }
-  problem->starts = starts;
-  if (problem->starts.empty() && spread_starts) problem->starts = farthestPointStarts(graph, robots);
-  if (problem->starts.empty()) problem->starts.assign(robots, graph.vertices().front());
-  problem->free_cells = graph.vertexCount();
-  problem->unreachable = 0;
-  const std::string why = validateStarts(graph, problem->starts, &problem->unreachable);
-  if (!why.empty()) {
-    *error = map_path + ": " + why;
-    return false;
-  }
-  if (problem->unreachable > 0) {
-    if (!allow_unreachable) {
-      *error = unreachableMessage(map_path, problem->unreachable, graph.vertexCount(), robots == 1);
-      return false;
-    }
-    graph = NavigationGraph(blockUnreachable(graph, problem->starts));
-  }
-  problem->graph = std::move(graph);
   return true;
 }
 

@@ -195,7 +195,7 @@ int onlineCommand(const Arguments& args) {
 
   CoverageProblem problem;
   std::string error;
-  if (!loadCoverageProblem(o.map, o.robots, o.starts, false, o.allow_unreachable, &problem, &error)) {
+  if (!loadCoverageProblemForCli(o.map, o.robots, o.starts, false, o.allow_unreachable, &problem, &error)) {
     return reportBadInput(std::cerr, error);
   }
   const NavigationGraph& graph = problem.graph;
@@ -266,7 +266,7 @@ int onlineCommand(const Arguments& args) {
   report.lower_bound = onlineLowerBound(graph, o.starts, o.min_visits);
   report.lower_bound_kind = kOnlineLowerBoundKind;
   report.runtime_s = runtime;
-  if (o.allow_unreachable) addUnreachableCells(&report, problem.unreachable);
+  if (o.allow_unreachable) addUnreachableCells(&report, problem.unreachable_cells);
   {
     JsonWriter w;
     w.beginObject();

@@ -64,7 +64,8 @@ int planCommand(const Arguments& args) {
 
   CoverageProblem problem;
   std::string error;
-  if (!loadCoverageProblem(o.map_path, robots, o.starts, o.spread_starts, o.allow_unreachable, &problem, &error)) {
+  if (!loadCoverageProblemForCli(o.map_path, robots, o.starts, o.spread_starts, o.allow_unreachable, &problem,
+                                 &error)) {
     return reportBadInput(std::cerr, error);
   }
   const NavigationGraph& graph = problem.graph;
@@ -91,20 +92,16 @@ int planCommand(const Arguments& args) {
   report.lower_bound = result.lower_bound.value;
   report.lower_bound_kind = result.lower_bound.kind;
   report.runtime_s = runtime;
-  if (o.allow_unreachable) addUnreachableCells(&report, problem.unreachable);
+  if (o.allow_unreachable) addUnreachableCells(&report, problem.unreachable_cells);
   if (!report.complete) {
     std::cerr << "internal error: the plan does not cover every reachable free cell\n";
     return kExitInternalError;
   }
-  auto number = [](double x) {
-    JsonWriter w;
-    w.value(x);
-    return w.str();
-  };
-  report.extra.emplace_back("gap", report.lower_bound > 0
-                                       ? number(static_cast<double>(report.metrics.max_length) / report.lower_bound)
-                                       : std::string("null"));
-  report.extra.emplace_back("time_limit_s", number(o.planner.time_limit_s));
+  // null when there is no positive bound (a non-finite number is written as null)
+  addExtraField(&report, "gap",
+                report.lower_bound > 0 ? static_cast<double>(report.metrics.max_length) / report.lower_bound
+                                       : std::numeric_limits<double>::quiet_NaN());
+  addExtraField(&report, "time_limit_s", o.planner.time_limit_s);
   {
     JsonWriter w;
     w.beginObject();
@@ -115,7 +112,7 @@ int planCommand(const Arguments& args) {
     w.key("lower_bound_s");
     w.value(result.lower_bound_s);
     w.endObject();
-    report.extra.emplace_back("timing", w.str());
+    addExtraJson(&report, "timing", w.str());
   }
   try {
     writeFileAtomically(out_path, toJson(report));
@@ -181,7 +178,7 @@ int robotsCommand(const Arguments& args) {
   }
   CoverageProblem problem;
   std::string error;
-  if (!loadCoverageProblem(o.map_path, 1, o.starts, false, o.allow_unreachable, &problem, &error)) {
+  if (!loadCoverageProblemForCli(o.map_path, 1, o.starts, false, o.allow_unreachable, &problem, &error)) {
     return reportBadInput(std::cerr, error);
   }
   const VertexId start = problem.starts.front();

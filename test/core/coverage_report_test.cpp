@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -61,6 +62,34 @@ TEST(CoverageReport, MetricsAndVerdictComeFromThePaths) {
   r.unreachable_cells = 3;
   r.extra.push_back({"sim", "{\"kind\":\"kinematic\"}"});
   EXPECT_NE(toJson(r).find("\"unreachable_cells\":3,\"sim\":{\"kind\":\"kinematic\"}}"), std::string::npos);
+}
+
+TEST(CoverageReport, LaunchRunSectionsComeInOneOrderBeforeTheExtras) {
+  const NavigationGraph graph{GridMap(2, 1)};
+  CoverageReport r = makeCoverageReport(graph, "m.txt", "nc", {{0, 0, {0, 1}}}, 1);
+  r.runtime_s = 2.0;
+  addExtraField(&r, "replans", 2);
+  addExtraField(&r, "paths_from", "pose");
+  addExtraField(&r, "not_arrived", std::vector<int>{0, 3});
+  addExtraField(&r, "gap", std::numeric_limits<double>::quiet_NaN());
+  r.ended_by = "coverage";
+  r.has_failures = true;
+  r.failures.push_back(FailureRecord{1, 2.5, "silent"});
+  r.has_sim = true;
+  r.sim = SimFigures{"bullet", 10.0, 0.5, 20.0, 0};
+  r.has_images = true;
+  r.images = {"/tmp/top_view.png"};
+  const std::string json = toJson(r);
+  EXPECT_NE(json.find("\"runtime_s\":2.0,\"sim\":{\"kind\":\"bullet\",\"sim_time_s\":10.0,\"wall_time_s\":0.5,"
+                      "\"real_time_factor\":20.0,\"collisions\":0},\"images\":[\"/tmp/top_view.png\"],"
+                      "\"ended_by\":\"coverage\",\"failures\":[{\"robot\":1,\"time_s\":2.5,\"reason\":\"silent\"}],"
+                      "\"replans\":2,\"paths_from\":\"pose\",\"not_arrived\":[0,3],\"gap\":null}\n"),
+            std::string::npos)
+      << json;
+  EXPECT_EQ(json.find("images_error"), std::string::npos);
+  r.images_error = "no ~images_dir";
+  EXPECT_NE(toJson(r).find("\"images\":[\"/tmp/top_view.png\"],\"images_error\":\"no ~images_dir\",\"ended_by\""),
+            std::string::npos);
 }
 
 TEST(CoverageReport, UnreachableCellsCountAmongTheMapsFreeCells) {

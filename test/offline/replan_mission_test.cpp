@@ -49,6 +49,30 @@ TEST_F(CorridorMission, CompletesWhenEveryRobotReportedAndArrived) {
   EXPECT_EQ(mission_.replans(), 0);
 }
 
+// Cell centres of the corridor: vertex c at x = c + 0.5, y = 0.5 [m] (cell size 1).
+TEST_F(CorridorMission, SparsePosesReachEveryVertexFlownPastInPlanOrder) {
+  EXPECT_FALSE(mission_.observePosition(0, 0.5, 0.5, 0.3));  // at its start: nothing new
+  // One pose at 4.5: the flight from 0.5 passed 1 and 2; the plan's next vertex (1 again) lies behind the match
+  // of 2, so it is not reached on this segment.
+  EXPECT_TRUE(mission_.observePosition(0, 4.5, 0.5, 0.3));
+  EXPECT_EQ(mission_.flown(0), Path({0, 1, 2}));
+  EXPECT_TRUE(mission_.observePosition(0, 0.5, 0.5, 0.3));  // back home past 1
+  EXPECT_EQ(mission_.flown(0), Path({0, 1, 2, 1, 0}));
+  EXPECT_FALSE(mission_.observePosition(0, 0.5, 0.5, 0.3));  // end of the plan
+  EXPECT_TRUE(mission_.reportCompleted(0, 1));
+  EXPECT_TRUE(mission_.done(0));
+}
+
+TEST_F(CorridorMission, APoseReachesAVertexOnlyWithinTheTolerance) {
+  EXPECT_FALSE(mission_.observePosition(1, 3.5, 0.9, 0.3));  // first pose, 0.4 m beside vertex 3
+  EXPECT_EQ(mission_.flown(1), Path({4}));
+  EXPECT_TRUE(mission_.observePosition(1, 3.5, 0.7, 0.3));  // the segment comes within 0.2 m
+  EXPECT_EQ(mission_.flown(1), Path({4, 3}));
+  mission_.fail(1, 1.0, "silent");
+  EXPECT_FALSE(mission_.observePosition(1, 4.5, 0.5, 0.3));  // a failed robot reaches nothing
+  EXPECT_EQ(mission_.flown(1), Path({4, 3}));
+}
+
 TEST_F(CorridorMission, StaleReportsAreIgnored) {
   EXPECT_FALSE(mission_.reportCompleted(0, 2));
   EXPECT_FALSE(mission_.reported(0));

@@ -151,5 +151,21 @@ TEST(PoseConversion, RoundTrip) {
   EXPECT_DOUBLE_EQ(pose.pose.orientation.w, 1.0);
 }
 
+TEST(PoseConversion, OrientationRoundTripAndYaw) {
+  const double yaw = 2.5;  // [rad], beyond pi/2 so that atan2's quadrant matters
+  const Eigen::Quaterniond heading(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+  const geometry_msgs::PoseStamped pose =
+      throughTheWire(toPoseStamped(Eigen::Vector3d(1, 2, 3), heading, "map", ros::Time(2)));
+  EXPECT_EQ(positionOf(pose), Eigen::Vector3d(1, 2, 3));
+  EXPECT_TRUE(orientationOf(pose).isApprox(heading, 1e-12));
+  EXPECT_NEAR(yawOf(pose), yaw, 1e-12);
+  // Roll and pitch do not change the heading (ZYX Euler angles).
+  const Eigen::Quaterniond tilted =
+      heading * Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(-0.1, Eigen::Vector3d::UnitX());
+  EXPECT_NEAR(yawOf(toPoseStamped(Eigen::Vector3d::Zero(), tilted, "map", ros::Time(2))), yaw, 1e-12);
+  geometry_msgs::PoseStamped unset;  // all-zero quaternion: a publisher that left the orientation out
+  EXPECT_EQ(yawOf(unset), 0.0);
+}
+
 }  // namespace
 }  // namespace swarm_coverage

@@ -1,4 +1,5 @@
-// The ROS-free helpers of the node layer (parameter parsing, the kinematic vehicle), on hand-checkable inputs.
+// The node layer's parameter helpers (parsing, the starts and the coverage problem in parameter words), on
+// hand-checkable inputs.
 #include "swarm_coverage/ros/node_params.h"
 
 #include <gtest/gtest.h>
@@ -6,8 +7,6 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include "swarm_coverage/ros/kinematic_vehicle_node.h"
 
 namespace swarm_coverage {
 namespace {
@@ -57,18 +56,26 @@ TEST(NodeParameters, MapErrorsNameTheFile) {
   }
 }
 
-TEST(KinematicVehicle, FliesStraightAtItsSpeedAndStops) {
-  KinematicVehicle v(Eigen::Vector3d(0, 0, 0), 2.0);
-  v.setTarget(Eigen::Vector3d(3, 4, 0));  // 5 m away
-  v.update(1.0);
-  EXPECT_NEAR(v.position().x(), 1.2, 1e-12);
-  EXPECT_NEAR(v.position().y(), 1.6, 1e-12);
-  v.update(0.0);
-  v.update(-1.0);
-  EXPECT_NEAR(v.position().norm(), 2.0, 1e-12);
-  v.update(10.0);  // would overshoot: stops on the target
-  EXPECT_EQ(v.position(), Eigen::Vector3d(3, 4, 0));
-  EXPECT_THROW(KinematicVehicle(Eigen::Vector3d::Zero(), 0.0), std::invalid_argument);
+TEST(NodeParameters, CoverageProblemRefusalsNameTheParameters) {
+  const std::string two_parts = SWARM_COVERAGE_SOURCE_DIR "/test/data/maps/thesis_two_components.txt";
+  try {
+    loadCoverageProblemParameters(two_parts, "", 2, false);
+    FAIL() << "unreachable cells were accepted";
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find(two_parts), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("~allow_unreachable"), std::string::npos) << e.what();
+  }
+  const CoverageProblem allowed = loadCoverageProblemParameters(two_parts, "", 2, true);
+  EXPECT_GT(allowed.unreachable_cells, 0);
+  EXPECT_EQ(allowed.starts, (std::vector<VertexId>(2, allowed.starts[0])));
+  EXPECT_THROW(loadCoverageProblemParameters(two_parts, "", 0, true), ParameterError);
+  EXPECT_THROW(loadCoverageProblemParameters(two_parts, "1,2,3", 2, true), ParameterError);
+  try {
+    loadCoverageProblemParameters("/nonexistent/map.txt", "", 1, true);
+    FAIL() << "a missing map was accepted";
+  } catch (const ParameterError& e) {
+    EXPECT_NE(std::string(e.what()).find("~map"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -1,5 +1,8 @@
 /// @file coverage_report.h
-/// The result JSON of plan and online runs (interfaces.md, "Result JSON").
+/// The result JSON of every run (interfaces.md, "Result JSON"): `coverage plan` and `online`, and the reports of
+/// the launch files (coverage_monitor, kernelNode). Each section (map, robots, metrics, coverage, sim, images,
+/// ended_by, failures) is a typed member written by one function of coverage_report.cpp, so a field added to a
+/// section appears in the report of every producer. Producer-specific fields go into `extra` (addExtraField).
 #pragma once
 
 #include <string>
@@ -18,6 +21,22 @@ struct RobotResult {
   Path path;  ///< start first; offline plans end at the start too
 };
 
+/// "sim" of a launch run (interfaces.md): the figures of the simulator that flew the vehicles.
+struct SimFigures {
+  std::string kind;               ///< "kinematic", "bullet", ...
+  double sim_time_s = 0.0;        ///< simulated time of the run [s]
+  double wall_time_s = 0.0;       ///< wall time the simulator spent stepping it [s]
+  double real_time_factor = 0.0;  ///< sim_time_s / wall_time_s (0 when no wall time passed)
+  int collisions = 0;             ///< vehicles crashed
+};
+
+/// One "failures" entry of an offline launch run: a robot declared failed.
+struct FailureRecord {
+  int robot = 0;
+  double time_s = 0.0;  ///< when, since the first START [s of ROS time]
+  std::string reason;
+};
+
 /// Everything a result JSON holds. Metrics and coverage are derived from the paths by makeCoverageReport,
 /// so the file is always true to its paths.
 struct CoverageReport {
@@ -34,7 +53,15 @@ struct CoverageReport {
   bool complete = false;
   double runtime_s = 0.0;
   int unreachable_cells = -1;  ///< written only when >= 0 (runs with --allow-unreachable); see addUnreachableCells
-  /// Extra top-level fields as (key, already-serialised JSON value); written after the standard ones.
+  bool has_sim = false;        ///< write "sim"
+  SimFigures sim;
+  bool has_images = false;          ///< write "images" (the pictures' paths; may be empty)
+  std::vector<std::string> images;  ///< paths of the pictures written
+  std::string images_error;         ///< written as "images_error" when not empty: why there are no pictures
+  std::string ended_by;             ///< written as "ended_by" when not empty (coverage | timeout | ...)
+  bool has_failures = false;        ///< write "failures"
+  std::vector<FailureRecord> failures;
+  /// Extra top-level fields as (key, already-serialised JSON value); written after the sections above, in order.
   std::vector<std::pair<std::string, std::string>> extra;
 };
 
@@ -48,7 +75,19 @@ CoverageReport makeCoverageReport(const NavigationGraph& graph, const std::strin
 /// @throw std::invalid_argument for unreachable < 0 or a second call.
 void addUnreachableCells(CoverageReport* report, int unreachable);
 
-/// Serialises a report as the result JSON of interfaces.md (one line, then a newline).
+/// Adds a producer's own top-level field to `report`->extra: a JSON string, an integer, a number, an array of
+/// integers, or (addExtraJson) an already-serialised JSON value, e.g. an object written with JsonWriter.
+void addExtraField(CoverageReport* report, const std::string& key, const std::string& text);
+void addExtraField(CoverageReport* report, const std::string& key, const char* text);
+void addExtraField(CoverageReport* report, const std::string& key, int number);
+void addExtraField(CoverageReport* report, const std::string& key, long long number);
+void addExtraField(CoverageReport* report, const std::string& key, double number);
+void addExtraField(CoverageReport* report, const std::string& key, const std::vector<int>& numbers);
+void addExtraJson(CoverageReport* report, const std::string& key, const std::string& json);
+
+/// Serialises a report as the result JSON of interfaces.md (one line, then a newline). Key order: map, algorithm,
+/// robots, metrics, coverage, runtime_s, unreachable_cells, sim, images, images_error, ended_by, failures, then
+/// `extra` in the order added.
 std::string toJson(const CoverageReport& report);
 
 }  // namespace swarm_coverage

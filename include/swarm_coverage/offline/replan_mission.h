@@ -59,6 +59,13 @@ class ReplanningMission {
   /// The robot has reached nextVertex(): appends it to the flown path. Returns false (no change) at the end of
   /// the plan or for a robot that is not alive.
   bool advance(int robot);
+  /// The robot was seen at (x, y) [m, map frame of GridMap]. Its flight since it was last seen is taken as the
+  /// straight segment from there (the first pose: the point itself); every next vertex of its plan whose cell
+  /// centre that segment passes within `tolerance` [m] is reached (advance()), in plan order, each matched on
+  /// the part of the segment after the previous match. So poses that are sparse or dropped (at many times real
+  /// time, or when the node falls behind) do not hide the vertices flown past between them. Returns true when
+  /// the robot advanced.
+  bool observePosition(int robot, double x, double y, double tolerance);
   const Path& flown(int robot) const { return at(robot).flown; }
   std::vector<Path> flownPaths() const;
   /// Free vertices on no flown path, increasing ids.
@@ -96,6 +103,9 @@ class ReplanningMission {
     Path plan;
     std::size_t reached = 0;
     Path flown;
+    bool seen = false;  ///< last_x, last_y hold where it was last seen [m]
+    double last_x = 0.0;
+    double last_y = 0.0;
   };
 
   const Robot& at(int robot) const;

@@ -13,6 +13,7 @@
 #include "swarm_coverage/FinishSim.h"
 #include "swarm_coverage/ros/node_params.h"
 #include "swarm_coverage/sim/bullet_simulation.h"
+#include "swarm_coverage/sim/lock_step.h"
 
 namespace swarm_coverage {
 
@@ -103,23 +104,19 @@ class BulletSimNode {
   void publishClockAndPoses();
   void waitForTargets();
   void pace();
-  /// Counts every missing answer but the last sync_lag ones as received.
-  void forgive();
-  /// After a sync timeout: forgives the robots still behind, or stops waiting for those silent for sync_drop_after.
+  /// After a sync timeout: forgives the robots still behind, or stops waiting for those silent for sync_drop_after
+  /// (LockStep::timeOut), and logs which.
   void dropLateRobots();
   void writePictures();
   double wallElapsed() const;
 
   BulletSimParams params_;
   std::unique_ptr<BulletSimulation> sim_;
-  ros::Time stamp_;                         ///< the clock now
-  std::vector<long> poses_sent_;            ///< per robot: poses published
-  std::vector<long> targets_received_;      ///< per robot: targets received, plus the forgiven ones
-  std::vector<bool> answering_;             ///< per robot: it has sent a target (only those are waited for)
-  std::vector<ros::WallTime> last_answer_;  ///< per robot: when its last target came
-  ros::WallTime wall_start_;                ///< when stepping began
-  double stepped_wall_time_ = -1.0;         ///< wall time at finish (-1: not finished)
-  double next_frame_time_ = 0.0;            ///< [s of sim time]
+  ros::Time stamp_;                  ///< the clock now
+  LockStep lock_step_;               ///< ~sync's bookkeeping (wall times in seconds)
+  ros::WallTime wall_start_;         ///< when stepping began
+  double stepped_wall_time_ = -1.0;  ///< wall time at finish (-1: not finished)
+  double next_frame_time_ = 0.0;     ///< [s of sim time]
   int frame_index_ = 0;
   bool stepping_ = false;
   bool finished_ = false;

@@ -9,6 +9,7 @@
 #include <ros/time.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
@@ -62,5 +63,16 @@ Eigen::Vector3d positionOf(const geometry_msgs::PoseStamped& pose);
 /// A pose at `position` [m] with identity orientation.
 geometry_msgs::PoseStamped toPoseStamped(const Eigen::Vector3d& position, const std::string& frame_id,
                                          const ros::Time& stamp);
+
+/// A pose at `position` [m] with `orientation` (body to world, e.g. SimWorld's VehicleState::orientation).
+geometry_msgs::PoseStamped toPoseStamped(const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
+                                         const std::string& frame_id, const ros::Time& stamp);
+
+/// The orientation of a pose (body to world), as stored (not normalised).
+Eigen::Quaterniond orientationOf(const geometry_msgs::PoseStamped& pose);
+
+/// Yaw [rad] of a pose's orientation, in (-pi, pi]: the heading about +z of the ZYX Euler angles; 0 for a
+/// zero (unset) quaternion, which geometry_msgs gives when a publisher leaves the orientation out.
+double yawOf(const geometry_msgs::PoseStamped& pose);
 
 }  // namespace swarm_coverage

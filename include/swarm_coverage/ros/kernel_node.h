@@ -108,10 +108,7 @@ class KernelNode {
     ros::WallTime last_heard_wall;
     ros::Time last_sent;    ///< zero: send at the next tick
     ros::Time reported_at;  ///< when its COMPLETED for the current plan came
-    double z = 0.0;         ///< last pose height [m] (for the trail)
-    bool has_xy = false;    ///< x, y hold the last pose
-    double x = 0.0;         ///< last pose [m]: a vertex counts as reached when the flight since passes near it
-    double y = 0.0;
+    double z = 0.0;         ///< last pose height [m] (for the trail; the mission matches x, y to the plan)
   };
 
   void onCompleted(const PathCompleted& report);

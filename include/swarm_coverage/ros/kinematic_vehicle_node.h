@@ -1,37 +1,17 @@
 /// @file kinematic_vehicle_node.h
-/// The fast vehicle stand-in (`sim:=kinematic`): flies straight at a set speed to the last target received
-/// and publishes its pose. No dynamics, no collisions; the Bullet simulator speaks the same two topics.
+/// The fast vehicle stand-in (`sim:=kinematic`): flies a KinematicVehicle (sim/kinematic_vehicle.h) straight at a
+/// set speed to the last target received and publishes its pose. The Bullet simulator speaks the same two topics.
 #pragma once
 
 #include <geometry_msgs/PoseStamped.h>
 #include <ros/ros.h>
 
-#include <Eigen/Core>
 #include <string>
 
 #include "swarm_coverage/ros/node_params.h"
+#include "swarm_coverage/sim/kinematic_vehicle.h"
 
 namespace swarm_coverage {
-
-/// Straight-line flight at constant speed, without ROS: setTarget(), then update(dt) per step.
-class KinematicVehicle {
- public:
-  /// @throw std::invalid_argument unless speed > 0 and finite.
-  KinematicVehicle(const Eigen::Vector3d& position, double speed);
-
-  void setTarget(const Eigen::Vector3d& target) { target_ = target; }
-  /// Moves min(speed * dt, distance to target) towards the target [m]; dt [s] <= 0 does nothing.
-  void update(double dt);
-
-  const Eigen::Vector3d& position() const { return position_; }
-  const Eigen::Vector3d& target() const { return target_; }
-  double speed() const { return speed_; }
-
- private:
-  Eigen::Vector3d position_;
-  Eigen::Vector3d target_;
-  double speed_;
-};
 
 /// Parameters: ~robot_id (required), ~map and ~starts (as the quad nodes: the vehicle starts on the ground,
 /// z = ~start_z [m] default 0, at the centre of starts[robot_id]), ~speed [m/s] (default 2.0), ~rate [Hz]

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "swarm_coverage/core/coverage_problem.h"
 #include "swarm_coverage/core/grid_map.h"
 #include "swarm_coverage/core/navigation_graph.h"
 #include "swarm_coverage/sim/waypoint_planner.h"
@@ -60,18 +61,12 @@ std::vector<VertexId> parseVertexList(const std::string& name, const std::string
 /// @throw ParameterError for robots < 1, a wrong count, or a start outside the grid or on an obstacle (says which).
 std::vector<VertexId> resolveStarts(const NavigationGraph& graph, const std::string& starts_text, int robots);
 
-/// The map, graph and starts every coverage node of one run agrees on.
-struct CoverageProblem {
-  NavigationGraph graph;         ///< over the map, minus unreachable cells when allowed (see loadCoverageProblem)
-  std::vector<VertexId> starts;  ///< one per robot
-  int unreachable_cells = 0;     ///< free cells of the map file no start reaches (blocked in `graph`)
-};
-
-/// Loads `map_file`, resolves the starts (resolveStarts) and checks that every free cell is reachable from them.
-/// With `allow_unreachable` the unreachable cells are blocked (interfaces.md, "Unreachable cells"), else refused.
+/// The map, graph and starts every coverage node of one run agrees on: core loadCoverageProblem with the
+/// starts of `~starts` (as resolveStarts), its refusals worded for the node parameters. With
+/// `allow_unreachable` the unreachable cells are blocked (interfaces.md, "Unreachable cells"), else refused.
 /// @throw ParameterError for a bad map, bad starts, robots < 1, or unreachable cells when not allowed.
-CoverageProblem loadCoverageProblem(const std::string& map_file, const std::string& starts_text, int robots,
-                                    bool allow_unreachable);
+CoverageProblem loadCoverageProblemParameters(const std::string& map_file, const std::string& starts_text, int robots,
+                                              bool allow_unreachable);
 
 /// loadMap(path) with a MapFormatError turned into ParameterError("~map: FILE:LINE: reason").
 GridMap loadMapParameter(const std::string& path);

@@ -16,9 +16,9 @@ struct OwnSimFigures {
   double wall_time_s = 0.0;  ///< wall time of the same interval [s]
 };
 
-/// Adds "sim" {kind, sim_time_s, wall_time_s, real_time_factor, collisions} to `report`->extra. If `service`
-/// is not empty it names the simulator's FinishSim service (bullet_sim's "finish_sim"): the simulator is stopped
-/// through it (waiting up to 5 s wall for the service) and its own figures are written, with "images" (the
+/// Sets the report's "sim" section (SimFigures: kind, sim_time_s, wall_time_s, real_time_factor, collisions). If
+/// `service` is not empty it names the simulator's FinishSim service (bullet_sim's "finish_sim"): the simulator is
+/// stopped through it (waiting up to 5 s wall for the service) and its own figures are written, with "images" (the
 /// pictures' paths) and, if rendering failed, "images_error". If it does not answer, `own` is written, the call
 /// is logged as an error by `node_name`, and "images_error" says so. Needs an initialised ROS node.
 void addSimulatorToReport(const std::string& service, const OwnSimFigures& own, const char* node_name,
