@@ -248,9 +248,11 @@ void BulletSimNode::run() {
       continue;
     }
     if (params_.frame_period_s > 0.0 && sim_->time() >= next_frame_time_) {
-      std::string error;
-      if (!sim_->writeFrame(params_.images_dir + "/frames", frame_index_++, &error))
-        ROS_WARN_THROTTLE(10.0, "bullet_sim: video frame not written: %s", error.c_str());
+      try {
+        sim_->writeFrame(params_.images_dir + "/frames", frame_index_++);
+      } catch (const std::exception& e) {
+        ROS_WARN_THROTTLE(10.0, "bullet_sim: video frame not written: %s", e.what());
+      }
       next_frame_time_ += params_.frame_period_s;
     }
     for (const CollisionEvent& c : sim_->advance(period)) {
@@ -273,11 +275,12 @@ void BulletSimNode::writePictures() {
     image_error_ = "no ~images_dir";
     return;
   }
-  if (sim_->writeImages(params_.images_dir, &images_, &image_error_)) {
+  try {
+    images_ = sim_->writeImages(params_.images_dir);
     ROS_INFO("bullet_sim: %zu pictures in %s", images_.size(), params_.images_dir.c_str());
-  } else {
+  } catch (const std::exception& e) {
+    image_error_ = e.what();
     ROS_ERROR("bullet_sim: pictures not written: %s", image_error_.c_str());
-    images_.clear();
   }
 }
 

@@ -67,25 +67,23 @@ SceneState BulletSimulation::sceneState() const {
   return state;
 }
 
-bool BulletSimulation::ensureRenderer(std::string* error) {
-  if (renderer_) return true;
-  try {
-    renderer_ = std::make_unique<SceneRenderer>(map_, world_.params().building_height);
-    return true;
-  } catch (const std::exception& e) {
-    if (error) *error = std::string("cannot make the renderer: ") + e.what();
-    return false;
+SceneRenderer& BulletSimulation::renderer() {
+  if (!renderer_) {
+    try {
+      renderer_ = std::make_unique<SceneRenderer>(map_, world_.params().building_height);
+    } catch (const std::exception& e) {
+      throw RenderError(std::string("cannot make the renderer: ") + e.what());
+    }
   }
+  return *renderer_;
 }
 
-bool BulletSimulation::writeImages(const std::string& folder, std::vector<std::string>* written, std::string* error) {
-  if (!ensureRenderer(error)) return false;
-  return renderer_->writeImages(sceneState(), folder, written, error);
+std::vector<std::string> BulletSimulation::writeImages(const std::string& folder) {
+  return renderer().writeImages(sceneState(), folder);
 }
 
-bool BulletSimulation::writeFrame(const std::string& folder, int index, std::string* error) {
-  if (!ensureRenderer(error)) return false;
-  return renderer_->writeFrame(sceneState(), folder, index, nullptr, error);
+std::string BulletSimulation::writeFrame(const std::string& folder, int index) {
+  return renderer().writeFrame(sceneState(), folder, index);
 }
 
 }  // namespace swarm_coverage

@@ -114,13 +114,11 @@ TEST(BulletSimulation, WritesTheThreePictures) {
   sim.setTarget(0, Eigen::Vector3d(0.5, 0.5, 2.0));
   sim.advance(2.0);
   const std::string folder = testing_support::testTmpPath("bullet_sim_pictures");
-  std::vector<std::string> written;
-  std::string error;
-  ASSERT_TRUE(sim.writeImages(folder, &written, &error)) << error;
+  const std::vector<std::string> written = sim.writeImages(folder);
   ASSERT_EQ(written, (std::vector<std::string>{folder + "/top_view.png", folder + "/perspective_view.png",
                                                folder + "/heat_map.png"}));
   for (const std::string& path : written) EXPECT_GT(fileSize(path), 1000) << path;
-  ASSERT_TRUE(sim.writeFrame(folder + "/frames", 0, &error)) << error;
+  EXPECT_EQ(sim.writeFrame(folder + "/frames", 0), folder + "/frames/frame_00000.png");
   EXPECT_GT(fileSize(folder + "/frames/frame_00000.png"), 1000);
   for (const std::string& path : written) std::remove(path.c_str());
 }

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "common/test_folders.h"
+#include "swarm_coverage/core/atomic_file.h"
 #include "swarm_coverage/core/map_io.h"
 #include "swarm_coverage/sim/png_image.h"
 
@@ -511,9 +512,7 @@ TEST(SceneRenderer, WriteImagesWritesTheRenderedPictures) {
   SceneState state;
   state.trails.push_back({{0.5, 0.5, 2.0}, {3.5, 0.5, 2.0}});
   state.visit_counts = std::vector<int>(16, 1);
-  std::vector<std::string> written;
-  std::string error;
-  ASSERT_TRUE(renderer.writeImages(state, folder, &written, &error)) << error;
+  std::vector<std::string> written = renderer.writeImages(state, folder);
   ASSERT_EQ(written, (std::vector<std::string>{folder + "/top_view.png", folder + "/perspective_view.png",
                                                folder + "/heat_map.png"}));
   EXPECT_EQ(listFolder(folder), (std::set<std::string>{"top_view.png", "perspective_view.png", "heat_map.png"}));
@@ -527,9 +526,21 @@ TEST(SceneRenderer, WriteImagesWritesTheRenderedPictures) {
   // Without visit counts there is no heat map.
   const std::string other = freshFolder("write_images_no_heat");
   state.visit_counts.clear();
-  ASSERT_TRUE(renderer.writeImages(state, other, &written, &error)) << error;
+  written = renderer.writeImages(state, other);
   EXPECT_EQ(written.size(), 2u);
   EXPECT_EQ(listFolder(other), (std::set<std::string>{"top_view.png", "perspective_view.png"}));
+}
+
+/// The message of the FileWriteError that `write` throws ("" and a test failure when it throws none).
+template <class Write>
+std::string fileWriteError(Write write) {
+  try {
+    write();
+  } catch (const FileWriteError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no FileWriteError";
+  return "";
 }
 
 TEST(SceneRenderer, WriteImagesFailsCleanlyOnAnUnwritableFolder) {
@@ -539,25 +550,27 @@ TEST(SceneRenderer, WriteImagesFailsCleanlyOnAnUnwritableFolder) {
   SceneRenderer renderer(tinyMap(), 10.0, noMargin());
   SceneState state;
   state.visit_counts = std::vector<int>(16, 1);
-  std::vector<std::string> written{"unchanged"};
-  std::string error;
-  EXPECT_FALSE(renderer.writeImages(state, blocker + "/pictures", &written, &error));
+  const std::string error = fileWriteError([&] { renderer.writeImages(state, blocker + "/pictures"); });
   EXPECT_NE(error.find("not a directory"), std::string::npos) << error;
-  EXPECT_EQ(written, std::vector<std::string>{"unchanged"});
-  EXPECT_FALSE(renderer.writeFrame(state, blocker, 0, nullptr, &error));
+  EXPECT_NE(error.find(blocker), std::string::npos) << error;
+  EXPECT_THROW(renderer.writeFrame(state, blocker, 0), FileWriteError);
   EXPECT_EQ(listFolder(folder), (std::set<std::string>{"plain_file"}));
 
   // One picture's name taken by a folder: nothing is written, not even the other pictures.
   const std::string taken = freshFolder("write_images_taken");
   ASSERT_EQ(::mkdir((taken + "/perspective_view.png").c_str(), 0755), 0);
-  EXPECT_FALSE(renderer.writeImages(state, taken, &written, &error));
-  EXPECT_FALSE(error.empty());
+  EXPECT_NE(fileWriteError([&] { renderer.writeImages(state, taken); }).find("perspective_view.png"),
+            std::string::npos);
   EXPECT_EQ(listFolder(taken), (std::set<std::string>{"perspective_view.png"}));
 
-  // Bad input is reported, not thrown, and writes nothing.
+  // Bad input is a broken contract: thrown before anything is written.
   state.trails.push_back({{0.5, std::numeric_limits<double>::quiet_NaN(), 2.0}});
-  EXPECT_FALSE(renderer.writeImages(state, folder, &written, &error));
-  EXPECT_NE(error.find("non-finite"), std::string::npos) << error;
+  try {
+    renderer.writeImages(state, folder);
+    FAIL() << "a non-finite trail point was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("non-finite"), std::string::npos) << e.what();
+  }
   EXPECT_EQ(listFolder(folder), (std::set<std::string>{"plain_file"}));
 }
 
@@ -566,12 +579,9 @@ TEST(SceneRenderer, FramesAreNumberedTopViews) {
   SceneRenderer renderer(tinyMap(), 10.0, noMargin());
   SceneState state;
   state.trails.push_back({{0.5, 0.5, 2.0}});
-  std::string path, error;
-  ASSERT_TRUE(renderer.writeFrame(state, folder, 0, &path, &error)) << error;
-  EXPECT_EQ(path, folder + "/frame_00000.png");
+  EXPECT_EQ(renderer.writeFrame(state, folder, 0), folder + "/frame_00000.png");
   state.trails[0].push_back({3.5, 0.5, 2.0});
-  ASSERT_TRUE(renderer.writeFrame(state, folder, 12, &path, &error)) << error;
-  EXPECT_EQ(path, folder + "/frame_00012.png");
+  EXPECT_EQ(renderer.writeFrame(state, folder, 12), folder + "/frame_00012.png");
   EXPECT_EQ(listFolder(folder), (std::set<std::string>{"frame_00000.png", "frame_00012.png"}));
   EXPECT_TRUE(hasColour(readPng(folder + "/frame_00000.png"), 300, 700, kGroundColour));  // trail not yet there
   EXPECT_TRUE(hasColour(readPng(folder + "/frame_00012.png"), 300, 700, vehicleColour(0)));

@@ -59,15 +59,16 @@ class BulletSimulation {
   const std::vector<int>& visits() const { return visits_; }
 
   /// Renders the end-of-run pictures into `folder` (SceneRenderer::writeImages: top_view.png,
-  /// perspective_view.png, heat_map.png). Returns false with `*error` set if the renderer cannot be made or a
-  /// picture cannot be written; `*written` gets the paths. The renderer is made on first use and kept.
-  bool writeImages(const std::string& folder, std::vector<std::string>* written, std::string* error);
-  /// One video frame (SceneRenderer::writeFrame: folder/frame_%05d.png). Returns false with `*error` on failure.
-  bool writeFrame(const std::string& folder, int index, std::string* error);
+  /// perspective_view.png, heat_map.png) and returns their paths. The renderer is made on first use and kept.
+  /// @throw RenderError if the renderer cannot be made ("cannot make the renderer: ...") or OpenGL fails,
+  /// FileWriteError if a picture cannot be written (then none is).
+  std::vector<std::string> writeImages(const std::string& folder);
+  /// One video frame (SceneRenderer::writeFrame: folder/frame_%05d.png); returns its path. @throw as writeImages.
+  std::string writeFrame(const std::string& folder, int index);
 
  private:
   void record();
-  bool ensureRenderer(std::string* error);
+  SceneRenderer& renderer();
 
   GridMap map_;
   SimWorld world_;

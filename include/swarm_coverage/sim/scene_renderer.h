@@ -11,9 +11,13 @@
 #include <vector>
 
 #include "swarm_coverage/core/grid_map.h"
+#include "swarm_coverage/sim/camera_framing.h"
 #include "swarm_coverage/sim/rgb_image.h"
 
 namespace swarm_coverage {
+
+class OffscreenContext;
+struct SceneMesh;
 
 /// OSMesa or OpenGL failed (no context, an OpenGL error while drawing).
 class RenderError : public std::runtime_error {
@@ -88,15 +92,10 @@ struct SceneState {
   std::vector<int> visit_counts;
 };
 
-/// Continuous image coordinates [px]: column u from the left edge, row v from the top edge; the pixel
-/// (x, y) covers [x, x+1) x [y, y+1).
-struct ImagePoint {
-  double u = 0.0;
-  double v = 0.0;
-};
-
-/// Renders pictures of one city: a GridMap whose blocked cells are buildings (boxes of one cell each, all
-/// `building_height` tall) on a ground plane covering the map.
+/// Renders pictures of one city (the jobs around it have their own files: the OSMesa context
+/// src/sim/offscreen_context.h, the meshes src/sim/scene_meshes.h, the cameras camera_framing.h, the label digits
+/// bitmap_digits.h, the trail thinning polyline_simplification.h): a GridMap whose blocked cells are buildings (boxes
+/// of one cell each, all `building_height` tall) on a ground plane covering the map.
 ///
 /// Top-down views (top view, heat map) are orthographic, north (row 0) up, the map extent scaled uniformly to
 /// fit the image inside margin_px and centred (in the heat map, centred in the part left of the colour bar;
@@ -145,39 +144,24 @@ class SceneRenderer {
   static constexpr const char* kHeatMapFile = "heat_map.png";
 
   /// End-of-run pictures: renders the top view, the perspective view and, when state.visit_counts is not
-  /// empty, the heat map, and writes them as PNG into `folder` (created if missing) under the names above.
-  /// Each file is written atomically (temporary, then rename); if one fails, the ones this call already wrote
-  /// are removed, so the set is all or none. On success `*written` (when not null) gets the
-  /// paths written, in that order. Returns false with `*error` (when not null) set on any failure (bad input,
-  /// OpenGL, an unwritable folder); then no picture file is left behind (a created folder may remain).
-  bool writeImages(const SceneState& state, const std::string& folder, std::vector<std::string>* written = nullptr,
-                   std::string* error = nullptr);
+  /// empty, the heat map, and writes them as PNG into `folder` (created if missing, core makeDirectories) under
+  /// the names above, all or none (writeFilesAtomically). Returns the paths written, in that order.
+  /// @throw std::invalid_argument for bad input (as the render functions), RenderError if OpenGL fails,
+  /// FileWriteError naming the folder or file that cannot be written; then no picture file is left behind (a
+  /// created folder may remain).
+  std::vector<std::string> writeImages(const SceneState& state, const std::string& folder);
 
   /// Path of video frame `index` in `folder`: folder/frame_%05d.png. @throw std::invalid_argument if index < 0.
   static std::string framePath(const std::string& folder, int index);
   /// One video frame: the top view of `state` written atomically to framePath(folder, index), creating the
-  /// folder if missing. Call it every K seconds of simulated time with consecutive indices (ffmpeg -i
-  /// folder/frame_%05d.png makes the video). Returns false with `*error` set on failure, as writeImages.
-  bool writeFrame(const SceneState& state, const std::string& folder, int index, std::string* path = nullptr,
-                  std::string* error = nullptr);
+  /// folder if missing; returns that path. Call it every K seconds of simulated time with consecutive indices
+  /// (ffmpeg -i folder/frame_%05d.png makes the video). @throw as writeImages.
+  std::string writeFrame(const SceneState& state, const std::string& folder, int index);
 
  private:
-  struct Context;
-  struct Mesh;
-
-  void beginFrame(Rgb background);
-  RgbImage finishFrame(const char* what);
-  /// A top-down orthographic framing: `scale` [px/m], the map centre lands on image point (u, v).
-  struct TopDownFrame {
-    double scale = 1.0;
-    double u = 0.0;
-    double v = 0.0;
-  };
-
   void setTopDownProjection(const TopDownFrame& frame);
   void drawTrails(const SceneState& state);
   bool drawsGrid(const TopDownFrame& frame) const;
-  ImagePoint project(const TopDownFrame& frame, double x, double y) const;
   void drawColourBar(RgbImage* image, int max_count) const;
 
   GridMap map_;
@@ -189,10 +173,10 @@ class SceneRenderer {
   TopDownFrame heat_frame_;
   bool heat_bar_ = false;  ///< whether the heat map has a colour bar
   int glyph_px_ = 1;       ///< colour bar label glyph unit [px]
-  std::unique_ptr<Context> context_;
-  std::unique_ptr<Mesh> ground_;
-  std::unique_ptr<Mesh> buildings_;
-  std::unique_ptr<Mesh> grid_;  ///< cell border lines
+  std::unique_ptr<OffscreenContext> context_;
+  std::unique_ptr<SceneMesh> ground_;
+  std::unique_ptr<SceneMesh> buildings_;
+  std::unique_ptr<SceneMesh> grid_;  ///< cell border lines
 };
 
 }  // namespace swarm_coverage
