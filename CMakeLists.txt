@@ -69,6 +69,8 @@ foreach(layer ${SWARM_COVERAGE_LAYER_NAMES})
   target_include_directories(swarm_coverage_${layer} PUBLIC ${PROJECT_SOURCE_DIR}/include)
   target_include_directories(swarm_coverage_${layer} SYSTEM PUBLIC ${layer_system_includes_${layer}})
   target_link_libraries(swarm_coverage_${layer} ${layer_depends_${layer}} ${layer_libraries_${layer}})
+  # Every symbol must come from a listed dependency: the library itself fails to link otherwise.
+  set_target_properties(swarm_coverage_${layer} PROPERTIES LINK_FLAGS "-Wl,--no-undefined")
 endforeach()
 
 # The `coverage` command line (interfaces.md).
