@@ -158,6 +158,14 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
 endif()
 
+# The JSON writer against nlohmann-json (issue 10, docs/architecture.md), only where nlohmann-json3-dev is
+# installed (it is not a dependency): `json_benchmark [--size 256] [--robots 10] [--repeat 21]`.
+find_package(nlohmann_json 3 QUIET)
+if(nlohmann_json_FOUND)
+  add_executable(json_benchmark src/benchmarks/json_benchmark.cpp)
+  target_link_libraries(json_benchmark swarm_coverage_core nlohmann_json::nlohmann_json)
+endif()
+
 # Real-time-factor benchmark of the Bullet simulator (issue 6): `sim_benchmark --map maps/city_20x20.txt`.
 if(TARGET swarm_coverage_sim)
   add_executable(sim_benchmark src/benchmarks/sim_benchmark.cpp)
