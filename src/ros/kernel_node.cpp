@@ -4,7 +4,6 @@
 #include <std_msgs/Float32.h>
 
 #include <chrono>
-#include <cmath>
 #include <sstream>
 
 #include "swarm_coverage/QuadCtrlSignal.h"
@@ -149,8 +148,9 @@ void KernelNode::onHeartbeat(int i) {
 
 void KernelNode::onPose(int i, const geometry_msgs::PoseStamped& pose) {
   if (done_) return;
-  links_[static_cast<std::size_t>(i)].z = pose.pose.position.z;
-  if (!mission_->observePosition(i, pose.pose.position.x, pose.pose.position.y, params_.arrival_tolerance)) return;
+  const Eigen::Vector3d position = positionOf(pose);
+  links_[static_cast<std::size_t>(i)].z = position.z();
+  if (!mission_->observePosition(i, position.x(), position.y(), params_.arrival_tolerance)) return;
   dirty_ = true;
   if (mission_->done(i)) checkDone();
 }
