@@ -280,7 +280,7 @@ CoverageReport makeOnlineReport(const Options& o, const CoverageProblem& problem
   report.lower_bound = onlineLowerBound(problem.graph, o.starts, o.min_visits);
   report.lower_bound_kind = kOnlineLowerBoundKind;
   report.runtime_s = runtime_s;
-  if (o.allow_unreachable) addUnreachableCells(&report, problem.unreachable);
+  if (o.allow_unreachable) addUnreachableCells(&report, problem.unreachable_cells);
   report.extra.emplace_back("simulation", simulationSection(o.sim, result));
   if (!transition_json.empty()) report.extra.emplace_back("transition_matrix", transition_json);
   if (!o.sim.failures.empty()) report.extra.emplace_back("failures", failuresSection(o.sim.failures));
@@ -321,7 +321,7 @@ int onlineCommand(const Arguments& args) {
   }
   CoverageProblem problem;
   std::string error;
-  if (!loadCoverageProblem(o.map, o.robots, o.starts, false, o.allow_unreachable, &problem, &error)) {
+  if (!loadCoverageProblemForCli(o.map, o.robots, o.starts, false, o.allow_unreachable, &problem, &error)) {
     return reportBadInput(std::cerr, error);
   }
   o.starts = problem.starts;
