@@ -1,17 +1,16 @@
 #include "swarm_coverage/offline/local_search.h"
 
 #include <algorithm>
-#include <chrono>
 #include <functional>
 #include <stdexcept>
 #include <utility>
 
+#include "swarm_coverage/core/deadline.h"
 #include "swarm_coverage/core/seeded_random.h"
+#include "swarm_coverage/offline/tour_search.h"
 
 namespace swarm_coverage {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 /// Leximax order restricted to the two tours a move changes: the other lengths are common to both sides.
 bool pairImproves(long new_a, long new_b, long old_a, long old_b) {
@@ -26,22 +25,13 @@ std::vector<long> sortedDescending(std::vector<long> lengths) {
   return lengths;
 }
 
-/// Now + `seconds` (negative or NaN: now), saturating at the clock's end instead of overflowing.
-Clock::time_point deadlineAfter(double seconds) {
-  const Clock::time_point now = Clock::now();
-  const double limit = seconds > 0.0 ? seconds : 0.0;
-  const double room = std::chrono::duration<double>(Clock::time_point::max() - now).count();
-  if (!(limit < room - 1.0)) return Clock::time_point::max();
-  return now + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limit));
-}
-
 class Search {
  public:
-  Search(std::vector<Path>* tours, const ShortestPathSource& paths, const LocalSearchOptions& options)
+  Search(std::vector<Path>* tours, const AllPairsPaths& paths, const LocalSearchOptions& options)
       : tours_(*tours),
         paths_(paths),
         options_(options),
-        deadline_(deadlineAfter(options.time_limit_s)),
+        deadline_(Deadline::after(options.time_limit_s)),
         random_(options.seed) {
     for (const Path& t : tours_) {
       if (t.size() < 2 || t.front() != t.back()) throw std::invalid_argument("improveTours: a tour is not closed");
@@ -68,26 +58,30 @@ class Search {
     if (value < 0) throw std::invalid_argument("improveTours: two tour vertices are not connected");
     return value;
   }
-  bool timeUp() const { return Clock::now() >= deadline_; }
+  bool timeUp() const { return deadline_.passed(); }
   long maxLength() const { return lengths_.empty() ? 0 : *std::max_element(lengths_.begin(), lengths_.end()); }
 
-  /// Descends with all moves until none improves; false when the time ran out first.
+  /// Descends with all moves until none improves; false when the time ran out first. The intra-tour moves are
+  /// those of improveSingleTour (tour_search.h: candidate-list 2-opt and or-opt), run on the tours that
+  /// changed since they were last descended.
   bool descend() {
+    std::vector<char> dirty(tours_.size(), 1);
     for (;;) {
       bool improved = false;
       for (std::size_t r = 0; r < tours_.size(); ++r) {
-        while (twoOpt(r) || orOpt(r)) {
-          improved = true;
-          if (timeUp()) return false;
-        }
+        if (dirty[r] && intraTour(r)) improved = true;
+        dirty[r] = 0;
         if (timeUp()) return false;
       }
       std::vector<int> order(tours_.size());
       for (std::size_t r = 0; r < order.size(); ++r) order[r] = static_cast<int>(r);
       std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return lengths_[x] > lengths_[y]; });
       for (int a : order) {
-        if (relocate(a) || exchange(a)) {
+        int b = -1;
+        if (relocate(a, &b) || exchange(a, &b)) {
           improved = true;
+          dirty[a] = 1;
+          dirty[b] = 1;
           break;  // lengths changed: re-run the intra-tour moves and re-rank
         }
         if (timeUp()) return false;
@@ -97,71 +91,18 @@ class Search {
     }
   }
 
-  /// One pass of 2-opt over tour r (first improvement, scanning on).
-  bool twoOpt(std::size_t r) {
+  /// Descends tour r alone (improveSingleTour without kicks); true when it got shorter.
+  bool intraTour(std::size_t r) {
     Path& t = tours_[r];
-    const int m = static_cast<int>(t.size());
-    bool improved = false;
-    for (int i = 1; i + 1 < m - 1; ++i) {
-      for (int j = i + 1; j <= m - 2; ++j) {
-        const long delta = d(t[i - 1], t[j]) + d(t[i], t[j + 1]) - d(t[i - 1], t[i]) - d(t[j], t[j + 1]);
-        if (delta < 0) {
-          std::reverse(t.begin() + i, t.begin() + j + 1);
-          lengths_[r] += delta;
-          ++moves_;
-          improved = true;
-        }
-      }
-      if ((i & 63) == 0 && timeUp()) break;
-    }
-    return improved;
-  }
-
-  /// One pass of or-opt over tour r: a chain t[i..i+k-1] moved (possibly reversed) elsewhere in the tour.
-  bool orOpt(std::size_t r) {
-    Path& t = tours_[r];
-    bool improved = false;
-    for (int k = 1; k <= options_.max_segment; ++k) {
-      for (int i = 1; i + k - 1 <= static_cast<int>(t.size()) - 2; ++i) {
-        const int m = static_cast<int>(t.size());
-        const VertexId first = t[i];
-        const VertexId last = t[i + k - 1];
-        if ((i & 63) == 0 && timeUp()) return improved;
-        const long gain = d(t[i - 1], first) + d(last, t[i + k]) - d(t[i - 1], t[i + k]);
-        if (gain <= 0) continue;
-        long best = gain;
-        int best_j = -1;
-        bool best_reversed = false;
-        for (int j = 1; j < m; ++j) {
-          if (j >= i && j <= i + k) continue;  // edges touching the chain
-          const long base = d(t[j - 1], t[j]);
-          const long forward = d(t[j - 1], first) + d(last, t[j]) - base;
-          const long backward = d(t[j - 1], last) + d(first, t[j]) - base;
-          if (forward < best) {
-            best = forward;
-            best_j = j;
-            best_reversed = false;
-          }
-          if (backward < best) {
-            best = backward;
-            best_j = j;
-            best_reversed = true;
-          }
-        }
-        if (best_j < 0) continue;
-        Path chain(t.begin() + i, t.begin() + i + k);
-        if (best_reversed) std::reverse(chain.begin(), chain.end());
-        t.erase(t.begin() + i, t.begin() + i + k);
-        const int at = best_j > i ? best_j - k : best_j;
-        t.insert(t.begin() + at, chain.begin(), chain.end());
-        lengths_[r] += best - gain;
-        ++moves_;
-        improved = true;
-        if (timeUp()) return true;
-      }
-      if (timeUp()) break;
-    }
-    return improved;
+    if (t.size() < 5) return false;  // fewer than 4 distinct vertices: nothing to reorder
+    TourSearchOptions options;
+    options.max_segment = options_.max_segment;
+    options.time_limit_s = 0.0;  // descent only
+    const TourSearchStats stats = improveSingleTour(&t, paths_, options);
+    if (stats.final_length >= lengths_[r]) return false;
+    moves_ += stats.moves;
+    lengths_[r] = stats.final_length;
+    return true;
   }
 
   /// Cheapest insertion of chain (first..last) into tour b: (cost, position, reversed).
@@ -184,8 +125,8 @@ class Search {
     }
   }
 
-  /// Moves one chain of tour a to the best position of another tour when leximax improves.
-  bool relocate(int a) {
+  /// Moves one chain of tour a to the best position of another tour *b when leximax improves.
+  bool relocate(int a, int* changed) {
     Path& ta = tours_[a];
     for (int k = 1; k <= options_.max_segment; ++k) {
       for (int i = 1; i + k - 1 <= static_cast<int>(ta.size()) - 2; ++i) {
@@ -211,6 +152,7 @@ class Search {
           lengths_[a] -= gain;
           lengths_[b] += cost;
           ++moves_;
+          *changed = static_cast<int>(b);
           return true;
         }
       }
@@ -218,8 +160,8 @@ class Search {
     return false;
   }
 
-  /// Swaps one vertex of tour a with one of another tour when leximax improves.
-  bool exchange(int a) {
+  /// Swaps one vertex of tour a with one of another tour *b when leximax improves.
+  bool exchange(int a, int* changed) {
     Path& ta = tours_[a];
     for (std::size_t b = 0; b < tours_.size(); ++b) {
       if (static_cast<int>(b) == a) continue;
@@ -237,6 +179,7 @@ class Search {
           lengths_[a] = new_a;
           lengths_[b] = new_b;
           ++moves_;
+          *changed = static_cast<int>(b);
           return true;
         }
       }
@@ -346,9 +289,9 @@ class Search {
   }
 
   std::vector<Path>& tours_;
-  const ShortestPathSource& paths_;
+  const AllPairsPaths& paths_;
   LocalSearchOptions options_;
-  Clock::time_point deadline_;
+  Deadline deadline_;
   SeededRandom random_;
   std::vector<long> lengths_;
   long moves_ = 0;
@@ -356,8 +299,7 @@ class Search {
 
 }  // namespace
 
-LocalSearchStats improveTours(std::vector<Path>* tours, const ShortestPathSource& paths,
-                              const LocalSearchOptions& options) {
+LocalSearchStats improveTours(std::vector<Path>* tours, const AllPairsPaths& paths, const LocalSearchOptions& options) {
   if (tours == nullptr) throw std::invalid_argument("improveTours: no tours");
   Search search(tours, paths, options);
   return search.run();

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <exception>
 #include <functional>
@@ -16,14 +15,14 @@
 #include <utility>
 
 #include "swarm_coverage/core/bfs_distances.h"
+#include "swarm_coverage/core/deadline.h"
 #include "swarm_coverage/core/floyd_warshall.h"
+#include "swarm_coverage/offline/lower_bound.h"
 #include "swarm_coverage/offline/shortest_path_source.h"
 #include "swarm_coverage/offline/tour_search.h"
 
 namespace swarm_coverage {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 /// Regions up to this factor above the mean size are left as grown (cell moves make ragged regions).
 constexpr double kRebalanceTolerance = 1.03;
@@ -32,8 +31,18 @@ constexpr double kRebalanceTolerance = 1.03;
 constexpr double kBatchSlack = 0.01;
 /// Kicks per region vertex of one continuation of the longest tour.
 constexpr long kSliceKicksPerVertex = 4;
-/// Continuations in a row that may leave their tour as long as it was before the search stops.
+/// Continuations in a row that may leave their tour as long as it was before the longest tour is left for
+/// another partition.
 constexpr int kMaxStalledSlices = 4;
+/// Cycles (continuations until stalled + one partition by measured lengths) in a row without a shorter longest
+/// tour after which the search stops: kMaxFruitlessCycles once within kNearBound of the bound, kMaxIdleCycles
+/// in any case (counts, not times, so that a small map's plan depends only on the seed).
+constexpr int kMaxFruitlessCycles = 3;
+constexpr int kMaxIdleCycles = 12;
+constexpr double kNearBound = 1.05;
+/// The phase limits below are shares of min(budget, this) [s], so that a larger budget than this repeats the
+/// same first phases and only adds later ones (never a longer plan, on the same machine).
+constexpr double kReferenceBudgetSeconds = 5.0;
 /// Rounds of rebalancing by measured tour lengths, each expected (by the last round's duration) to end before
 /// this share of the budget.
 constexpr int kRebalanceRounds = 3;
@@ -46,21 +55,6 @@ constexpr double kMovesBudgetShare = 0.15;
 constexpr long kLengthMovesDivisor = 10;
 /// Region matrices kept for continuing tours (up to 32 MB each, kMaxRegionMatrixVertices^2 16-bit entries).
 constexpr std::size_t kCachedMatrices = 3;
-
-double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
-
-Clock::time_point deadlineAfter(double seconds) {
-  return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
-}
-
-void checkStarts(const NavigationGraph& graph, const std::vector<VertexId>& starts, const char* who) {
-  if (starts.empty()) throw std::invalid_argument(std::string(who) + ": no robots");
-  for (VertexId s : starts) {
-    if (!graph.isVertex(s)) {
-      throw std::invalid_argument(std::string(who) + ": start " + std::to_string(s) + " is not a free cell");
-    }
-  }
-}
 
 /// One region's closed tour on the subgraph induced by the region.
 struct RegionTour {
@@ -246,7 +240,7 @@ bool isSimplePoint(const GridMap& map, VertexId v, const Inside& inside) {
 /// growth cannot: a region sealed in by its neighbours early.
 void rebalanceRegions(const NavigationGraph& graph, const std::vector<VertexId>& starts,
                       const std::vector<double>& ratio, double tolerance, std::vector<std::vector<VertexId>>* regions,
-                      long max_moves, Clock::time_point deadline) {
+                      long max_moves, const Deadline& deadline) {
   const int robots = static_cast<int>(starts.size());
   const GridMap& map = graph.map();
   std::vector<int> owner(graph.cellCount(), -1);
@@ -266,7 +260,7 @@ void rebalanceRegions(const NavigationGraph& graph, const std::vector<VertexId>&
   double mean = 0.0;
   for (int i = 0; i < robots; ++i) mean += load(i) / robots;
   std::vector<char> stuck(robots, 0);
-  for (long move = 0; move < max_moves && Clock::now() < deadline; ++move) {
+  for (long move = 0; move < max_moves && !deadline.passed(); ++move) {
     int a = -1;
     for (int i = 0; i < robots; ++i) {
       if (!stuck[i] && (a < 0 || load(i) > load(a))) a = i;
@@ -342,6 +336,211 @@ void rebalanceRegions(const NavigationGraph& graph, const std::vector<VertexId>&
     (*regions)[i] = std::move(region);
   }
 }
+
+/// Runs body(k) for k = 0 .. count-1 on up to `threads` threads (the calling one included), each taking the
+/// next k in turn; an exception thrown by a body is rethrown here once all threads have joined.
+void parallelFor(int count, int threads, const std::function<void(int, int)>& body) {
+  const int workers = std::max(1, std::min(threads, count));
+  std::atomic<int> next(0);
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(workers));
+  auto work = [&](int worker) {
+    try {
+      for (int k = next++; k < count; k = next++) body(k, workers);
+    } catch (...) {
+      errors[static_cast<std::size_t>(worker)] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int worker = 1; worker < workers; ++worker) pool.emplace_back(work, worker);
+  work(0);
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& error : errors) {
+    if (error) std::rethrow_exception(error);
+  }
+}
+
+/// The phases of planPartitioned (see partition_planner.h), sharing the regions, their tours and the budget.
+class PartitionSearch {
+ public:
+  PartitionSearch(const NavigationGraph& graph, const std::vector<VertexId>& starts, const PartitionOptions& options)
+      : graph_(graph),
+        starts_(starts),
+        options_(options),
+        robots_(static_cast<int>(starts.size())),
+        deadline_(Deadline::after(options.time_limit_s)),
+        reference_s_(std::min(options.time_limit_s, kReferenceBudgetSeconds)),
+        threads_(options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency())),
+        matrices_(kCachedMatrices),
+        keys_(starts.size()),
+        bound_(closedWalkLowerBound(graph, starts).value) {
+    std::iota(keys_.begin(), keys_.end(), 0);
+  }
+
+  OfflinePlan run() {
+    growEvenRegions();
+    // Growth cannot shrink a region that sealed others in: move boundary cells towards the smaller neighbours.
+    rebalanceRegions(graph_, starts_, std::vector<double>(robots_, 1.0), kRebalanceTolerance, &regions_,
+                     graph_.vertexCount(), deadline_.within(kMovesBudgetShare * reference_s_));
+    std::vector<int> everyone(static_cast<std::size_t>(robots_));
+    std::iota(everyone.begin(), everyone.end(), 0);
+    const Stopwatch first_tours;
+    tours_.assign(static_cast<std::size_t>(robots_), RegionTour());
+    planFirstTours(regions_, everyone, &tours_);
+    double round_s = first_tours.seconds();
+    for (int round = 1; options_.rebalance_by_length && round <= kRebalanceRounds; ++round) {
+      if (elapsed_.seconds() + round_s > kRebalanceBudgetShare * reference_s_) break;
+      const Stopwatch this_round;
+      const bool kept = rebalanceByLength(round);
+      round_s = this_round.seconds();
+      if (!kept) break;
+    }
+    // Anytime: continue the longest tour until it stalls, then try another partition by the measured
+    // lengths; until the budget ends, the longest tour meets its region's bound, or kMaxFruitlessCycles
+    // cycles in a row changed nothing while the plan is within kNearBound of the bound (kMaxIdleCycles
+    // whatever the gap). Each step only keeps what is shorter.
+    int fruitless = 0;
+    for (int cycle = 0; !deadline_.passed(); ++cycle) {
+      const long before = longest();
+      const bool at_bound = continueLongest();
+      if (at_bound) break;
+      if (options_.rebalance_by_length && !deadline_.passed()) rebalanceByLength(kRebalanceRounds + 1 + cycle);
+      fruitless = longest() < before ? 0 : fruitless + 1;
+      const bool near = longest() <= kNearBound * bound_;
+      if ((near && fruitless >= kMaxFruitlessCycles) || fruitless >= kMaxIdleCycles) break;
+    }
+    return assemble();
+  }
+
+ private:
+  /// Regrows with weights corrected towards the mean size and keeps the most even partition (its weights are
+  /// the next round's start, so stuck regions cannot drive the weights away).
+  void growEvenRegions() {
+    std::vector<double> weights(robots_, 1.0);
+    std::vector<double> best_weights = weights;
+    long best_largest = -1;
+    for (int round = 0; round < std::max(1, options_.balance_iterations); ++round) {
+      std::vector<std::vector<VertexId>> regions = growBalancedRegions(graph_, starts_, weights);
+      long largest = 0;
+      long total = 0;
+      for (const std::vector<VertexId>& region : regions) {
+        largest = std::max<long>(largest, static_cast<long>(region.size()));
+        total += static_cast<long>(region.size());
+      }
+      if (best_largest < 0 || largest < best_largest) {
+        best_largest = largest;
+        regions_ = std::move(regions);
+        best_weights = weights;
+      } else {
+        weights = best_weights;
+      }
+      const double mean = static_cast<double>(total) / robots_;
+      for (int i = 0; i < robots_; ++i) {
+        const double size = static_cast<double>(regions_[i].size());
+        weights[i] *= std::max(0.5, std::min(2.0, std::pow(mean / size, 0.7)));
+      }
+    }
+  }
+
+  /// First tours of the regions listed in `which`: depth-first tour, descent and options_.kicks_per_vertex
+  /// kicks per vertex (so that the result does not depend on the machine's speed unless the budget runs out
+  /// first: each region gets an equal share of what is left), `threads_` regions at a time (each with its own
+  /// matrix; the cache is not shared).
+  void planFirstTours(const std::vector<std::vector<VertexId>>& regions, const std::vector<int>& which,
+                      std::vector<RegionTour>* tours) {
+    const int count = static_cast<int>(which.size());
+    parallelFor(count, threads_, [&](int k, int workers) {
+      const int i = which[k];
+      const double left = std::max(0.0, deadline_.secondsLeft());
+      RegionSearch search;
+      search.seconds = std::min(left, left * workers / static_cast<double>(count - k));
+      search.kicks_per_vertex = options_.kicks_per_vertex;
+      search.seed = options_.seed + static_cast<std::uint32_t>(i);
+      (*tours)[i] = planRegion(graph_, regions[i], starts_[i], search, nullptr);
+    });
+  }
+
+  /// One round of boundary moves with each region's load = its tour's length per cell x its cells (dead ends
+  /// and ragged borders cost extra moves), new first tours for the regions that changed; the new partition is
+  /// kept (true) only if its longest tour is shorter.
+  bool rebalanceByLength(int round) {
+    std::vector<double> ratio(robots_, 1.0);
+    for (int i = 0; i < robots_; ++i) {
+      if (regions_[i].size() > 1) ratio[i] = std::max(1.0, static_cast<double>(tours_[i].length) / regions_[i].size());
+    }
+    std::vector<std::vector<VertexId>> regions = regions_;
+    rebalanceRegions(graph_, starts_, ratio, kRebalanceTolerance, &regions, graph_.vertexCount() / kLengthMovesDivisor,
+                     deadline_.within(kMovesBudgetShare * reference_s_));
+    std::vector<int> changed;
+    for (int i = 0; i < robots_; ++i) {
+      if (regions[i] != regions_[i]) changed.push_back(i);
+    }
+    if (changed.empty()) return false;
+    std::vector<RegionTour> tours = tours_;
+    planFirstTours(regions, changed, &tours);
+    if (longestOf(tours) >= longest()) return false;
+    regions_ = std::move(regions);
+    tours_ = std::move(tours);
+    for (int i : changed) keys_[i] = robots_ * round + i;
+    return true;
+  }
+
+  /// Slices of kSliceKicksPerVertex kicks per vertex on whichever tour is longest (the min-max objective),
+  /// continuing from it, until kMaxStalledSlices slices in a row did not shorten their tour or the budget
+  /// ends; true when the longest tour meets its region's bound (|R_i| rounded up to even).
+  bool continueLongest() {
+    for (int stalled = 0; stalled < kMaxStalledSlices && !deadline_.passed();) {
+      int i = 0;
+      for (int r = 1; r < robots_; ++r) {
+        if (tours_[r].length > tours_[i].length) i = r;
+      }
+      if (tours_[i].length <= singleRobotBound(regions_[i].size())) return true;
+      RegionSearch search;
+      search.seconds = deadline_.secondsLeft();
+      search.kicks_per_vertex = kSliceKicksPerVertex;
+      search.seed = options_.seed + static_cast<std::uint32_t>(i) + 7919u * ++slices_;
+      RegionTour improved = planRegion(graph_, regions_[i], starts_[i], search, &tours_[i], &matrices_, keys_[i]);
+      stalled = improved.length < tours_[i].length ? 0 : stalled + 1;
+      if (improved.length <= tours_[i].length) tours_[i] = std::move(improved);
+    }
+    return false;
+  }
+
+  static long longestOf(const std::vector<RegionTour>& tours) {
+    long value = 0;
+    for (const RegionTour& t : tours) value = std::max(value, t.length);
+    return value;
+  }
+  long longest() const { return longestOf(tours_); }
+
+  OfflinePlan assemble() const {
+    OfflinePlan plan;
+    plan.starts = starts_;
+    std::vector<char> visited(graph_.cellCount(), 0);
+    for (int i = 0; i < robots_; ++i) {
+      plan.tours.push_back(tours_[i].tour);
+      plan.walks.push_back(tours_[i].walk);
+      for (VertexId v : tours_[i].walk) visited[v] = 1;
+    }
+    for (VertexId v : graph_.vertices()) plan.unvisited += visited[v] ? 0 : 1;
+    plan.status = plan.unvisited == 0 ? PlanStatus::kComplete : PlanStatus::kStuck;
+    return plan;
+  }
+
+  const NavigationGraph& graph_;
+  const std::vector<VertexId>& starts_;
+  const PartitionOptions& options_;
+  const int robots_;
+  const Stopwatch elapsed_;
+  const Deadline deadline_;
+  const double reference_s_;  ///< the budget the phase limits are shares of [s] (at most kReferenceBudgetSeconds)
+  const int threads_;
+  std::vector<std::vector<VertexId>> regions_;
+  std::vector<RegionTour> tours_;
+  RegionMatrixCache matrices_;
+  std::vector<int> keys_;  ///< cache key of each region's current cells
+  const int bound_;        ///< closedWalkLowerBound of the instance
+  std::uint32_t slices_ = 0;
+};
 
 }  // namespace
 
@@ -423,146 +622,8 @@ std::vector<VertexId> farthestPointStarts(const NavigationGraph& graph, int coun
 OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<VertexId>& starts,
                             const PartitionOptions& options) {
   checkStarts(graph, starts, "planPartitioned");
-  const Clock::time_point begin = Clock::now();
-  const int robots = static_cast<int>(starts.size());
-  // Balance region sizes: regrow with weights corrected towards the mean size and keep the most even
-  // partition (its weights are the next round's start, so stuck regions cannot drive the weights away).
-  std::vector<double> weights(robots, 1.0);
-  std::vector<double> best_weights = weights;
-  std::vector<std::vector<VertexId>> best_regions;
-  long best_largest = -1;
-  for (int round = 0; round < std::max(1, options.balance_iterations); ++round) {
-    std::vector<std::vector<VertexId>> regions = growBalancedRegions(graph, starts, weights);
-    long largest = 0;
-    long total = 0;
-    for (const std::vector<VertexId>& region : regions) {
-      largest = std::max<long>(largest, static_cast<long>(region.size()));
-      total += static_cast<long>(region.size());
-    }
-    if (best_largest < 0 || largest < best_largest) {
-      best_largest = largest;
-      best_regions = std::move(regions);
-      best_weights = weights;
-    } else {
-      weights = best_weights;
-    }
-    const double mean = static_cast<double>(total) / robots;
-    for (int i = 0; i < robots; ++i) {
-      const double size = static_cast<double>(best_regions[i].size());
-      weights[i] *= std::max(0.5, std::min(2.0, std::pow(mean / size, 0.7)));
-    }
-  }
-  // Growth cannot shrink a region that sealed others in: move boundary cells towards the smaller neighbours.
-  rebalanceRegions(graph, starts, std::vector<double>(robots, 1.0), kRebalanceTolerance, &best_regions,
-                   graph.vertexCount(), deadlineAfter(kMovesBudgetShare * options.time_limit_s));
-  // First tours: depth-first tour, descent and a fixed number of kicks per vertex, so that the result does not
-  // depend on the machine's speed unless the budget runs out first (each region gets an equal share of what is
-  // left).
-  std::vector<RegionTour> best(robots);
-  RegionMatrixCache matrices(kCachedMatrices);
-  std::vector<int> keys(robots);  // cache key of each region's current cells
-  // The regions are independent: planned by a few threads (each with its own matrices; the cache is not
-  // shared), each region's search depending only on its seed unless the time share cuts it.
-  const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-  auto firstTours = [&](const std::vector<std::vector<VertexId>>& regions, const std::vector<int>& which,
-                        std::vector<RegionTour>* tours) {
-    const int workers = std::max(1, std::min(threads, static_cast<int>(which.size())));
-    std::atomic<std::size_t> next(0);
-    std::vector<std::exception_ptr> errors(workers);
-    auto work = [&](int worker) {
-      try {
-        for (std::size_t k = next++; k < which.size(); k = next++) {
-          const int i = which[k];
-          const double left = std::max(0.0, options.time_limit_s - secondsSince(begin));
-          RegionSearch search;
-          search.seconds = std::min(left, left * workers / static_cast<double>(which.size() - k));
-          search.kicks_per_vertex = options.kicks_per_vertex;
-          search.seed = options.seed + static_cast<std::uint32_t>(i);
-          (*tours)[i] = planRegion(graph, regions[i], starts[i], search, nullptr);
-        }
-      } catch (...) {
-        errors[worker] = std::current_exception();
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int worker = 1; worker < workers; ++worker) pool.emplace_back(work, worker);
-    work(0);
-    for (std::thread& t : pool) t.join();
-    for (const std::exception_ptr& error : errors) {
-      if (error) std::rethrow_exception(error);
-    }
-  };
-  auto longest = [&](const std::vector<RegionTour>& tours) {
-    long value = 0;
-    for (const RegionTour& t : tours) value = std::max(value, t.length);
-    return value;
-  };
-  std::vector<int> everyone(robots);
-  std::iota(everyone.begin(), everyone.end(), 0);
-  const double tours_began = secondsSince(begin);
-  firstTours(best_regions, everyone, &best);
-  keys = everyone;
-  // Dead ends and ragged borders cost extra moves per cell: balance again by the loads the tours measured
-  // (length per cell x cells), re-plan the regions that changed, and keep the new partition if its longest
-  // tour is shorter; up to kRebalanceRounds times, while the last round's duration still fits before
-  // kRebalanceBudgetShare of the budget.
-  double round_seconds = secondsSince(begin) - tours_began;
-  for (int round = 1; options.rebalance_by_length && round <= kRebalanceRounds; ++round) {
-    const double round_began = secondsSince(begin);
-    if (round_began + round_seconds > kRebalanceBudgetShare * options.time_limit_s) break;
-    std::vector<double> ratio(robots, 1.0);
-    for (int i = 0; i < robots; ++i) {
-      if (best_regions[i].size() > 1) {
-        ratio[i] = std::max(1.0, static_cast<double>(best[i].length) / best_regions[i].size());
-      }
-    }
-    std::vector<std::vector<VertexId>> regions = best_regions;
-    rebalanceRegions(graph, starts, ratio, kRebalanceTolerance, &regions, graph.vertexCount() / kLengthMovesDivisor,
-                     deadlineAfter(kMovesBudgetShare * options.time_limit_s));
-    std::vector<int> changed;
-    for (int i = 0; i < robots; ++i) {
-      if (regions[i] != best_regions[i]) changed.push_back(i);
-    }
-    std::vector<RegionTour> tours = best;
-    firstTours(regions, changed, &tours);
-    round_seconds = secondsSince(begin) - round_began;
-    if (changed.empty() || longest(tours) >= longest(best)) break;
-    best_regions = std::move(regions);
-    best = std::move(tours);
-    for (int i : changed) keys[i] = robots * round + i;
-  }
-  // The rest of the budget, in slices of kSliceKicksPerVertex kicks per vertex, on whichever tour is longest
-  // (the min-max objective), continuing from it; stops early when the longest tour meets its region's bound
-  // or kMaxStalledSlices slices in a row did not shorten the tour they worked on (so that a small map's plan
-  // depends only on the seed, as long as the budget does not end first).
-  int stalled = 0;
-  for (std::uint32_t slice = 1; stalled < kMaxStalledSlices; ++slice) {
-    const double left = options.time_limit_s - secondsSince(begin);
-    if (left <= 0.0) break;
-    int i = 0;
-    for (int r = 1; r < robots; ++r) {
-      if (best[r].length > best[i].length) i = r;
-    }
-    if (best[i].length <= singleRobotBound(best_regions[i].size())) break;
-    RegionSearch search;
-    search.seconds = left;
-    search.kicks_per_vertex = kSliceKicksPerVertex;
-    search.seed = options.seed + static_cast<std::uint32_t>(i) + 7919u * slice;
-    RegionTour improved = planRegion(graph, best_regions[i], starts[i], search, &best[i], &matrices, keys[i]);
-    stalled = improved.length < best[i].length ? 0 : stalled + 1;
-    if (improved.length <= best[i].length) best[i] = std::move(improved);
-  }
-  OfflinePlan plan;
-  plan.starts = starts;
-  std::vector<char> visited(graph.cellCount(), 0);
-  for (int i = 0; i < robots; ++i) {
-    plan.tours.push_back(best[i].tour);
-    plan.walks.push_back(best[i].walk);
-    for (VertexId v : best[i].walk) visited[v] = 1;
-  }
-  for (VertexId v : graph.vertices()) plan.unvisited += visited[v] ? 0 : 1;
-  plan.status = plan.unvisited == 0 ? PlanStatus::kComplete : PlanStatus::kStuck;
-  return plan;
+  PartitionSearch search(graph, starts, options);
+  return search.run();
 }
 
 }  // namespace swarm_coverage

@@ -1,18 +1,16 @@
 #include "swarm_coverage/offline/tour_search.h"
 
 #include <algorithm>
-#include <chrono>
 #include <deque>
 #include <stdexcept>
 #include <utility>
 #include <vector>
 
+#include "swarm_coverage/core/deadline.h"
 #include "swarm_coverage/core/seeded_random.h"
 
 namespace swarm_coverage {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 /// The search state: the tour as a cycle of local ids (0..m-1, in order of first visit), the start at
 /// position 0 (no move shifts position 0: every changed range starts at position 1 or later).
@@ -250,12 +248,11 @@ class TourSearch {
   /// positions the kick and its descent changed).
   void kick(TourSearchStats* stats) {
     if (options_.time_limit_s <= 0.0 || options_.max_kicks == 0 || m_ < 6) return;
-    const Clock::time_point deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                          std::chrono::duration<double>(options_.time_limit_s));
+    const Deadline deadline = Deadline::after(options_.time_limit_s);
     std::vector<int> kept_order = order_;
     long kept_length = length_;
     const int longest = std::max(1, std::min(options_.max_kick_segment, (m_ - 1) / 2));
-    while ((options_.max_kicks < 0 || stats->kicks < options_.max_kicks) && Clock::now() < deadline) {
+    while ((options_.max_kicks < 0 || stats->kicks < options_.max_kicks) && !deadline.passed()) {
       ++stats->kicks;
       dirty_from_ = m_;
       dirty_to_ = -1;

@@ -14,14 +14,6 @@ namespace {
 
 constexpr long kInfinity = std::numeric_limits<long>::max() / 4;
 
-void checkStarts(const NavigationGraph& graph, const std::vector<VertexId>& starts, const char* who) {
-  if (starts.empty()) throw std::invalid_argument(std::string(who) + ": no robots");
-  for (VertexId s : starts) {
-    if (!graph.isVertex(s))
-      throw std::invalid_argument(std::string(who) + ": start " + std::to_string(s) + " is not a free cell");
-  }
-}
-
 /// U of Algorithm 6 line 1: every vertex except the starts, as a per-cell flag.
 std::vector<char> initialUnvisited(const NavigationGraph& graph, const std::vector<VertexId>& starts, int* count) {
   std::vector<char> in_u(graph.cellCount(), 0);
@@ -131,14 +123,6 @@ OfflinePlan planContextual(const NavigationGraph& graph, const std::vector<Verte
   plan.tours = walks;
   plan.walks = walks;
   return plan;
-}
-
-int checkedDistance(const ShortestPathSource& paths, VertexId from, VertexId to) {
-  const int d = paths.distance(from, to);
-  if (d < 0)
-    throw std::invalid_argument("tour vertices " + std::to_string(from) + " and " + std::to_string(to) +
-                                " are not connected");
-  return d;
 }
 
 void finishPostInsertion(OfflinePlan* plan, std::vector<Path> tours, int remaining, const ShortestPathSource& paths) {
@@ -359,24 +343,6 @@ OfflinePlan planGreedyFloydWarshallFast(const NavigationGraph& graph, const std:
   }
   auto dist = [&paths](VertexId u, VertexId v) -> long { return paths.distance(u, v); };
   return fastGreedy(graph, starts, dist, paths);
-}
-
-Path expandTour(const Path& tour, const ShortestPathSource& paths) {
-  if (tour.empty()) throw std::invalid_argument("expandTour: empty tour");
-  Path walk{tour.front()};
-  for (std::size_t k = 1; k < tour.size(); ++k) {
-    if (tour[k] == tour[k - 1]) continue;
-    checkedDistance(paths, tour[k - 1], tour[k]);
-    const Path piece = paths.shortestPath(tour[k - 1], tour[k]);
-    walk.insert(walk.end(), piece.begin() + 1, piece.end());
-  }
-  return walk;
-}
-
-long tourLength(const Path& tour, const ShortestPathSource& paths) {
-  long length = 0;
-  for (std::size_t k = 1; k < tour.size(); ++k) length += checkedDistance(paths, tour[k - 1], tour[k]);
-  return length;
 }
 
 }  // namespace swarm_coverage

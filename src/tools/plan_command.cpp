@@ -106,6 +106,23 @@ int planCommand(const Arguments& args) {
                                        : std::string("null"));
   report.extra.emplace_back("time_limit_s", number(o.planner.time_limit_s));
   {
+    // Each part of the lower bound (lower_bound.h): the counting bound and the one tightened by dead ends.
+    JsonWriter w;
+    w.beginObject();
+    w.key("counting");
+    w.value(result.lower_bound.counting);
+    w.key("dead_end");
+    w.value(result.lower_bound.dead_end);
+    w.key("pendant_bridges");
+    w.value(result.lower_bound.pendant_bridges);
+    w.key("colour");
+    w.value(result.lower_bound.colour);
+    w.key("distance");
+    w.value(result.lower_bound.distance);
+    w.endObject();
+    report.extra.emplace_back("lower_bound_parts", w.str());
+  }
+  {
     JsonWriter w;
     w.beginObject();
     w.key("distances_s");

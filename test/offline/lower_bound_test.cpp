@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <utility>
+#include <vector>
+
 #include "offline/exact_solver.h"
 #include "offline/plan_checker.h"
 #include "swarm_coverage/offline/shortest_path_source.h"
@@ -87,6 +91,71 @@ TEST(LowerBound, NeverExceedsTheBruteForceOptimum) {
   }
   EXPECT_GT(instances, 300);
   EXPECT_GT(tight, instances / 4);
+}
+
+TEST(LowerBound, DeadEndsHandValues) {
+  // Corridor of 5 from its centre: the pendant bridges are (1,0) and (3,4) (the edges at the start do not
+  // count), so 4 + 2 over 1 robot -> 7 -> 8, the optimum (two out-and-back trips of 4), while counting gives 6.
+  const NavigationGraph corridor(gridFromRows({"....."}));
+  CoverageLowerBound b = boundOf(corridor, {2});
+  EXPECT_EQ(b.pendant_bridges, 2);
+  EXPECT_EQ(b.counting, 6);
+  EXPECT_EQ(b.dead_end, 8);
+  EXPECT_EQ(b.value, 8);
+  EXPECT_EQ(testing_support::exactMinMaxCoverage(corridor, {2}), 8);
+  // A 2x2 room with a dead-end corridor of 3 cells off its corner, start in the room: 3 bridges of the
+  // corridor; 6 others + 3 = 9 -> 10; the optimum walks round the room and in and out of the corridor: 4 + 6.
+  const NavigationGraph room(gridFromRows({"..###", ".....", "#####"}));
+  b = boundOf(room, {0});
+  EXPECT_EQ(b.pendant_bridges, 3);
+  EXPECT_EQ(b.counting, 8);
+  EXPECT_EQ(b.dead_end, 10);
+  EXPECT_EQ(testing_support::exactMinMaxCoverage(room, {0}), 10);
+  // A cycle has no bridge: the two bounds agree.
+  b = boundOf(NavigationGraph(gridFromRows({"...", ".#.", "..."})), {0});
+  EXPECT_EQ(b.pendant_bridges, 0);
+  EXPECT_EQ(b.dead_end, b.counting);
+  // The overload without a distance source gives the same bound.
+  const CoverageLowerBound by_bfs = closedWalkLowerBound(room, {0});
+  EXPECT_EQ(by_bfs.value, 10);
+  EXPECT_EQ(by_bfs.distance, boundOf(room, {0}).distance);
+}
+
+// The dead-end part against brute force on every connected map of 2x5 and 3x3 cells (trees, rooms with
+// corridors) and 1 or 2 robots: never above the optimum, and on the maps with pendant bridges it raises the
+// best of the other parts on many instances and is the optimum itself on most tree-shaped ones.
+TEST(LowerBound, DeadEndBoundNeverExceedsTheBruteForceOptimumAndIsOftenTighter) {
+  int instances = 0;
+  int raised = 0;       // dead_end > max(counting, colour, distance)
+  int trees = 0;        // maps with |E| = |V| - 1
+  int tight_trees = 0;  // ... where dead_end is the optimum
+  for (const auto& size : std::vector<std::pair<int, int>>{{5, 2}, {3, 3}}) {
+    const int cells = size.first * size.second;
+    for (int mask = 0; mask < (1 << cells); ++mask) {
+      GridMap map(size.first, size.second);
+      for (int c = 0; c < cells; ++c) map.setBlocked(c, (mask >> c) & 1);
+      const NavigationGraph graph(map);
+      if (graph.vertexCount() < 3 || graph.components().count() != 1) continue;
+      const std::vector<VertexId>& v = graph.vertices();
+      for (const std::vector<VertexId>& starts : std::vector<std::vector<VertexId>>{
+               {v.front()}, {v[v.size() / 2]}, {v.front(), v.back()}, {v[v.size() / 2], v[v.size() / 2]}}) {
+        const int optimum = testing_support::exactMinMaxCoverage(graph, starts);
+        const CoverageLowerBound b = boundOf(graph, starts);
+        ASSERT_LE(b.dead_end, optimum) << "map mask " << mask << " on " << size.first << "x" << size.second;
+        ASSERT_GE(b.dead_end, b.counting);
+        ++instances;
+        raised += b.dead_end > std::max({b.counting, b.colour, b.distance}) ? 1 : 0;
+        if (graph.edgeCount() == graph.vertexCount() - 1 && starts.size() == 1) {
+          ++trees;
+          tight_trees += b.dead_end == optimum ? 1 : 0;
+        }
+      }
+    }
+  }
+  EXPECT_GT(instances, 500);
+  EXPECT_GT(raised, instances / 5);
+  EXPECT_GT(trees, 50);
+  EXPECT_GT(tight_trees, 9 * trees / 10);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 #include <random>
 #include <stdexcept>
 
@@ -104,6 +105,66 @@ TEST(TourSplit, MatchesExhaustiveCutsOnRandomOrders) {
       EXPECT_EQ(joined, inner);
     }
   }
+}
+
+// Distinct starts: against every way of cutting a random cycle into arcs that each hold one start, the arc's
+// tour closed by one shortest walk; each robot's tour starts at its start and the arcs partition the cycle.
+TEST(TourSplit, CycleAtStartsMatchesExhaustiveArcs) {
+  const NavigationGraph graph(gridFromRows({".....", ".#.#.", ".....", "..#.."}));
+  const AllPairsPaths d(graph);
+  std::mt19937 random(11);
+  for (int trial = 0; trial < 30; ++trial) {
+    Path order = graph.vertices();
+    std::shuffle(order.begin(), order.end(), random);
+    const std::size_t n = order.size();
+    const int robots = 2 + trial % 2;
+    std::vector<std::size_t> at;  // the starts' positions on the cycle, increasing
+    for (int i = 0; i < robots; ++i) at.push_back(static_cast<std::size_t>(i) * (n / robots) + trial % 3);
+    std::vector<VertexId> starts;
+    for (std::size_t p : at) starts.push_back(order[p]);
+    std::shuffle(starts.begin(), starts.end(), random);  // any robot order
+    Path cycle = order;
+    cycle.push_back(order.front());
+    // Arc cost of positions p .. q-1 (cyclic, q - p <= n): along the cycle, then one shortest walk back.
+    auto arc = [&](std::size_t p, std::size_t q) {
+      long length = 0;
+      for (std::size_t k = p; k + 1 < q; ++k) length += d.distance(order[k % n], order[(k + 1) % n]);
+      return q > p + 1 ? length + d.distance(order[(q - 1) % n], order[p % n]) : 0L;
+    };
+    // Every choice of the cuts: c_0 in (at[last], at[0] + n], c_j in (at[j-1], at[j]] lifted by n, so that
+    // robot j's arc is c_j .. c_{j+1} - 1 and the last one ends at c_0 + n.
+    long best = -1;
+    std::vector<std::size_t> cut(static_cast<std::size_t>(robots));
+    std::function<void(int)> rest = [&](int j) {
+      if (j == robots) {
+        long value = 0;
+        for (int k = 0; k < robots; ++k) value = std::max(value, arc(cut[k], k + 1 < robots ? cut[k + 1] : cut[0] + n));
+        if (best < 0 || value < best) best = value;
+        return;
+      }
+      for (std::size_t c = at[j - 1] + 1; c <= at[j]; ++c) {
+        cut[j] = c + n;
+        rest(j + 1);
+      }
+    };
+    for (std::size_t c0 = at[robots - 1] + 1; c0 <= at[0] + n; ++c0) {
+      cut[0] = c0;
+      rest(1);
+    }
+    const std::vector<Path> tours = splitCycleAtStarts(cycle, starts, d);
+    ASSERT_EQ(tours.size(), starts.size());
+    std::vector<VertexId> covered;
+    for (std::size_t i = 0; i < tours.size(); ++i) {
+      EXPECT_EQ(tours[i].front(), starts[i]);
+      EXPECT_EQ(tours[i].back(), starts[i]);
+      covered.insert(covered.end(), tours[i].begin(), tours[i].end() - 1);
+    }
+    std::sort(covered.begin(), covered.end());
+    EXPECT_EQ(covered, graph.vertices()) << "trial " << trial;
+    EXPECT_EQ(longest(tours, d), best) << "trial " << trial << " robots " << robots;
+  }
+  EXPECT_THROW(splitCycleAtStarts({0, 1, 0}, {0, 0}, d), std::invalid_argument);
+  EXPECT_THROW(splitCycleAtStarts({0, 1, 0}, {6}, d), std::invalid_argument);
 }
 
 TEST(TourSplit, RejectsBrokenInput) {

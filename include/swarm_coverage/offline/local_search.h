@@ -36,14 +36,15 @@ struct LocalSearchStats {
 /// set of tour vertices is preserved, so coverage after expandTour() is preserved.
 ///
 /// Moves: intra-tour 2-opt (segment reversal) and or-opt (a chain of 1..max_segment vertices moved, possibly
-/// reversed); inter-tour relocate (a chain moved to the best position of another tour) and exchange (two
+/// reversed), both by the candidate-list descent of improveSingleTour (tour_search.h) on each tour that changed;
+/// inter-tour relocate (a chain moved to the best position of another tour) and exchange (two
 /// vertices swapped between tours), tried from the longest tour first. A move is applied only when it improves
 /// the sorted vector of tour lengths lexicographically from the largest (leximax): the longest tour never
 /// grows and the total never grows while the longest stays. With `perturb`, at a local optimum a region of
 /// the longest tours is removed and reinserted by cheapest min-max insertion, descended again and kept only
 /// when leximax-better than the best so far; the best tours are returned.
 /// @throw std::invalid_argument if a tour is empty or not closed, or two of its vertices are not connected.
-LocalSearchStats improveTours(std::vector<Path>* tours, const ShortestPathSource& paths,
+LocalSearchStats improveTours(std::vector<Path>* tours, const AllPairsPaths& paths,
                               const LocalSearchOptions& options = LocalSearchOptions());
 
 }  // namespace swarm_coverage

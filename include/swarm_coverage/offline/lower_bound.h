@@ -12,11 +12,13 @@ namespace swarm_coverage {
 
 /// The parts of the lower bound and their maximum.
 struct CoverageLowerBound {
-  int value = 0;     ///< max(counting, colour, distance) [moves]
-  int counting = 0;  ///< even ceil((|V| - k) / N) + 1, 0 when |V| = k
-  int colour = 0;    ///< 2 ceil(max(|B - S|, |W - S|) / N): colour classes B, W without the starts S
-  int distance = 0;  ///< 2 max_v min_i d(s_i, v)
-  std::string kind;  ///< a one-line statement of the bound (for the result JSON)
+  int value = 0;            ///< max(counting, dead_end, colour, distance) [moves]
+  int counting = 0;         ///< even ceil((|V| - k) / N) + 1, 0 when |V| = k
+  int dead_end = 0;         ///< even ceil((|V| - k + |B|) / N) + 1 (B: pendant bridges, see (e)), 0 when |V| = k
+  int pendant_bridges = 0;  ///< |B| of (e)
+  int colour = 0;           ///< 2 ceil(max(|B - S|, |W - S|) / N): colour classes B, W without the starts S
+  int distance = 0;         ///< 2 max_v min_i d(s_i, v)
+  std::string kind;         ///< a one-line statement of the bound (for the result JSON)
 };
 
 /// Lower bound on L* = min over feasible plans of max_i l(P_i), for closed walks on a 4-connected grid.
@@ -37,10 +39,31 @@ struct CoverageLowerBound {
 ///     robot with l_i >= 2: |B \ S| <= sum_i l_i / 2 <= N L / 2, so L >= 2 ceil(|B \ S| / N); the same for W.
 /// (d) Distance. Every vertex v is visited by some robot i whose closed walk goes s_i -> v -> s_i, so its
 ///     length is >= 2 d(s_i, v) >= 2 min_j d(s_j, v); hence L* >= 2 max_v min_j d(s_j, v).
+/// (e) Dead ends. Count a walk's moves by the vertex each arrives at. Call an edge (a, b) a pendant bridge
+///     when removing it separates the far side C (containing b) from a, C holds no start, and a is no
+///     start; B is the set of them (every cell of a one-cell-wide dead-end corridor of length k adds k, a
+///     room behind a one-cell door 2). A robot i that moves (l_i >= 1) makes (1) one first arrival at each
+///     vertex of U_i \ {s_i} (U_i: the vertices it visits), (2) for each pendant bridge (a, b) it crosses, the
+///     move b -> a that leaves C, and (3) its last move, into s_i. These are distinct moves: the first
+///     arrival at a comes before the robot can enter C (C is reached only through a and s_i is not in C), a
+///     is not s_i, and the last move arrives at s_i, no first arrival and (a being no start) no move b -> a.
+///     So l_i - 1 >= |U_i \ {s_i}| + |B_i|. Every non-start vertex lies in some U_i \ {s_i} of a moving
+///     robot, and every pendant bridge is crossed by one (its far side must be visited and holds no start):
+///     N (L - 1) >= sum over moving robots of (l_i - 1) >= |V| - k + |B|, so L >= ceil((|V| - k + |B|) / N)
+///     + 1, rounded up to even by (b). It equals (a) on maps without pendant bridges.
 /// All hold for every feasible plan, so their maximum is a lower bound.
 /// Vertices not reachable from any start are ignored (they cannot be covered).
 /// @throw std::invalid_argument if there are no starts or a start is not a vertex.
 CoverageLowerBound closedWalkLowerBound(const NavigationGraph& graph, const std::vector<VertexId>& starts,
                                         const ShortestPathSource& paths);
+
+/// The same bound, with the distances of (d) from one breadth-first search from all starts (O(|V|), no
+/// distance source needed).
+/// @throw std::invalid_argument if there are no starts or a start is not a vertex.
+CoverageLowerBound closedWalkLowerBound(const NavigationGraph& graph, const std::vector<VertexId>& starts);
+
+/// |B| of closedWalkLowerBound (e): the pendant bridges of the part of `graph` reachable from the starts.
+/// @throw std::invalid_argument if there are no starts or a start is not a vertex.
+int countPendantBridges(const NavigationGraph& graph, const std::vector<VertexId>& starts);
 
 }  // namespace swarm_coverage

@@ -8,7 +8,7 @@
 
 #include "swarm_coverage/core/navigation_graph.h"
 #include "swarm_coverage/offline/local_search.h"
-#include "swarm_coverage/offline/vrp_greedy.h"
+#include "swarm_coverage/offline/offline_plan.h"
 
 namespace swarm_coverage {
 

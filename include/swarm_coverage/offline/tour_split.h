@@ -21,4 +21,18 @@ namespace swarm_coverage {
 /// and the start) are not connected.
 std::vector<Path> splitClosedTour(const Path& giant, int count, const ShortestPathSource& paths);
 
+/// Route first, cluster second for robots at distinct starts: `cycle` (v_0, ..., v_{n-1}, v_0) is a closed tour
+/// through every vertex to cover, the starts among them. Robot i gets one arc v_p .. v_{q-1} of consecutive
+/// cycle vertices (cyclically) that contains its start s_i = v_t, the arcs partitioning the cycle; its tour is
+/// s_i, v_{t+1} .. v_{q-1}, v_p .. v_{t-1}, s_i, of length len(v_p .. v_{q-1}) + d(v_{q-1}, v_p) (the arc
+/// closed by one shortest walk). The arcs minimise the longest such tour for the given cycle: the length only
+/// grows when an arc is extended at either end (triangle inequality), so for a limit L and a fixed first cut,
+/// taking each arc as long as possible is feasible iff any cut is; L is found by bisection, the first cut tried
+/// at every position of the shortest gap between two consecutive starts. Returns one tour per start, in the
+/// order of `starts` ({s, s} for a robot whose arc is its start alone).
+/// @throw std::invalid_argument if the cycle is not closed, a start is missing from it or not distinct from
+/// the others, a vertex repeats, or two vertices are not connected.
+std::vector<Path> splitCycleAtStarts(const Path& cycle, const std::vector<VertexId>& starts,
+                                     const ShortestPathSource& paths);
+
 }  // namespace swarm_coverage

@@ -17,29 +17,11 @@
 
 #include <vector>
 
-#include "swarm_coverage/core/metrics.h"
 #include "swarm_coverage/core/navigation_graph.h"
+#include "swarm_coverage/offline/offline_plan.h"
 #include "swarm_coverage/offline/shortest_path_source.h"
 
 namespace swarm_coverage {
-
-/// How a planner ended.
-enum class PlanStatus {
-  kComplete,  ///< every vertex of U was inserted
-  kStuck,     ///< no admissible insertion was left while U was not empty (the paths are still valid closed walks)
-};
-
-/// The result of an offline planner.
-struct OfflinePlan {
-  PlanStatus status = PlanStatus::kComplete;
-  std::vector<VertexId> starts;  ///< s_i, one per robot
-  /// Per robot, the planner's own closed sequence: the inserted vertices only for the Floyd–Warshall
-  /// planners (post-insertion), the full walk for the contextual planners (NN, A*).
-  std::vector<Path> tours;
-  /// Per robot, the full closed walk on the graph (start first and last; {s_i} for an empty tour).
-  std::vector<Path> walks;
-  int unvisited = 0;  ///< vertices never reached (0 when complete)
-};
 
 /// VRP Greedy Nearest Neighbour (thesis §4.3).
 ///
@@ -81,14 +63,5 @@ OfflinePlan planGreedyFloydWarshall(const NavigationGraph& graph, const std::vec
 /// @throw std::invalid_argument if there are no starts or a start is not a vertex.
 OfflinePlan planGreedyFloydWarshallFast(const NavigationGraph& graph, const std::vector<VertexId>& starts,
                                         const ShortestPathSource& paths);
-
-/// Expands a closed tour of inserted vertices into the full walk by concatenating shortest walks between
-/// consecutive vertices (the post-insertion of §4.5). A tour (s, s) becomes {s}.
-/// @throw std::invalid_argument if the tour is empty or two consecutive vertices are not connected.
-Path expandTour(const Path& tour, const ShortestPathSource& paths);
-
-/// Length of a tour of inserted vertices: sum of d over consecutive vertices [moves].
-/// @throw std::invalid_argument if two consecutive vertices are not connected.
-long tourLength(const Path& tour, const ShortestPathSource& paths);
 
 }  // namespace swarm_coverage
