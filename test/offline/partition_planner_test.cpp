@@ -52,6 +52,8 @@ TEST(FarthestPointStarts, SpreadsAlongACorridor) {
   EXPECT_THROW(farthestPointStarts(graph, 0), std::invalid_argument);
 }
 
+// Valid plans between the proven bound and a bounded gap above it (a planner that returned valid but wasteful
+// walks, e.g. depth-first walks of 2 (|R| - 1) moves per region, would break the gap).
 TEST(PlanPartitioned, ValidClosedCoverageNotBelowTheBound) {
   const std::vector<GridMap> maps = {
       GridMap(12, 10),
@@ -68,7 +70,11 @@ TEST(PlanPartitioned, ValidClosedCoverageNotBelowTheBound) {
         const OfflinePlan plan = planPartitioned(graph, starts, options);
         EXPECT_EQ(plan.status, PlanStatus::kComplete);
         EXPECT_TRUE(isValidClosedCoverage(graph, starts, plan.walks));
-        EXPECT_GE(computePathMetrics(plan.walks).max_length, closedWalkLowerBound(graph, starts, d).value);
+        const int bound = closedWalkLowerBound(graph, starts, d).value;
+        const int longest = computePathMetrics(plan.walks).max_length;
+        EXPECT_GE(longest, bound);
+        // Worst seen 1.67 (a shared start on the irregular map); depth-first walks would give about 1.95.
+        EXPECT_LE(longest, (robots == 1 ? 1.1 : 1.75) * bound) << robots << " robots";
       }
     }
   }

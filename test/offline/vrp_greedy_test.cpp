@@ -141,18 +141,36 @@ TEST(VrpGreedyAllPlanners, ReportStuckWhenPartOfTheMapIsUnreachable) {
   }
 }
 
-TEST(VrpGreedyAllPlanners, NeverBetterThanTheOptimum) {
-  const std::vector<GridMap> maps = {gridFromRows({"...", "...", "..."}), gridFromRows({"....", ".#..", "...."}),
-                                     gridFromRows({"..#", "...", "#.."})};
-  for (const GridMap& map : maps) {
-    const NavigationGraph graph(map);
+// Known optima of tiny maps (checked by hand, and by the exact solver), and a bound on each planner's gap to
+// them: a planner that returns valid but wasteful walks (e.g. a depth-first walk, 2 (|V| - 1) moves) fails.
+TEST(VrpGreedyAllPlanners, WithinAKnownGapOfTheOptimum) {
+  struct Case {
+    GridMap map;
+    int robots;
+    int optimum;  // why: see each line
+  };
+  const std::vector<Case> cases = {
+      {gridFromRows({"...", "...", "..."}), 1, 10},     // 9 cells: a closed walk is even, >= 9 moves; a snake + 1
+      {gridFromRows({"...", "...", "..."}), 2, 6},      // 7 others over 2 robots: >= 5, even; two 6-cycles
+      {gridFromRows({"....", ".#..", "...."}), 1, 12},  // 11 cells: >= 11, even; the ring of 10 + a detour
+      {gridFromRows({"..#", "...", "#.."}), 1, 8},      // 7 cells: >= 7, even; round the 2x2 twice-joined S
+      {gridFromRows({"..#", "...", "#.."}), 2, 4},      // 5 others over 2 robots: >= 3 + 1, even; two 4-cycles
+  };
+  for (const Case& c : cases) {
+    const NavigationGraph graph(c.map);
     const AllPairsPaths d(graph);
-    for (int robots : {1, 2}) {
-      const std::vector<VertexId> starts = firstFreeCells(graph, robots, true);
-      const int optimum = testing_support::exactMinMaxCoverage(graph, starts);
-      EXPECT_GE(maxLength(planGreedyFloydWarshall(graph, starts, d)), optimum);
-      EXPECT_GE(maxLength(planGreedyAStar(graph, starts)), optimum);
-      EXPECT_GE(maxLength(planGreedyNearestNeighbour(graph, starts)), optimum);
+    const std::vector<VertexId> starts = firstFreeCells(graph, c.robots, true);
+    ASSERT_EQ(testing_support::exactMinMaxCoverage(graph, starts), c.optimum);
+    // The post-insertion planners come within 20 % of the optimum here, the contextual ones within 70 %.
+    for (long length : {maxLength(planGreedyFloydWarshall(graph, starts, d)),
+                        maxLength(planGreedyFloydWarshallFast(graph, starts, d))}) {
+      EXPECT_GE(length, c.optimum);
+      EXPECT_LE(length, 1.2 * c.optimum) << c.robots << " robots, optimum " << c.optimum;
+    }
+    for (long length :
+         {maxLength(planGreedyAStar(graph, starts)), maxLength(planGreedyNearestNeighbour(graph, starts))}) {
+      EXPECT_GE(length, c.optimum);
+      EXPECT_LE(length, 1.7 * c.optimum) << c.robots << " robots, optimum " << c.optimum;
     }
   }
 }
