@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <deque>
+#include <limits>
+#include <map>
 #include <set>
 #include <stdexcept>
 
+#include "swarm_coverage/core/bfs_distances.h"
 #include "swarm_coverage/offline/offline_plan.h"
 
 namespace swarm_coverage {
@@ -16,6 +19,154 @@ int evenCountingBound(long count, long robots) {
   long bound = (count + robots - 1) / robots + 1;
   if (bound % 2 != 0) ++bound;
   return static_cast<int>(bound);
+}
+
+/// Maximum flow by Dinic's algorithm on a small network (integer capacities).
+class MaxFlow {
+ public:
+  explicit MaxFlow(int nodes) : first_(static_cast<std::size_t>(nodes), -1), level_(nodes), next_edge_(nodes) {}
+
+  void addEdge(int from, int to, long capacity) {
+    edges_.push_back({to, first_[from], capacity});
+    first_[from] = static_cast<int>(edges_.size()) - 1;
+    edges_.push_back({from, first_[to], 0});
+    first_[to] = static_cast<int>(edges_.size()) - 1;
+  }
+
+  long run(int source, int sink) {
+    long total = 0;
+    while (levels(source, sink)) {
+      next_edge_ = first_;
+      for (long pushed; (pushed = push(source, sink, std::numeric_limits<long>::max())) > 0;) total += pushed;
+    }
+    return total;
+  }
+
+ private:
+  struct Edge {
+    int to;
+    int next;
+    long capacity;
+  };
+
+  bool levels(int source, int sink) {
+    std::fill(level_.begin(), level_.end(), -1);
+    std::deque<int> queue{source};
+    level_[source] = 0;
+    while (!queue.empty()) {
+      const int u = queue.front();
+      queue.pop_front();
+      for (int e = first_[u]; e >= 0; e = edges_[e].next) {
+        if (edges_[e].capacity > 0 && level_[edges_[e].to] < 0) {
+          level_[edges_[e].to] = level_[u] + 1;
+          queue.push_back(edges_[e].to);
+        }
+      }
+    }
+    return level_[sink] >= 0;
+  }
+
+  long push(int u, int sink, long limit) {
+    if (u == sink) return limit;
+    for (int& e = next_edge_[u]; e >= 0; e = edges_[e].next) {
+      Edge& edge = edges_[e];
+      if (edge.capacity <= 0 || level_[edge.to] != level_[u] + 1) continue;
+      const long pushed = push(edge.to, sink, std::min(limit, edge.capacity));
+      if (pushed > 0) {
+        edge.capacity -= pushed;
+        edges_[e ^ 1].capacity += pushed;
+        return pushed;
+      }
+    }
+    return 0;
+  }
+
+  std::vector<Edge> edges_;
+  std::vector<int> first_;
+  std::vector<int> level_;
+  std::vector<int> next_edge_;
+};
+
+/// The starts (indexes into the distinct starts) of each vertex to cover, nearest first, with their distances.
+struct StartsByDistance {
+  std::vector<std::vector<std::pair<int, int>>> of;  ///< per vertex to cover: (distance, start index)
+};
+
+/// Part (f): true when every vertex that is no start can be given to a robot whose start lies within `limit`
+/// / 2 of it, each robot getting at most `limit` - 1 (robots sharing a start pooled). Vertices with the same
+/// set of eligible starts form one node of the flow network.
+bool reachFeasible(const StartsByDistance& near, const std::vector<long>& robots_at, long needed, int limit) {
+  const int radius = limit / 2;
+  const int k = static_cast<int>(robots_at.size());
+  std::map<std::vector<int>, long> groups;  // eligible starts (sorted) -> vertices
+  std::vector<int> eligible;
+  for (const auto& list : near.of) {
+    eligible.clear();
+    for (const auto& entry : list) {
+      if (entry.first > radius) break;
+      eligible.push_back(entry.second);
+    }
+    if (eligible.empty()) return false;
+    std::sort(eligible.begin(), eligible.end());
+    ++groups[eligible];
+  }
+  const int source = 0;
+  const int sink = 1;
+  const int first_start = 2;
+  const int first_group = first_start + k;
+  MaxFlow flow(first_group + static_cast<int>(groups.size()));
+  for (int j = 0; j < k; ++j) flow.addEdge(first_start + j, sink, robots_at[j] * (limit - 1));
+  int node = first_group;
+  for (const auto& group : groups) {
+    flow.addEdge(source, node, group.second);
+    for (int j : group.first) flow.addEdge(node, first_start + j, group.second);
+    ++node;
+  }
+  return flow.run(source, sink) >= needed;
+}
+
+/// Part (f) of closedWalkLowerBound: the least even limit >= `from` that reachFeasible accepts (0 when nothing
+/// is to be covered), by galloping up from `from` and then bisection.
+int reachBound(const NavigationGraph& graph, const std::vector<VertexId>& starts, const std::vector<int>& nearest,
+               int from) {
+  std::vector<VertexId> distinct = starts;
+  std::sort(distinct.begin(), distinct.end());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  const int k = static_cast<int>(distinct.size());
+  std::vector<long> robots_at(distinct.size(), 0);
+  for (VertexId s : starts) ++robots_at[std::lower_bound(distinct.begin(), distinct.end(), s) - distinct.begin()];
+  std::vector<std::vector<int>> distance;
+  for (VertexId s : distinct) distance.push_back(bfsDistances(graph, s));
+  StartsByDistance near;
+  for (VertexId v : graph.vertices()) {
+    if (nearest[v] < 0 || std::binary_search(distinct.begin(), distinct.end(), v)) continue;
+    std::vector<std::pair<int, int>> list;
+    for (int j = 0; j < k; ++j) {
+      if (distance[j][v] >= 0) list.emplace_back(distance[j][v], j);
+    }
+    std::sort(list.begin(), list.end());
+    near.of.push_back(std::move(list));
+  }
+  if (near.of.empty()) return 0;
+  const long needed = static_cast<long>(near.of.size());
+  // In units of 2 moves. Feasible at |V|: the radius covers each component, one robot's capacity every vertex.
+  const long most = std::max<long>(1, graph.vertexCount());
+  long low = std::max(1, from / 2);
+  long high = low;
+  for (long step = 1; !reachFeasible(near, robots_at, needed, static_cast<int>(2 * high)); step *= 2) {
+    if (high >= most) return 0;  // cannot happen: feasible at |V|
+    low = high + 1;
+    high = std::min(most, high + step);
+  }
+  while (low < high) {
+    const long middle = low + (high - low) / 2;
+    if (reachFeasible(near, robots_at, needed, static_cast<int>(2 * middle))) {
+      high = middle;
+    } else {
+      low = middle + 1;
+    }
+  }
+  return static_cast<int>(2 * low);
 }
 
 /// The bound from the nearest-start distance of every vertex (-1: unreachable).
@@ -40,10 +191,13 @@ CoverageLowerBound boundFrom(const NavigationGraph& graph, const std::vector<Ver
   const long larger_colour = std::max(colour_count[0], colour_count[1]);
   bound.colour = static_cast<int>(2 * ((larger_colour + robots - 1) / robots));
   bound.distance = 2 * farthest;
-  bound.value = std::max({bound.counting, bound.dead_end, bound.colour, bound.distance});
+  const int others_bound = std::max({bound.counting, bound.dead_end, bound.colour, bound.distance});
+  bound.reach = reachBound(graph, starts, nearest, others_bound);
+  bound.value = std::max(others_bound, bound.reach);
   bound.kind =
       "closed-walk: max(even ceil((|V|-k)/N) + 1, even ceil((|V|-k+|pendant bridges|)/N) + 1, "
-      "2 ceil(max(|B-S|,|W-S|)/N), 2 max_v min_i d(s_i, v))";
+      "2 ceil(max(|B-S|,|W-S|)/N), 2 max_v min_i d(s_i, v), least even L with a flow of |V|-k to robots within L/2 "
+      "taking <= L-1 each)";
   return bound;
 }
 

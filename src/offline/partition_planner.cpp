@@ -17,7 +17,6 @@
 #include "swarm_coverage/core/bfs_distances.h"
 #include "swarm_coverage/core/deadline.h"
 #include "swarm_coverage/core/floyd_warshall.h"
-#include "swarm_coverage/offline/lower_bound.h"
 #include "swarm_coverage/offline/shortest_path_source.h"
 #include "swarm_coverage/offline/tour_search.h"
 
@@ -337,6 +336,21 @@ void rebalanceRegions(const NavigationGraph& graph, const std::vector<VertexId>&
   }
 }
 
+/// Part (a) of closedWalkLowerBound (lower_bound.h): even ceil((|V| - k) / N) + 1 over the vertices reachable
+/// from the starts.
+int countingBound(const NavigationGraph& graph, const std::vector<VertexId>& starts) {
+  std::vector<VertexId> distinct = starts;
+  std::sort(distinct.begin(), distinct.end());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  const std::vector<bool> reachable = graph.reachableFrom(distinct);
+  long others = -static_cast<long>(distinct.size());
+  for (VertexId v : graph.vertices()) others += reachable[v] ? 1 : 0;
+  if (others <= 0) return 0;
+  const long robots = static_cast<long>(starts.size());
+  long bound = (others + robots - 1) / robots + 1;
+  return static_cast<int>(bound + bound % 2);
+}
+
 /// Runs body(k) for k = 0 .. count-1 on up to `threads` threads (the calling one included), each taking the
 /// next k in turn; an exception thrown by a body is rethrown here once all threads have joined.
 void parallelFor(int count, int threads, const std::function<void(int, int)>& body) {
@@ -372,7 +386,7 @@ class PartitionSearch {
         threads_(options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency())),
         matrices_(kCachedMatrices),
         keys_(starts.size()),
-        bound_(closedWalkLowerBound(graph, starts).value) {
+        bound_(countingBound(graph, starts)) {
     std::iota(keys_.begin(), keys_.end(), 0);
   }
 
@@ -538,7 +552,7 @@ class PartitionSearch {
   std::vector<RegionTour> tours_;
   RegionMatrixCache matrices_;
   std::vector<int> keys_;  ///< cache key of each region's current cells
-  const int bound_;        ///< closedWalkLowerBound of the instance
+  const int bound_;        ///< the counting part of closedWalkLowerBound (cheap on large maps)
   std::uint32_t slices_ = 0;
 };
 

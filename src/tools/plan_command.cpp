@@ -119,6 +119,8 @@ int planCommand(const Arguments& args) {
     w.value(result.lower_bound.colour);
     w.key("distance");
     w.value(result.lower_bound.distance);
+    w.key("reach");
+    w.value(result.lower_bound.reach);
     w.endObject();
     report.extra.emplace_back("lower_bound_parts", w.str());
   }

@@ -158,5 +158,33 @@ TEST(LowerBound, DeadEndBoundNeverExceedsTheBruteForceOptimumAndIsOftenTighter) 
   EXPECT_GT(tight_trees, 9 * trees / 10);
 }
 
+// The reach part against brute force: starts crowded together (the first two vertices), one robot far from
+// most cells, on every connected 2x5 and 3x3 map; never above the optimum, and above every other part on some.
+TEST(LowerBound, ReachBoundNeverExceedsTheBruteForceOptimum) {
+  int instances = 0;
+  int raised = 0;  // reach > max(counting, dead_end, colour, distance)
+  for (const auto& size : std::vector<std::pair<int, int>>{{5, 2}, {3, 3}}) {
+    const int cells = size.first * size.second;
+    for (int mask = 0; mask < (1 << cells); ++mask) {
+      GridMap map(size.first, size.second);
+      for (int c = 0; c < cells; ++c) map.setBlocked(c, (mask >> c) & 1);
+      const NavigationGraph graph(map);
+      if (graph.vertexCount() < 4 || graph.components().count() != 1) continue;
+      const std::vector<VertexId>& v = graph.vertices();
+      for (const std::vector<VertexId>& starts :
+           std::vector<std::vector<VertexId>>{{v[0], v[1]}, {v[0], v[0], v[1]}, {v[0], v.back(), v[1]}}) {
+        const int optimum = testing_support::exactMinMaxCoverage(graph, starts);
+        const CoverageLowerBound b = boundOf(graph, starts);
+        ASSERT_LE(b.reach, optimum) << "map mask " << mask << " on " << size.first << "x" << size.second;
+        ASSERT_EQ(b.reach % 2, 0);
+        ++instances;
+        raised += b.reach > std::max({b.counting, b.dead_end, b.colour, b.distance}) ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GT(instances, 500);
+  EXPECT_GT(raised, instances / 50);  // 43 of 1215 when written
+}
+
 }  // namespace
 }  // namespace swarm_coverage

@@ -16,6 +16,7 @@ struct CoverageLowerBound {
   int counting = 0;         ///< even ceil((|V| - k) / N) + 1, 0 when |V| = k
   int dead_end = 0;         ///< even ceil((|V| - k + |B|) / N) + 1 (B: pendant bridges, see (e)), 0 when |V| = k
   int pendant_bridges = 0;  ///< |B| of (e)
+  int reach = 0;            ///< the least even L passing the flow test of (f), 0 when |V| = k
   int colour = 0;           ///< 2 ceil(max(|B - S|, |W - S|) / N): colour classes B, W without the starts S
   int distance = 0;         ///< 2 max_v min_i d(s_i, v)
   std::string kind;         ///< a one-line statement of the bound (for the result JSON)
@@ -51,6 +52,15 @@ struct CoverageLowerBound {
 ///     robot, and every pendant bridge is crossed by one (its far side must be visited and holds no start):
 ///     N (L - 1) >= sum over moving robots of (l_i - 1) >= |V| - k + |B|, so L >= ceil((|V| - k + |B|) / N)
 ///     + 1, rounded up to even by (b). It equals (a) on maps without pendant bridges.
+/// (f) Reach. With L = max_i l_i, robot i visits at most l_i - 1 <= L - 1 vertices besides its start (the
+///     argument of (a) for one walk) and only vertices within l_i / 2 <= L / 2 of s_i (the argument of (d)).
+///     Giving each non-start vertex to one robot that visits it is thus an assignment in which every vertex
+///     goes to a robot whose start lies within L / 2 of it and no robot gets more than L - 1: a flow of
+///     |V| - k in the network source -> vertex (capacity 1) -> robot (when d(s_i, v) <= L / 2) -> sink
+///     (capacity L - 1). Such a flow exists for L* itself, and its existence is monotone in L, so L* is at
+///     least the least even L with a maximum flow of |V| - k (found by bisection, Dinic's algorithm on vertices
+///     grouped by their set of eligible starts). It combines (a) and (d) where the robots' reachable shares are
+///     uneven (many robots, or starts crowded on one side of the map).
 /// All hold for every feasible plan, so their maximum is a lower bound.
 /// Vertices not reachable from any start are ignored (they cannot be covered).
 /// @throw std::invalid_argument if there are no starts or a start is not a vertex.
