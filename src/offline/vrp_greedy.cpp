@@ -133,6 +133,69 @@ void finishPostInsertion(OfflinePlan* plan, std::vector<Path> tours, int remaini
   plan->tours = std::move(tours);
 }
 
+/// The insertion of w into a tour at position p, splitting the edge (a, b) into (a, w) and (w, b).
+struct TourSplit {
+  int p;
+  VertexId a, w, b;
+  long d_aw, d_wb;
+};
+
+/// Keeps (cost, position), the cheapest insertion of v into `tour` (smallest position among equal costs), up to
+/// date after `split` was applied to the tour: O(1) unless the split edge was v's best and neither new edge is
+/// as cheap, then a rescan of the tour.
+template <class Distance>
+void refreshCheapestInsertion(VertexId v, const TourSplit& split, const Path& tour, const Distance& dist, long* cost,
+                              int* position) {
+  const int p = split.p;
+  const long d_vw = dist(v, split.w);
+  const long c1 = dist(split.a, v) + d_vw - split.d_aw;  // at position p
+  const long c2 = d_vw + dist(v, split.b) - split.d_wb;  // at position p + 1
+  if (*position == p) {
+    // The best edge (a, b) was split. (cost, p) was the first minimum, so every position before p costs more
+    // than `cost` and every later one at least `cost`: if a new edge costs <= `cost` it is the new best (the
+    // earlier of the two on a tie); otherwise rescan the tour.
+    if (c1 <= *cost || c2 <= *cost) {
+      *cost = c1 <= c2 ? c1 : c2;
+      *position = c1 <= c2 ? p : p + 1;
+      return;
+    }
+    *cost = kInfinity;
+    for (std::size_t q = 1; q < tour.size(); ++q) {
+      const long c = static_cast<long>(dist(tour[q - 1], v)) + dist(v, tour[q]) - dist(tour[q - 1], tour[q]);
+      if (c < *cost) {
+        *cost = c;
+        *position = static_cast<int>(q);
+      }
+    }
+    return;
+  }
+  if (*position > p) ++*position;
+  // Lexicographic (cost, position): p < p + 1, and the old position is either < p or > p + 1.
+  if (*position < p) {
+    if (c1 < *cost) {
+      *cost = c1;
+      *position = p;
+    }
+    if (c2 < *cost) {
+      *cost = c2;
+      *position = p + 1;
+    }
+    return;
+  }
+  const long old_cost = *cost;
+  const int old_position = *position;
+  *cost = c1;
+  *position = p;
+  if (c2 < *cost) {
+    *cost = c2;
+    *position = p + 1;
+  }
+  if (old_cost < *cost) {
+    *cost = old_cost;
+    *position = old_position;
+  }
+}
+
 /// The incremental greedy over any distance callable `dist(u, v)` (a template so that the matrix lookup of
 /// AllPairsPaths inlines); `paths` gives the walks of the post-insertion.
 template <class Distance>
@@ -192,68 +255,11 @@ OfflinePlan fastGreedy(const NavigationGraph& graph, const std::vector<VertexId>
     alive.erase(alive.begin() + best_slot);
 
     // Update tour best_robot's entries: edge (a, b) at position p became (a, w) at p and (w, b) at p + 1.
-    const long d_aw = dist(a, w);
-    const long d_wb = dist(w, b);
+    const TourSplit split{p, a, w, b, dist(a, w), dist(w, b)};
     for (int k : alive) {
       long& cost = best_cost[row + k];
-      int& position = best_position[row + k];
       if (cost >= kInfinity) continue;  // unreachable from this robot's component
-      const VertexId v = candidates[k];
-      const long d_vw = dist(v, w);
-      if (position == p) {
-        // The best edge (a, b) was split. (cost, p) was the first minimum, so every position before p costs
-        // more than `cost` and every later one at least `cost`: if a new edge costs <= `cost` it is the new
-        // best (the earlier of the two on a tie); otherwise rescan the tour.
-        const long c1 = dist(a, v) + d_vw - d_aw;
-        const long c2 = d_vw + dist(v, b) - d_wb;
-        if (c1 <= cost || c2 <= cost) {
-          if (c1 <= c2) {
-            cost = c1;
-          } else {
-            cost = c2;
-            position = p + 1;
-          }
-          continue;
-        }
-        cost = kInfinity;
-        for (std::size_t q = 1; q < tour.size(); ++q) {
-          const long c = static_cast<long>(dist(tour[q - 1], v)) + dist(v, tour[q]) - dist(tour[q - 1], tour[q]);
-          if (c < cost) {
-            cost = c;
-            position = static_cast<int>(q);
-          }
-        }
-        continue;
-      }
-      if (position > p) ++position;
-      const long d_av = dist(a, v);
-      const long d_vb = dist(v, b);
-      const long c1 = d_av + d_vw - d_aw;  // at position p
-      const long c2 = d_vw + d_vb - d_wb;  // at position p + 1
-      // Lexicographic (cost, position): p < p + 1, and the old position is either < p or > p + 1.
-      if (position < p) {
-        if (c1 < cost) {
-          cost = c1;
-          position = p;
-        }
-        if (c2 < cost) {
-          cost = c2;
-          position = p + 1;
-        }
-      } else {
-        const long old_cost = cost;
-        const int old_position = position;
-        cost = c1;
-        position = p;
-        if (c2 < cost) {
-          cost = c2;
-          position = p + 1;
-        }
-        if (old_cost < cost) {
-          cost = old_cost;
-          position = old_position;
-        }
-      }
+      refreshCheapestInsertion(candidates[k], split, tour, dist, &cost, &best_position[row + k]);
     }
   }
   OfflinePlan plan;
