@@ -12,6 +12,9 @@
 namespace swarm_coverage {
 namespace {
 
+/// How many of the longest tours (ties included) the descent moves chains and vertices out of.
+constexpr std::size_t kInterTourSources = 3;
+
 /// Leximax order restricted to the two tours a move changes: the other lengths are common to both sides.
 bool pairImproves(long new_a, long new_b, long old_a, long old_b) {
   const long new_max = std::max(new_a, new_b);
@@ -76,7 +79,11 @@ class Search {
       std::vector<int> order(tours_.size());
       for (std::size_t r = 0; r < order.size(); ++r) order[r] = static_cast<int>(r);
       std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return lengths_[x] > lengths_[y]; });
+      // Sources of inter-tour moves: the longest tours only (length >= the kInterTourSources-th largest, ties
+      // included), where a move can shorten the plan; scanning every tour made each descent O(N) times slower.
+      const long threshold = lengths_[order[std::min(order.size(), kInterTourSources) - 1]];
       for (int a : order) {
+        if (lengths_[a] < threshold) break;
         int b = -1;
         if (relocate(a, &b) || exchange(a, &b)) {
           improved = true;

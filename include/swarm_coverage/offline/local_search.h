@@ -38,7 +38,8 @@ struct LocalSearchStats {
 /// Moves: intra-tour 2-opt (segment reversal) and or-opt (a chain of 1..max_segment vertices moved, possibly
 /// reversed), both by the candidate-list descent of improveSingleTour (tour_search.h) on each tour that changed;
 /// inter-tour relocate (a chain moved to the best position of another tour) and exchange (two
-/// vertices swapped between tours), tried from the longest tour first. A move is applied only when it improves
+/// vertices swapped between tours), tried from the longest tour first and only out of the three longest (ties
+/// included). A move is applied only when it improves
 /// the sorted vector of tour lengths lexicographically from the largest (leximax): the longest tour never
 /// grows and the total never grows while the longest stays. With `perturb`, at a local optimum a region of
 /// the longest tours is removed and reinserted by cheapest min-max insertion, descended again and kept only
