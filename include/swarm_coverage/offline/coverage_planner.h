@@ -18,9 +18,11 @@ enum class PlannerAlgorithm {
   kGreedyAStar,              ///< "greedy-astar": VRP Greedy A* (§4.4)
   kGreedyFloydWarshall,      ///< "greedy-fw": VRP Greedy with Floyd–Warshall, faithful (§4.5)
   kGreedyFloydWarshallFast,  ///< "greedy-fw-fast": the same result, incremental
-  kImproved,                 ///< "improved": local search (local_search.h) from greedy-fw-fast and, for
-                             ///< several robots, also from a partition-first plan and, for robots sharing
-                             ///< one start, from a split single tour (tour_split.h); the best one is kept
+  kImproved,                 ///< "improved": an anytime local search (local_search.h) from greedy-fw-fast
+                             ///< and, for several robots, also from a partition-first plan and from one
+                             ///< tour split at the starts (tour_split.h); the best plan so far is kept
+                             ///< (coverage_planner.cpp, planImproved); one robot on a free rectangle gets
+                             ///< its optimal walk at once (rectangle_tour.h)
   kPartition,                ///< "partition": partition-first for large maps (partition_planner.h)
 };
 
@@ -41,7 +43,9 @@ PlannerAlgorithm defaultAlgorithm(int vertex_count);
 
 /// Options common to the planners.
 struct PlannerOptions {
-  double time_limit_s = 5.0;  ///< budget of the improving planners [s] (the greedy ones ignore it)
+  double time_limit_s = 5.0;  ///< budget of the improving planners [s] (the greedy ones ignore it); they search
+                              ///< until it ends unless the plan meets the bound or stalls near it, and a larger
+                              ///< budget never gives a longer plan (on the same machine, same seed)
   std::uint32_t seed = 1;     ///< seed of the local search's perturbation
 };
 
