@@ -99,9 +99,14 @@ TEST(PlanCli, WritesClosedCoveringWalksWithBoundAndGap) {
   const double max_length = numberOf(json, "max_length");
   EXPECT_EQ(max_length, std::max(pathLength(paths[0]), pathLength(paths[1])));
   // 12 free cells, 2 distinct starts, 2 robots: counting bound ceil(10 / 2) + 1 = 6; distance bound
-  // 2 * max_v min_i d = 2 * 3 (cell (0,3) is 3 from start 0) = 6.
-  EXPECT_EQ(numberOf(json, "lower_bound"), 6.0);
-  EXPECT_NEAR(numberOf(json, "gap"), max_length / 6.0, 1e-9);
+  // 2 * max_v min_i d = 2 * 3 (cell (0,3) is 3 from start 0) = 6; the dead ends (0,2)-(0,3) and (3,2)-(3,3) have 4
+  // pendant bridges, so the dead-end bound is ceil((10 + 4) / 2) + 1 = 8 (the optimum: each robot walks round its
+  // 2x2 block and into its dead end and back).
+  EXPECT_EQ(numberOf(json, "lower_bound"), 8.0);
+  EXPECT_NEAR(numberOf(json, "gap"), max_length / 8.0, 1e-9);
+  EXPECT_NE(json.find("\"lower_bound_parts\":{\"counting\":6,\"dead_end\":8,\"pendant_bridges\":4,"),
+            std::string::npos)
+      << json;
   EXPECT_NE(json.find("\"algorithm\":\"improved\""), std::string::npos);
   EXPECT_NE(json.find("\"complete\":true"), std::string::npos);
   EXPECT_NE(json.find("\"free_cells\":12"), std::string::npos);
