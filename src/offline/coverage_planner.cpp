@@ -53,7 +53,7 @@ bool sharedStart(const std::vector<VertexId>& starts) {
 }
 
 /// One closed tour from starts[0] through every vertex: one robot's greedy walk, reduced to first visits and
-/// shortened by improveSingleTour (a kick cap of 20 per vertex; cut only by `budget_s`).
+/// shortened by improveSingleTour (deterministic on small maps: a kick cap of 20 per vertex).
 Path giantTour(const NavigationGraph& graph, const std::vector<VertexId>& starts, const ShortestPathSource& paths,
                const PlannerOptions& options, double budget_s) {
   const OfflinePlan single = planGreedyFloydWarshallFast(graph, {starts[0]}, paths);
@@ -137,17 +137,23 @@ constexpr double kCandidateSlack = 1.1;
 constexpr int kStallEpochs = 3;
 constexpr double kNearBound = 1.05;
 constexpr long kSaturationRoundsPerVertex = 20;
+/// Budget of the partition-first candidate [s] (a constant, not a share of the budget, so that a larger budget
+/// repeats the same first steps: see planImproved).
+constexpr double kPartitionCandidateSeconds = 1.0;
+/// Budget of the giant tour's search in the shared-start split [s].
+constexpr double kSplitTourSeconds = 0.5;
 
-/// The anytime search of "improved". Candidates: greedy-fw-fast; with several robots also partition-first (with
-/// fixed work); with a shared start or distinct starts also the giant-tour split (route first, cluster second). Then
-/// epochs e = 0, 1, ...: each candidate in turn, best first, is polished tour by tour (polishTours) and gets local
-/// search (improveTours, seed = options.seed + 1009 e + c, at most kFirstEpochRounds << e rounds) continuing from its
-/// own best tours; the best plan (leximax) over all is kept. Stops when the budget ends, the longest tour meets
-/// `bound` (it cannot get shorter), or after kStallEpochs epochs without a shorter plan once it is within kNearBound
-/// of the bound or an epoch's rounds reach kSaturationRoundsPerVertex x |V|. Every step's work is fixed by counts and
-/// only the budget cuts the sequence: a larger budget runs the same steps (also on a slower or busier machine), each
-/// keeping its best, and keeps the best so far, so it never returns a longer plan; when the search ends before the
-/// budget, the plan depends only on the seed.
+/// The anytime search of "improved". Candidates: greedy-fw-fast; with several robots also partition-first (at most
+/// kPartitionCandidateSeconds); with a shared start or distinct starts also the giant-tour split (route first, cluster
+/// second; its tour search at most kSplitTourSeconds). Then epochs e = 0, 1, ...: each candidate in turn, best first,
+/// is polished tour by tour (polishTours) and gets local search (improveTours, seed = options.seed + 1009 e + c, at
+/// most kFirstEpochRounds << e rounds) continuing from its own best tours; the best plan (leximax) over all is kept.
+/// Stops when the budget ends, the longest tour meets `bound` (it cannot get shorter), or after kStallEpochs epochs
+/// without a shorter plan once it is within kNearBound of the bound or an epoch's rounds reach
+/// kSaturationRoundsPerVertex x |V|. No step's work depends on the budget (the two time limits above are constants),
+/// only where the sequence is cut, and each step keeps its best: a larger budget runs the same steps first and never
+/// returns a longer plan, as long as the two time-limited steps get the same CPU (same machine and load); when the
+/// search ends before the budget, the plan depends only on the seed and those two steps.
 OfflinePlan planImproved(const NavigationGraph& graph, const std::vector<VertexId>& starts, const AllPairsPaths& paths,
                          const PlannerOptions& options, int bound) {
   const Deadline deadline = Deadline::after(options.time_limit_s);
@@ -165,15 +171,15 @@ OfflinePlan planImproved(const NavigationGraph& graph, const std::vector<VertexI
   auto boundMet = [&] { return !best_key.empty() && best_key[0] <= bound; };
   if (complete && starts.size() > 1 && !boundMet() && !deadline.passed()) {
     PartitionOptions partition;
-    partition.time_limit_s = deadline.secondsLeft();
-    partition.fixed_work = true;  // cut by the budget only, so that a larger budget repeats it exactly
+    partition.time_limit_s = std::min(kPartitionCandidateSeconds, deadline.secondsLeft());
     partition.balance_iterations = 8;
     partition.seed = options.seed;
     candidates.push_back(planPartitioned(graph, starts, partition).tours);
     consider(candidates.back());
   }
   if (complete && (sharedStart(starts) || distinctStarts(starts)) && !boundMet() && !deadline.passed()) {
-    std::vector<Path> pieces = splitGiantTour(graph, starts, paths, options, deadline.secondsLeft());
+    std::vector<Path> pieces =
+        splitGiantTour(graph, starts, paths, options, std::min(kSplitTourSeconds, deadline.secondsLeft()));
     if (!pieces.empty()) {
       candidates.push_back(std::move(pieces));
       consider(candidates.back());

@@ -45,7 +45,7 @@ PlannerAlgorithm defaultAlgorithm(int vertex_count);
 struct PlannerOptions {
   double time_limit_s = 5.0;  ///< budget of the improving planners [s] (the greedy ones ignore it); they search
                               ///< until it ends unless the plan meets the bound or stalls near it, and a larger
-                              ///< budget never gives a longer plan (on the same machine, same seed)
+                              ///< budget never gives a longer plan (same seed, same machine and load)
   std::uint32_t seed = 1;     ///< seed of the local search's perturbation
 };
 

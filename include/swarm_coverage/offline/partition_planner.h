@@ -41,10 +41,6 @@ struct PartitionOptions {
   long kicks_per_vertex = 1;        ///< kicks of each region's first tour per region vertex (tour_search.h)
   bool rebalance_by_length = true;  ///< rebalance (up to 3 rounds) by the tours' measured lengths per cell
   int threads = 0;                  ///< threads planning the first tours (0: std::thread::hardware_concurrency())
-  /// No limit by time but the budget: all rebalance rounds by measured lengths (up to 3), boundary moves capped
-  /// by counts only, the first tours' kicks by kicks_per_vertex only, and no continuation after them; the plan
-  /// then depends only on the seed unless the budget cuts it (the partition candidate of "improved").
-  bool fixed_work = false;
 };
 
 /// Partition-first planner: grows regions (growBalancedRegions), regrowing `balance_iterations` times with
