@@ -17,11 +17,14 @@ find_package(PNG REQUIRED)
 find_package(Bullet REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED osmesa)
+# COIN-OR Ipopt (with MUMPS): the interior-point QP solver of PatrolGRAPH*'s offline phase (online layer only).
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(Threads REQUIRED)
 
 # Third-party libraries each ROS-free layer links, besides the layers before it.
 set(layer_system_includes_core ${EIGEN3_INCLUDE_DIRS} ${PNG_INCLUDE_DIRS})
 set(layer_libraries_core ${PNG_LIBRARIES})
+set(layer_libraries_online PkgConfig::IPOPT)
 set(layer_libraries_offline Threads::Threads)  # the partition planner searches its regions' tours in parallel
 set(layer_system_includes_sim ${BULLET_INCLUDE_DIRS} ${OSMESA_INCLUDE_DIRS})
 set(layer_libraries_sim ${BULLET_LIBRARIES} ${OSMESA_LIBRARIES})

@@ -3,6 +3,7 @@
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <deque>
@@ -11,6 +12,8 @@
 #include <stdexcept>
 
 #include "swarm_coverage/core/atomic_file.h"
+#include "swarm_coverage/core/file_format_error.h"
+#include "swarm_coverage/online/stationary_flow_program.h"
 
 namespace swarm_coverage {
 
@@ -329,13 +332,45 @@ double offlineObjective(const NavigationGraph& graph, const TransitionMatrix& p,
   return f;
 }
 
+std::string offlinePhaseMethodName(OfflinePhaseMethod method) {
+  return method == OfflinePhaseMethod::kFlowProgram ? "flow-program" : "projected-gradient";
+}
+
+double TransitionOptimizationResult::relativeGap() const {
+  const double f = residual * residual;
+  return f > 0.0 ? std::max(0.0, f - lower_bound * lower_bound) / f : 0.0;
+}
+
+namespace {
+
+/// The projected-gradient method of optimizeTransitionMatrix; x starts at the uniform P.
+int projectedGradient(const NavigationGraph& graph, const EdgeIndex& index, const Eigen::VectorXd& lambda_star,
+                      StationaryModel& exact, const TransitionOptimizerOptions& options, std::vector<double>* x,
+                      bool* converged) {
+  if (graph.vertexCount() > options.max_vertices)
+    throw std::invalid_argument("optimizeTransitionMatrix: " + std::to_string(graph.vertexCount()) +
+                                " vertices, above the projected gradient's limit of " +
+                                std::to_string(options.max_vertices));
+  projectAll(graph, index, options.epsilon, x);
+  // Phase 1: the convex balance problem min ||P^T lambda* - lambda*||^2 (cheap iterations); where lambda* is
+  // attainable it reaches it, elsewhere it is a good start for phase 2.
+  BalanceModel balance(graph, index, lambda_star);
+  double f = 0.0;
+  const double tol2 = options.tolerance * options.tolerance;
+  int iterations = spectralProjectedGradient(balance, graph, index, options.epsilon, 1e-4 * tol2,
+                                             options.max_iterations, x, &f, converged);
+  // Phase 2: eq. 3.7 itself, min ||lambda* - lambda(P)||^2 on its exact gradient.
+  iterations +=
+      spectralProjectedGradient(exact, graph, index, options.epsilon, tol2, options.max_iterations, x, &f, converged);
+  return iterations;
+}
+
+}  // namespace
+
 TransitionOptimizationResult optimizeTransitionMatrix(const NavigationGraph& graph, const std::vector<double>& target,
                                                       const TransitionOptimizerOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
   requireConnected(graph);
-  const int n = graph.vertexCount();
-  if (n > options.max_vertices)
-    throw std::invalid_argument("optimizeTransitionMatrix: " + std::to_string(n) + " vertices, above the limit of " +
-                                std::to_string(options.max_vertices));
   if (graph.maxDegree() > kMaxRowLength) throw std::invalid_argument("optimizeTransitionMatrix: vertex degree above 4");
   if (!(options.epsilon > 0.0) || options.epsilon * graph.maxDegree() > 1.0)
     throw std::invalid_argument("optimizeTransitionMatrix: epsilon must be in (0, 1/max degree]");
@@ -343,24 +378,23 @@ TransitionOptimizationResult optimizeTransitionMatrix(const NavigationGraph& gra
 
   const TransitionMatrix start = TransitionMatrix::uniform(graph);
   const std::shared_ptr<const EdgeIndex> index = start.sharedEdgeIndex();
-  std::vector<double> x = start.probabilities();
-  projectAll(graph, *index, options.epsilon, &x);
-
   StationaryModel exact(graph, *index, lambda_star);
   double f = 0.0;
   if (!exact.evaluate(start.probabilities(), &f)) throw std::logic_error("offline phase: singular uniform P");
   const double uniform_residual = std::sqrt(f);
 
-  // Phase 1: the convex balance problem min ||P^T lambda* - lambda*||^2 (cheap iterations); where lambda* is
-  // attainable it reaches it, elsewhere it is a good start for phase 2.
-  BalanceModel balance(graph, *index, lambda_star);
+  std::vector<double> x = start.probabilities();
   bool converged = false;
-  const double tol2 = options.tolerance * options.tolerance;
-  int iterations = spectralProjectedGradient(balance, graph, *index, options.epsilon, 1e-4 * tol2,
-                                             options.max_iterations, &x, &f, &converged);
-  // Phase 2: eq. 3.7 itself, min ||lambda* - lambda(P)||^2 on its exact gradient.
-  iterations += spectralProjectedGradient(exact, graph, *index, options.epsilon, tol2, options.max_iterations, &x, &f,
-                                          &converged);
+  int iterations = 0;
+  double lower_bound_squared = 0.0;
+  if (options.method == OfflinePhaseMethod::kFlowProgram) {
+    StationaryFlowSolution solution = solveStationaryFlowProgram(graph, *index, lambda_star, options.epsilon);
+    x = std::move(solution.p);
+    iterations = solution.iterations;
+    lower_bound_squared = solution.lower_bound_squared;
+  } else {
+    iterations = projectedGradient(graph, *index, lambda_star, exact, options, &x, &converged);
+  }
   // Rows are exact simplex projections; renormalise away rounding before validating.
   for (VertexId v : graph.vertices()) {
     double sum = 0.0;
@@ -368,8 +402,17 @@ TransitionOptimizationResult optimizeTransitionMatrix(const NavigationGraph& gra
     for (int e = index->offset(v); e < rowEnd(*index, v); ++e) x[e] /= sum;
   }
   if (!exact.evaluate(x, &f)) throw std::logic_error("offline phase: singular result");
-  TransitionOptimizationResult result{TransitionMatrix(index, x), std::sqrt(f), uniform_residual, iterations,
-                                      converged};
+  TransitionOptimizationResult result(TransitionMatrix(index, x));
+  result.residual = std::sqrt(f);
+  result.uniform_residual = uniform_residual;
+  result.lower_bound = std::sqrt(std::min(lower_bound_squared, f));
+  result.iterations = iterations;
+  result.method = offlinePhaseMethodName(options.method);
+  const bool met = result.residual < 1e-9;
+  result.certified = options.method == OfflinePhaseMethod::kFlowProgram &&
+                     (met || f - lower_bound_squared <= options.certificate_tolerance * f);
+  result.converged = converged || result.certified || result.residual < 1e-6;
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }
 
@@ -397,10 +440,8 @@ void saveTransitionMatrix(const TransitionMatrix& p, const NavigationGraph& grap
 
 TransitionMatrix loadTransitionMatrix(const NavigationGraph& graph, const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open transition matrix file " + path);
-  auto fail = [&path](int line, const std::string& why) {
-    return std::invalid_argument(path + ":" + std::to_string(line) + ": " + why);
-  };
+  if (!in) throw FileFormatError(path, 0, "cannot open the transition matrix file");
+  auto fail = [&path](int line, const std::string& why) { return FileFormatError(path, line, why); };
   auto index = std::make_shared<const EdgeIndex>(graph);
   std::string line;
   int line_no = 0;

@@ -15,6 +15,7 @@
 #include "swarm_coverage/core/atomic_file.h"
 #include "swarm_coverage/core/coverage_report.h"
 #include "swarm_coverage/core/json_writer.h"
+#include "swarm_coverage/online/offline_phase_cache.h"
 #include "swarm_coverage/online/online_lower_bound.h"
 #include "swarm_coverage/online/swarm_simulator.h"
 #include "swarm_coverage/online/transition_matrix.h"
@@ -24,15 +25,12 @@ namespace tools {
 
 namespace {
 
-/// Graphs up to this many vertices get PatrolGRAPH*'s offline phase by default (seconds at this size).
-constexpr int kOfflinePhaseVertexLimit = 400;
-
 const char* const kUsage =
     "usage: coverage online --map MAP --robots N --algorithm nc|lrta|ec|pg --out RUN.json\n"
     "                       [--min-visits C] [--start V | --starts V1,V2,..] [--seed S] [--allow-unreachable]\n"
     "                       [--max-steps S] [--async] [--loss P] [--duplicates P] [--delay D] [--jitter J]\n"
     "                       [--fail ROBOT:AT]... [--transition-matrix FILE | --uniform-p] [--epsilon E]\n"
-    "                       [--save-transition-matrix FILE]\n"
+    "                       [--save-transition-matrix FILE] [--offline-cache DIR | --no-offline-cache]\n"
     "\n"
     "Simulates N robots running Node Counting (nc), LRTA* (lrta), Edge Counting (ec) or PatrolGRAPH* (pg) on\n"
     "the 4-connected graph of MAP until every free cell has been visited C times (thesis eq. 5.1), and writes\n"
@@ -55,10 +53,15 @@ const char* const kUsage =
     "  --uniform-p          pg: skip the offline phase, use the uniform P of eq. 3.3\n"
     "  --epsilon E          pg: floor on every edge probability in the offline phase (default 0.1)\n"
     "  --save-transition-matrix FILE  pg: also write the P used (text, see --transition-matrix)\n"
+    "  --offline-cache DIR  pg: cache folder of the offline phase (default $SWARM_COVERAGE_CACHE_DIR, else\n"
+    "                       $XDG_CACHE_HOME/swarm_coverage/offline-phase, else ~/.cache/swarm_coverage/...)\n"
+    "  --no-offline-cache   pg: compute the offline phase even if cached, and do not cache it\n"
     "  -h, --help           this text\n"
     "\n"
-    "pg runs the offline phase (thesis 3.4.1) on maps of up to 400 free cells; larger maps use the uniform P\n"
-    "unless --transition-matrix is given. An incomplete run (budget used up, every robot failed, or no robot\n"
+    "pg runs the offline phase (thesis 3.4.1: a convex program solved to a certified optimum, Berlin-sized maps\n"
+    "in under a minute) unless --transition-matrix or --uniform-p is given; its result is cached per map and\n"
+    "options, and the report's \"transition_matrix\" says method, residual, bound, time and cache use.\n"
+    "An incomplete run (budget used up, every robot failed, or no robot\n"
     "could move) is still written, with \"complete\": false, and a warning on stderr that says which.\n"
     "Exit codes: 0 ok, 2 bad map / bad start / unreachable cells / bad arguments (nothing written), 1 internal\n"
     "error.\n";
@@ -78,6 +81,7 @@ struct Options {
   std::string save_transition_matrix;
   bool uniform_p = false;
   TransitionOptimizerOptions offline;
+  std::string offline_cache;  // "" = no cache
 };
 
 /// One `--fail ROBOT:AT` value; errors name the whole value and what each part must be.
@@ -152,6 +156,14 @@ Options parse(const ParsedArguments& parsed) {
   if (parsed.has("--save-transition-matrix") && o.algorithm != "pg")
     throw UsageError("--save-transition-matrix applies to --algorithm pg only");
   o.save_transition_matrix = parsed.value("--save-transition-matrix");
+  if (parsed.has("--offline-cache") && parsed.has("--no-offline-cache"))
+    throw UsageError("give --offline-cache or --no-offline-cache, not both");
+  if ((parsed.has("--offline-cache") || parsed.has("--no-offline-cache")) &&
+      (o.algorithm != "pg" || o.uniform_p || parsed.has("--transition-matrix")))
+    throw UsageError("--offline-cache and --no-offline-cache apply to the offline phase of --algorithm pg only");
+  o.offline_cache = parsed.has("--offline-cache") ? parsed.value("--offline-cache") : defaultOfflinePhaseCacheDir();
+  if (parsed.has("--offline-cache") && o.offline_cache.empty()) throw UsageError("--offline-cache needs a folder");
+  if (parsed.has("--no-offline-cache")) o.offline_cache.clear();
   if (parsed.has("--epsilon")) {
     if (o.algorithm != "pg" || o.uniform_p || parsed.has("--transition-matrix"))
       throw UsageError("--epsilon applies to the offline phase of --algorithm pg only");
@@ -187,7 +199,9 @@ int onlineCommand(const Arguments& args) {
                                          {"--transition-matrix", true, false},
                                          {"--uniform-p", false, false},
                                          {"--epsilon", true, false},
-                                         {"--save-transition-matrix", true, false}};
+                                         {"--save-transition-matrix", true, false},
+                                         {"--offline-cache", true, false},
+                                         {"--no-offline-cache", false, false}};
   if (!readCommandLine(
           args, specs, "online", kUsage, [&o](const ParsedArguments& parsed) { o = parse(parsed); }, &exit_code)) {
     return exit_code;
@@ -227,30 +241,47 @@ int onlineCommand(const Arguments& args) {
       w.value("file");
       w.key("file");
       w.value(o.transition_matrix);
-    } else if (o.uniform_p || graph.vertexCount() > kOfflinePhaseVertexLimit || graph.components().count() != 1) {
+    } else if (o.uniform_p || graph.components().count() != 1) {
       algorithm.reset(new PatrolGraphStar(graph));
       w.key("kind");
       w.value("uniform");
       if (!o.uniform_p) {
         w.key("reason");
-        w.value(graph.components().count() != 1 ? "graph not connected: no irreducible P"
-                                                : "more than 400 free cells: offline phase skipped");
+        w.value("graph not connected: no irreducible P");
       }
     } else {
-      const TransitionOptimizationResult r = optimizeTransitionMatrix(graph, {}, o.offline);
+      const CachedOfflinePhase cached = optimizeTransitionMatrixCached(graph, {}, o.offline, o.offline_cache);
+      if (!cached.warning.empty()) std::cerr << "warning: " << cached.warning << "\n";
+      const TransitionOptimizationResult& r = cached.result;
       algorithm.reset(new PatrolGraphStar(graph, r.p));
       w.key("kind");
       w.value("optimised");
+      w.key("method");
+      w.value(r.method);
       w.key("epsilon");
       w.value(o.offline.epsilon);
       w.key("residual");
       w.value(r.residual);
       w.key("uniform_residual");
       w.value(r.uniform_residual);
-      w.key("iterations");
-      w.value(r.iterations);
+      w.key("lower_bound");
+      w.value(r.lower_bound);
+      w.key("relative_gap");
+      w.value(r.relativeGap());
+      w.key("certified");
+      w.value(r.certified);
       w.key("converged");
       w.value(r.converged);
+      w.key("iterations");
+      w.value(r.iterations);
+      w.key("seconds");
+      w.value(r.seconds);
+      w.key("cache");
+      w.value(o.offline_cache.empty() ? "off" : cached.from_cache ? "hit" : "miss");
+      if (!cached.file.empty()) {
+        w.key("cache_file");
+        w.value(cached.file);
+      }
     }
     w.endObject();
     transition_json = w.str();

@@ -8,6 +8,10 @@
 #include <fstream>
 #include <string>
 
+#include "common/shared_maps.h"
+#include "swarm_coverage/core/file_format_error.h"
+#include "swarm_coverage/core/map_io.h"
+#include "swarm_coverage/online/swarm_simulator.h"
 #include "swarm_coverage/online/online_algorithm.h"
 
 namespace swarm_coverage {
@@ -178,13 +182,15 @@ TEST(OfflinePhase, WeightsGiveARegionPriority) {
   EXPECT_THROW(optimizeTransitionMatrix(g, std::vector<double>(16, 0.0)), std::invalid_argument);
 }
 
-TEST(OfflinePhase, RejectsBadEpsilonAndLargeGraphs) {
+TEST(OfflinePhase, RejectsBadEpsilonAndLargeGraphsForTheGradient) {
   const NavigationGraph g{GridMap(4, 4)};
   TransitionOptimizerOptions options;
   options.epsilon = 0.3;  // 4 * 0.3 > 1
   EXPECT_THROW(optimizeTransitionMatrix(g, {}, options), std::invalid_argument);
   options.epsilon = 1e-3;
-  options.max_vertices = 10;
+  options.max_vertices = 10;  // a limit of the projected gradient only
+  EXPECT_NO_THROW(optimizeTransitionMatrix(g, {}, options));
+  options.method = OfflinePhaseMethod::kProjectedGradient;
   EXPECT_THROW(optimizeTransitionMatrix(g, {}, options), std::invalid_argument);
 }
 
@@ -207,7 +213,13 @@ TEST(TransitionMatrixFile, RejectsOtherMapsAndBrokenFiles) {
   const NavigationGraph g = ring8();
   const std::string path = tmpPath("ring.ptm");
   saveTransitionMatrix(TransitionMatrix::uniform(g), g, path);
-  EXPECT_THROW(loadTransitionMatrix(NavigationGraph(GridMap(3, 3)), path), std::invalid_argument);
+  try {
+    loadTransitionMatrix(NavigationGraph(GridMap(3, 3)), path);
+    FAIL() << "matrix of another map accepted";
+  } catch (const FileFormatError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_EQ(e.line(), 3);  // "edges 16", the 3x3 free grid has 24
+  }
   {
     std::ofstream out(path);
     out << "swarm_coverage-transition-matrix 1\ngrid 3 3\nedges 16\n0 1 0.5\n0 1 0.5\n";
@@ -215,10 +227,17 @@ TEST(TransitionMatrixFile, RejectsOtherMapsAndBrokenFiles) {
   try {
     loadTransitionMatrix(g, path);
     FAIL() << "repeated edge accepted";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find(":5:"), std::string::npos) << e.what();
+  } catch (const FileFormatError& e) {
+    EXPECT_EQ(std::string(e.what()).find(path + ":5: "), 0u) << e.what();
+    EXPECT_EQ(e.line(), 5);
   }
-  EXPECT_THROW(loadTransitionMatrix(g, tmpPath("missing.ptm")), std::runtime_error);
+  try {
+    loadTransitionMatrix(g, tmpPath("missing.ptm"));
+    FAIL() << "missing file accepted";
+  } catch (const FileFormatError& e) {
+    EXPECT_EQ(e.line(), 0);
+    EXPECT_EQ(e.file(), tmpPath("missing.ptm"));
+  }
 }
 
 TEST(PatrolGraphStar, UsesTheGivenMatrixAndRejectsAnotherGraphs) {
@@ -228,6 +247,28 @@ TEST(PatrolGraphStar, UsesTheGivenMatrixAndRejectsAnotherGraphs) {
   EXPECT_EQ(pg.transitionMatrix().probabilities(), r.p.probabilities());
   const NavigationGraph other = ring8();
   EXPECT_THROW(PatrolGraphStar(other, r.p), std::invalid_argument);
+}
+
+TEST(PatrolGraphStar, OptimisedMatrixDiffersFromEdgeCountingAbove400Cells) {
+  // The Moving AI 32x32 maze of issue 16, where the old 400-cell limit made PG* run Edge Counting's walk.
+  const std::string file = testing_support::movingAiMap("maze-32-32-2.map");
+  ASSERT_FALSE(file.empty());
+  const NavigationGraph full(loadMap(file));
+  const NavigationGraph g(blockUnreachable(full, {full.vertices().front()}));
+  ASSERT_GT(g.vertexCount(), 400);
+  const TransitionOptimizationResult r = optimizeTransitionMatrix(g);
+  EXPECT_TRUE(r.certified);
+  EXPECT_LT(r.residual, r.uniform_residual / 2);
+  const std::vector<VertexId> starts(3, g.vertices().front());
+  SimulationOptions options;
+  options.min_visits = 2;
+  const SimulationResult ec = simulateSwarm(EdgeCounting(g), starts, options);
+  const SimulationResult uniform = simulateSwarm(PatrolGraphStar(g), starts, options);
+  const SimulationResult optimised = simulateSwarm(PatrolGraphStar(g, r.p), starts, options);
+  ASSERT_TRUE(ec.complete && optimised.complete);
+  EXPECT_EQ(uniform.moves, ec.moves);  // uniform P: Edge Counting's choices (see PatrolGraphStar)
+  EXPECT_NE(optimised.paths, ec.paths);
+  EXPECT_NE(optimised.moves, ec.moves);
 }
 
 }  // namespace

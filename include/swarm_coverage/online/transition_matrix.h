@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "swarm_coverage/core/navigation_graph.h"
@@ -53,6 +54,19 @@ Eigen::VectorXd stationaryDistribution(const NavigationGraph& graph, const Trans
 double offlineObjective(const NavigationGraph& graph, const TransitionMatrix& p, const std::vector<double>& target,
                         std::vector<double>* gradient);
 
+/// How the offline phase solves eq. 3.7.
+enum class OfflinePhaseMethod {
+  /// The convex flow program (stationary_flow_program.h) with Ipopt: the global optimum at any size, with a
+  /// weak-duality certificate. The default.
+  kFlowProgram,
+  /// The earlier local method: spectral projected gradient on eq. 3.7 (see optimizeTransitionMatrix); at
+  /// most max_vertices vertices, no certificate. Kept as an independent second method for tests.
+  kProjectedGradient,
+};
+
+/// Name of a method as reports print it: "flow-program" or "projected-gradient".
+std::string offlinePhaseMethodName(OfflinePhaseMethod method);
+
 /// Options of the offline phase.
 struct TransitionOptimizerOptions {
   /// Floor on every edge probability (eq. 3.9; the thesis gives no value); needs epsilon * Delta(G) <= 1.
@@ -60,44 +74,60 @@ struct TransitionOptimizerOptions {
   /// unequal colour classes): measured on 6x6/8x8 omega 1-3 maps with 3 robots, single coverage took 10-70x
   /// longer than uniform P at 1e-3, 1.1-2.3x at 0.1, for residuals only 2-30% higher.
   double epsilon = 0.1;
-  int max_iterations = 2000;  ///< iteration budget of each of the two phases
-  double tolerance = 1e-10;   ///< stop when ||lambda* - lambda(P)||_2 falls below this
-  int max_vertices = 2500;    ///< refuse larger graphs (each exact iteration is a sparse LU, see below)
+  OfflinePhaseMethod method = OfflinePhaseMethod::kFlowProgram;
+  /// Certified when the duality gap ||lambda*-lambda(P)||^2 - lower bound is at most this fraction of the
+  /// objective (or lambda* is met within 1e-9).
+  double certificate_tolerance = 1e-6;
+  int max_iterations = 2000;  ///< projected gradient: iteration budget of each of its two phases
+  double tolerance = 1e-10;   ///< projected gradient: stop when ||lambda* - lambda(P)||_2 falls below this
+  int max_vertices = 2500;    ///< projected gradient: refuse larger graphs (each iteration is a sparse LU)
 };
 
 /// Outcome of the offline phase.
 struct TransitionOptimizationResult {
+  explicit TransitionOptimizationResult(TransitionMatrix matrix) : p(std::move(matrix)) {}
   TransitionMatrix p;             ///< the optimised matrix (feasible: rows stochastic, edges >= epsilon)
-  double residual = 0.0;          ///< ||lambda* - lambda(P)||_2 at the result
-  double uniform_residual = 0.0;  ///< the same for the uniform P of eq. 3.3 (the starting point)
-  int iterations = 0;             ///< gradient iterations made
-  bool converged = false;         ///< residual < tolerance, or no feasible descent left (a stationary point)
+  double residual = 0.0;          ///< ||lambda* - lambda(P)||_2 at the result (lambda(P) by sparse LU)
+  double uniform_residual = 0.0;  ///< the same for the uniform P of eq. 3.3
+  /// Certified: no feasible P has a smaller residual than this (weak duality; 0 for the projected gradient).
+  double lower_bound = 0.0;
+  int iterations = 0;       ///< solver iterations (barrier iterations, or gradient iterations)
+  bool converged = false;   ///< residual < 1e-6 (lambda* met), certified, or a stationary point (gradient)
+  bool certified = false;   ///< the duality gap meets certificate_tolerance: P is a global optimum of eq. 3.7
+  std::string method;       ///< offlinePhaseMethodName of the method that ran
+  double seconds = 0.0;     ///< wall-clock time of the computation [s]
+  /// The relative duality gap (residual^2 - lower_bound^2) / residual^2, 0 when lambda* is met.
+  double relativeGap() const;
 };
 
 /// PatrolGRAPH*'s offline phase (thesis §3.4.1): minimises (lambda* - lambda(P))^T (lambda* - lambda(P))
-/// (eq. 3.7) over row-stochastic P with p_ij >= epsilon on edges and 0 elsewhere (eqs. 3.8-3.10).
+/// (eq. 3.7) over row-stochastic P with p_ij >= epsilon on edges and 0 elsewhere (eqs. 3.8-3.10). The
+/// objective is the thesis's, unchanged; only the way of solving it differs by `options.method`.
 ///
-/// Method: spectral projected gradient (SPG: Birgin, Martinez, Raydan 2000; Barzilai-Borwein steps, a
-/// non-monotone Armijo search, every iterate feasible), in two phases from the uniform P of eq. 3.3:
+/// kFlowProgram (default): eq. 3.7 rewritten exactly as a convex quadratic program over stationary edge
+/// flows x_ij = lambda_i p_ij (see solveStationaryFlowProgram), solved by Ipopt's interior point method;
+/// the result carries a lower bound from the program's Lagrange dual, so `certified` says the residual is
+/// the global optimum within certificate_tolerance. Where lambda* is attainable the residual is ~0 (a P
+/// reversible w.r.t. lambda*, symmetric edge weights for the uniform lambda*, is one such point); where it
+/// is not (dead ends, unequal checkerboard classes) the residual is the certified minimum. Grid graphs are
+/// bipartite (classes X, Y) and a walk alternates classes, so lambda(X) = lambda(Y) = 1/2 for every P:
+/// uniform lambda* needs |X| = |Y|; otherwise ||lambda* - lambda||^2 >= sum over classes K of
+/// |K| (1/(2|K|) - 1/|V|)^2, reached on odd free grids (tested). Cost: see docs/benchmarks.md (Berlin_1_256).
+///
+/// kProjectedGradient: spectral projected gradient (SPG: Birgin, Martinez, Raydan 2000; Barzilai-Borwein
+/// steps, a non-monotone Armijo search, every iterate feasible), in two phases from the uniform P of eq. 3.3:
 /// 1. the convex balance problem min ||P^T lambda* - lambda*||^2 over the same constraints, O(|E|) per
 ///    iteration; its zero is an exact solution of eq. 3.7 whenever one exists (lambda* stationary for P);
 /// 2. eq. 3.7 itself on the exact gradient of the stationary distribution: with lambda from the sparse
 ///    system (I - P)^T lambda = 0, 1^T lambda = 1, a stochastic perturbation dP moves lambda by
 ///    d lambda = M^-1 (dP^T lambda) (M the system matrix), so d f / d p_ij = 2 lambda_i h_j with
 ///    h = M^-T (lambda - lambda*) (the fundamental-matrix form of the derivative).
-/// Where lambda* is unattainable the residual stays positive. Grid graphs are bipartite (checkerboard classes
-/// X, Y) and a walk alternates classes, so lambda(X) = lambda(Y) = 1/2 for every P: uniform lambda* needs
-/// |X| = |Y|; otherwise ||lambda* - lambda||^2 >= sum over classes K of |K| (1/(2|K|) - 1/|V|)^2, a bound the
-/// optimiser reaches on odd free grids (tested).
-/// Each row is projected onto {x : sum x = 1, x_j >= epsilon on its edges}, the simplex of its edges shifted
-/// by epsilon. Cost (measured, one core): obstacle-free 20x20 grid (400 vertices) solved to 1e-14 in ~0.1 s;
-/// a 400-vertex random map with 10 dead ends reaches 6.6e-4 (uniform P: 1.2e-2) in the default budget, ~6 s,
-/// since each phase-2 iteration is a sparse LU (~1.5 ms) and near-reducible P (dead ends force p ~ 1) makes
-/// the problem ill-conditioned. Hence max_vertices; beyond it, use the uniform P.
+/// Each row is projected onto {x : sum x = 1, x_j >= epsilon on its edges}. Each phase-2 iteration is a
+/// sparse LU, so it is slow beyond a few hundred vertices and may stop short of the optimum (issue 16).
 /// @param target lambda* per vertex (dense index, graph.vertices() order), positive weights that are
 /// normalised to sum 1; empty = uniform 1/|V| (MRUFC). Larger weights give a region priority.
-/// @throw std::invalid_argument if the graph is empty, not connected, larger than max_vertices, the target
-/// has the wrong size or a non-positive entry, or epsilon is outside (0, 1/Delta(G)].
+/// @throw std::invalid_argument if the graph is empty, not connected, the target has the wrong size or a
+/// non-positive entry, epsilon is outside (0, 1/Delta(G)], or (projected gradient) |V| > max_vertices.
 TransitionOptimizationResult optimizeTransitionMatrix(const NavigationGraph& graph,
                                                       const std::vector<double>& target = {},
                                                       const TransitionOptimizerOptions& options = {});
@@ -111,8 +141,8 @@ std::string formatTransitionMatrix(const TransitionMatrix& p, const NavigationGr
 void saveTransitionMatrix(const TransitionMatrix& p, const NavigationGraph& graph, const std::string& path);
 
 /// Reads a file written by saveTransitionMatrix for `graph`.
-/// @throw std::invalid_argument naming "FILE:LINE" if the file is malformed, is for another grid, misses or
-/// repeats an edge, or is not row-stochastic; std::runtime_error if it cannot be opened.
+/// @throw FileFormatError ("FILE:LINE: reason") if the file cannot be opened (line 0), is malformed, is for
+/// another grid, misses or repeats an edge, or is not row-stochastic.
 TransitionMatrix loadTransitionMatrix(const NavigationGraph& graph, const std::string& path);
 
 }  // namespace swarm_coverage
