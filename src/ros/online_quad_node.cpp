@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "swarm_coverage/core/seeded_random.h"
+#include "swarm_coverage/online/offline_phase_cache.h"
 #include "swarm_coverage/ros/conversions.h"
 #include "swarm_coverage/ros/topic_names.h"
 
@@ -30,6 +31,9 @@ OnlineQuadParams OnlineQuadParams::read(const ParameterReader& params, const std
   p.planner.crit_dist = params.optionalDouble("crit_dist", p.planner.crit_dist);
   p.planner.reach_threshold = params.optionalDouble("reach_threshold", p.planner.reach_threshold);
   p.planner.mode = p.control_mode;
+  p.uniform_p = params.optionalBool("uniform_p", p.uniform_p);
+  p.epsilon = params.optionalDouble("epsilon", p.epsilon);
+  p.offline_cache = params.optionalString("offline_cache", defaultOfflinePhaseCacheDir());
 
   if (p.robots < 1) throw ParameterError("parameter ~robots must be at least 1, not " + std::to_string(p.robots));
   if (p.robot_id < 0 || p.robot_id >= p.robots)
@@ -40,6 +44,8 @@ OnlineQuadParams OnlineQuadParams::read(const ParameterReader& params, const std
                          std::to_string(p.min_visits));
   if (!std::isfinite(p.z)) throw ParameterError("flight height z must be a finite number");
   if (p.seed < 0) throw ParameterError("parameter ~seed must be non-negative");
+  if (!(p.epsilon > 0.0 && p.epsilon <= 0.25))
+    throw ParameterError("parameter ~epsilon must be in (0, 0.25], not " + std::to_string(p.epsilon));
   return p;
 }
 
@@ -63,7 +69,20 @@ OnlineQuadNode::OnlineQuadNode(ros::NodeHandle private_node, const std::string& 
   if (params_.starts_text.empty() && params_.start >= 0) counted = {start_};
 
   try {
-    algorithm_ = makeOnlineAlgorithm(algorithm, problem_.graph);
+    if (algorithm == "pg" && !params_.uniform_p && problem_.graph.components().count() == 1) {
+      TransitionOptimizerOptions offline;
+      offline.epsilon = params_.epsilon;
+      const CachedOfflinePhase phase =
+          optimizeTransitionMatrixCached(problem_.graph, {}, offline, params_.offline_cache);
+      if (!phase.warning.empty()) ROS_WARN("robot %d: %s", params_.robot_id, phase.warning.c_str());
+      ROS_INFO("robot %d: offline phase %s (%s): residual %.3g, bound %.3g, %s, %.1f s", params_.robot_id,
+               phase.from_cache ? "read from the cache" : "computed", phase.result.method.c_str(),
+               phase.result.residual, phase.result.lower_bound,
+               phase.result.certified ? "certified" : "not certified", phase.result.seconds);
+      algorithm_.reset(new PatrolGraphStar(problem_.graph, phase.result.p));
+    } else {
+      algorithm_ = makeOnlineAlgorithm(algorithm, problem_.graph);
+    }
     agent_ = std::make_unique<CoverageAgent>(*algorithm_, params_.robot_id, params_.robots,
                                              robotSeed(static_cast<std::uint64_t>(params_.seed), params_.robot_id));
     planner_ = std::make_unique<WaypointPlanner>(problem_.graph.map(), params_.z, params_.planner);

@@ -25,6 +25,9 @@ namespace swarm_coverage {
 /// ~min_visits (default 1), ~seed (run seed, default 0; the robot's tie-breaking stream is robotSeed(seed, id)),
 /// ~frame_id (default "map"), ~allow_unreachable (default false), ~wait_for_monitor (default true: the first
 /// decision waits until the coverage monitor listens too), ~crit_dist, ~reach_threshold [m] (WaypointPlannerParams).
+/// quadPatrolGRAPH only: ~uniform_p (default false: run the offline phase, thesis 3.4.1, optimizeTransitionMatrix
+/// through its cache), ~epsilon (the offline phase's floor, default 0.1), ~offline_cache (cache folder, default
+/// defaultOfflinePhaseCacheDir(); "" = no cache).
 /// The thesis's positional arguments (Table 7.1) override the same parameters when given:
 /// `ROBOT_ID MAP Z CONTROL_MODE START_VERTEX MIN_VISITS` (any leading part of that list).
 struct OnlineQuadParams {
@@ -41,6 +44,9 @@ struct OnlineQuadParams {
   bool allow_unreachable = false;
   bool wait_for_monitor = true;
   WaypointPlannerParams planner;
+  bool uniform_p = false;
+  double epsilon = 0.1;
+  std::string offline_cache;
 
   /// Reads and checks the parameters (not yet against the map).
   /// @throw ParameterError for a missing or malformed one.
