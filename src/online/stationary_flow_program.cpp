@@ -143,6 +143,15 @@ class StationaryFlowNlp : public Ipopt::TNLP {
     }
     return true;
   }
+  /// Stops once the barrier parameter is at its floor and the KKT system needs an inertia correction: from
+  /// there Ipopt refactorises with ever larger pivot tolerances for little gain (on Berlin_1_256, iteration 19
+  /// alone took as long as the 18 before it). The certificate (stationaryFlowDualBound) judges the point reached.
+  bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                             Ipopt::Number mu, Ipopt::Number, Ipopt::Number regularization_size, Ipopt::Number,
+                             Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
+    return !(regularization_size > 0.0 && mu <= 1e-10);
+  }
   void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number*,
                          const Ipopt::Number*, Ipopt::Index m, const Ipopt::Number*, const Ipopt::Number* lambda,
                          Ipopt::Number, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
@@ -211,10 +220,14 @@ StationaryFlowSolution solveStationaryFlowProgram(const NavigationGraph& graph, 
   // SCOTCH ordering: on Berlin_1_256 MUMPS's automatic choice had used more CPU time after 2 min than SCOTCH
   // for the whole solve.
   app->Options()->SetIntegerValue("mumps_pivot_order", 3);
+  // A smaller pivot tolerance than Ipopt's 1e-6: fewer delayed pivots; 30% less CPU time on a 11,000-cell
+  // part of Berlin_1_256, same solution.
+  app->Options()->SetNumericValue("mumps_pivtol", 1e-8);
   StationaryFlowSolution result;
   if (app->Initialize() != Ipopt::Solve_Succeeded) throw std::runtime_error("stationary flow program: Ipopt setup");
   const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
-  result.solved = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  result.solved = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level ||
+                  status == Ipopt::User_Requested_Stop;
   result.iterations = IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;
   if (nlp->x_.empty()) {  // Ipopt stopped before any solution: uniform P, trivial bound
     nlp->x_.assign(static_cast<std::size_t>(n + m), 1.0);

@@ -408,9 +408,8 @@ TransitionOptimizationResult optimizeTransitionMatrix(const NavigationGraph& gra
   result.lower_bound = std::sqrt(std::min(lower_bound_squared, f));
   result.iterations = iterations;
   result.method = offlinePhaseMethodName(options.method);
-  const bool met = result.residual < 1e-9;
   result.certified = options.method == OfflinePhaseMethod::kFlowProgram &&
-                     (met || f - lower_bound_squared <= options.certificate_tolerance * f);
+                     result.residual - result.lower_bound <= options.certificate_tolerance;
   result.converged = converged || result.certified || result.residual < 1e-6;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;

@@ -1,6 +1,7 @@
 /// @file stationary_flow_program.h
 /// PatrolGRAPH*'s offline phase (thesis §3.4.1, eq. 3.7) as a convex quadratic program over stationary
-/// edge flows, solved with COIN-OR CLP's barrier method, and the weak-duality bound that certifies it.
+/// edge flows, solved with COIN-OR Ipopt (interior point, MUMPS sparse LDL^T with SCOTCH ordering), and the
+/// weak-duality bound that certifies it.
 #pragma once
 
 #include <Eigen/Dense>
@@ -21,11 +22,11 @@ struct StationaryFlowMultipliers {
 
 /// Outcome of solveStationaryFlowProgram.
 struct StationaryFlowSolution {
-  bool solved = false;               ///< CLP reported an optimum (the bound below is valid either way)
+  bool solved = false;               ///< Ipopt ended normally (the bound below is valid either way)
   std::vector<double> p;             ///< one probability per directed edge (EdgeIndex order), feasible
-  StationaryFlowMultipliers dual;    ///< CLP's multipliers, made dual feasible
+  StationaryFlowMultipliers dual;    ///< Ipopt's multipliers (sign-converted; stationaryFlowDualBound repairs them)
   double lower_bound_squared = 0.0;  ///< certified: ||lambda* - lambda(P)||^2 >= this for every feasible P
-  int iterations = 0;                ///< barrier iterations
+  int iterations = 0;                ///< interior-point iterations
 };
 
 /// Solves eq. 3.7 globally: min ||lambda* - lambda(P)||^2 over row-stochastic P with p_ij >= epsilon on the
@@ -44,9 +45,13 @@ struct StationaryFlowSolution {
 ///   out_i:  sum_j y_ij - (1 - deg_i eps) Lambda_i = 0                    (all i)
 ///   in_j:   sum_i (eps Lambda_i + y_ij) - Lambda_j = 0                    (all j but the last, redundant)
 ///   total:  sum_i Lambda_i = N,       y >= 0, Lambda free.
-/// CLP's barrier (no crossover) returns a point in the relative interior of the optimal face, so among the
-/// many optimal P it picks one with as few edges at the epsilon floor as the optimum allows. The returned P
-/// is x_ij / out_i, each row projected onto {sum 1, >= eps} to remove rounding.
+/// An interior point method ends near the relative interior of the optimal face, so among the many optimal P
+/// it picks one with as few edges at the epsilon floor as the optimum allows (no vertex solution). Ipopt runs
+/// until its tolerance 1e-10, or stops when the barrier parameter is at its floor and the KKT system needs
+/// regularisation; either way lower_bound_squared (weak duality) says how close the point is. The returned P
+/// is x_ij / out_i, each row projected onto {sum 1, >= eps} to remove rounding. Sets OpenBLAS (if that is the
+/// BLAS) to one thread for the process: its waiting threads spin, which costs more than they gain on a
+/// shared machine.
 /// @param lambda_star positive, sums to 1, indexed like graph.vertices().
 /// @throw std::invalid_argument if the graph is empty or not connected, a degree is above 4, epsilon is
 /// outside (0, 1/Delta(G)], or lambda_star has the wrong size.

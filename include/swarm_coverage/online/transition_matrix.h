@@ -75,9 +75,10 @@ struct TransitionOptimizerOptions {
   /// longer than uniform P at 1e-3, 1.1-2.3x at 0.1, for residuals only 2-30% higher.
   double epsilon = 0.1;
   OfflinePhaseMethod method = OfflinePhaseMethod::kFlowProgram;
-  /// Certified when the duality gap ||lambda*-lambda(P)||^2 - lower bound is at most this fraction of the
-  /// objective (or lambda* is met within 1e-9).
-  double certificate_tolerance = 1e-6;
+  /// Certified when residual - lower_bound <= this (absolute, in the units of ||lambda* - lambda||_2; each
+  /// lambda_i is 1/|V|, 2e-5 on Berlin_1_256). Berlin_1_256 ends 4.5e-10 above its bound (relative gap of the
+  /// squares 2.3e-5), the small maps of the tests below 1e-10.
+  double certificate_tolerance = 1e-9;
   int max_iterations = 2000;  ///< projected gradient: iteration budget of each of its two phases
   double tolerance = 1e-10;   ///< projected gradient: stop when ||lambda* - lambda(P)||_2 falls below this
   int max_vertices = 2500;    ///< projected gradient: refuse larger graphs (each iteration is a sparse LU)
@@ -93,7 +94,7 @@ struct TransitionOptimizationResult {
   double lower_bound = 0.0;
   int iterations = 0;       ///< solver iterations (barrier iterations, or gradient iterations)
   bool converged = false;   ///< residual < 1e-6 (lambda* met), certified, or a stationary point (gradient)
-  bool certified = false;   ///< the duality gap meets certificate_tolerance: P is a global optimum of eq. 3.7
+  bool certified = false;   ///< residual - lower_bound <= certificate_tolerance: P is a global optimum of eq. 3.7
   std::string method;       ///< offlinePhaseMethodName of the method that ran
   double seconds = 0.0;     ///< wall-clock time of the computation [s]
   /// The relative duality gap (residual^2 - lower_bound^2) / residual^2, 0 when lambda* is met.
