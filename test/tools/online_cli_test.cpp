@@ -108,6 +108,36 @@ TEST(OnlineCommand, RunsEveryAlgorithmToCompleteCoverageWithValidWalks) {
   }
 }
 
+TEST(OnlineCommand, PgRunsTheOfflinePhaseAbove400CellsAndCachesIt) {
+  // 40x40 free grid, 1,600 cells: above the old limit, where pg used to fall back to the uniform P (= ec).
+  const std::string map_path = sourcePath("maps/free_40x40.txt");
+  const std::string cache = tmpPath("pg_cache"), out = tmpPath("pg_big.json"), ec_out = tmpPath("ec_big.json");
+  std::system(("rm -rf '" + cache + "'").c_str());
+  const std::string common = "--map '" + map_path + "' --robots 3 --min-visits 2 --seed 3 ";
+  const CommandResult first = online(common + "--algorithm pg --offline-cache '" + cache + "' --out '" + out + "'");
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  std::string json = slurp(out);
+  EXPECT_EQ(stringField(json, "kind"), "optimised");
+  EXPECT_EQ(stringField(json, "method"), "flow-program");
+  EXPECT_TRUE(boolField(json, "certified")) << json.substr(json.find("transition_matrix"));
+  EXPECT_EQ(stringField(json, "cache"), "miss");
+  EXPECT_NE(json.find("\"seconds\":"), std::string::npos);
+  EXPECT_NE(json.find("\"lower_bound\":"), std::string::npos);
+  const long long pg_max = intField(json, "max_length");
+  const CommandResult second = online(common + "--algorithm pg --offline-cache '" + cache + "' --out '" + out + "'");
+  ASSERT_EQ(second.exit_code, 0) << second.err;
+  json = slurp(out);
+  EXPECT_EQ(stringField(json, "cache"), "hit");
+  EXPECT_EQ(intField(json, "max_length"), pg_max);  // the same P from the cache
+  const CommandResult ec = online(common + "--algorithm ec --out '" + ec_out + "'");
+  ASSERT_EQ(ec.exit_code, 0) << ec.err;
+  EXPECT_NE(intField(slurp(ec_out), "max_length"), pg_max);
+  const CommandResult off = online(common + "--algorithm pg --no-offline-cache --out '" + out + "'");
+  ASSERT_EQ(off.exit_code, 0) << off.err;
+  EXPECT_EQ(stringField(slurp(out), "cache"), "off");
+  EXPECT_NE(online(common + "--algorithm ec --no-offline-cache --out '" + out + "'").exit_code, 0);
+}
+
 TEST(OnlineCommand, StartsFaultsAndReproducibility) {
   const std::string map_path = sourcePath("maps/omega3_8x8.txt");
   const NavigationGraph graph(loadMap(map_path));
