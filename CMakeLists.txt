@@ -17,6 +17,8 @@ find_package(PNG REQUIRED)
 find_package(Bullet REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED osmesa)
+# COIN-OR Ipopt (with MUMPS): the interior-point QP solver of PatrolGRAPH*'s offline phase (online layer only).
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(Threads REQUIRED)
 find_package(yaml-cpp REQUIRED)  # Debian libyaml-cpp-dev: the flat YAML reader of core (flat_yaml.cpp)
 
@@ -29,6 +31,7 @@ set(SWARM_COVERAGE_LAYERS core online:core offline:core sim:core)
 # Third-party libraries of each layer (besides its layer dependencies).
 set(layer_system_includes_core ${EIGEN3_INCLUDE_DIRS} ${PNG_INCLUDE_DIRS})
 set(layer_libraries_core ${PNG_LIBRARIES} ${YAML_CPP_LIBRARIES})
+set(layer_libraries_online PkgConfig::IPOPT)
 set(layer_libraries_offline Threads::Threads)  # the partition planner searches its regions' tours in parallel
 set(layer_system_includes_sim ${BULLET_INCLUDE_DIRS} ${OSMESA_INCLUDE_DIRS})
 set(layer_libraries_sim ${BULLET_LIBRARIES} ${OSMESA_LIBRARIES})
