@@ -37,8 +37,12 @@ foreach(layer ${SWARM_COVERAGE_LAYERS})
   endif()
 endforeach()
 
+# The field bridge and emulator (issue 12, docs/field.md): Python package python/swarm_coverage_field (setup.py).
+catkin_python_setup()
+
 # Messages of the coverage network (msg/README.md).
 add_message_files(FILES CountUpdateStamped.msg QuadCtrlSignal.msg PathCompleted.msg)
+add_message_files(FILES FieldVehicleState.msg)
 add_service_files(FILES FinishSim.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
@@ -96,7 +100,19 @@ foreach(entry ${ros_nodes})
   list(APPEND ros_node_targets ${node_name})
 endforeach()
 
-install(TARGETS ${SWARM_COVERAGE_LIBRARIES} coverage swarm_coverage_ros ${ros_node_targets}
+# The field layer's executables (ROS-free; driven by the Python field nodes in nodes/, docs/field.md).
+set(field_tools "")
+if(TARGET swarm_coverage_field)
+  foreach(field_tool field_vehicle_model field_map_info)
+    add_executable(${field_tool} ${PROJECT_SOURCE_DIR}/src/field/main/${field_tool}_main.cpp)
+    target_link_libraries(${field_tool} swarm_coverage_field)
+    list(APPEND field_tools ${field_tool})
+  endforeach()
+endif()
+catkin_install_python(PROGRAMS nodes/field_bridge nodes/field_emulator
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+install(TARGETS ${SWARM_COVERAGE_LIBRARIES} coverage swarm_coverage_ros ${ros_node_targets} ${field_tools}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -131,6 +147,16 @@ if(CATKIN_ENABLE_TESTING)
     endif()
   endforeach()
 
+  # The field package's Python unit tests (test/field/*_test.py, unittest; pymavlink from build/pydeps).
+  file(GLOB field_python_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/field/*_test.py)
+  foreach(field_python_test ${field_python_tests})
+    get_filename_component(field_test_name ${field_python_test} NAME_WE)
+    add_test(NAME field_py_${field_test_name}
+             COMMAND /usr/bin/python3 ${field_python_test} -v)
+    set_tests_properties(field_py_${field_test_name} PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${PROJECT_SOURCE_DIR}/python:${CMAKE_CURRENT_BINARY_DIR}/pydeps;MAVLINK20=1;SWARM_COVERAGE_FIELD_BIN=${CATKIN_DEVEL_PREFIX}/lib/swarm_coverage")
+  endforeach()
+
   # scripts/*: --help, unknown options and missing values, without side effects (in a copy of scripts/).
   add_test(NAME scripts_cli_test COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/scripts/scripts_cli_test.py
            --build ${CMAKE_CURRENT_BINARY_DIR})
@@ -139,7 +165,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   file(GLOB ros_launch_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/ros/*.test)
   foreach(launch_test ${ros_launch_tests})
-    add_rostest(${launch_test} DEPENDENCIES ${ros_node_targets})
+    add_rostest(${launch_test} DEPENDENCIES ${ros_node_targets} ${field_tools})
   endforeach()
 endif()
 

@@ -5,6 +5,13 @@ SWARM_COVERAGE_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 SWARM_COVERAGE_BUILD="${SWARM_COVERAGE_BUILD:-$SWARM_COVERAGE_ROOT/build}"
 export ROS_HOME="$SWARM_COVERAGE_BUILD/ros_home"
 export ROS_LOG_DIR="$ROS_HOME/log"
+# The field bridge's pinned PyPI packages (scripts/install-deps) and MAVLink 2 for pymavlink (docs/field.md).
+PYMAVLINK_VERSION=2.4.50
+case ":${PYTHONPATH:-}:" in
+  *":$SWARM_COVERAGE_BUILD/pydeps:"*) ;;
+  *) export PYTHONPATH="$SWARM_COVERAGE_BUILD/pydeps${PYTHONPATH:+:$PYTHONPATH}" ;;
+esac
+export MAVLINK20=1
 
 # Argument handling shared by the scripts (their header comment, from line 2 to the first line that is not a
 # comment, is their usage text).

@@ -52,7 +52,11 @@ CoverageMonitorNode::CoverageMonitorNode(ros::NodeHandle private_node)
     trail_pubs_.push_back(node_.advertise<nav_msgs::Path>(trailTopic(i), 1, latch));
     pose_subs_.push_back(node_.subscribe<geometry_msgs::PoseStamped>(
         poseTopic(i), 10, [this, i](const geometry_msgs::PoseStamped::ConstPtr& pose) { onPose(i, *pose); }));
+    vehicle_state_subs_.push_back(node_.subscribe<FieldVehicleState>(
+        "quad_" + std::to_string(i) + "/state", 10,
+        [this, i](const FieldVehicleState::ConstPtr& state) { onVehicleState(i, *state); }));
   }
+  lost_.assign(static_cast<std::size_t>(params_.robots), false);
   update_sub_ =
       node_.subscribe(kUpdateTopic, 10000, &CoverageMonitorNode::onUpdate, this, ros::TransportHints().tcpNoDelay());
   timer_ = node_.createTimer(ros::Duration(1.0 / params_.publish_rate), &CoverageMonitorNode::onTimer, this);
@@ -83,6 +87,16 @@ void CoverageMonitorNode::onPose(int robot, const geometry_msgs::PoseStamped& po
   poses_[static_cast<std::size_t>(robot)] = pose;
   has_pose_[static_cast<std::size_t>(robot)] = true;
   if (tracker_->complete()) checkDone();
+}
+
+void CoverageMonitorNode::onVehicleState(int robot, const FieldVehicleState& state) {
+  const auto r = static_cast<std::size_t>(robot);
+  if (done_ || lost_[r]) return;
+  if (state.link == FieldVehicleState::LINK_LOST || state.link == FieldVehicleState::LINK_RECOVERED ||
+      state.phase == "failed") {
+    lost_[r] = true;
+    ROS_WARN("coverage_monitor: robot %d's vehicle is lost (quad_%d/state); not waiting for it", robot, robot);
+  }
 }
 
 void CoverageMonitorNode::onTimer(const ros::TimerEvent& /*event*/) {
@@ -125,7 +139,7 @@ bool CoverageMonitorNode::arrived(int robot) const {
 
 bool CoverageMonitorNode::allArrived() const {
   for (int i = 0; i < params_.robots; ++i)
-    if (!arrived(i)) return false;
+    if (!arrived(i) && !lost_[static_cast<std::size_t>(i)]) return false;
   return true;
 }
 
@@ -152,7 +166,7 @@ void CoverageMonitorNode::finish(bool timed_out) {
     Path path = tracker_->paths()[r];
     if (!arrived(i)) {
       path.pop_back();
-      not_arrived += (not_arrived.empty() ? "" : ",") + std::to_string(i);
+      if (!lost_[r]) not_arrived += (not_arrived.empty() ? "" : ",") + std::to_string(i);
     }
     robots.push_back(RobotResult{i, problem_.starts[r], path});
   }

@@ -128,6 +128,9 @@ KernelNode::KernelNode(ros::NodeHandle private_node, const std::vector<std::stri
         ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
     heartbeat_subs_.push_back(node_.subscribe<geometry_msgs::PoseStamped>(
         targetTopic(i), 10, [this, i](const geometry_msgs::PoseStamped::ConstPtr&) { onHeartbeat(i); }));
+    vehicle_state_subs_.push_back(node_.subscribe<FieldVehicleState>(
+        "quad_" + std::to_string(i) + "/state", 10,
+        [this, i](const FieldVehicleState::ConstPtr& state) { onVehicleState(i, *state); }));
   }
   timer_ = node_.createWallTimer(ros::WallDuration(kTickPeriod), &KernelNode::onTimer, this);
   publishState();
@@ -155,6 +158,14 @@ void KernelNode::onHeartbeat(int i) {
   link.heard = true;
   link.last_heard = ros::Time::now();
   link.last_heard_wall = ros::WallTime::now();
+}
+
+void KernelNode::onVehicleState(int i, const FieldVehicleState& state) {
+  if (done_) return;
+  const bool lost = state.link == FieldVehicleState::LINK_LOST || state.link == FieldVehicleState::LINK_RECOVERED;
+  if (lost || state.phase == "failed")
+    fail(i, lost ? "field link lost (quad_" + std::to_string(i) + "/state)"
+                 : "field vehicle failed: " + state.last_error);
 }
 
 void KernelNode::onPose(int i, const geometry_msgs::PoseStamped& pose) {

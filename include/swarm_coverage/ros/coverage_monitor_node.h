@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "swarm_coverage/CountUpdateStamped.h"
+#include "swarm_coverage/FieldVehicleState.h"
 #include "swarm_coverage/core/coverage_report.h"
 #include "swarm_coverage/online/coverage_tracker.h"
 #include "swarm_coverage/ros/node_params.h"
@@ -74,6 +75,8 @@ class CoverageMonitorNode {
   void onUpdate(const CountUpdateStamped& message);
   void onPose(int robot, const geometry_msgs::PoseStamped& pose);
   void onTimer(const ros::TimerEvent& event);
+  /// Field runs (issue 12): a vehicle the field bridge reports lost is no longer waited for.
+  void onVehicleState(int robot, const FieldVehicleState& state);
   void publishState();
   /// True when robot's pose is within ~arrival_tolerance of its path's last vertex (or it never moved).
   bool arrived(int robot) const;
@@ -98,6 +101,8 @@ class CoverageMonitorNode {
   ros::NodeHandle node_;
   ros::Subscriber update_sub_;
   std::vector<ros::Subscriber> pose_subs_;
+  std::vector<ros::Subscriber> vehicle_state_subs_;  ///< quad_<i>/state (field runs)
+  std::vector<bool> lost_;                           ///< robot i's vehicle was reported lost
   ros::Publisher coverage_pub_;
   ros::Publisher count_map_pub_;
   std::vector<ros::Publisher> trail_pubs_;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "swarm_coverage/FieldVehicleState.h"
 #include "swarm_coverage/PathCompleted.h"
 #include "swarm_coverage/offline/coverage_planner.h"
 #include "swarm_coverage/offline/replan_mission.h"
@@ -117,6 +118,8 @@ class KernelNode {
   void onCompleted(const PathCompleted& report);
   void onPose(int robot, const geometry_msgs::PoseStamped& pose);
   void onHeartbeat(int robot);
+  /// Field runs (issue 12): a vehicle the field bridge reports lost or failed is a failed robot.
+  void onVehicleState(int robot, const FieldVehicleState& state);
   void onTimer(const ros::WallTimerEvent& event);
   void sendCommand(int robot);
   void fail(int robot, const std::string& reason);
@@ -148,6 +151,7 @@ class KernelNode {
   ros::Subscriber completed_sub_;
   std::vector<ros::Subscriber> pose_subs_;
   std::vector<ros::Subscriber> heartbeat_subs_;
+  std::vector<ros::Subscriber> vehicle_state_subs_;  ///< quad_<i>/state (field runs)
   ros::WallTimer timer_;
   ros::WallTimer shutdown_timer_;
 };
