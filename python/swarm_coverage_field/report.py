@@ -17,7 +17,7 @@ def field_figures(sessions, ended_by):
         lost += 1 if was_lost else 0
         vehicles.append({'robot': s.config.robot, 'sysid': s.config.sysid, 'url': s.config.url,
                          'autopilot': s.config.autopilot, 'phase': s.phase, 'lost': was_lost,
-                         'error': s.error, 'refused_targets': s.refused_targets, 'end_action': s.end_result,
+                         'error': s.error, 'refused_targets': s.refused_targets, 'setpoints_sent': s.setpoints_sent, 'end_action': s.end_result,
                          'link': figures, 'events': s.events})
     return {'ended_by': ended_by, 'vehicles_lost': lost, 'datagrams_received': received, 'dropped': dropped,
             'vehicles': vehicles}

@@ -60,6 +60,7 @@ class VehicleSession(object):
         self.error = ''
         self.events = []  # (time, text)
         self.refused_targets = 0
+        self.setpoints_sent = 0
         self._start = start_time
         self._target_local = None   # (n, e, d) of the latest accepted quad target
         self._target_yaw = 0.0
@@ -143,8 +144,9 @@ class VehicleSession(object):
 
     def _stream(self, now, setpoint, yaw):
         period = 1.0 / self.timing.setpoint_rate
-        if self._last_setpoint is None or now - self._last_setpoint >= period * 0.95:
+        if self._last_setpoint is None or now - self._last_setpoint >= period * 0.9:
             self.link.send_position_target(setpoint, yaw)
+            self.setpoints_sent += 1
             self._last_setpoint = now
             if self._stream_since is None:
                 self._stream_since = now
