@@ -4,7 +4,7 @@ vehicle's own system id that are meant for us. Everything else is dropped and co
 raises on bad input."""
 import collections
 
-from swarm_coverage_field.mavlink import new_parser
+from swarm_coverage_field.mavlink import mavlink2, new_parser
 
 #: Why a frame (or a datagram's bad bytes) was dropped.
 DROP_CAUSES = ('malformed', 'truncated', 'duplicate', 'out_of_order', 'foreign_sysid', 'other_target')
@@ -12,7 +12,8 @@ DROP_CAUSES = ('malformed', 'truncated', 'duplicate', 'out_of_order', 'foreign_s
 
 class ReceiveFilter(object):
     """Parses datagrams from one vehicle and drops, counting per cause:
-    - malformed: bytes that are not a MAVLink frame (bad prefix, bad CRC, unknown message id, bad length, a
+    - malformed: bytes that are not a MAVLink frame (bad prefix, bad CRC, a message id outside the common
+      dialect, whose checksum cannot be checked, bad length, a
       parser error of any kind), one count per bad run of bytes;
     - truncated: a datagram that ends inside a frame (one count per datagram);
     - duplicate: a frame whose sequence number was already accepted recently from the same (sysid, compid);
@@ -90,7 +91,8 @@ class ReceiveFilter(object):
     def _check(self, message, now):
         """None when `message` passes, else the cause of its drop."""
         try:
-            if message is None or message.get_type() == 'BAD_DATA':
+            # an unknown message id cannot have its checksum checked (no CRC_EXTRA): malformed too
+            if message is None or message.get_type() == 'BAD_DATA' or isinstance(message, mavlink2.MAVLink_unknown):
                 return 'malformed'
             sysid, compid, seq = message.get_srcSystem(), message.get_srcComponent(), message.get_seq()
             if sysid != self.vehicle_sysid:

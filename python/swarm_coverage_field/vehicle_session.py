@@ -144,10 +144,12 @@ class VehicleSession(object):
 
     def _stream(self, now, setpoint, yaw):
         period = 1.0 / self.timing.setpoint_rate
-        if self._last_setpoint is None or now - self._last_setpoint >= period * 0.9:
+        # due times on a fixed grid, so the mean rate is setpoint_rate whatever the bridge's loop rate
+        if self._last_setpoint is None or now >= self._last_setpoint + period:
             self.link.send_position_target(setpoint, yaw)
             self.setpoints_sent += 1
-            self._last_setpoint = now
+            grid = self._last_setpoint + period if self._last_setpoint is not None else now
+            self._last_setpoint = grid if now - grid < period else now
             if self._stream_since is None:
                 self._stream_since = now
 
@@ -203,7 +205,7 @@ class VehicleSession(object):
             self._check_refusal(now)
             return
         if self._check_pending(now) or self.phase in ('failed', 'ended', 'ending'):
-            streaming = self.config.autopilot == 'px4' or self.phase in ('flying', 'climbing')
+            streaming = self.config.autopilot == 'px4' or self.phase == 'flying'
             if streaming and self.phase in ('takeoff', 'offboard', 'arming', 'flying', 'climbing') and \
                     self._hold_local:
                 self._stream(now, self._setpoint(), self._target_yaw)

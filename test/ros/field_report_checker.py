@@ -103,8 +103,8 @@ class FieldReportTest(VisibleSkips, unittest.TestCase):
         self.assertEqual(sorted(v['robot'] for v in f['vehicles'] if v['lost']), self.expect_lost)
         if self.expect_failure:
             return
-        failed = sorted(x['robot'] for x in self.report['failures'])
         if self.coverage == 'offline':
+            failed = sorted(x['robot'] for x in self.report['failures'])
             self.assertEqual(failed, self.expect_lost)
             for x in self.report['failures']:
                 self.assertIn('field link lost', x['reason'])
