@@ -10,7 +10,7 @@ from swarm_coverage_field.vehicle_session import SessionTiming, VehicleConfig
 AUTOPILOTS = ('px4', 'ardupilot')
 ACTIONS = ('land', 'rtl', 'hold')
 END_ACTIONS = ('land', 'rtl')
-VEHICLE_KEYS = ('url', 'sysid', 'autopilot', 'origin', 'home', 'flight_height', 'failsafe', 'end_action')
+VEHICLE_KEYS = ('url', 'sysid', 'autopilot', 'origin', 'home', 'flight_height', 'failsafe', 'end_action', 'baud')
 
 
 class ConfigError(ValueError):
@@ -106,7 +106,9 @@ def _vehicle(index, entry, where, defaults, start_position, geodetic_origin):
             origin = (start_position[0], start_position[1], 0.0)
         else:
             origin = _triple(prefix + '.origin', origin_value)
-    return VehicleConfig(index, url, sysid, autopilot, origin, height, failsafe, end_action)
+    config = VehicleConfig(index, url, sysid, autopilot, origin, height, failsafe, end_action)
+    config.baud = _number(prefix + '.baud', entry.get('baud', 57600), 1200, 4000000, integer=True)
+    return config
 
 
 def read_fleet(params, frame):

@@ -31,6 +31,7 @@ class VehicleConfig(object):
         self.flight_height = flight_height
         self.failsafe = failsafe
         self.end_action = end_action
+        self.baud = 57600  # serial links only
 
 
 class SessionTiming(object):
