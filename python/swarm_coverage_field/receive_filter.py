@@ -18,8 +18,9 @@ class ReceiveFilter(object):
     - truncated: a datagram that ends inside a frame (one count per datagram);
     - duplicate: a frame whose sequence number was already accepted recently from the same (sysid, compid);
     - out_of_order: a frame older than the last accepted one of its (sysid, compid) (sequence numbers are 8-bit;
-      a frame up to 128 behind is old). After `resync_after` old frames in a row, or `stale_after_s` [s] without an
-      accepted frame, the next frame is accepted as is (a rebooted vehicle restarts its sequence);
+      a frame up to 128 behind is old). After `resync_after` old frames in a row with consecutive sequence numbers
+      (a rebooted vehicle restarts its sequence), or `stale_after_s` [s] without an accepted frame, the filter
+      follows the new sequence;
     - foreign_sysid: a frame from another system id than the vehicle's;
     - other_target: a frame addressed (target_system) to another system than `own_sysid` (0 is broadcast).
     `gaps` counts the frames missing between accepted sequence numbers (lost on the way)."""
@@ -104,19 +105,21 @@ class ReceiveFilter(object):
             return 'malformed'
         stream = self._streams.get((sysid, compid))
         if stream is None or now - stream[1] > self.stale_after_s:
-            self._streams[(sysid, compid)] = [seq, now, 0, collections.deque([seq], maxlen=self.window)]
+            self._streams[(sysid, compid)] = [seq, now, 0, collections.deque([seq], maxlen=self.window), None]
             return None
-        last, _, old_in_a_row, recent = stream
+        last, _, run, recent, run_last = stream
         ahead = (seq - last) % 256
         if ahead == 0 or (ahead > 128 and seq in recent):
             return 'duplicate'
         if ahead > 128:
-            stream[2] = old_in_a_row + 1
-            if stream[2] < self.resync_after:
+            # An old frame. A sender that restarted sends old-looking frames in consecutive sequence: after
+            # `resync_after` of them in a row, follow it. Replayed or shuffled old frames never form such a run.
+            run = run + 1 if run_last is not None and seq == (run_last + 1) % 256 else 1
+            stream[2], stream[4] = run, seq
+            if run < self.resync_after:
                 return 'out_of_order'
-            ahead = 1  # resynchronise on a sender that restarted its sequence
         else:
             self.gaps += ahead - 1
-        stream[0], stream[1], stream[2] = seq, now, 0
+        stream[0], stream[1], stream[2], stream[4] = seq, now, 0, None
         recent.append(seq)
         return None

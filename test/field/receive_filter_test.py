@@ -152,6 +152,20 @@ class ReceiveFilterTest(unittest.TestCase):
         self.assertEqual(self.filter.drops['out_of_order'], self.filter.resync_after - 1)
         self.assertEqual(passed, 20 - (self.filter.resync_after - 1))
 
+    def test_replayed_old_frames_never_resynchronise(self):
+        # found by scripts/fuzz-field: eight old frames in a row used to make the filter follow them
+        for x in range(100):
+            position(self.mav, x)
+        for frame in self.sink.frames:
+            self.filter.accept(frame, 0.0)
+        old = [self.sink.frames[k] for k in (50, 52, 51, 54, 53, 56, 55, 58, 57, 59, 40, 41)]
+        for _ in range(5):
+            for frame in old:
+                self.assertEqual(self.filter.accept(frame, 0.5), [])
+            for frame in self.sink.frames[60:64]:
+                self.filter.accept(frame, 0.5)  # four old frames in sequence: fewer than resync_after
+        self.assertEqual(self.filter.accepted, 100)
+
     def test_stale_stream_accepts_any_sequence(self):
         position(self.mav, 0.0)
         position(self.mav, 1.0)
