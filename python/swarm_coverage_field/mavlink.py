@@ -1,8 +1,26 @@
 """The one place that imports pymavlink (2.4.50, MAVLink 2). MAVLINK20 must be set before pymavlink is imported,
 or it frames MAVLink 1."""
 import os
+import sys
 
 os.environ.setdefault('MAVLINK20', '1')
+
+
+def _add_build_pydeps():
+    """scripts/install-deps puts pymavlink in BUILD/pydeps, beside the devel space BUILD/devel. scripts/env.sh puts
+    it on PYTHONPATH, but catkin's cached environment (ctest, rostest) replaces PYTHONPATH: find it from the devel
+    space on CMAKE_PREFIX_PATH then."""
+    for prefix in os.environ.get('CMAKE_PREFIX_PATH', '').split(os.pathsep):
+        candidate = os.path.join(os.path.dirname(prefix.rstrip('/')), 'pydeps')
+        if prefix and os.path.isdir(os.path.join(candidate, 'pymavlink')) and candidate not in sys.path:
+            sys.path.append(candidate)
+            return
+
+
+try:
+    import pymavlink  # noqa: F401
+except ImportError:
+    _add_build_pydeps()
 try:
     from pymavlink import mavutil  # noqa: E402
     from pymavlink.dialects.v20 import common as mavlink2  # noqa: E402
