@@ -157,6 +157,12 @@ if(CATKIN_ENABLE_TESTING)
       "PYTHONPATH=${PROJECT_SOURCE_DIR}/python:${CMAKE_CURRENT_BINARY_DIR}/pydeps;MAVLINK20=1;SWARM_COVERAGE_FIELD_BIN=${CATKIN_DEVEL_PREFIX}/lib/swarm_coverage")
   endforeach()
 
+  # Quads on board across two network namespaces (docs/field.md); exits 77 (skipped, visibly) where they cannot be made.
+  add_test(NAME field_netns_multi_machine
+           COMMAND ${CATKIN_ENV} /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/field/netns_multi_machine.py
+                   ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(field_netns_multi_machine PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
   # scripts/*: --help, unknown options and missing values, without side effects (in a copy of scripts/).
   add_test(NAME scripts_cli_test COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/scripts/scripts_cli_test.py
            --build ${CMAKE_CURRENT_BINARY_DIR})

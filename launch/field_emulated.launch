@@ -35,6 +35,8 @@
   <arg name="timeout" default="600" doc="online: the monitor gives up after this many s; offline: kernelNode's"/>
   <arg name="robot_timeout" default="10" doc="offline: kernelNode's ~timeout (a silent quadOffline) [s]"/>
   <arg name="required" default="true" doc="the bridge's exit ends the launch"/>
+  <arg name="quads" default="true" doc="false: no coverage nodes for the robots here (they run on other machines:
+       test/field/netns_multi_machine.py)"/>
   <arg name="output" default="log" doc="screen | log"/>
 
   <arg name="sim_ok" value="$(eval True if arg('sim') == 'emulator' else (x for x in ()).throw(ValueError(
@@ -112,6 +114,7 @@
     <arg name="refuse_arming_robot" value="$(arg refuse_arming_robot)"/>
     <arg name="refuse_arming_reason" value="$(arg refuse_arming_reason)"/>
     <arg name="summary_prefix" value="$(arg summary_prefix)"/>
+    <arg name="quads" value="$(arg quads)"/>
     <arg name="output" value="$(arg output)"/>
   </include>
 </launch>

@@ -1,5 +1,5 @@
-<!-- Robot i of field_emulated.launch: its emulated PX4 vehicle (field_emulator) and its coverage node (the online
-     quad node of `algorithm`, or quadOffline), then, while i > 0, itself for i - 1. -->
+<!-- Robot i of field_emulated.launch: its emulated PX4 vehicle (field_emulator) and (unless quads is false) its
+     coverage node (the online quad node of `algorithm`, or quadOffline), then, while i > 0, itself for i - 1. -->
 <launch>
   <arg name="i"/>
   <arg name="coverage"/>
@@ -21,6 +21,7 @@
   <arg name="refuse_arming_robot"/>
   <arg name="refuse_arming_reason"/>
   <arg name="summary_prefix"/>
+  <arg name="quads"/>
   <arg name="output"/>
   <arg name="height" value="$(eval float(arg('z')) + int(arg('i')) * float(arg('z_step')))"/>
 
@@ -34,7 +35,7 @@
   <node pkg="swarm_coverage" type="field_emulator" name="quad_$(arg i)_emulator" output="$(arg output)"
         args="$(arg emulator_args)"/>
 
-  <node if="$(eval arg('coverage') == 'online')" pkg="swarm_coverage"
+  <node if="$(eval arg('coverage') == 'online' and str(arg('quads')).lower() == 'true')" pkg="swarm_coverage"
         type="$(eval {'nc': 'quadNodeCount', 'lrta': 'quadLRTA', 'ec': 'quadEdgeCount', 'pg': 'quadPatrolGRAPH'}[arg('algorithm')])"
         name="quad_$(arg i)_coverage" output="$(arg output)">
     <param name="robot_id" value="$(arg i)"/>
@@ -45,7 +46,8 @@
     <param name="min_visits" value="$(arg min_visits)"/>
     <param name="seed" value="$(arg seed)"/>
   </node>
-  <node if="$(eval arg('coverage') == 'offline')" pkg="swarm_coverage" type="quadOffline"
+  <node if="$(eval arg('coverage') == 'offline' and str(arg('quads')).lower() == 'true')" pkg="swarm_coverage"
+        type="quadOffline"
         name="quad_$(arg i)_offline" output="$(arg output)">
     <param name="robot_id" value="$(arg i)"/>
     <param name="map" value="$(arg map)"/>
@@ -73,6 +75,7 @@
     <arg name="refuse_arming_robot" value="$(arg refuse_arming_robot)"/>
     <arg name="refuse_arming_reason" value="$(arg refuse_arming_reason)"/>
     <arg name="summary_prefix" value="$(arg summary_prefix)"/>
+    <arg name="quads" value="$(arg quads)"/>
     <arg name="output" value="$(arg output)"/>
   </include>
 </launch>
