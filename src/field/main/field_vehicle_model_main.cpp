@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   }
   swarm_coverage::EmulatedAirframe airframe(physics_hz);
   std::string line;
-  while (std::getline(std::cin, line)) std::cout << swarm_coverage::answerAirframeRequest(&airframe, line) << '\n'
-                                                 << std::flush;
+  while (std::getline(std::cin, line))
+    std::cout << swarm_coverage::answerAirframeRequest(&airframe, line) << '\n' << std::flush;
   return 0;
 }
