@@ -21,6 +21,7 @@
   <arg name="z_step" default="0.5" doc="robot i flies at z + i * z_step [m]"/>
   <arg name="time_limit" default="2" doc="offline planner budget [s wall]"/>
   <arg name="udp_base_port" default="14600" doc="vehicle i's link is udp 127.0.0.1:(udp_base_port + i)"/>
+  <arg name="autopilot" default="px4" doc="what the emulators answer as: px4 (offboard) | ardupilot (Copter, GUIDED)"/>
   <arg name="link_timeout" default="3.0" doc="a vehicle whose heartbeat is silent this long is lost [s]"/>
   <arg name="loss" default="0" doc="emulated link: probability a datagram is lost (each direction)"/>
   <arg name="duplicate" default="0" doc="emulated link: probability a datagram is sent twice"/>
@@ -63,6 +64,7 @@
     <param name="z_step" value="$(arg z_step)"/>
     <param name="udp_base_port" value="$(arg udp_base_port)"/>
     <param name="link_timeout" value="$(arg link_timeout)"/>
+    <param name="autopilot" value="$(arg autopilot)"/>
     <param name="coverage_report" value="$(arg coverage_report)"/>
     <param name="report" value="$(arg report)"/>
     <param name="algorithm" type="str" value="$(arg algorithm)"/>
@@ -115,6 +117,7 @@
     <arg name="refuse_arming_reason" value="$(arg refuse_arming_reason)"/>
     <arg name="summary_prefix" value="$(arg summary_prefix)"/>
     <arg name="quads" value="$(arg quads)"/>
+    <arg name="autopilot" value="$(arg autopilot)"/>
     <arg name="output" value="$(arg output)"/>
   </include>
 </launch>

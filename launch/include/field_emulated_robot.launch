@@ -22,13 +22,14 @@
   <arg name="refuse_arming_reason"/>
   <arg name="summary_prefix"/>
   <arg name="quads"/>
+  <arg name="autopilot"/>
   <arg name="output"/>
   <arg name="height" value="$(eval float(arg('z')) + int(arg('i')) * float(arg('z_step')))"/>
 
   <arg name="emulator_args" value="$(eval '--url udpout:127.0.0.1:%d --sysid %d --loss %s --duplicate %s --reorder %s
-    --delay %s --seed %d --summary %s_emulator_%d.json%s%s' % (int(arg('udp_base_port')) + int(arg('i')),
+    --delay %s --seed %d --summary %s_emulator_%d.json --autopilot %s%s%s' % (int(arg('udp_base_port')) + int(arg('i')),
     int(arg('i')) + 1, arg('loss'), arg('duplicate'), arg('reorder'), arg('delay'),
-    int(arg('seed')) * 100 + int(arg('i')) + 1, arg('summary_prefix'), int(arg('i')),
+    int(arg('seed')) * 100 + int(arg('i')) + 1, arg('summary_prefix'), int(arg('i')), arg('autopilot'),
     (' --cut-at %s' % arg('cut_at')) if int(arg('cut_robot')) == int(arg('i')) else '',
     (' --refuse-arming &quot;%s&quot;' % arg('refuse_arming_reason')) if int(arg('refuse_arming_robot')) == int(arg('i'))
     else ''))"/>
@@ -76,6 +77,7 @@
     <arg name="refuse_arming_reason" value="$(arg refuse_arming_reason)"/>
     <arg name="summary_prefix" value="$(arg summary_prefix)"/>
     <arg name="quads" value="$(arg quads)"/>
+    <arg name="autopilot" value="$(arg autopilot)"/>
     <arg name="output" value="$(arg output)"/>
   </include>
 </launch>

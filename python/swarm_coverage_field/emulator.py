@@ -10,6 +10,12 @@ Semantics (PX4 v1.14 as documented for offboard control):
 - OFFBOARD is refused (MAV_RESULT_DENIED + STATUSTEXT) until SET_POSITION_TARGET_LOCAL_NED has streamed for 1 s.
 - In OFFBOARD, a setpoint stream silent for COM_OF_LOSS_T = 1 s switches to AUTO.LAND (COM_OBL_RC_ACT = Land).
 - AUTO.LAND descends at 0.7 m/s (MPC_LAND_SPEED) and disarms 1 s after touching down (COM_DISARM_LAND).
+
+With autopilot 'ardupilot' it answers as ArduPilot Copter instead: MAV_AUTOPILOT_ARDUPILOTMEGA and Copter mode
+numbers (STABILIZE, GUIDED, LAND, RTL, BRAKE); nothing is streamed until SET_MESSAGE_INTERVAL asks; in GUIDED the
+vehicle waits on the ground for NAV_TAKEOFF, then follows position targets and holds the last one when they stop;
+a GCS heartbeat (system 255, SYSID_MYGCS) silent for FS_GCS_TIMEOUT = 5 s makes it LAND (FS_GCS_ENABLE = 5).
+The modes are kept under PX4 names inside (GUIDED is 'OFFBOARD', LAND 'AUTO.LAND', ...).
 """
 import json
 import math
@@ -20,9 +26,13 @@ import tempfile
 from swarm_coverage_field.coordinates import enu_to_ned, geodetic_of, ned_to_enu, ned_yaw_to_enu
 from swarm_coverage_field.link_faults import FaultyChannel
 from swarm_coverage_field.mavlink import mavlink2, new_parser
-from swarm_coverage_field.mavlink_link import PX4_MODES, px4_custom_mode
+from swarm_coverage_field.mavlink_link import ARDUPILOT_MODES, PX4_MODES, px4_custom_mode
 
 COM_OF_LOSS_T = 1.0      # [s] offboard setpoint loss time
+FS_GCS_TIMEOUT = 5.0     # [s] ArduPilot GCS failsafe
+# ArduPilot Copter mode <-> the emulator's internal (PX4) mode names
+ARDUPILOT_INTERNAL = {'STABILIZE': 'POSCTL', 'GUIDED': 'OFFBOARD', 'LAND': 'AUTO.LAND', 'RTL': 'AUTO.RTL',
+                      'BRAKE': 'AUTO.LOITER', 'LOITER': 'AUTO.LOITER'}
 OFFBOARD_STREAM_T = 1.0  # [s] setpoints needed before OFFBOARD is accepted
 LAND_SPEED = 0.7         # [m/s]
 DISARM_AFTER_LAND = 1.0  # [s]
@@ -68,7 +78,10 @@ class Px4Emulator(object):
     """One emulated PX4 vehicle with system id `sysid` on transport `connection` (a mavutil connection)."""
 
     def __init__(self, sysid, connection, airframe, faults, home=(44.4056, 8.9463, 10.0), refuse_arming='',
-                 summary_path='', start_time=0.0):
+                 summary_path='', start_time=0.0, autopilot='px4'):
+        if autopilot not in ('px4', 'ardupilot'):
+            raise ValueError('autopilot must be px4 or ardupilot, not %r' % autopilot)
+        self.autopilot = autopilot
         self.sysid = sysid
         self.connection = connection
         self.airframe = airframe
@@ -85,6 +98,10 @@ class Px4Emulator(object):
         self.mode = 'POSCTL'
         self.events = []
         self.rates = {'LOCAL_POSITION_NED': 20.0, 'GLOBAL_POSITION_INT': 5.0, 'SYS_STATUS': 2.0, 'HEARTBEAT': 1.0}
+        if autopilot == 'ardupilot':  # ArduPilot streams nothing until asked
+            self.rates.update({'LOCAL_POSITION_NED': 0.0, 'GLOBAL_POSITION_INT': 0.0, 'SYS_STATUS': 0.0})
+        self.last_gcs_heartbeat = None
+        self.guided_takeoff = False   # ArduPilot: NAV_TAKEOFF given in GUIDED
         self._last_sent = {}
         self.setpoint = None          # (n, e, d, yaw)
         self.last_setpoint = None
@@ -106,7 +123,7 @@ class Px4Emulator(object):
 
     def summary(self):
         s = self.airframe.state
-        return {'sysid': self.sysid, 'armed': self.armed, 'mode': self.mode, 'position_enu': list(s['position']),
+        return {'sysid': self.sysid, 'autopilot': self.autopilot, 'armed': self.armed, 'mode': self.mode_name(), 'position_enu': list(s['position']),
                 'crashed': s['crashed'], 'max_height': round(self.max_height, 3),
                 'landed_by_failsafe': any(e['event'] == 'failsafe' for e in self.events) and
                 any(e['event'] == 'landed' for e in self.events),
@@ -153,7 +170,9 @@ class Px4Emulator(object):
         if kind == 'BAD_DATA' or getattr(message, 'target_system', self.sysid) not in (self.sysid, 0):
             self.ignored += 1
             return
-        if kind == 'SET_POSITION_TARGET_LOCAL_NED':
+        if kind == 'HEARTBEAT' and message.type == mavlink2.MAV_TYPE_GCS and message.get_srcSystem() == 255:
+            self.last_gcs_heartbeat = self.now
+        elif kind == 'SET_POSITION_TARGET_LOCAL_NED':
             if message.coordinate_frame != mavlink2.MAV_FRAME_LOCAL_NED:
                 self.ignored += 1
                 return
@@ -190,12 +209,16 @@ class Px4Emulator(object):
                 self.ack(c, RESULT['accepted'])
         elif c == mavlink2.MAV_CMD_DO_SET_MODE:
             main, sub = int(round(m.param2)), int(round(m.param3))
-            names = [n for n, code in PX4_MODES.items() if code == (main, sub)]
+            if self.autopilot == 'ardupilot':
+                names = [ARDUPILOT_INTERNAL[n] for n, number in ARDUPILOT_MODES.items()
+                         if number == main and n in ARDUPILOT_INTERNAL]
+            else:
+                names = [n for n, code in PX4_MODES.items() if code == (main, sub)]
             if not names:
                 self.ack(c, RESULT['unsupported'])
                 return
             name = names[0]
-            if name == 'OFFBOARD' and not self.streaming_for(OFFBOARD_STREAM_T):
+            if self.autopilot == 'px4' and name == 'OFFBOARD' and not self.streaming_for(OFFBOARD_STREAM_T):
                 self.status(mavlink2.MAV_SEVERITY_CRITICAL, 'Switching to Offboard rejected: no setpoints')
                 self.ack(c, RESULT['denied'])
                 self.event('offboard refused')
@@ -213,7 +236,16 @@ class Px4Emulator(object):
                 self.ack(c, RESULT['denied'])
                 return
             self.takeoff_alt = m.param7 if math.isfinite(m.param7) else 2.5
-            self.set_mode('AUTO.TAKEOFF')
+            if self.autopilot == 'ardupilot':
+                if self.mode != 'OFFBOARD':
+                    self.status(mavlink2.MAV_SEVERITY_WARNING, 'Takeoff: not in GUIDED')
+                    self.ack(c, RESULT['denied'])
+                    return
+                self.guided_takeoff = True
+                self.setpoint = None  # climb first; targets sent from now on take over
+                self.event('takeoff', altitude=self.takeoff_alt)
+            else:
+                self.set_mode('AUTO.TAKEOFF')
             self.ack(c, RESULT['accepted'])
         elif c == mavlink2.MAV_CMD_SET_MESSAGE_INTERVAL:
             names = {mavlink2.MAVLINK_MSG_ID_LOCAL_POSITION_NED: 'LOCAL_POSITION_NED',
@@ -232,6 +264,19 @@ class Px4Emulator(object):
         return (self.last_setpoint is not None and self.now - self.last_setpoint <= 0.5 and
                 self.now - self.stream_since >= seconds)
 
+    def mode_name(self):
+        """The current mode as this autopilot calls it."""
+        if self.autopilot == 'ardupilot':
+            for name, internal in ARDUPILOT_INTERNAL.items():
+                if internal == self.mode:
+                    return name
+        return self.mode
+
+    def custom_mode(self):
+        if self.autopilot == 'ardupilot':
+            return ARDUPILOT_MODES[self.mode_name()]
+        return px4_custom_mode(self.mode)
+
     def set_mode(self, name):
         if name == self.mode:
             return
@@ -242,7 +287,7 @@ class Px4Emulator(object):
             self.hold = (p[0], p[1], p[2])
         elif name in ('AUTO.LOITER', 'POSCTL'):
             self.hold = p
-        self.event('mode', mode=name)
+        self.event('mode', mode=self.mode_name())
 
     def disarm(self, why):
         if self.armed:
@@ -254,6 +299,19 @@ class Px4Emulator(object):
         """The ENU target and yaw the autopilot flies to now."""
         p = self.airframe.state['position']
         yaw = self.airframe.state['yaw']
+        if self.autopilot == 'ardupilot' and self.armed and self.mode != 'AUTO.LAND' and \
+                self.last_gcs_heartbeat is not None and self.now - self.last_gcs_heartbeat > FS_GCS_TIMEOUT:
+            self.status(mavlink2.MAV_SEVERITY_CRITICAL, 'GCS Failsafe')
+            self.event('failsafe', cause='no GCS heartbeat for %.1f s (FS_GCS_TIMEOUT)' % FS_GCS_TIMEOUT,
+                       action='land')
+            self.set_mode('AUTO.LAND')
+        if self.autopilot == 'ardupilot' and self.mode == 'OFFBOARD' and self.armed:
+            if self.setpoint is not None and self.guided_takeoff:
+                n, e, d, yaw_ned = self.setpoint
+                return ned_to_enu(n, e, d), ned_yaw_to_enu(yaw_ned)  # held when targets stop
+            if self.guided_takeoff:
+                return (self.hold[0], self.hold[1], self.takeoff_alt), yaw
+            return self.hold, yaw  # on the ground until NAV_TAKEOFF
         if self.mode == 'OFFBOARD' and self.armed:
             if self.last_setpoint is None or self.now - self.last_setpoint > COM_OF_LOSS_T:
                 self.status(mavlink2.MAV_SEVERITY_CRITICAL, 'Failsafe: offboard signal lost, landing')
@@ -305,9 +363,13 @@ class Px4Emulator(object):
                 pass
 
     def due(self, name):
+        if self.rates[name] <= 0.0:
+            return False
+        period = 1.0 / self.rates[name]
         last = self._last_sent.get(name)
-        if last is None or self.now - last >= 1.0 / self.rates[name] - 1e-3:
-            self._last_sent[name] = self.now
+        if last is None or self.now >= last + period - 1e-6:
+            # due times on a fixed grid: the mean rate is the requested one whatever the loop's rate
+            self._last_sent[name] = last + period if last is not None and self.now - last < 2 * period else self.now
             return True
         return False
 
@@ -318,8 +380,10 @@ class Px4Emulator(object):
             base = mavlink2.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED | (mavlink2.MAV_MODE_FLAG_SAFETY_ARMED if self.armed
                                                                  else 0)
             state = mavlink2.MAV_STATE_ACTIVE if self.armed else mavlink2.MAV_STATE_STANDBY
-            self.mav.send(mavlink2.MAVLink_heartbeat_message(mavlink2.MAV_TYPE_QUADROTOR, mavlink2.MAV_AUTOPILOT_PX4,
-                                                             base, px4_custom_mode(self.mode), state, 3))
+            autopilot = mavlink2.MAV_AUTOPILOT_ARDUPILOTMEGA if self.autopilot == 'ardupilot' else \
+                mavlink2.MAV_AUTOPILOT_PX4
+            self.mav.send(mavlink2.MAVLink_heartbeat_message(mavlink2.MAV_TYPE_QUADROTOR, autopilot,
+                                                             base, self.custom_mode(), state, 3))
         if self.due('LOCAL_POSITION_NED'):
             n, e, d = enu_to_ned(*s['position'])
             vn, ve, vd = enu_to_ned(*s['velocity'])
