@@ -70,3 +70,22 @@ class LocalFrame(object):
     def local_to_map(self, point_ned):
         """The vehicle's LOCAL_NED point [m] -> map-frame ENU [m]."""
         return tuple(p + o for p, o in zip(ned_to_enu(*point_ned), self.origin))
+
+
+class TargetLimits(object):
+    """Where a quad_<i>/target may lie (map frame [m]): inside the map's bounds widened by `margin`, and between
+    `min_height` and `max_height`. `bounds`: {'x_min':, 'x_max':, 'y_min':, 'y_max':} as field_map_info gives it."""
+
+    def __init__(self, bounds, margin, min_height, max_height):
+        self.x = (bounds['x_min'] - margin, bounds['x_max'] + margin)
+        self.y = (bounds['y_min'] - margin, bounds['y_max'] + margin)
+        self.z = (min_height, max_height)
+
+    def refusal(self, point):
+        """'' when `point` (x, y, z) is allowed, else why not."""
+        if not all(math.isfinite(v) for v in point):
+            return 'not finite'
+        for value, (low, high), axis in zip(point, (self.x, self.y, self.z), 'xyz'):
+            if not low <= value <= high:
+                return '%s = %.2f outside [%.2f, %.2f]' % (axis, value, low, high)
+        return ''

@@ -3,7 +3,7 @@
 import math
 import unittest
 
-from swarm_coverage_field.coordinates import (LocalFrame, cell_centre, enu_to_ned, enu_yaw_to_ned, geodetic_of,
+from swarm_coverage_field.coordinates import (LocalFrame, TargetLimits, cell_centre, enu_to_ned, enu_yaw_to_ned, geodetic_of,
                                               geodetic_offset, ned_to_enu, ned_yaw_to_enu)
 
 
@@ -62,6 +62,16 @@ class CoordinatesTest(unittest.TestCase):
             back = geodetic_offset(geodetic_of(offset, origin), origin)
             for a, b in zip(back, offset):
                 self.assertAlmostEqual(a, b, places=4)
+
+
+    def test_target_limits(self):
+        limits = TargetLimits({'x_min': 0.0, 'x_max': 6.0, 'y_min': 0.0, 'y_max': 6.0}, 0.5, 0.3, 10.0)
+        self.assertEqual(limits.refusal((0.5, 5.5, 1.0)), '')
+        self.assertEqual(limits.refusal((-0.5, 6.5, 0.3)), '')  # on the margin
+        self.assertEqual(limits.refusal((6.6, 1.0, 1.0)), 'x = 6.60 outside [-0.50, 6.50]')
+        self.assertEqual(limits.refusal((1.0, -0.51, 1.0)), 'y = -0.51 outside [-0.50, 6.50]')
+        self.assertEqual(limits.refusal((1.0, 1.0, 0.1)), 'z = 0.10 outside [0.30, 10.00]')
+        self.assertEqual(limits.refusal((1.0, float('nan'), 1.0)), 'not finite')
 
 
 if __name__ == '__main__':
