@@ -8,6 +8,8 @@ ArduPilot (GUIDED): HEARTBEAT -> SET_MESSAGE_INTERVAL -> position -> mode GUIDED
 -> flying (setpoints as above).
 Every command is repeated every `command_retry` s until its COMMAND_ACK arrives (at most `command_attempts`
 times); a refused ACK ends the session in phase 'failed' with the MAV_RESULT and the vehicle's last STATUSTEXT.
+A flying vehicle seen out of OFFBOARD (GUIDED) for `mode_grace` s (its own failsafe, or a pilot's mode switch)
+is 'out_of_plan': the bridge stops streaming to it and the coverage nodes treat it as failed.
 A heartbeat silent for `link_timeout` s makes the vehicle 'lost': it leaves the plan for good; if it is heard
 again the session commands its `failsafe` action (land, rtl or hold) until acknowledged.
 """
@@ -38,7 +40,7 @@ class SessionTiming(object):
     """The bridge's timing parameters [s] and rates [Hz] (validated by fleet.read_bridge_params)."""
 
     def __init__(self, link_timeout=3.0, connect_timeout=60.0, setpoint_rate=20.0, offboard_warmup=1.5,
-                 command_retry=1.0, command_attempts=5, climb_tolerance=0.3):
+                 command_retry=1.0, command_attempts=5, climb_tolerance=0.3, mode_grace=2.0):
         self.link_timeout = link_timeout
         self.connect_timeout = connect_timeout
         self.setpoint_rate = setpoint_rate
@@ -46,10 +48,12 @@ class SessionTiming(object):
         self.command_retry = command_retry
         self.command_attempts = command_attempts
         self.climb_tolerance = climb_tolerance
+        self.mode_grace = mode_grace  # [s] a flying vehicle seen out of its mode this long is out of the plan
 
 
 class VehicleSession(object):
     STATUSTEXT_GRACE = 1.0  # [s] wait for the reason of a refused command
+    FLYING_MODE = {'px4': 'OFFBOARD', 'ardupilot': 'GUIDED'}
 
     def __init__(self, config, link, frame, timing, start_time):
         self.config = config
@@ -73,6 +77,7 @@ class VehicleSession(object):
         self.lost_at = None
         self.end_result = None
         self._refusal = None        # (command name, MAV_RESULT name, first sent, deadline) of a refused command
+        self._mode_left_at = None   # when a flying vehicle was first seen out of OFFBOARD / GUIDED
 
     # --- inputs ---
     def set_target(self, point_map_enu, yaw_enu=0.0):
@@ -90,7 +95,7 @@ class VehicleSession(object):
     @property
     def in_plan(self):
         """False once the vehicle failed or was lost: the coverage nodes must treat it as a failed robot."""
-        return self.link_state not in (LINK_LOST, LINK_RECOVERED) and self.phase != 'failed'
+        return self.link_state not in (LINK_LOST, LINK_RECOVERED) and self.phase not in ('failed', 'out_of_plan')
 
     # --- the sequence ---
     def _event(self, now, text):
@@ -156,7 +161,7 @@ class VehicleSession(object):
 
     def end(self, now):
         """The run is over: command the end action (land or rtl)."""
-        if self.phase in ('failed', 'ended', 'ending') or self.link_state != LINK_UP:
+        if self.phase in ('failed', 'ended', 'ending', 'out_of_plan') or self.link_state != LINK_UP:
             return
         self.phase = 'ending'
         self._command(now, self.config.end_action, on_accept=lambda t: self._ended(t, 'accepted'))
@@ -205,7 +210,7 @@ class VehicleSession(object):
         if self._refusal is not None:
             self._check_refusal(now)
             return
-        if self._check_pending(now) or self.phase in ('failed', 'ended', 'ending'):
+        if self._check_pending(now) or self.phase in ('failed', 'ended', 'ending', 'out_of_plan'):
             streaming = self.config.autopilot == 'px4' or self.phase == 'flying'
             if streaming and self.phase in ('takeoff', 'offboard', 'arming', 'flying', 'climbing') and \
                     self._hold_local:
@@ -243,6 +248,17 @@ class VehicleSession(object):
                 self._event(now, 'at flight height')
             return
         if self.phase == 'flying':
+            # the vehicle left the mode the bridge flies it in: its own failsafe or a pilot took over
+            if t.mode != self.FLYING_MODE[self.config.autopilot]:
+                if self._mode_left_at is None:
+                    self._mode_left_at = now
+                elif now - self._mode_left_at >= self.timing.mode_grace:
+                    self.phase = 'out_of_plan'
+                    self.error = 'left %s: mode %s' % (self.FLYING_MODE[self.config.autopilot], t.mode)
+                    self._event(now, self.error)
+                    return
+            else:
+                self._mode_left_at = None
             self._stream(now, self._setpoint(), self._target_yaw)
 
     def _climbing(self, now):

@@ -92,10 +92,10 @@ void CoverageMonitorNode::onPose(int robot, const geometry_msgs::PoseStamped& po
 void CoverageMonitorNode::onVehicleState(int robot, const FieldVehicleState& state) {
   const auto r = static_cast<std::size_t>(robot);
   if (done_ || lost_[r]) return;
-  if (state.link == FieldVehicleState::LINK_LOST || state.link == FieldVehicleState::LINK_RECOVERED ||
-      state.phase == "failed") {
+  if (!state.in_plan) {
     lost_[r] = true;
-    ROS_WARN("coverage_monitor: robot %d's vehicle is lost (quad_%d/state); not waiting for it", robot, robot);
+    ROS_WARN("coverage_monitor: robot %d's vehicle is out of the plan (quad_%d/state: %s); not waiting for it", robot,
+             robot, state.last_error.empty() ? "link lost" : state.last_error.c_str());
   }
 }
 

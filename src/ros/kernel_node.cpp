@@ -162,9 +162,9 @@ void KernelNode::onHeartbeat(int i) {
 
 void KernelNode::onVehicleState(int i, const FieldVehicleState& state) {
   if (done_) return;
+  if (state.in_plan) return;
   const bool lost = state.link == FieldVehicleState::LINK_LOST || state.link == FieldVehicleState::LINK_RECOVERED;
-  if (lost) fail(i, "field link lost (quad_" + std::to_string(i) + "/state)");
-  if (!lost && state.phase == "failed") fail(i, "field vehicle failed: " + state.last_error);
+  fail(i, lost ? "field link lost (quad_" + std::to_string(i) + "/state)" : "field vehicle: " + state.last_error);
 }
 
 void KernelNode::onPose(int i, const geometry_msgs::PoseStamped& pose) {

@@ -42,6 +42,8 @@ class FakeLink(VehicleLink):
     def send_command(self, name, params=()):
         self.commands.append((self.now, name))
         result = self.answers.get(name, 0)
+        if name == 'offboard' and result == 0:
+            self.telemetry.mode = 'OFFBOARD' if self.autopilot == 'px4' else 'GUIDED'
         if result is not None:
             if result != 0 and self.status_on_refusal:
                 self.telemetry.status_texts.append((self.now, 2, self.status_on_refusal))
@@ -55,6 +57,7 @@ class FakeLink(VehicleLink):
 
 def make(autopilot='px4', failsafe='land'):
     link = FakeLink()
+    link.autopilot = autopilot
     config = VehicleConfig(0, 'fake', 1, autopilot, (10.0, 20.0, 0.0), 2.0, failsafe=failsafe)
     return VehicleSession(config, link, LocalFrame(config.origin), SessionTiming(link_timeout=3.0), 0.0), link
 
@@ -173,6 +176,24 @@ class VehicleSessionTest(unittest.TestCase):
         run(s, link, 12.0)
         self.assertEqual(s.link_state, LINK_RECOVERED)  # never back in the plan
         self.assertFalse(s.in_plan)
+
+    def test_leaving_offboard_takes_the_vehicle_out_of_the_plan(self):
+        s, link = make()
+        link.telemetry.position_ned = (0.0, 0.0, 0.0)
+        run(s, link, 3.0)
+        self.assertEqual(s.phase, 'flying')
+        link.telemetry.mode = 'AUTO.LAND'  # its offboard-loss failsafe, or a pilot's switch
+        run(s, link, 4.9)
+        self.assertTrue(s.in_plan)  # within mode_grace (2 s): a heartbeat may lag
+        run(s, link, 5.1)
+        self.assertEqual(s.phase, 'out_of_plan')
+        self.assertEqual(s.error, 'left OFFBOARD: mode AUTO.LAND')
+        self.assertFalse(s.in_plan)
+        streamed = len(link.setpoints)
+        run(s, link, 7.0)
+        self.assertEqual(len(link.setpoints), streamed)
+        s.end(7.0)
+        self.assertEqual(names(link)[-1], 'arm')  # no end action for a vehicle out of the plan
 
     def test_end_lands(self):
         s, link = make()

@@ -75,7 +75,7 @@ class CoverageMonitorNode {
   void onUpdate(const CountUpdateStamped& message);
   void onPose(int robot, const geometry_msgs::PoseStamped& pose);
   void onTimer(const ros::TimerEvent& event);
-  /// Field runs (issue 12): a vehicle the field bridge reports lost is no longer waited for.
+  /// Field runs (issue 12): a vehicle the field bridge reports out of the plan (lost, failed) is not waited for.
   void onVehicleState(int robot, const FieldVehicleState& state);
   void publishState();
   /// True when robot's pose is within ~arrival_tolerance of its path's last vertex (or it never moved).

@@ -118,7 +118,7 @@ class KernelNode {
   void onCompleted(const PathCompleted& report);
   void onPose(int robot, const geometry_msgs::PoseStamped& pose);
   void onHeartbeat(int robot);
-  /// Field runs (issue 12): a vehicle the field bridge reports lost or failed is a failed robot.
+  /// Field runs (issue 12): a vehicle the field bridge reports out of the plan (lost, failed) is a failed robot.
   void onVehicleState(int robot, const FieldVehicleState& state);
   void onTimer(const ros::WallTimerEvent& event);
   void sendCommand(int robot);
