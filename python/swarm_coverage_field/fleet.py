@@ -21,7 +21,8 @@ class ConfigError(ValueError):
         self.parameter = parameter
 
 
-def _number(name, value, low=None, high=None, integer=False):
+def checked_number(name, value, low=None, high=None, integer=False):
+    """`value` when it is a number (an int with `integer`) in [low, high]; else ConfigError naming `name`."""
     if isinstance(value, bool) or not isinstance(value, (int, float)) or (integer and not isinstance(value, int)):
         raise ConfigError(name, 'must be %s, not %r' % ('an integer' if integer else 'a number', value))
     if not math.isfinite(value) or (low is not None and value < low) or (high is not None and value > high):
@@ -44,7 +45,7 @@ def _triple(name, value):
             raise ConfigError(name, 'must be three numbers, not %r' % value)
     if not isinstance(value, (list, tuple)) or len(value) != 3:
         raise ConfigError(name, 'must be three numbers, not %r' % (value,))
-    return tuple(float(_number(name, v)) for v in value)
+    return tuple(float(checked_number(name, v)) for v in value)
 
 
 def check_url(name, url):
@@ -66,12 +67,12 @@ def check_url(name, url):
 def read_timing(params):
     """SessionTiming from the node's private parameters (a dict)."""
     t = SessionTiming()
-    t.link_timeout = _number('~link_timeout', params.get('link_timeout', t.link_timeout), 0.5, 600.0)
-    t.connect_timeout = _number('~connect_timeout', params.get('connect_timeout', t.connect_timeout), 1.0, 3600.0)
-    t.setpoint_rate = _number('~setpoint_rate', params.get('setpoint_rate', t.setpoint_rate), 10.0, 100.0)
-    t.offboard_warmup = _number('~offboard_warmup', params.get('offboard_warmup', t.offboard_warmup), 1.0, 10.0)
-    t.command_retry = _number('~command_retry', params.get('command_retry', t.command_retry), 0.1, 30.0)
-    t.command_attempts = _number('~command_attempts', params.get('command_attempts', t.command_attempts), 1, 100,
+    t.link_timeout = checked_number('~link_timeout', params.get('link_timeout', t.link_timeout), 0.5, 600.0)
+    t.connect_timeout = checked_number('~connect_timeout', params.get('connect_timeout', t.connect_timeout), 1.0, 3600.0)
+    t.setpoint_rate = checked_number('~setpoint_rate', params.get('setpoint_rate', t.setpoint_rate), 10.0, 100.0)
+    t.offboard_warmup = checked_number('~offboard_warmup', params.get('offboard_warmup', t.offboard_warmup), 1.0, 10.0)
+    t.command_retry = checked_number('~command_retry', params.get('command_retry', t.command_retry), 0.1, 30.0)
+    t.command_attempts = checked_number('~command_attempts', params.get('command_attempts', t.command_attempts), 1, 100,
                                  integer=True)
     return t
 
@@ -87,9 +88,9 @@ def _vehicle(index, entry, where, defaults, start_position, geodetic_origin):
         if key not in entry:
             raise ConfigError('%s.%s' % (prefix, key), 'is required')
     url = check_url(prefix + '.url', entry['url'])
-    sysid = _number(prefix + '.sysid', entry['sysid'], 1, 254, integer=True)
+    sysid = checked_number(prefix + '.sysid', entry['sysid'], 1, 254, integer=True)
     autopilot = _choice(prefix + '.autopilot', entry['autopilot'], AUTOPILOTS)
-    height = float(_number(prefix + '.flight_height', entry.get('flight_height', defaults['flight_height']),
+    height = float(checked_number(prefix + '.flight_height', entry.get('flight_height', defaults['flight_height']),
                            defaults['min_height'], defaults['max_height']))
     failsafe = _choice(prefix + '.failsafe', entry.get('failsafe', 'land'), ACTIONS)
     end_action = _choice(prefix + '.end_action', entry.get('end_action', 'land'), END_ACTIONS)
@@ -107,7 +108,7 @@ def _vehicle(index, entry, where, defaults, start_position, geodetic_origin):
         else:
             origin = _triple(prefix + '.origin', origin_value)
     config = VehicleConfig(index, url, sysid, autopilot, origin, height, failsafe, end_action)
-    config.baud = _number(prefix + '.baud', entry.get('baud', 57600), 1200, 4000000, integer=True)
+    config.baud = checked_number(prefix + '.baud', entry.get('baud', 57600), 1200, 4000000, integer=True)
     return config
 
 
@@ -115,11 +116,11 @@ def read_fleet(params, frame):
     """The vehicles, one VehicleConfig per robot. `params`: the node's private parameters (a dict); `frame`: the
     map frame (field_map_info JSON as a dict). With ~fleet (a YAML file) the vehicles come from it; without, an
     emulated fleet on loopback: vehicle i at udpin:127.0.0.1:(~udp_base_port + i), system id i + 1, ~autopilot."""
-    robots = _number('~robots', params.get('robots'), 1, 1000, integer=True)
-    z = float(_number('~z', params.get('z', 1.0), 0.0, 1000.0))
-    z_step = float(_number('~z_step', params.get('z_step', 0.5), 0.0, 100.0))
-    defaults = {'min_height': float(_number('~min_height', params.get('min_height', 0.3), 0.0, 1000.0)),
-                'max_height': float(_number('~max_height', params.get('max_height', 120.0), 0.1, 10000.0))}
+    robots = checked_number('~robots', params.get('robots'), 1, 1000, integer=True)
+    z = float(checked_number('~z', params.get('z', 1.0), 0.0, 1000.0))
+    z_step = float(checked_number('~z_step', params.get('z_step', 0.5), 0.0, 100.0))
+    defaults = {'min_height': float(checked_number('~min_height', params.get('min_height', 0.3), 0.0, 1000.0)),
+                'max_height': float(checked_number('~max_height', params.get('max_height', 120.0), 0.1, 10000.0))}
     if defaults['min_height'] >= defaults['max_height']:
         raise ConfigError('~min_height', 'must be below ~max_height')
     fleet_file = params.get('fleet', '')
@@ -145,7 +146,7 @@ def read_fleet(params, frame):
         entries = document['vehicles']
         where = '~fleet: %s' % fleet_file
     else:
-        base = _number('~udp_base_port', params.get('udp_base_port', 14600), 1024, 65535 - robots, integer=True)
+        base = checked_number('~udp_base_port', params.get('udp_base_port', 14600), 1024, 65535 - robots, integer=True)
         autopilot = _choice('~autopilot', params.get('autopilot', 'px4'), AUTOPILOTS)
         entries = [{'url': 'udpin:127.0.0.1:%d' % (base + i), 'sysid': i + 1, 'autopilot': autopilot}
                    for i in range(robots)]
