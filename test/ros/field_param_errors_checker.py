@@ -53,6 +53,8 @@ class FieldParameterErrorTest(unittest.TestCase):
         self.bridge_error(base + ['_link_timeout:=0.0'], '~link_timeout')
         self.bridge_error(base + ['_udp_base_port:=80'], '~udp_base_port')
         self.bridge_error(base + ['_bounds_margin:=-1.0'], '~bounds_margin')
+        self.bridge_error(base + ['_abort_on_failure:=maybe'], '~abort_on_failure', 'true or false')
+        self.bridge_error(base + ['_own_sysid:=0'], '~own_sysid')
 
     def test_bad_fleet_files(self):
         base = ['_map:=' + self.map, '_robots:=1']
