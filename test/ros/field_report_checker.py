@@ -88,8 +88,9 @@ class FieldReportTest(VisibleSkips, unittest.TestCase):
         self.assertEqual(f['datagrams_received'], sum(v['link']['datagrams'] for v in f['vehicles']))
         for cause in CAUSES:
             self.assertEqual(f['dropped'][cause], sum(v['link']['dropped'][cause] for v in f['vehicles']), cause)
-        for v in f['vehicles']:  # the coverage nodes never send a target outside the map
-            self.assertEqual(v['refused_targets'], 0, 'vehicle %d' % v['robot'])
+        for v in f['vehicles']:  # the coverage nodes never send a vehicle in the plan a target outside the map
+            if v['phase'] == 'ended':  # (a failed robot's quadOffline holds where it stands: on the ground)
+                self.assertEqual(v['refused_targets'], 0, 'vehicle %d' % v['robot'])
         # nothing but the emulators talks on these ports, and pymavlink frames every datagram whole
         for cause in ('malformed', 'truncated', 'foreign_sysid', 'other_target'):
             self.assertEqual(f['dropped'][cause], 0, cause)
