@@ -55,7 +55,7 @@ endforeach()
 
 # Messages of the coverage network (msg/README.md).
 add_message_files(FILES CountUpdateStamped.msg QuadCtrlSignal.msg PathCompleted.msg)
-add_service_files(FILES FinishSim.srv)
+add_service_files(FILES FinishSim.srv MissionCommand.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
@@ -147,6 +147,11 @@ if(CATKIN_ENABLE_TESTING)
   # scripts/*: --help, unknown options and missing values, without side effects (in a copy of scripts/).
   add_test(NAME scripts_cli_test COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/scripts/scripts_cli_test.py
            --build ${CMAKE_CURRENT_BINARY_DIR})
+
+  # The ground-station console (issue 14): its state and its web server's security, no ROS (test/console/).
+  foreach(console_test console_state_test console_server_test)
+    add_test(NAME ${console_test} COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/console/${console_test}.py)
+  endforeach()
 
   # rostests (test/ros/*.test): launch the nodes under their own master; the checkers are python scripts there.
   find_package(rostest REQUIRED)

@@ -33,6 +33,13 @@
   <arg name="allow_unreachable" default="false" doc="cover only the part the starts reach"/>
   <arg name="required" default="true" doc="the monitor's exit ends the launch (rostests set false)"/>
   <arg name="output" default="log" doc="screen | log"/>
+  <arg name="console" default="false" doc="start the ground-station web console (include/ground_station.launch)"/>
+  <arg name="console_address" default="127.0.0.1" doc="console: address to bind (any other than loopback needs the token to read too)"/>
+  <arg name="console_port" default="8080" doc="console: TCP port (0: a free one, written to console_url_file)"/>
+  <arg name="console_token" default="" doc="console: the token controls need (empty: a random one, printed)"/>
+  <arg name="console_linger" default="30" doc="console: seconds it stays up after the run, for the downloads"/>
+  <arg name="console_url_file" default="" doc="console: if set, 'URL TOKEN' is written there"/>
+  <arg name="start_held" default="false" doc="the quads wait at their starts for the console's start"/>
 
   <!-- a bad robots, sim or algorithm value ends roslaunch here, before any node starts -->
   <include file="$(dirname)/include/check_args.launch">
@@ -64,7 +71,7 @@
     <arg name="output" value="$(arg output)"/>
   </include>
 
-  <node pkg="swarm_coverage" type="coverage_monitor" name="coverage_monitor" required="$(arg required)" output="screen">
+  <node pkg="swarm_coverage" type="coverage_monitor" name="coverage_monitor" required="$(eval arg('required') and not arg('console'))" output="screen">
     <param name="map" value="$(arg map)"/>
     <param name="robots" value="$(arg robots)"/>
     <param name="starts" type="str" value="$(arg starts)"/>
@@ -76,6 +83,18 @@
     <param name="allow_unreachable" value="$(arg allow_unreachable)"/>
     <param name="sim_service" type="str" value="$(eval 'finish_sim' if arg('sim') == 'bullet' else '')"/>
   </node>
+
+  <include if="$(arg console)" file="$(dirname)/include/ground_station.launch">
+    <arg name="robots" value="$(arg robots)"/>
+    <arg name="report" value="$(arg report)"/>
+    <arg name="images_dir" value="$(arg images_dir)"/>
+    <arg name="address" value="$(arg console_address)"/>
+    <arg name="port" value="$(arg console_port)"/>
+    <arg name="token" value="$(arg console_token)"/>
+    <arg name="linger" value="$(arg console_linger)"/>
+    <arg name="url_file" value="$(arg console_url_file)"/>
+    <arg name="required" value="$(arg required)"/>
+  </include>
 
   <!-- robots robots-1 .. 0: robot.launch includes itself with i - 1 -->
   <include file="$(dirname)/include/robot.launch">
@@ -93,5 +112,6 @@
     <arg name="speed" value="$(arg speed)"/>
     <arg name="allow_unreachable" value="$(arg allow_unreachable)"/>
     <arg name="output" value="$(arg output)"/>
+    <arg name="start_held" value="$(arg start_held)"/>
   </include>
 </launch>

@@ -15,6 +15,7 @@
   <arg name="speed"/>
   <arg name="allow_unreachable"/>
   <arg name="output"/>
+  <arg name="start_held" default="false"/>
 
   <node pkg="swarm_coverage" type="$(arg executable)" name="quad_$(arg i)_coverage" output="$(arg output)">
     <param name="robot_id" value="$(arg i)"/>
@@ -26,6 +27,7 @@
     <param name="min_visits" value="$(arg min_visits)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="allow_unreachable" value="$(arg allow_unreachable)"/>
+    <param name="start_held" value="$(arg start_held)"/>
   </node>
 
   <node if="$(eval arg('sim') == 'kinematic')" pkg="swarm_coverage" type="kinematic_vehicle"
@@ -51,5 +53,6 @@
     <arg name="speed" value="$(arg speed)"/>
     <arg name="allow_unreachable" value="$(arg allow_unreachable)"/>
     <arg name="output" value="$(arg output)"/>
+    <arg name="start_held" value="$(arg start_held)"/>
   </include>
 </launch>

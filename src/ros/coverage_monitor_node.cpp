@@ -6,6 +6,8 @@
 
 #include "swarm_coverage/core/atomic_file.h"
 #include "swarm_coverage/online/online_lower_bound.h"
+#include "swarm_coverage/ros/mission_command.h"
+#include "swarm_coverage/ros/offline_network.h"
 #include "swarm_coverage/ros/conversions.h"
 #include "swarm_coverage/ros/sim_report.h"
 #include "swarm_coverage/ros/topic_names.h"
@@ -44,7 +46,8 @@ CoverageMonitorNode::CoverageMonitorNode(ros::NodeHandle private_node)
       tracker_(std::make_unique<CoverageTracker>(problem_.graph, problem_.starts, params_.min_visits)),
       has_pose_(static_cast<std::size_t>(params_.robots), false),
       poses_(static_cast<std::size_t>(params_.robots)),
-      wall_start_(ros::WallTime::now()) {
+      wall_start_(ros::WallTime::now()),
+      left_out_(static_cast<std::size_t>(params_.robots), false) {
   const bool latch = true;
   coverage_pub_ = node_.advertise<std_msgs::Float32>(kCoverageTopic, 1, latch);
   count_map_pub_ = node_.advertise<nav_msgs::OccupancyGrid>(kCountMapTopic, 1, latch);
@@ -56,6 +59,8 @@ CoverageMonitorNode::CoverageMonitorNode(ros::NodeHandle private_node)
   update_sub_ =
       node_.subscribe(kUpdateTopic, 10000, &CoverageMonitorNode::onUpdate, this, ros::TransportHints().tcpNoDelay());
   timer_ = node_.createTimer(ros::Duration(1.0 / params_.publish_rate), &CoverageMonitorNode::onTimer, this);
+  ctrl_pub_ = node_.advertise<QuadCtrlSignal>(kCtrlSignalTopic, 10);
+  command_service_ = node_.advertiseService(kMissionCommandService, &CoverageMonitorNode::onMissionCommand, this);
   publishState();
   ROS_INFO("coverage_monitor: %d robots on %s (%d free cells), min visits %d, report %s", params_.robots,
            params_.map_file.c_str(), problem_.graph.vertexCount(), params_.min_visits, params_.report_file.c_str());
@@ -90,6 +95,11 @@ void CoverageMonitorNode::onTimer(const ros::TimerEvent& /*event*/) {
   if (dirty_) publishState();
   checkDone();  // the arrival timeout
   if (done_) return;
+  if (!abort_command_.empty() && (missionAbortDone() || elapsed() - abort_at_ > params_.arrival_timeout)) {
+    ROS_INFO("coverage_monitor: run ended by the ground station's %s", abort_command_.c_str());
+    finish(false);
+    return;
+  }
   if (params_.timeout > 0.0 && elapsed() > params_.timeout) {
     ROS_ERROR("coverage_monitor: timeout after %.1f s with %d of %d cells covered", params_.timeout,
               tracker_->coveredCount(), problem_.graph.vertexCount());
@@ -125,12 +135,12 @@ bool CoverageMonitorNode::arrived(int robot) const {
 
 bool CoverageMonitorNode::allArrived() const {
   for (int i = 0; i < params_.robots; ++i)
-    if (!arrived(i)) return false;
+    if (!left_out_[static_cast<std::size_t>(i)] && !arrived(i)) return false;
   return true;
 }
 
 void CoverageMonitorNode::checkDone() {
-  if (done_ || !tracker_->complete()) return;
+  if (done_ || !tracker_->complete() || !abort_command_.empty()) return;
   if (counts_complete_at_ < 0.0) counts_complete_at_ = elapsed();
   if (allArrived()) {
     finish(false);
@@ -150,7 +160,7 @@ void CoverageMonitorNode::finish(bool timed_out) {
   for (int i = 0; i < params_.robots; ++i) {
     const auto r = static_cast<std::size_t>(i);
     Path path = tracker_->paths()[r];
-    if (!arrived(i)) {
+    if (abort_command_.empty() && !arrived(i)) {
       path.pop_back();
       not_arrived.push_back(i);
     }
@@ -164,8 +174,13 @@ void CoverageMonitorNode::finish(bool timed_out) {
   if (params_.allow_unreachable) addUnreachableCells(&report, problem_.unreachable_cells);
   addSimulatorToReport(params_.sim_service, OwnSimFigures{params_.sim_kind, sim_time, wall_time}, "coverage_monitor",
                        &report);
-  const char* ended_by = timed_out ? "timeout" : not_arrived.empty() ? "coverage" : "arrival_timeout";
+  std::string ended_by = timed_out ? "timeout" : not_arrived.empty() ? "coverage" : "arrival_timeout";
+  if (!timed_out && !abort_command_.empty()) ended_by = abort_command_;
   report.ended_by = ended_by;
+  std::vector<int> left_out;
+  for (int i = 0; i < params_.robots; ++i)
+    if (left_out_[static_cast<std::size_t>(i)]) left_out.push_back(i);
+  addExtraField(&report, "left_out", left_out);
   addExtraField(&report, "not_arrived", not_arrived);
   addExtraField(&report, "rejected_updates", tracker_->rejectedCount());
   addExtraField(&report, "duplicate_updates", tracker_->duplicateCount());
@@ -176,13 +191,64 @@ void CoverageMonitorNode::finish(bool timed_out) {
     ROS_INFO(
         "coverage_monitor: %s after %.1f s sim (%.2f s wall): max length %d, total %ld, lower bound %d; "
         "report %s",
-        report.complete ? "coverage complete" : ended_by, sim_time, wall_time, report.metrics.max_length,
+        report.complete ? "coverage complete" : ended_by.c_str(), sim_time, wall_time, report.metrics.max_length,
         report.metrics.total_length, report.lower_bound, params_.report_file.c_str());
   } catch (const std::exception& e) {
     ROS_ERROR("coverage_monitor: cannot write the report: %s", e.what());
     exit_code_ = kExitReportFailed;
   }
   ros::shutdown();
+}
+
+}  // namespace swarm_coverage
+
+namespace swarm_coverage {
+
+bool CoverageMonitorNode::onMissionCommand(MissionCommand::Request& request, MissionCommand::Response& response) {
+  ParsedMissionCommand parsed;
+  std::string why;
+  response.plan_id = 0;
+  if (done_) {
+    why = "the run is over";
+  } else if (parseMissionCommand(request.command, request.robot, params_.robots, &parsed, &why)) {
+    using Kind = ParsedMissionCommand::Kind;
+    if (!abort_command_.empty() && parsed.kind != Kind::kReturn && parsed.kind != Kind::kLand) {
+      why = "the mission was given up (" + abort_command_ + ")";
+    } else {
+      const int robot = parsed.kind == Kind::kReplanWithout ? parsed.robot : int{QuadCtrlSignal::ALL_ROBOTS};
+      ctrl_pub_.publish(makeCtrlSignal(ctrlSignalCommand(parsed.kind), robot, 0u, Path(), ros::Time::now()));
+      if (parsed.kind == Kind::kReplanWithout) left_out_[static_cast<std::size_t>(parsed.robot)] = true;
+      if (parsed.kind == Kind::kReturn || parsed.kind == Kind::kLand) {
+        abort_command_ = missionCommandName(parsed.kind);
+        abort_at_ = elapsed();
+      }
+      response.accepted = true;
+      response.message = std::string(commandName(ctrlSignalCommand(parsed.kind))) + " sent to " +
+                         (robot == QuadCtrlSignal::ALL_ROBOTS ? std::string("every robot") : "robot " + std::to_string(robot));
+      ROS_INFO("coverage_monitor: ground station: %s: %s", request.command.c_str(), response.message.c_str());
+      return true;
+    }
+  }
+  response.accepted = false;
+  response.message = why;
+  ROS_WARN("coverage_monitor: refused the ground station's '%s': %s", request.command.c_str(), why.c_str());
+  return true;
+}
+
+bool CoverageMonitorNode::missionAbortDone() const {
+  const GridMap& map = problem_.graph.map();
+  for (int i = 0; i < params_.robots; ++i) {
+    const auto r = static_cast<std::size_t>(i);
+    if (!has_pose_[r]) return false;
+    const auto& p = poses_[r].pose.position;
+    if (abort_command_ == "land") {
+      if (p.z > 0.3) return false;
+    } else if (std::hypot(p.x - map.cellCenterX(problem_.starts[r]), p.y - map.cellCenterY(problem_.starts[r])) >=
+               params_.arrival_tolerance) {
+      return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace swarm_coverage

@@ -30,6 +30,14 @@ const char* commandName(std::uint8_t command) {
       return "STOP";
     case QuadCtrlSignal::REPLAN:
       return "REPLAN";
+    case QuadCtrlSignal::HOLD:
+      return "HOLD";
+    case QuadCtrlSignal::RESUME:
+      return "RESUME";
+    case QuadCtrlSignal::RETURN:
+      return "RETURN";
+    case QuadCtrlSignal::LAND:
+      return "LAND";
     default:
       return "unknown command";
   }

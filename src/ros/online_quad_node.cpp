@@ -2,8 +2,10 @@
 
 #include <cmath>
 
+#include "swarm_coverage/core/bfs_distances.h"
 #include "swarm_coverage/core/seeded_random.h"
 #include "swarm_coverage/ros/conversions.h"
+#include "swarm_coverage/ros/offline_network.h"
 #include "swarm_coverage/ros/topic_names.h"
 
 namespace swarm_coverage {
@@ -27,6 +29,7 @@ OnlineQuadParams OnlineQuadParams::read(const ParameterReader& params, const std
   p.frame_id = params.optionalString("frame_id", p.frame_id);
   p.allow_unreachable = params.optionalBool("allow_unreachable", p.allow_unreachable);
   p.wait_for_monitor = params.optionalBool("wait_for_monitor", p.wait_for_monitor);
+  p.start_held = params.optionalBool("start_held", p.start_held);
   p.planner.crit_dist = params.optionalDouble("crit_dist", p.planner.crit_dist);
   p.planner.reach_threshold = params.optionalDouble("reach_threshold", p.planner.reach_threshold);
   p.planner.mode = p.control_mode;
@@ -80,6 +83,8 @@ OnlineQuadNode::OnlineQuadNode(ros::NodeHandle private_node, const std::string& 
   target_pub_ = node_.advertise<geometry_msgs::PoseStamped>(targetTopic(params_.robot_id), 10);
   pose_sub_ = node_.subscribe(poseTopic(params_.robot_id), 10, &OnlineQuadNode::onPose, this,
                               ros::TransportHints().tcpNoDelay());
+  held_ = params_.start_held;
+  ctrl_sub_ = node_.subscribe(kCtrlSignalTopic, 10, &OnlineQuadNode::onCtrlSignal, this);
   ROS_INFO("robot %d/%d (%s) on %s: start %d, z %.2f m, %s mode, min visits %d", params_.robot_id, params_.robots,
            algorithm_->name().c_str(), params_.map_file.c_str(), start_, params_.z,
            params_.control_mode == ControlMode::kSim ? "sim" : "field", params_.min_visits);
@@ -98,8 +103,51 @@ bool OnlineQuadNode::networkReady() {
 void OnlineQuadNode::onPose(const geometry_msgs::PoseStamped& pose) {
   const Eigen::Vector3d position = positionOf(pose);
   if (!planner_->hasTarget()) planner_->setTargetVertex(start_, position);  // take off to the start
-  if (planner_->update(position) && !finished_) decideAt(planner_->targetVertex(), position);
-  target_pub_.publish(toPoseStamped(planner_->command(), params_.frame_id, ros::Time::now()));
+  if (planner_->update(position) && !finished_) {
+    if (held_ || stopped_ || returning_ || landing_)
+      obeyCommandAt(planner_->targetVertex(), position);
+    else
+      decideAt(planner_->targetVertex(), position);
+  }
+  target_pub_.publish(toPoseStamped(commandedTarget(), params_.frame_id, ros::Time::now()));
+}
+
+void OnlineQuadNode::onCtrlSignal(const QuadCtrlSignal& signal) {
+  if (signal.robot != QuadCtrlSignal::ALL_ROBOTS && signal.robot != params_.robot_id) return;
+  switch (signal.command) {
+    case QuadCtrlSignal::HOLD:
+      held_ = true;
+      break;
+    case QuadCtrlSignal::START:
+    case QuadCtrlSignal::RESUME:
+      held_ = false;
+      break;
+    case QuadCtrlSignal::STOP:
+      stopped_ = true;
+      break;
+    case QuadCtrlSignal::RETURN:
+      returning_ = true;
+      break;
+    case QuadCtrlSignal::LAND:
+      landing_ = true;
+      break;
+    default:
+      ROS_WARN("robot %d: ignoring %s on %s", params_.robot_id, commandName(signal.command), kCtrlSignalTopic);
+      return;
+  }
+  ROS_INFO("robot %d: %s", params_.robot_id, commandName(signal.command));
+}
+
+void OnlineQuadNode::obeyCommandAt(VertexId current, const Eigen::Vector3d& position) {
+  if (landing_ || !returning_ || current == start_) return;  // hover (or descend) here
+  const std::vector<VertexId> home = bfsTree(problem_.graph, current).pathTo(start_);
+  if (home.size() >= 2) planner_->setTargetVertex(home[1], position);
+}
+
+Eigen::Vector3d OnlineQuadNode::commandedTarget() const {
+  Eigen::Vector3d target = planner_->command();
+  if (landing_ && planner_->targetReached()) target.z() = 0.0;
+  return target;
 }
 
 void OnlineQuadNode::decideAt(VertexId current, const Eigen::Vector3d& position) {

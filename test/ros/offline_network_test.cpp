@@ -38,6 +38,10 @@ TEST(OfflineNetwork, CommandNames) {
   EXPECT_EQ(std::string(commandName(QuadCtrlSignal::START)), "START");
   EXPECT_EQ(std::string(commandName(QuadCtrlSignal::STOP)), "STOP");
   EXPECT_EQ(std::string(commandName(QuadCtrlSignal::REPLAN)), "REPLAN");
+  EXPECT_EQ(std::string(commandName(QuadCtrlSignal::HOLD)), "HOLD");
+  EXPECT_EQ(std::string(commandName(QuadCtrlSignal::RESUME)), "RESUME");
+  EXPECT_EQ(std::string(commandName(QuadCtrlSignal::RETURN)), "RETURN");
+  EXPECT_EQ(std::string(commandName(QuadCtrlSignal::LAND)), "LAND");
   EXPECT_EQ(std::string(commandName(9)), "unknown command");
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "swarm_coverage/CountUpdateStamped.h"
+#include "swarm_coverage/MissionCommand.h"
 #include "swarm_coverage/core/coverage_report.h"
 #include "swarm_coverage/online/coverage_tracker.h"
 #include "swarm_coverage/ros/node_params.h"
@@ -64,6 +65,14 @@ struct CoverageMonitorParams {
 /// real_time_factor, collisions: 0}, "ended_by": "coverage") atomically to ~report and shuts down (exit 0): with
 /// required="true" in the launch file this ends the whole run. After ~timeout it writes the report anyway
 /// ("ended_by": "timeout"). The exit code is kExitTimeout whenever the report's coverage is incomplete.
+///
+/// Mission commands (issue 14): the service `mission_command` (srv/MissionCommand.srv) takes the ground
+/// station's commands and relays them to the quads on `quadCtrlSignal`: start, hold, resume, return and land to
+/// every robot (START, HOLD, RESUME, RETURN, LAND); replan_without N sends STOP to robot N, which hovers for good,
+/// and the others go on covering (online algorithms need no plan): N's arrival is no longer awaited and the report
+/// lists it in "left_out". After return (land) the run ends once every robot is within ~arrival_tolerance of
+/// its start (below 0.3 m height), or ~arrival_timeout after the command, with "ended_by": "return" ("land")
+/// and the paths as flown until the command (the quads finish their current move first).
 class CoverageMonitorNode {
  public:
   /// @throw ParameterError for a bad parameter, map or start.
@@ -82,6 +91,10 @@ class CoverageMonitorNode {
   void finish(bool timed_out);
   /// Sim seconds since the first valid ROS time seen (0 before).
   double elapsed();
+  /// The `mission_command` service (issue 14): relays the command on quadCtrlSignal.
+  bool onMissionCommand(MissionCommand::Request& request, MissionCommand::Response& response);
+  /// After return / land: true when every robot is home (landed).
+  bool missionAbortDone() const;
 
   CoverageMonitorParams params_;
   CoverageProblem problem_;
@@ -94,6 +107,9 @@ class CoverageMonitorNode {
   bool dirty_ = true;
   bool done_ = false;
   int exit_code_ = 0;
+  std::vector<bool> left_out_;        ///< robots dropped by replan_without (their arrival is not awaited)
+  std::string abort_command_;         ///< "return" or "land" once commanded; empty before
+  double abort_at_ = -1.0;            ///< elapsed() at that command
 
   ros::NodeHandle node_;
   ros::Subscriber update_sub_;
@@ -102,6 +118,8 @@ class CoverageMonitorNode {
   ros::Publisher count_map_pub_;
   std::vector<ros::Publisher> trail_pubs_;
   ros::Timer timer_;
+  ros::ServiceServer command_service_;
+  ros::Publisher ctrl_pub_;
 };
 
 }  // namespace swarm_coverage

@@ -37,7 +37,7 @@ QuadCtrlSignal makeCtrlSignal(std::uint8_t command, int robot, std::uint32_t pla
 /// A report of `robot` about plan `plan_id`, stamped `stamp`.
 PathCompleted makePathCompleted(int robot, std::uint32_t plan_id, std::uint8_t status, const ros::Time& stamp);
 
-/// "START", "STOP", "REPLAN" or "command <n>".
+/// "START", "STOP", "REPLAN", "HOLD", "RESUME", "RETURN", "LAND" or "unknown command".
 const char* commandName(std::uint8_t command);
 
 }  // namespace swarm_coverage

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "swarm_coverage/CountUpdateStamped.h"
+#include "swarm_coverage/QuadCtrlSignal.h"
 #include "swarm_coverage/online/online_algorithm.h"
 #include "swarm_coverage/ros/node_params.h"
 #include "swarm_coverage/sim/waypoint_planner.h"
@@ -40,6 +41,8 @@ struct OnlineQuadParams {
   std::string frame_id = "map";
   bool allow_unreachable = false;
   bool wait_for_monitor = true;
+  /// ~start_held: begin held (hover at the start) until the monitor relays START or RESUME (issue 14).
+  bool start_held = false;
   WaypointPlannerParams planner;
 
   /// Reads and checks the parameters (not yet against the map).
@@ -62,6 +65,12 @@ struct OnlineQuadParams {
 /// monitor, ~wait_for_monitor) as subscriber; TCPROS then delivers every update in order. The node never exits
 /// by itself (the thesis code published and shut down in the same tick): it hovers, and the coverage monitor
 /// ends the run.
+///
+/// Mission commands (issue 14): it also subscribes `quadCtrlSignal` (QuadCtrlSignal, from the coverage monitor,
+/// which relays the ground station). Each takes effect once the current move is finished (the count update of
+/// that move is already out): HOLD hovers there (no decision) until RESUME or START; STOP (to this robot: left
+/// out of the mission) hovers there for good; RETURN flies the shortest street path back to the start vertex
+/// and hovers; LAND descends to z = 0 at that vertex. No count update is published after STOP, RETURN or LAND.
 class OnlineQuadNode {
  public:
   /// @param algorithm "nc", "lrta", "ec" or "pg" (fixed per executable)
@@ -78,6 +87,12 @@ class OnlineQuadNode {
  private:
   void onPose(const geometry_msgs::PoseStamped& pose);
   void onUpdate(const CountUpdateStamped& message);
+  /// Mission commands relayed by the monitor on quadCtrlSignal (issue 14).
+  void onCtrlSignal(const QuadCtrlSignal& signal);
+  /// At a reached vertex while a mission command holds the robot: the next return hop, or nothing.
+  void obeyCommandAt(VertexId current, const Eigen::Vector3d& position);
+  /// The target to publish: the planner's command, or the reached vertex at z = 0 once landing.
+  Eigen::Vector3d commandedTarget() const;
   /// True once every expected subscriber has listened on updateLRTACount (then for good: a robot that dies later
   /// must not stop the others).
   bool networkReady();
@@ -93,12 +108,17 @@ class OnlineQuadNode {
   bool finished_ = false;
   int expected_subscribers_ = 1;
   bool network_ready_ = false;
+  bool held_ = false;       ///< HOLD (or ~start_held) until RESUME / START
+  bool stopped_ = false;    ///< STOP: left out of the mission, hovers for good
+  bool returning_ = false;  ///< RETURN: flies home, then hovers
+  bool landing_ = false;    ///< LAND: descends at the reached vertex
 
   ros::NodeHandle node_;
   ros::Publisher target_pub_;
   ros::Publisher update_pub_;
   ros::Subscriber pose_sub_;
   ros::Subscriber update_sub_;
+  ros::Subscriber ctrl_sub_;
 };
 
 /// The main() of one quad executable: ros::init has run; builds and spins an OnlineQuadNode.
