@@ -152,6 +152,11 @@ if(CATKIN_ENABLE_TESTING)
   foreach(console_test console_state_test console_server_test)
     add_test(NAME ${console_test} COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/console/${console_test}.py)
   endforeach()
+  # ... and in a real browser (headless Debian chromium + chromedriver) during a kinematic online run; it fails,
+  # never skips, when the browser cannot start. Needs the nodes it launches.
+  add_test(NAME console_browser_test COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/console/browser_test.py
+           --build ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(console_browser_test PROPERTIES TIMEOUT 1500)
 
   # rostests (test/ros/*.test): launch the nodes under their own master; the checkers are python scripts there.
   find_package(rostest REQUIRED)

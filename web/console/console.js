@@ -10,8 +10,8 @@ function colourOf(id) { return COLOURS[id % COLOURS.length]; }
 
 function heat(value) {  // 0..100 visits scaled (100: min_visits reached)
   if (value <= 0) return '#ffffff';
-  const t = value / 100;
-  const r = 255, g = Math.round(235 - 200 * t), b = Math.round(180 - 170 * t);
+  const t = value / 100;  // light yellow (one visit short of nothing) -> orange (done)
+  const r = Math.round(255 - 20 * t), g = Math.round(240 - 110 * t), b = Math.round(170 - 120 * t);
   return 'rgb(' + r + ',' + g + ',' + b + ')';
 }
 
@@ -31,17 +31,19 @@ function draw(snap) {
     }
   }
   for (const d of snap.drones) {
-    if (d.trail.length > 1) {
-      ctx.strokeStyle = colourOf(d.id); ctx.lineWidth = Math.max(1, cell / 8); ctx.beginPath();
-      d.trail.forEach((p, k) => { const [x, y] = toPx(p[0], p[1]); if (k) ctx.lineTo(x, y); else ctx.moveTo(x, y); });
-      ctx.stroke();
+    if (d.trail.length > 1) {  // a white casing under each trail keeps it visible on any heat colour
+      for (const [style, width] of [['#ffffff', Math.max(3, cell / 4)], [colourOf(d.id), Math.max(1, cell / 8)]]) {
+        ctx.strokeStyle = style; ctx.lineWidth = width; ctx.lineJoin = 'round'; ctx.beginPath();
+        d.trail.forEach((p, k) => { const [x, y] = toPx(p[0], p[1]); if (k) ctx.lineTo(x, y); else ctx.moveTo(x, y); });
+        ctx.stroke();
+      }
     }
   }
   for (const d of snap.drones) {
     if (!d.position) continue;
     const [x, y] = toPx(d.position[0], d.position[1]);
     ctx.fillStyle = colourOf(d.id); ctx.beginPath(); ctx.arc(x, y, Math.max(4, cell / 3), 0, 2 * Math.PI); ctx.fill();
-    ctx.fillStyle = '#000'; ctx.font = Math.max(10, cell / 2) + 'px sans-serif'; ctx.fillText(String(d.id), x + cell / 3, y - cell / 3);
+    ctx.fillStyle = '#000'; ctx.font = Math.max(10, cell / 2) + 'px sans-serif'; ctx.fillText(String(d.id), Math.min(x + cell / 3, canvas.width - cell / 2), Math.max(y - cell / 3, cell / 2));
   }
 }
 
