@@ -41,6 +41,7 @@
   <arg name="console_token" default="" doc="console: the token controls need (empty: a random one, printed)"/>
   <arg name="console_linger" default="30" doc="console: seconds it stays up after the run, for the downloads"/>
   <arg name="console_url_file" default="" doc="console: if set, 'URL TOKEN' is written there"/>
+  <arg name="start_held" default="false" doc="kernelNode plans, then waits for the console's start"/>
 
   <!-- a bad robots, sim or algorithm value ends roslaunch here, before any node starts -->
   <include file="$(dirname)/include/check_args.launch">
@@ -85,6 +86,7 @@
     <param name="sim_kind" value="$(arg sim)"/>
     <param name="allow_unreachable" value="$(arg allow_unreachable)"/>
     <param name="sim_service" type="str" value="$(eval 'finish_sim' if arg('sim') == 'bullet' else '')"/>
+    <param name="wait_for_start" value="$(arg start_held)"/>
   </node>
 
   <include if="$(arg console)" file="$(dirname)/include/ground_station.launch">

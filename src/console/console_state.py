@@ -281,6 +281,8 @@ class ConsoleState:
         if now - d.last_pose_wall > LOST_AFTER and not self._ended:
             return 'lost'
         on_ground = d.position[2] < LANDED_HEIGHT
+        if on_ground and d.max_height < LANDED_HEIGHT:
+            return 'ready'  # on the ground, not flown yet
         if on_ground and (self._aborted == 'land' or d.armed is False):
             return 'landed'
         if on_ground and d.max_height > 2 * LANDED_HEIGHT:

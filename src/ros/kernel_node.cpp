@@ -12,6 +12,7 @@
 #include "swarm_coverage/core/coverage_report.h"
 #include "swarm_coverage/core/json_writer.h"
 #include "swarm_coverage/ros/conversions.h"
+#include "swarm_coverage/ros/mission_command.h"
 #include "swarm_coverage/ros/offline_network.h"
 #include "swarm_coverage/ros/sim_report.h"
 #include "swarm_coverage/ros/topic_names.h"
@@ -24,6 +25,8 @@ namespace {
 constexpr double kTickPeriod = 0.05;
 /// Replans allowed beyond one per robot failure (for vertices whose poses were missed).
 constexpr int kExtraReplans = 5;
+/// After the ground station's return / land: the run ends at the latest this long after it [s of ROS time].
+constexpr double kAbortGrace = 60.0;
 
 std::string knownAlgorithms() {
   std::string names;
@@ -54,6 +57,7 @@ KernelParams KernelParams::read(const ParameterReader& params, const std::vector
   p.resend_period = params.optionalDouble("resend_period", p.resend_period);
   p.arrival_tolerance = params.optionalDouble("arrival_tolerance", p.arrival_tolerance);
   p.shutdown_delay = params.optionalDouble("shutdown_delay", p.shutdown_delay);
+  p.wait_for_start = params.optionalBool("wait_for_start", p.wait_for_start);
   p.sim_kind = params.optionalString("sim_kind", p.sim_kind);
   p.frame_id = params.optionalString("frame_id", p.frame_id);
   p.allow_unreachable = params.optionalBool("allow_unreachable", p.allow_unreachable);
@@ -120,6 +124,7 @@ KernelNode::KernelNode(ros::NodeHandle private_node, const std::vector<std::stri
         targetTopic(i), 10, [this, i](const geometry_msgs::PoseStamped::ConstPtr&) { onHeartbeat(i); }));
   }
   timer_ = node_.createWallTimer(ros::WallDuration(kTickPeriod), &KernelNode::onTimer, this);
+  command_service_ = node_.advertiseService(kMissionCommandService, &KernelNode::onMissionCommand, this);
   publishState();
   ROS_INFO("kernelNode: %s planned %d robots on %s (%d free cells) in %.2f s: max length %d, lower bound %d",
            algorithmName(algorithm).c_str(), params_.robots, params_.map_file.c_str(), problem_.graph.vertexCount(),
@@ -149,7 +154,11 @@ void KernelNode::onHeartbeat(int i) {
 
 void KernelNode::onPose(int i, const geometry_msgs::PoseStamped& pose) {
   if (done_) return;
-  links_[static_cast<std::size_t>(i)].z = pose.pose.position.z;
+  RobotLink& link = links_[static_cast<std::size_t>(i)];
+  link.z = pose.pose.position.z;
+  link.x = pose.pose.position.x;
+  link.y = pose.pose.position.y;
+  link.has_pose = true;
   if (!mission_->observePosition(i, pose.pose.position.x, pose.pose.position.y, params_.arrival_tolerance)) return;
   dirty_ = true;
   if (mission_->done(i)) checkDone();
@@ -172,6 +181,14 @@ void KernelNode::onTimer(const ros::WallTimerEvent& /*event*/) {
   if (done_) return;
   const ros::Time now = ros::Time::now();
   if (now.isZero()) return;  // no /clock yet
+  if (!abort_command_.empty()) {  // the ground station gave the mission up: wait for the robots, then end
+    if (missionAbortDone() || (now - abort_at_).toSec() > kAbortGrace) finish(abort_command_);
+    return;
+  }
+  if (!started_ && params_.wait_for_start && !start_commanded_) {
+    ROS_INFO_THROTTLE(10.0, "kernelNode: planned; waiting for the ground station's start (~wait_for_start)");
+    return;
+  }
   if (!started_) {
     const int listeners = static_cast<int>(command_pub_.getNumSubscribers());
     const bool waited_too_long = (ros::WallTime::now() - wall_start_).toSec() > params_.startup_timeout;
@@ -330,6 +347,79 @@ void KernelNode::finish(const std::string& ended_by) {
   shutdown_timer_ = node_.createWallTimer(
       ros::WallDuration(std::max(params_.shutdown_delay, 1e-3)), [](const ros::WallTimerEvent&) { ros::shutdown(); },
       true);
+}
+
+}  // namespace swarm_coverage
+
+namespace swarm_coverage {
+
+bool KernelNode::onMissionCommand(MissionCommand::Request& request, MissionCommand::Response& response) {
+  using Kind = ParsedMissionCommand::Kind;
+  ParsedMissionCommand parsed;
+  std::string why;
+  response.accepted = false;
+  response.plan_id = 0;
+  if (done_) {
+    why = "the run is over";
+  } else if (!parseMissionCommand(request.command, request.robot, params_.robots, &parsed, &why)) {
+    // why is set
+  } else if (!abort_command_.empty() && parsed.kind != Kind::kReturn && parsed.kind != Kind::kLand) {
+    why = "the mission was given up (" + abort_command_ + ")";
+  } else if (parsed.kind == Kind::kStart) {
+    if (started_ || start_commanded_) {
+      why = "already started";
+    } else {
+      start_commanded_ = true;
+      response.accepted = true;
+      response.message = "START follows as soon as every robot listens";
+    }
+  } else if (parsed.kind == Kind::kReplanWithout) {
+    if (!started_) {
+      why = "not started yet";
+    } else if (!mission_->alive(parsed.robot)) {
+      why = "robot " + std::to_string(parsed.robot) + " has already failed";
+    } else {
+      fail(parsed.robot, "left out by the ground station");
+      response.accepted = true;
+      response.plan_id = mission_->latestPlanId();
+      response.message = "robot " + std::to_string(parsed.robot) + " sent STOP; plan " +
+                         std::to_string(response.plan_id) + " for the others";
+      if (!done_) checkDone();
+    }
+  } else {
+    command_pub_.publish(makeCtrlSignal(ctrlSignalCommand(parsed.kind), QuadCtrlSignal::ALL_ROBOTS,
+                                        mission_->latestPlanId(), {}, ros::Time::now()));
+    if (parsed.kind == Kind::kReturn || parsed.kind == Kind::kLand) {
+      abort_command_ = missionCommandName(parsed.kind);
+      abort_at_ = ros::Time::now();
+    }
+    response.accepted = true;
+    response.message = std::string(commandName(ctrlSignalCommand(parsed.kind))) + " sent to every robot";
+  }
+  if (response.accepted) {
+    ROS_INFO("kernelNode: ground station: %s: %s", request.command.c_str(), response.message.c_str());
+  } else {
+    response.message = why;
+    ROS_WARN("kernelNode: refused the ground station's '%s': %s", request.command.c_str(), why.c_str());
+  }
+  return true;
+}
+
+bool KernelNode::missionAbortDone() const {
+  const GridMap& map = problem_.graph.map();
+  for (int i = 0; i < params_.robots; ++i) {
+    const RobotLink& link = links_[static_cast<std::size_t>(i)];
+    if (!mission_->alive(i)) continue;
+    if (!link.has_pose) return false;
+    if (abort_command_ == "land") {
+      if (link.z > 0.3) return false;
+    } else {
+      const VertexId home = problem_.starts[static_cast<std::size_t>(i)];
+      if (std::hypot(link.x - map.cellCenterX(home), link.y - map.cellCenterY(home)) >= params_.arrival_tolerance)
+        return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace swarm_coverage

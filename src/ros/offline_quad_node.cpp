@@ -64,6 +64,12 @@ void OfflineQuadNode::onCommand(const QuadCtrlSignal& signal) {
     if (commanded_) hold_request_ = true;
     return;
   }
+  if (signal.command == QuadCtrlSignal::HOLD || signal.command == QuadCtrlSignal::RESUME ||
+      signal.command == QuadCtrlSignal::RETURN || signal.command == QuadCtrlSignal::LAND) {
+    onMissionCommand(signal);
+    return;
+  }
+  if (returning_ || landing_) return;  // the mission was given up
   if (signal.command != QuadCtrlSignal::START && signal.command != QuadCtrlSignal::REPLAN) {
     ROS_WARN_THROTTLE(5.0, "quadOffline %d: ignoring unknown command %u", params_.robot_id, signal.command);
     return;
@@ -87,6 +93,7 @@ void OfflineQuadNode::onCommand(const QuadCtrlSignal& signal) {
     return;
   }
   path_ = path;
+  if (home_ < 0) home_ = path_.front();
   index_ = 0;
   flying_ = true;
   completed_ = false;
@@ -128,11 +135,16 @@ void OfflineQuadNode::onPose(const geometry_msgs::PoseStamped& pose) {
     new_target_ = false;
   }
   if (flying_ && planner_->update(position)) {
-    if (index_ == 0 && speed_ > params_.settle_speed) {
+    if (obeyMissionCommand(position)) {
+      // held, or landing: no next vertex
+    } else if (index_ == 0 && speed_ > params_.settle_speed) {
       // a new plan: brake at its first vertex before turning, so leftover speed cannot swing the vehicle sideways
     } else if (index_ + 1 < path_.size()) {
       ++index_;
       planner_->setTargetVertex(path_[index_], position);
+    } else if (returning_) {
+      flying_ = false;
+      ROS_INFO("quadOffline %d: home at %d", params_.robot_id, path_.back());
     } else {
       flying_ = false;
       completed_ = true;
@@ -142,7 +154,52 @@ void OfflineQuadNode::onPose(const geometry_msgs::PoseStamped& pose) {
   } else if (!flying_) {
     planner_->update(position);
   }
-  target_pub_.publish(toPoseStamped(planner_->command(), params_.frame_id, ros::Time::now()));
+  Eigen::Vector3d target = planner_->command();
+  if (landing_ && !flying_) target.z() = 0.0;
+  target_pub_.publish(toPoseStamped(target, params_.frame_id, ros::Time::now()));
+}
+
+void OfflineQuadNode::onMissionCommand(const QuadCtrlSignal& signal) {
+  ROS_INFO("quadOffline %d: %s", params_.robot_id, commandName(signal.command));
+  if (signal.command == QuadCtrlSignal::HOLD) {
+    held_ = true;
+  } else if (signal.command == QuadCtrlSignal::RESUME) {
+    held_ = false;
+  } else if (!returning_ && !landing_) {  // RETURN or LAND: the plan is given up
+    if (flying_) report(plan_id_, PathCompleted::ABORTED);
+    completed_ = false;
+    returning_ = signal.command == QuadCtrlSignal::RETURN;
+    landing_ = signal.command == QuadCtrlSignal::LAND;
+    held_ = false;
+    if (!commanded_) return;  // still on the ground
+    if (!flying_) {            // hovering: act from here at the next pose
+      path_ = {planner_->targetVertex() >= 0 ? planner_->targetVertex() : home_};
+      index_ = 0;
+      flying_ = true;
+      new_target_ = true;
+    }
+  }
+}
+
+bool OfflineQuadNode::obeyMissionCommand(const Eigen::Vector3d& position) {
+  if (landing_) {
+    flying_ = false;  // descend here (onPose sends z = 0)
+    return true;
+  }
+  if (returning_ && !heading_home_ && home_ >= 0) {  // the first vertex reached after RETURN: head home
+    const Path home = bfsTree(graph_, path_[index_]).pathTo(home_);
+    heading_home_ = true;
+    if (home.size() >= 2) {
+      path_ = home;
+      index_ = 1;
+      planner_->setTargetVertex(path_[index_], position);
+      return true;
+    }
+    path_ = {path_[index_]};
+    index_ = 0;
+    return false;  // already home: the end of the way home
+  }
+  return held_;
 }
 
 }  // namespace swarm_coverage

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "swarm_coverage/MissionCommand.h"
 #include "swarm_coverage/PathCompleted.h"
 #include "swarm_coverage/offline/coverage_planner.h"
 #include "swarm_coverage/offline/replan_mission.h"
@@ -57,6 +58,8 @@ struct KernelParams {
   double resend_period = 1.0;
   double arrival_tolerance = 0.3;
   double shutdown_delay = 0.5;
+  /// ~wait_for_start (false): plan, then wait for the ground station's start (mission_command) before START.
+  bool wait_for_start = false;
   std::string sim_kind = "kinematic";
   std::string frame_id = "map";
   bool allow_unreachable = false;
@@ -93,6 +96,14 @@ struct KernelParams {
 /// first plan's max/total length), "paths_from": "pose") is written atomically to ~report, STOP goes to ALL_ROBOTS, and
 /// after ~shutdown_delay the node shuts down: exit 0 on complete coverage, kKernelExitIncomplete otherwise,
 /// kKernelExitReportFailed if the report cannot be written. With required="true" this ends the launch.
+///
+/// Mission commands (issue 14): the service `mission_command` (srv/MissionCommand.srv) takes the ground
+/// station's commands. start: sends START when ~wait_for_start held it back (else refused: already started);
+/// hold, resume, return, land: broadcast as HOLD, RESUME, RETURN, LAND on quadCtrlSignal; replan_without N:
+/// robot N is declared failed ("left out by the ground station"), sent STOP, and the unvisited cells are
+/// replanned among the others exactly as for a silent robot; the answer carries the new plan id. After return
+/// (land) no command is repeated and no robot is declared failed; the run ends ("ended_by": "return" / "land")
+/// once every robot is within ~arrival_tolerance of its start (below 0.3 m height), or kAbortGrace s after.
 class KernelNode {
  public:
   /// @throw ParameterError for bad parameters, map or starts, an unknown algorithm, a map too large for it, or a
@@ -109,6 +120,8 @@ class KernelNode {
     ros::Time last_sent;    ///< zero: send at the next tick
     ros::Time reported_at;  ///< when its COMPLETED for the current plan came
     double z = 0.0;         ///< last pose height [m] (for the trail; the mission matches x, y to the plan)
+    double x = 0.0, y = 0.0;  ///< last pose [m] (the end of a return / land)
+    bool has_pose = false;
   };
 
   void onCompleted(const PathCompleted& report);
@@ -123,6 +136,10 @@ class KernelNode {
   void finish(const std::string& ended_by);
   void publishState();
   double elapsed() const;
+  /// The `mission_command` service (issue 14).
+  bool onMissionCommand(MissionCommand::Request& request, MissionCommand::Response& response);
+  /// After return / land: true when every robot is home (landed).
+  bool missionAbortDone() const;
 
   KernelParams params_;
   CoverageProblem problem_;
@@ -137,6 +154,9 @@ class KernelNode {
   ros::Time start_time_;
   ros::WallTime wall_start_;
   ros::WallTime started_wall_;
+  bool start_commanded_ = false;  ///< the ground station's start (with ~wait_for_start)
+  std::string abort_command_;     ///< "return" / "land" once commanded
+  ros::Time abort_at_;
 
   ros::NodeHandle node_;
   ros::Publisher command_pub_;
@@ -147,6 +167,7 @@ class KernelNode {
   std::vector<ros::Subscriber> heartbeat_subs_;
   ros::WallTimer timer_;
   ros::WallTimer shutdown_timer_;
+  ros::ServiceServer command_service_;
 };
 
 }  // namespace swarm_coverage

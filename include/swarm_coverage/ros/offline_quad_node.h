@@ -57,6 +57,11 @@ struct OfflineQuadParams {
 /// flying, and turning at speed swings it sideways by more than the 0.16 m a Firefly has on each side in a 1 m street.
 /// A path that is not a walk on the map is refused with FAILED. The node never exits by itself (kernelNode ends the
 /// run).
+///
+/// Mission commands relayed by kernelNode from the ground station (issue 14): HOLD hovers at the next vertex
+/// reached (targets, the heartbeat, go on) until RESUME; RETURN reports the unfinished plan ABORTED and flies the
+/// shortest street path from the next vertex back to its first plan's start; LAND reports ABORTED and descends to
+/// z = 0 at the next vertex. After RETURN or LAND, START/REPLAN are ignored.
 class OfflineQuadNode {
  public:
   /// @throw ParameterError for missing/bad parameters (bad map, negative robot id, bad control mode or z).
@@ -68,6 +73,10 @@ class OfflineQuadNode {
  private:
   void onCommand(const QuadCtrlSignal& signal);
   void onPose(const geometry_msgs::PoseStamped& pose);
+  /// HOLD, RESUME, RETURN, LAND (issue 14).
+  void onMissionCommand(const QuadCtrlSignal& signal);
+  /// At a vertex reached while HOLD / RETURN / LAND applies: true when the path must not advance there.
+  bool obeyMissionCommand(const Eigen::Vector3d& position);
   void report(std::uint32_t plan_id, std::uint8_t status);
   /// If the vehicle is over another free cell than the new plan's first vertex (a REPLAN sent while it was between
   /// vertices, or planned from a vertex kernelNode saw it reach a few poses ago), prepends a shortest street path
@@ -91,6 +100,11 @@ class OfflineQuadNode {
   bool completed_ = false;     ///< path_ flown to its end
   bool new_target_ = false;    ///< aim at path_[index_] at the next pose
   bool hold_request_ = false;  ///< hover where the next pose is (STOP)
+  bool held_ = false;          ///< HOLD until RESUME
+  bool returning_ = false;     ///< RETURN given
+  bool heading_home_ = false;  ///< path_ is the way home
+  bool landing_ = false;       ///< LAND
+  VertexId home_ = -1;         ///< the first plan's first vertex
 
   ros::NodeHandle node_;
   ros::Publisher target_pub_;
