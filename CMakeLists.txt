@@ -149,7 +149,7 @@ if(CATKIN_ENABLE_TESTING)
            --build ${CMAKE_CURRENT_BINARY_DIR})
 
   # The ground-station console (issue 14): its state and its web server's security, no ROS (test/console/).
-  foreach(console_test console_state_test console_server_test)
+  foreach(console_test console_state_test console_server_test rviz_config_test)
     add_test(NAME ${console_test} COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/console/${console_test}.py)
   endforeach()
   # ... and in a real browser (headless Debian chromium + chromedriver) during a kinematic online run; it fails,
