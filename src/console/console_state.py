@@ -74,6 +74,7 @@ class ConsoleState:
         self._held = False
         self._aborted = None          # 'return' / 'land'
         self._report = None           # dict: ended_by, complete, files [{name, size}]
+        self._shown_status = [None] * robots  # for the log of status changes
         self._ended = False
 
     # ---- inputs (ROS callbacks) -------------------------------------------------------------------------
@@ -264,11 +265,20 @@ class ConsoleState:
                 self._log('command', 'command not confirmed within %.0f s: %s' % (CONFIRM_TIMEOUT, what))
 
     def tick(self):
-        """Called periodically (no pose may arrive once everything stands still): re-checks confirmations."""
+        """Called periodically (no pose may arrive once everything stands still): re-checks confirmations and
+        logs a drone becoming lost, crashed or landed (a silent pose topic makes no callback)."""
         with self._lock:
             before = [e['state'] for e in self._commands]
             self._check_commands()
-            if before != [e['state'] for e in self._commands]:
+            changed = before != [e['state'] for e in self._commands]
+            for d in self._drones:
+                status = self._status(d)
+                if status != self._shown_status[d.id]:
+                    if status in ('lost', 'crashed', 'landed'):
+                        self._log('lost' if status != 'landed' else 'drone', 'drone %d: %s' % (d.id, status))
+                    self._shown_status[d.id] = status
+                    changed = True
+            if changed:
                 self.version += 1
 
     # ---- output ------------------------------------------------------------------------------------------

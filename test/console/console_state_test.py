@@ -96,6 +96,10 @@ class States(unittest.TestCase):
         self.assertEqual(statuses, ['crashed', 'flying'])
         self.clock.now += 2.0
         self.assertEqual([d['status'] for d in self.state.snapshot()['drones']], ['crashed', 'lost'])
+        self.state.tick()
+        self.state.tick()
+        events = [e['text'] for e in self.state.snapshot()['events']]
+        self.assertEqual((events.count('drone 0: crashed'), events.count('drone 1: lost')), (1, 1))
 
     def test_field_bridge_link_and_battery(self):
         self.fly(0.5)
