@@ -4,7 +4,8 @@ them: the `mission_command` service of the mission node (coverage monitor online
 the robots directly. It watches what the swarm does on quad_<i>/pose and quadCtrlSignal.
 
 Sequence (wall-time limits generous for a loaded machine; STOP_LIMIT is the stated hold-stop time):
-  offline only, launched with start_held:=true: the drones stay put until `start`, then move;
+  launched with start_held:=true: the drones stay put until `start`, then move (offline: a second start is
+    refused);
   the drones move; a bad drone id and an unknown command are refused (accepted false), nothing changes;
   `hold`: within STOP_LIMIT s every pose is still (less than STILL m over STILL_S s) and stays so;
   `resume`: the drones move again;
@@ -97,9 +98,13 @@ class MissionCommands(unittest.TestCase):
         everyone = range(robots)
         wait_until('a pose from every drone', 120, lambda: all(swarm.position(i) for i in everyone))
 
-        if mode == 'offline':  # launched with start_held: nobody moves before `start`
-            wait_until('the drones wait for start', 60, lambda: all(swarm.still(i, 3.0) for i in everyone))
-            self.assertTrue(command('start', -1).accepted)
+        # launched with start_held: nobody moves (online: beyond the take-off to the start) before `start`
+        wait_until('the drones wait for start', 120, lambda: all(swarm.still(i, 3.0) for i in everyone))
+        waiting = [swarm.position(i) for i in everyone]
+        time.sleep(2.0)
+        self.assertTrue(all(swarm.travelled_since(i, waiting[i]) < STILL for i in everyone), 'no move before start')
+        self.assertTrue(command('start', -1).accepted)
+        if mode == 'offline':
             self.assertFalse(command('start', -1).accepted, 'a second start is refused')
 
         origins = [swarm.position(i) for i in everyone]
