@@ -6,9 +6,9 @@
 
 #include "swarm_coverage/core/atomic_file.h"
 #include "swarm_coverage/online/online_lower_bound.h"
+#include "swarm_coverage/ros/conversions.h"
 #include "swarm_coverage/ros/mission_command.h"
 #include "swarm_coverage/ros/offline_network.h"
-#include "swarm_coverage/ros/conversions.h"
 #include "swarm_coverage/ros/sim_report.h"
 #include "swarm_coverage/ros/topic_names.h"
 
@@ -223,8 +223,9 @@ bool CoverageMonitorNode::onMissionCommand(MissionCommand::Request& request, Mis
         abort_at_ = elapsed();
       }
       response.accepted = true;
-      response.message = std::string(commandName(ctrlSignalCommand(parsed.kind))) + " sent to " +
-                         (robot == QuadCtrlSignal::ALL_ROBOTS ? std::string("every robot") : "robot " + std::to_string(robot));
+      response.message =
+          std::string(commandName(ctrlSignalCommand(parsed.kind))) + " sent to " +
+          (robot == QuadCtrlSignal::ALL_ROBOTS ? std::string("every robot") : "robot " + std::to_string(robot));
       ROS_INFO("coverage_monitor: ground station: %s: %s", request.command.c_str(), response.message.c_str());
       return true;
     }

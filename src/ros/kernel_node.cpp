@@ -181,7 +181,8 @@ void KernelNode::onTimer(const ros::WallTimerEvent& /*event*/) {
   if (done_) return;
   const ros::Time now = ros::Time::now();
   if (now.isZero()) return;  // no /clock yet
-  if (!abort_command_.empty()) {  // the ground station gave the mission up: wait for the robots, then end
+  // the ground station gave the mission up: wait for the robots, then end
+  if (!abort_command_.empty()) {
     if (missionAbortDone() || (now - abort_at_).toSec() > kAbortGrace) finish(abort_command_);
     return;
   }

@@ -10,11 +10,11 @@ namespace {
 
 using Kind = ParsedMissionCommand::Kind;
 const std::array<std::pair<const char*, Kind>, 6> kNames = {{{"start", Kind::kStart},
-                                                              {"hold", Kind::kHold},
-                                                              {"resume", Kind::kResume},
-                                                              {"return", Kind::kReturn},
-                                                              {"land", Kind::kLand},
-                                                              {"replan_without", Kind::kReplanWithout}}};
+                                                             {"hold", Kind::kHold},
+                                                             {"resume", Kind::kResume},
+                                                             {"return", Kind::kReturn},
+                                                             {"land", Kind::kLand},
+                                                             {"replan_without", Kind::kReplanWithout}}};
 
 }  // namespace
 

@@ -172,7 +172,7 @@ void OfflineQuadNode::onMissionCommand(const QuadCtrlSignal& signal) {
     landing_ = signal.command == QuadCtrlSignal::LAND;
     held_ = false;
     if (!commanded_) return;  // still on the ground
-    if (!flying_) {            // hovering: act from here at the next pose
+    if (!flying_) {           // hovering: act from here at the next pose
       path_ = {planner_->targetVertex() >= 0 ? planner_->targetVertex() : home_};
       index_ = 0;
       flying_ = true;

@@ -14,8 +14,11 @@ TEST(MissionCommand, EachNameMapsToItsSignal) {
   const struct {
     const char* name;
     std::uint8_t signal;
-  } cases[] = {{"start", QuadCtrlSignal::START},   {"hold", QuadCtrlSignal::HOLD}, {"resume", QuadCtrlSignal::RESUME},
-               {"return", QuadCtrlSignal::RETURN}, {"land", QuadCtrlSignal::LAND}};
+  } cases[] = {{"start", QuadCtrlSignal::START},
+               {"hold", QuadCtrlSignal::HOLD},
+               {"resume", QuadCtrlSignal::RESUME},
+               {"return", QuadCtrlSignal::RETURN},
+               {"land", QuadCtrlSignal::LAND}};
   for (const auto& c : cases) {
     ParsedMissionCommand parsed;
     std::string why;

@@ -107,9 +107,9 @@ class CoverageMonitorNode {
   bool dirty_ = true;
   bool done_ = false;
   int exit_code_ = 0;
-  std::vector<bool> left_out_;        ///< robots dropped by replan_without (their arrival is not awaited)
-  std::string abort_command_;         ///< "return" or "land" once commanded; empty before
-  double abort_at_ = -1.0;            ///< elapsed() at that command
+  std::vector<bool> left_out_;  ///< robots dropped by replan_without (their arrival is not awaited)
+  std::string abort_command_;   ///< "return" or "land" once commanded; empty before
+  double abort_at_ = -1.0;      ///< elapsed() at that command
 
   ros::NodeHandle node_;
   ros::Subscriber update_sub_;

@@ -42,7 +42,8 @@ constexpr int kKernelExitReportFailed = 1;
 /// "sim"."kind", default "kinematic"), ~frame_id ("map"), ~allow_unreachable (false), ~sim_service (empty; else the
 /// simulator's FinishSim service, e.g. bullet_sim's "finish_sim": at the end kernelNode stops the simulator through it
 /// and writes its "sim" figures and "images", see sim_report.h). The thesis's positional arguments (Table 7.1, offline
-/// kernelNode) override the same parameters when given: `MAP ROBOTS`.
+/// kernelNode) override the same parameters when given: `MAP ROBOTS`. ~wait_for_start (false; issue 14): plan, then
+/// send START only after the ground station's start (see KernelNode, "Mission commands").
 struct KernelParams {
   std::string map_file;
   int robots = 1;
@@ -120,7 +121,8 @@ class KernelNode {
     ros::Time last_sent;    ///< zero: send at the next tick
     ros::Time reported_at;  ///< when its COMPLETED for the current plan came
     double z = 0.0;         ///< last pose height [m] (for the trail; the mission matches x, y to the plan)
-    double x = 0.0, y = 0.0;  ///< last pose [m] (the end of a return / land)
+    /// last pose [m] (the end of a return / land)
+    double x = 0.0, y = 0.0;
     bool has_pose = false;
   };
 
