@@ -31,6 +31,25 @@ MAX_EVENTS = 300
 POSE_HISTORY_S = 5.0
 
 
+def vehicle_state_fields(msg):
+    """The console's view of a field bridge's quad_<i>/state message (swarm_coverage/FieldVehicleState: link
+    LINK_CONNECTING 0 / LINK_UP 1 / LINK_LOST 2 / LINK_RECOVERED 3, in_plan, armed, mode, battery_remaining [%]
+    (-1 unknown), battery_voltage [V] (NaN unknown)), read by attribute so that any message with those fields
+    works: a dict of link ('connecting', 'up', 'lost', 'recovered'), in_plan, armed, mode, battery (fraction
+    0..1 or None), voltage ([V] or None)."""
+    link = getattr(msg, 'link', None)
+    names = {0: 'connecting', 1: 'up', 2: 'lost', 3: 'recovered'}
+    remaining = getattr(msg, 'battery_remaining', None)
+    battery = remaining / 100.0 if isinstance(remaining, (int, float)) and 0.0 <= remaining <= 100.0 else None
+    voltage = getattr(msg, 'battery_voltage', None)
+    if not isinstance(voltage, (int, float)) or math.isnan(voltage) or voltage <= 0.0:
+        voltage = None
+    mode = getattr(msg, 'mode', None)
+    return {'link': names.get(link) if isinstance(link, int) else None, 'in_plan': getattr(msg, 'in_plan', None),
+            'armed': getattr(msg, 'armed', None), 'mode': str(mode) if mode else None, 'battery': battery,
+            'voltage': voltage}
+
+
 class DroneState:
     """One drone as the page shows it."""
 
@@ -46,6 +65,8 @@ class DroneState:
         self.armed = None
         self.mode = None
         self.battery = None           # fraction 0..1 where a source gives it
+        self.voltage = None           # [V] where a source gives it
+        self.in_plan = None           # field bridge: False once out of the plan
         self.left_out = False         # replan_without
         self.completed = False        # offline: pathCompleted COMPLETED of the current plan
 
@@ -123,19 +144,23 @@ class ConsoleState:
             self._drone(drone).trail = [(float(x), float(y)) for x, y in points]
             self.version += 1
 
-    def set_vehicle_state(self, drone, link=None, armed=None, mode=None, battery=None):
-        """quad_<i>/state of the field bridge (link 'up'/'lost', armed, flight mode, battery 0..1)."""
+    def set_vehicle_state(self, drone, link=None, armed=None, mode=None, battery=None, voltage=None, in_plan=None):
+        """quad_<i>/state of the field bridge (vehicle_state_fields): link 'up'/'lost'/..., armed, flight mode,
+        battery 0..1, voltage [V], in_plan."""
         with self._lock:
             d = self._drone(drone)
             if link is not None and link != d.link:
                 if link == 'lost':
                     self._log('lost', 'drone %d: link lost' % drone)
                 elif d.link == 'lost':
-                    self._log('drone', 'drone %d: link back' % drone)
+                    self._log('drone', 'drone %d: link %s' % (drone, link))
                 d.link = link
-            d.armed = armed if armed is not None else d.armed
-            d.mode = mode if mode is not None else d.mode
-            d.battery = battery if battery is not None else d.battery
+            if in_plan is False and d.in_plan is not False:
+                self._log('lost', 'drone %d: out of the plan (field bridge)' % drone)
+            for name, value in (('armed', armed), ('mode', mode), ('battery', battery), ('voltage', voltage),
+                                ('in_plan', in_plan)):
+                if value is not None:
+                    setattr(d, name, value)
             self.version += 1
 
     def on_ctrl_signal(self, command, robot, plan_id):
@@ -297,7 +322,7 @@ class ConsoleState:
             return 'landed'
         if on_ground and d.max_height > 2 * LANDED_HEIGHT:
             return 'crashed'
-        if d.left_out:
+        if d.left_out or d.in_plan is False:
             return 'left out'
         if self._coverage >= 1.0 or d.completed:
             return 'done'
@@ -315,7 +340,7 @@ class ConsoleState:
                 drones.append({'id': d.id, 'status': self._status(d),
                                'position': list(d.position) if d.position else None,
                                'distance_m': round(d.distance, 2), 'trail': d.trail,
-                               'battery': d.battery, 'link': d.link, 'armed': d.armed, 'mode': d.mode})
+                               'battery': d.battery, 'voltage': d.voltage, 'link': d.link, 'armed': d.armed, 'mode': d.mode})
             commands = [{k: v for k, v in e.items() if k not in ('origin', 'sent_wall')} for e in self._commands]
             snap = {'version': self.version, 'grid_version': self.grid_version, 'robots': self.robots,
                     'coverage': self._coverage, 'sim_elapsed_s': round(self._sim_elapsed, 2),

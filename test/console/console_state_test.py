@@ -107,6 +107,20 @@ class States(unittest.TestCase):
         d = self.state.snapshot()['drones'][1]
         self.assertEqual((d['status'], d['battery'], d['mode']), ('lost', 0.42, 'GUIDED'))
         self.assertIn('drone 1: link lost', [e['text'] for e in self.state.snapshot()['events']])
+        self.state.set_vehicle_state(0, link='up', in_plan=False)
+        self.assertEqual(self.state.snapshot()['drones'][0]['status'], 'left out')
+
+    def test_field_vehicle_state_message_fields(self):
+        class Msg:  # the fields of msg/FieldVehicleState.msg (the field bridge's quad_<i>/state)
+            link, in_plan, armed, mode = 2, False, True, 'AUTO.LAND'
+            battery_remaining, battery_voltage = 57.0, 15.2
+        self.assertEqual(console_state.vehicle_state_fields(Msg()),
+                         {'link': 'lost', 'in_plan': False, 'armed': True, 'mode': 'AUTO.LAND', 'battery': 0.57,
+                          'voltage': 15.2})
+        Msg.link, Msg.battery_remaining, Msg.battery_voltage, Msg.mode = 1, -1.0, float('nan'), ''
+        fields = console_state.vehicle_state_fields(Msg())
+        self.assertEqual((fields['link'], fields['battery'], fields['voltage'], fields['mode']),
+                         ('up', None, None, None), 'unknown battery figures are not shown')
 
     def test_coverage_complete_is_logged_once_and_drones_are_done(self):
         self.fly(0.5)

@@ -60,7 +60,7 @@ function render(snap) {
     const tr = document.createElement('tr');
     tr.id = 'drone-' + d.id;
     const cells = [d.id, d.status, d.distance_m.toFixed(1) + ' m',
-                   d.battery === null ? 'n/a' : Math.round(100 * d.battery) + ' %',
+                   (d.battery === null ? 'n/a' : Math.round(100 * d.battery) + ' %') + (d.voltage === null ? '' : ' ' + d.voltage.toFixed(1) + ' V'),
                    d.position ? d.position[2].toFixed(1) + ' m' : '–'];
     cells.forEach((c, k) => {
       const td = document.createElement('td');
