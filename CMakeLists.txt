@@ -114,7 +114,11 @@ install(TARGETS ${SWARM_COVERAGE_LIBRARIES} coverage swarm_coverage_ros ${ros_no
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-foreach(share_dir maps launch config)
+# the ground-station console (issue 14): its node, and its Python modules and page, which the node finds in the
+# package's share folder when installed
+catkin_install_python(PROGRAMS scripts/ground_station DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY src/console DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/src FILES_MATCHING PATTERN "*.py")
+foreach(share_dir maps launch config web)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${share_dir})
     install(DIRECTORY ${share_dir} DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
   endif()
