@@ -12,12 +12,14 @@ checks, on the page:
   - the run ends with the report downloadable from the page's link.
 
 usage: browser_test.py --build BUILD_DIR [--screenshot PNG]  (the PNG is kept, e.g. docs/img/console.png)
+Environment: SWARM_COVERAGE_CHROMIUM (the browser, default /usr/bin/chromium).
 """
 
 import argparse
 import json
 import os
 import re
+import shutil
 import signal
 import subprocess
 import sys
@@ -83,7 +85,7 @@ class ConsoleInBrowser(unittest.TestCase):
         from selenium import webdriver
         from selenium.webdriver.chrome.service import Service
         options = webdriver.ChromeOptions()
-        options.binary_location = '/usr/bin/chromium'
+        options.binary_location = os.environ.get('SWARM_COVERAGE_CHROMIUM', '/usr/bin/chromium')
         for arg in ('--headless=new', '--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage',
                     '--window-size=1400,1000', '--user-data-dir=' + os.path.join(cls.tmp, 'chromium')):
             options.add_argument(arg)
@@ -104,6 +106,9 @@ class ConsoleInBrowser(unittest.TestCase):
                 os.killpg(cls.launch.pid, signal.SIGKILL)
                 cls.launch.wait()
         cls.log.close()
+        # the browser profile is large; the launch log and the screenshots stay for a look after a failure
+        shutil.rmtree(os.path.join(cls.tmp, 'chromium'), ignore_errors=True)
+        print('console_browser_test: launch log and screenshots in %s' % cls.tmp)
 
     # ---- reading the page ---------------------------------------------------------------------------------
     def page(self):
