@@ -63,7 +63,7 @@ catkin_python_setup()
 # Messages of the coverage network (msg/README.md).
 add_message_files(FILES CountUpdateStamped.msg QuadCtrlSignal.msg PathCompleted.msg)
 add_message_files(FILES FieldVehicleState.msg)
-add_service_files(FILES FinishSim.srv)
+add_service_files(FILES FinishSim.srv MissionCommand.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
@@ -136,7 +136,11 @@ install(TARGETS ${SWARM_COVERAGE_LIBRARIES} coverage swarm_coverage_ros ${ros_no
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-foreach(share_dir maps launch config)
+# the ground-station console (issue 14): its node, and its Python modules and page, which the node finds in the
+# package's share folder when installed
+catkin_install_python(PROGRAMS scripts/ground_station DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY src/console DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/src FILES_MATCHING PATTERN "*.py")
+foreach(share_dir maps launch config web)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${share_dir})
     install(DIRECTORY ${share_dir} DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
   endif()
@@ -185,6 +189,16 @@ if(CATKIN_ENABLE_TESTING)
   # scripts/*: --help, unknown options and missing values, without side effects (in a copy of scripts/).
   add_test(NAME scripts_cli_test COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/scripts/scripts_cli_test.py
            --build ${CMAKE_CURRENT_BINARY_DIR})
+
+  # The ground-station console (issue 14): its state and its web server's security, no ROS (test/console/).
+  foreach(console_test console_state_test console_server_test rviz_config_test)
+    add_test(NAME ${console_test} COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/console/${console_test}.py)
+  endforeach()
+  # ... and in a real browser (headless Debian chromium + chromedriver) during a kinematic online run; it fails,
+  # never skips, when the browser cannot start. Needs the nodes it launches.
+  add_test(NAME console_browser_test COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/console/browser_test.py
+           --build ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(console_browser_test PROPERTIES TIMEOUT 1500)
 
   # rostests (test/ros/*.test): launch the nodes under their own master; the checkers are python scripts there.
   find_package(rostest REQUIRED)

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "swarm_coverage/FieldVehicleState.h"
+#include "swarm_coverage/MissionCommand.h"
 #include "swarm_coverage/PathCompleted.h"
 #include "swarm_coverage/offline/coverage_planner.h"
 #include "swarm_coverage/offline/replan_mission.h"
@@ -42,7 +43,8 @@ constexpr int kKernelExitReportFailed = 1;
 /// "sim"."kind", default "kinematic"), ~frame_id ("map"), ~allow_unreachable (false), ~sim_service (empty; else the
 /// simulator's FinishSim service, e.g. bullet_sim's "finish_sim": at the end kernelNode stops the simulator through it
 /// and writes its "sim" figures and "images", see sim_report.h). The thesis's positional arguments (Table 7.1, offline
-/// kernelNode) override the same parameters when given: `MAP ROBOTS`.
+/// kernelNode) override the same parameters when given: `MAP ROBOTS`. ~wait_for_start (false; issue 14): plan, then
+/// send START only after the ground station's start (see KernelNode, "Mission commands").
 struct KernelParams {
   std::string map_file;
   int robots = 1;
@@ -58,6 +60,8 @@ struct KernelParams {
   double resend_period = 1.0;
   double arrival_tolerance = 0.3;
   double shutdown_delay = 0.5;
+  /// ~wait_for_start (false): plan, then wait for the ground station's start (mission_command) before START.
+  bool wait_for_start = false;
   std::string sim_kind = "kinematic";
   std::string frame_id = "map";
   bool allow_unreachable = false;
@@ -94,6 +98,14 @@ struct KernelParams {
 /// first plan's max/total length), "paths_from": "pose") is written atomically to ~report, STOP goes to ALL_ROBOTS, and
 /// after ~shutdown_delay the node shuts down: exit 0 on complete coverage, kKernelExitIncomplete otherwise,
 /// kKernelExitReportFailed if the report cannot be written. With required="true" this ends the launch.
+///
+/// Mission commands (issue 14): the service `mission_command` (srv/MissionCommand.srv) takes the ground
+/// station's commands. start: sends START when ~wait_for_start held it back (else refused: already started);
+/// hold, resume, return, land: broadcast as HOLD, RESUME, RETURN, LAND on quadCtrlSignal; replan_without N:
+/// robot N is declared failed ("left out by the ground station"), sent STOP, and the unvisited cells are
+/// replanned among the others exactly as for a silent robot; the answer carries the new plan id. After return
+/// (land) no command is repeated and no robot is declared failed; the run ends ("ended_by": "return" / "land")
+/// once every robot is within ~arrival_tolerance of its start (below 0.3 m height), or kAbortGrace s after.
 class KernelNode {
  public:
   /// @throw ParameterError for bad parameters, map or starts, an unknown algorithm, a map too large for it, or a
@@ -110,6 +122,9 @@ class KernelNode {
     ros::Time last_sent;    ///< zero: send at the next tick
     ros::Time reported_at;  ///< when its COMPLETED for the current plan came
     double z = 0.0;         ///< last pose height [m] (for the trail; the mission matches x, y to the plan)
+    /// last pose [m] (the end of a return / land)
+    double x = 0.0, y = 0.0;
+    bool has_pose = false;
   };
 
   void onCompleted(const PathCompleted& report);
@@ -126,6 +141,10 @@ class KernelNode {
   void finish(const std::string& ended_by);
   void publishState();
   double elapsed() const;
+  /// The `mission_command` service (issue 14).
+  bool onMissionCommand(MissionCommand::Request& request, MissionCommand::Response& response);
+  /// After return / land: true when every robot is home (landed).
+  bool missionAbortDone() const;
 
   KernelParams params_;
   CoverageProblem problem_;
@@ -140,6 +159,9 @@ class KernelNode {
   ros::Time start_time_;
   ros::WallTime wall_start_;
   ros::WallTime started_wall_;
+  bool start_commanded_ = false;  ///< the ground station's start (with ~wait_for_start)
+  std::string abort_command_;     ///< "return" / "land" once commanded
+  ros::Time abort_at_;
 
   ros::NodeHandle node_;
   ros::Publisher command_pub_;
@@ -151,6 +173,7 @@ class KernelNode {
   std::vector<ros::Subscriber> vehicle_state_subs_;  ///< quad_<i>/state (field runs)
   ros::WallTimer timer_;
   ros::WallTimer shutdown_timer_;
+  ros::ServiceServer command_service_;
 };
 
 }  // namespace swarm_coverage
