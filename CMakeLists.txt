@@ -135,6 +135,10 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME scripts_cli_test COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/scripts/scripts_cli_test.py
            --build ${CMAKE_CURRENT_BINARY_DIR})
 
+  # scripts/batch (src/batch): experiment files, isolated parallel launch runs on Dask, timeouts, resume.
+  add_test(NAME batch_runner_test COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/batch/batch_runner_test.py
+           --build ${CMAKE_CURRENT_BINARY_DIR})
+
   # rostests (test/ros/*.test): launch the nodes under their own master; the checkers are python scripts there.
   find_package(rostest REQUIRED)
   file(GLOB ros_launch_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/ros/*.test)
