@@ -135,7 +135,7 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME scripts_cli_test COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/scripts/scripts_cli_test.py
            --build ${CMAKE_CURRENT_BINARY_DIR})
 
-  # scripts/batch (src/batch): experiment files, isolated parallel launch runs on Dask, timeouts, resume.
+  # scripts/batch (python/swarm_coverage_batch): experiment files, isolated parallel launch runs on Dask, timeouts, resume.
   add_test(NAME batch_runner_test COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/batch/batch_runner_test.py
            --build ${CMAKE_CURRENT_BINARY_DIR})
 

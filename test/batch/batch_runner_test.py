@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""ctest batch_runner_test: scripts/batch (src/batch) end to end, through the real launch files and nodes.
+"""ctest batch_runner_test: scripts/batch (python/swarm_coverage_batch) end to end, through the real launch files and nodes.
 
 - bad experiment files exit 2 naming the key, and nothing runs or is written;
 - the grid, the scenario keys, the results store and the progress line, without ROS;
@@ -23,11 +23,11 @@ import unittest
 import psutil
 
 SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path.insert(0, os.path.join(SOURCE, "src"))
-from batch import experiment  # noqa: E402
-from batch.launch_run import RUN_MARKER  # noqa: E402
-from batch.progress import Progress  # noqa: E402
-from batch.results import ResultStore  # noqa: E402
+sys.path.insert(0, os.path.join(SOURCE, "python"))
+from swarm_coverage_batch import experiment  # noqa: E402
+from swarm_coverage_batch.launch_run import RUN_MARKER  # noqa: E402
+from swarm_coverage_batch.progress import Progress  # noqa: E402
+from swarm_coverage_batch.results import ResultStore  # noqa: E402
 
 BUILD = None  # the build folder (--build)
 MAP_A = os.path.join(SOURCE, "maps", "omega2_6x6.txt")  # 27 free cells of 36: ids up to 35

@@ -13,7 +13,7 @@ import os
 import subprocess
 import time
 
-from batch import runner as batch_runner
+from swarm_coverage_batch import runner as batch_runner
 
 ALGORITHMS = ("nc", "lrta", "ec", "pg")
 SIMULATORS = ("discrete-sync", "discrete-async", "ros-kinematic", "ros-bullet")

@@ -7,10 +7,10 @@ import signal
 import sys
 import time
 
-from batch import experiment as experiment_file
-from batch import launch_run
-from batch.progress import Progress
-from batch.results import ResultStore, scenario_columns
+from swarm_coverage_batch import experiment as experiment_file
+from swarm_coverage_batch import launch_run
+from swarm_coverage_batch.progress import Progress
+from swarm_coverage_batch.results import ResultStore, scenario_columns
 
 USAGE_EXIT = 2
 
@@ -99,7 +99,7 @@ def main(argv, repo_root, build_dir):
         store.write_csv(keys_in_order)
         return summarize(store, runs)
 
-    injector = os.path.join(repo_root, "src", "batch", "fault_injector.py")
+    injector = os.path.join(repo_root, "python", "swarm_coverage_batch", "fault_injector.py")
     interrupted = []
     previous_handler = signal.signal(signal.SIGTERM, lambda *_: interrupted.append("SIGTERM") or
                                      (_ for _ in ()).throw(KeyboardInterrupt()))
