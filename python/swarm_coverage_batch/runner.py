@@ -100,6 +100,8 @@ def main(argv, repo_root, build_dir):
         return summarize(store, runs)
 
     injector = os.path.join(repo_root, "python", "swarm_coverage_batch", "fault_injector.py")
+    # Ctrl-C ends the batch cleanly even when it was started in the background (where SIGINT starts ignored)
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     interrupted = []
     previous_handler = signal.signal(signal.SIGTERM, lambda *_: interrupted.append("SIGTERM") or
                                      (_ for _ in ()).throw(KeyboardInterrupt()))
