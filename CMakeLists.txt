@@ -200,6 +200,10 @@ if(CATKIN_ENABLE_TESTING)
            --build ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(console_browser_test PROPERTIES TIMEOUT 1500)
 
+  # scripts/batch (python/swarm_coverage_batch): experiment files, isolated parallel launch runs on Dask, timeouts, resume.
+  add_test(NAME batch_runner_test COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/batch/batch_runner_test.py
+           --build ${CMAKE_CURRENT_BINARY_DIR})
+
   # rostests (test/ros/*.test): launch the nodes under their own master; the checkers are python scripts there.
   find_package(rostest REQUIRED)
   file(GLOB ros_launch_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/ros/*.test)
