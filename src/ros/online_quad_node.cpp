@@ -5,6 +5,7 @@
 #include "swarm_coverage/core/bfs_distances.h"
 #include "swarm_coverage/core/seeded_random.h"
 #include "swarm_coverage/online/online_algorithm_factory.h"
+#include "swarm_coverage/online/patrol_graph_star.h"
 #include "swarm_coverage/online/offline_phase_cache.h"
 #include "swarm_coverage/ros/conversions.h"
 #include "swarm_coverage/ros/offline_network.h"

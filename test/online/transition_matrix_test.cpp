@@ -12,6 +12,7 @@
 #include "common/test_folders.h"
 #include "swarm_coverage/core/file_format_error.h"
 #include "swarm_coverage/core/map_io.h"
+#include "swarm_coverage/online/edge_counting.h"
 #include "swarm_coverage/online/patrol_graph_star.h"
 #include "swarm_coverage/online/swarm_simulator.h"
 #include "swarm_coverage/online/online_algorithm.h"
