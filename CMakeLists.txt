@@ -26,7 +26,7 @@ find_package(yaml-cpp REQUIRED)  # Debian libyaml-cpp-dev: the flat YAML reader 
 # include (sim using online, online using offline, ...) fails to link, in its unit tests first. One entry per
 # layer, "NAME:DEPENDENCY,DEPENDENCY": adding a layer (src/NAME, include/swarm_coverage/NAME) is one entry here,
 # plus its third-party libraries below if any. A listed layer without sources is skipped.
-set(SWARM_COVERAGE_LAYERS core online:core offline:core sim:core)
+set(SWARM_COVERAGE_LAYERS core online:core offline:core sim:core field:core,sim)
 
 # Third-party libraries of each layer (besides its layer dependencies).
 set(layer_system_includes_core ${EIGEN3_INCLUDE_DIRS} ${PNG_INCLUDE_DIRS})
