@@ -131,9 +131,17 @@ def generate(kind, size, seed, path):
 
 
 def main(argv):
+    if len(argv) == 2 and argv[1] in ("-h", "--help"):
+        print(__doc__)
+        return 0
     if len(argv) != 5 or argv[1] not in ("rooms", "passages"):
-        print(__doc__, file=sys.stderr if len(argv) > 1 and argv[1] not in ("-h", "--help") else sys.stdout)
-        return 0 if len(argv) == 2 and argv[1] in ("-h", "--help") else 2
+        what = "unknown map kind '%s'" % argv[1] if len(argv) > 1 else "no map kind given"
+        if len(argv) > 1 and argv[1].startswith("-"):
+            what = "unknown option '%s'" % argv[1]
+        elif len(argv) > 1 and argv[1] in ("rooms", "passages"):
+            what = "%s takes SIZE SEED OUT.map (%d arguments given)" % (argv[1], len(argv) - 2)
+        print("error: %s\n(run %s --help for the usage)" % (what, argv[0]), file=sys.stderr)
+        return 2
     try:
         size, seed = int(argv[2]), int(argv[3])
     except ValueError:

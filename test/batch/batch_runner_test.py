@@ -156,8 +156,9 @@ class GridTest(BatchCase):
 class LaunchBatchTest(BatchCase):
     def test_parallel_runs_see_only_their_own_topics(self):
         import rosbag
+        # rate 2 (sim s per wall s): the runs last a few seconds, long enough for rosbag to subscribe early on
         path = self.write_experiment("name: isolation\nmaps: [%s, %s]\nmodes: [online:nc]\nrobots: [2]\n"
-                                     "sim: kinematic\ntimeout_s: 240\n" % (MAP_A, MAP_B))
+                                     "sim: kinematic\ntimeout_s: 240\nlaunch_args: {rate_factor: 2}\n" % (MAP_A, MAP_B))
         out = os.path.join(self.tmp, "out")
         proc = self.batch(path, "--out", out, "--workers", "2", "--record")
         self.assertEqual(proc.returncode, 0, proc.stdout + proc.stderr)
