@@ -163,13 +163,21 @@ def processes_by_run(keys):
 
 
 def flatten_report(report):
-    """The report's figures as flat columns: every metric, the coverage, the simulator's figures (sim_*),
-    the end reason and the number of failures."""
+    """The report's figures as flat columns: every metric, the coverage and its completion time, the robots'
+    distance flown and (Bullet) rotor energy summed and max, the simulator's figures (sim_*), the end reason and
+    the number of failures."""
     row = {}
     for name, value in report.get("metrics", {}).items():
         row[name] = value
     coverage = report.get("coverage", {})
     row["complete"] = coverage.get("complete")
+    row["completion_time_s"] = coverage.get("completion_time_s")
+    # the physical measures of every robot (distance flown from the poses; Bullet: rotor energy), summed and max
+    for field, column in (("distance_m", "distance_m"), ("energy_j", "energy_j")):
+        values = [robot[field] for robot in report.get("robots", []) if field in robot]
+        if values:
+            row[column + "_total"] = sum(values)
+            row[column + "_max"] = max(values)
     for name, value in report.get("sim", {}).items():
         row["sim_" + name] = value
     for name in ("ended_by", "runtime_s", "unreachable_cells", "rejected_updates", "duplicate_updates"):

@@ -7,7 +7,8 @@ import os
 # the columns that come first in results.csv, in this order; every other field of a row follows, sorted
 LEADING_COLUMNS = ("key", "status", "map", "mode", "algorithm", "planner", "sim", "robots", "min_visits", "starts",
                    "fault", "repetition", "seed", "complete", "max_length", "total_length", "std_length",
-                   "lower_bound", "wall_time_s", "peak_rss_mb", "log")
+                   "lower_bound", "completion_time_s", "distance_m_total", "distance_m_max", "energy_j_total",
+                   "energy_j_max", "wall_time_s", "peak_rss_mb", "log")
 FINISHED_STATUSES = ("ok", "incomplete", "failed", "timeout", "memory_limit", "error")
 SUCCESS_STATUSES = ("ok",)
 

@@ -98,6 +98,14 @@ void writeRobots(JsonWriter* w, const std::vector<RobotResult>& robots) {
     w->beginArray();
     for (VertexId v : robot.path) w->value(v);
     w->endArray();
+    if (robot.distance_m >= 0.0) {
+      w->key("distance_m");
+      w->value(robot.distance_m);
+    }
+    if (robot.energy_j >= 0.0) {
+      w->key("energy_j");
+      w->value(robot.energy_j);
+    }
     w->endObject();
   }
   w->endArray();
@@ -128,6 +136,10 @@ void writeCoverage(JsonWriter* w, const CoverageReport& report) {
   w->value(report.min_visits);
   w->key("complete");
   w->value(report.complete);
+  if (report.completion_time_s >= 0.0) {
+    w->key("completion_time_s");
+    w->value(report.completion_time_s);
+  }
   w->endObject();
 }
 

@@ -60,4 +60,23 @@ std::string describeWalkDefect(const NavigationGraph& graph, const Path& path) {
   return std::string();
 }
 
+TrajectoryLength::TrajectoryLength(double min_step_m) : min_step_m_(min_step_m) {
+  if (!(min_step_m >= 0.0) || !std::isfinite(min_step_m))
+    throw std::invalid_argument("TrajectoryLength: min_step_m must be finite and >= 0");
+}
+
+void TrajectoryLength::add(double x, double y, double z) {
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
+    throw std::invalid_argument("TrajectoryLength: non-finite position");
+  if (started_) {
+    const double step = std::sqrt((x - x_) * (x - x_) + (y - y_) * (y - y_) + (z - z_) * (z - z_));
+    if (step < min_step_m_) return;
+    metres_ += step;
+  }
+  started_ = true;
+  x_ = x;
+  y_ = y;
+  z_ = z;
+}
+
 }  // namespace swarm_coverage

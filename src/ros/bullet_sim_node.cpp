@@ -295,6 +295,7 @@ bool BulletSimNode::onFinish(FinishSim::Request& /*request*/, FinishSim::Respons
   response.wall_time_s = stepped_wall_time_;
   response.real_time_factor = stepped_wall_time_ > 0.0 ? sim_->time() / stepped_wall_time_ : 0.0;
   response.collisions = sim_->collisions();
+  for (int i = 0; i < sim_->vehicleCount(); ++i) response.energy_j.push_back(sim_->world().rotorEnergy(i));
   response.images = images_;
   response.error = image_error_;
   ROS_INFO("bullet_sim: finished after %.2f s sim in %.2f s wall (%.1fx real time), %d collisions", response.sim_time_s,

@@ -46,6 +46,7 @@ CoverageMonitorNode::CoverageMonitorNode(ros::NodeHandle private_node)
       tracker_(std::make_unique<CoverageTracker>(problem_.graph, problem_.starts, params_.min_visits)),
       has_pose_(static_cast<std::size_t>(params_.robots), false),
       poses_(static_cast<std::size_t>(params_.robots)),
+      flown_(static_cast<std::size_t>(params_.robots)),
       wall_start_(ros::WallTime::now()),
       left_out_(static_cast<std::size_t>(params_.robots), false) {
   const bool latch = true;
@@ -91,6 +92,8 @@ void CoverageMonitorNode::onPose(int robot, const geometry_msgs::PoseStamped& po
   if (done_) return;
   poses_[static_cast<std::size_t>(robot)] = pose;
   has_pose_[static_cast<std::size_t>(robot)] = true;
+  const Eigen::Vector3d position = positionOf(pose);
+  flown_[static_cast<std::size_t>(robot)].add(position.x(), position.y(), position.z());
   if (tracker_->complete()) checkDone();
 }
 
@@ -179,9 +182,11 @@ void CoverageMonitorNode::finish(bool timed_out) {
       if (!lost_[r] && !left_out_[r]) not_arrived.push_back(i);
     }
     robots.push_back(RobotResult{i, problem_.starts[r], path});
+    robots.back().distance_m = flown_[r].metres();
   }
   CoverageReport report =
       makeCoverageReport(problem_.graph, params_.map_file, params_.algorithm, std::move(robots), params_.min_visits);
+  report.completion_time_s = counts_complete_at_;  // -1 (not written) when the counts never became complete
   report.lower_bound = onlineLowerBound(problem_.graph, problem_.starts, params_.min_visits);
   report.lower_bound_kind = kOnlineLowerBoundKind;
   report.runtime_s = wall_time;

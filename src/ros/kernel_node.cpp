@@ -169,6 +169,7 @@ void KernelNode::onPose(int i, const geometry_msgs::PoseStamped& pose) {
   link.y = position.y();
   link.z = position.z();
   link.has_pose = true;
+  link.flown.add(position.x(), position.y(), position.z());
   if (!mission_->observePosition(i, position.x(), position.y(), params_.arrival_tolerance)) return;
   dirty_ = true;
   if (mission_->done(i)) checkDone();
@@ -308,10 +309,13 @@ void KernelNode::finish(const std::string& ended_by) {
   const double sim_time = elapsed();
   const double wall_time = started_ ? (ros::WallTime::now() - started_wall_).toSec() : 0.0;
   std::vector<RobotResult> results;
-  for (int i = 0; i < params_.robots; ++i)
+  for (int i = 0; i < params_.robots; ++i) {
     results.push_back(RobotResult{i, problem_.starts[static_cast<std::size_t>(i)], mission_->flown(i)});
+    results.back().distance_m = links_[static_cast<std::size_t>(i)].flown.metres();
+  }
   CoverageReport report =
       makeCoverageReport(problem_.graph, params_.map_file, algorithmName(plan_.algorithm), std::move(results), 1);
+  if (report.complete) report.completion_time_s = sim_time;
   report.lower_bound = plan_.lower_bound.value;
   report.lower_bound_kind = plan_.lower_bound.kind;
   report.runtime_s = (ros::WallTime::now() - wall_start_).toSec();

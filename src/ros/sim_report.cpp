@@ -30,6 +30,10 @@ void addSimulatorToReport(const std::string& service, const OwnSimFigures& own, 
   report->has_sim = true;
   report->sim = SimFigures{finish.response.kind, finish.response.sim_time_s, finish.response.wall_time_s,
                            finish.response.real_time_factor, finish.response.collisions};
+  for (RobotResult& robot : report->robots) {  // vehicle i flies robot i
+    if (robot.id >= 0 && static_cast<std::size_t>(robot.id) < finish.response.energy_j.size())
+      robot.energy_j = finish.response.energy_j[static_cast<std::size_t>(robot.id)];
+  }
   if (service.empty()) return;
   if (asked) {
     report->has_images = true;

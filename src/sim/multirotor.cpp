@@ -107,6 +107,14 @@ bool Multirotor::update(double dt) {
 
 double Multirotor::thrust() const { return rotor_thrust_.sum(); }
 
+double Multirotor::inducedPower() const {
+  const double disc_area = M_PI * params_.rotor_radius * params_.rotor_radius;
+  const double scale = 1.0 / std::sqrt(2.0 * kAirDensity * disc_area);
+  double power = 0.0;
+  for (int i = 0; i < rotor_thrust_.size(); ++i) power += std::pow(std::max(0.0, rotor_thrust_[i]), 1.5) * scale;
+  return power;
+}
+
 Eigen::Vector3d Multirotor::torque() const {
   const Eigen::Vector4d wrench = allocation_ * rotor_thrust_;
   return wrench.tail<3>();

@@ -48,6 +48,7 @@ struct SimWorld::Impl {
     std::unique_ptr<btRigidBody> body;
     bool crashed = false;
     long saturated_steps = 0;
+    double rotor_energy = 0.0;  // integral of Multirotor::inducedPower() over the fixed steps [J]
     Eigen::Vector3d velocity_before_step = Eigen::Vector3d::Zero();  // the contact solver changes it
   };
 
@@ -137,6 +138,7 @@ struct SimWorld::Impl {
       v.multirotor.setCommand(v.position_controller.getThrust(), v.attitude_controller.getTorque());
     }
     v.multirotor.update(step_size);
+    v.rotor_energy += v.multirotor.inducedPower() * step_size;
     const MultirotorParams& mp = v.params();
     const Eigen::Vector3d airspeed = velocity - wind();
     const Eigen::Vector3d drag(-mp.linear_drag_xy * airspeed.x(), -mp.linear_drag_xy * airspeed.y(),
@@ -334,6 +336,7 @@ VehicleState SimWorld::vehicleState(int i) const {
 
 const PositionController& SimWorld::positionController(int i) const { return impl_->vehicle(i).position_controller; }
 long SimWorld::saturatedSteps(int i) const { return impl_->vehicle(i).saturated_steps; }
+double SimWorld::rotorEnergy(int i) const { return impl_->vehicle(i).rotor_energy; }
 const std::vector<CollisionEvent>& SimWorld::collisions() const { return impl_->collisions; }
 int SimWorld::crashedCount() const { return impl_->crashed_count; }
 Eigen::Vector3d SimWorld::wind() const { return impl_->wind(); }

@@ -93,6 +93,27 @@ TEST(CoverageReport, LaunchRunSectionsComeInOneOrderBeforeTheExtras) {
             std::string::npos);
 }
 
+TEST(CoverageReport, PhysicalMeasuresAreWrittenOnlyWhenKnown) {
+  const NavigationGraph graph{GridMap(2, 1)};
+  CoverageReport r = makeCoverageReport(graph, "m.txt", "nc", {{0, 0, {0, 1}}, {1, 1, {1, 0}}}, 1);
+  std::string json = toJson(r);
+  EXPECT_EQ(json.find("distance_m"), std::string::npos);
+  EXPECT_EQ(json.find("energy_j"), std::string::npos);
+  EXPECT_EQ(json.find("completion_time_s"), std::string::npos);
+  r.robots[0].distance_m = 1.25;
+  r.robots[0].energy_j = 640.5;
+  r.robots[1].distance_m = 0.0;
+  r.completion_time_s = 12.5;
+  json = toJson(r);
+  EXPECT_NE(json.find("{\"id\":0,\"start\":0,\"path\":[0,1],\"distance_m\":1.25,\"energy_j\":640.5}"),
+            std::string::npos)
+      << json;
+  EXPECT_NE(json.find("{\"id\":1,\"start\":1,\"path\":[1,0],\"distance_m\":0.0}"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"coverage\":{\"min_visits\":1,\"complete\":true,\"completion_time_s\":12.5}"),
+            std::string::npos)
+      << json;
+}
+
 TEST(CoverageReport, UnreachableCellsCountAmongTheMapsFreeCells) {
   // 1 x 3 map ". # ." with the start at 0: the report is made on the reachable part {0}, the map has 2 free cells.
   GridMap map(3, 1);

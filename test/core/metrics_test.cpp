@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 namespace swarm_coverage {
 namespace {
@@ -16,6 +17,27 @@ TEST(Metrics, LengthsAreMovesAndStdIsPopulation) {
   EXPECT_NEAR(m.std_length, std::sqrt(8.0 / 3.0), 1e-12);
   EXPECT_EQ(pathLength({}), 0);
   EXPECT_EQ(computePathMetrics({}).max_length, 0);
+}
+
+TEST(TrajectoryLength, AddsTheStepsOfThePolylineAndSkipsHoverNoise) {
+  TrajectoryLength flown(0.01);
+  EXPECT_EQ(flown.metres(), 0.0);
+  flown.add(0.0, 0.0, 1.0);
+  EXPECT_EQ(flown.metres(), 0.0);
+  flown.add(3.0, 4.0, 1.0);  // 5 m
+  EXPECT_NEAR(flown.metres(), 5.0, 1e-12);
+  for (int k = 0; k < 100; ++k) flown.add(3.0 + (k % 2) * 0.004, 4.0, 1.0);  // 4 mm jitter: below min_step_m
+  EXPECT_NEAR(flown.metres(), 5.0, 1e-12);
+  flown.add(3.0, 4.0, 3.0);  // 2 m up
+  EXPECT_NEAR(flown.metres(), 7.0, 1e-12);
+  // slow motion in steps below min_step_m still counts once it adds up: 100 steps of 5 mm are 0.5 m, less at
+  // most min_step_m of the last stretch
+  TrajectoryLength slow(0.01);
+  for (int k = 0; k <= 100; ++k) slow.add(0.005 * k, 0.0, 0.0);
+  EXPECT_GE(slow.metres(), 0.49);
+  EXPECT_LE(slow.metres(), 0.5 + 1e-12);
+  EXPECT_THROW(flown.add(std::nan(""), 0.0, 0.0), std::invalid_argument);
+  EXPECT_THROW(TrajectoryLength(-1.0), std::invalid_argument);
 }
 
 TEST(Metrics, CoverageCountsEveryVisitIncludingStarts) {

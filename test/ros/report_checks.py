@@ -128,6 +128,30 @@ def assert_sim_figures(test, report, kind):
         test.assertGreater(sim['sim_time_s'], 0.3 * moves)
 
 
+HOVER_POWER_W = 79.48  # Multirotor::inducedPower() of the default vehicle hovering (test/sim/multirotor_test.cpp)
+
+
+def assert_physical_measures(test, report, kind):
+    """Issue 13's physical measures: every robot's distance_m, flown from its poses, is at least half its moves
+    (1 m cells; the arrival tolerance cuts corners); a complete run says when it became complete, within the run;
+    with bullet every robot's rotor energy lies between half the hover power and the full-thrust power (about
+    208 W) times the sim time."""
+    for rb in report['robots']:
+        test.assertIn('distance_m', rb, 'robot %d has no distance_m' % rb['id'])
+        test.assertGreaterEqual(rb['distance_m'], 0.5 * (len(rb['path']) - 1), 'robot %d' % rb['id'])
+    sim_time = report['sim']['sim_time_s']
+    if report['coverage']['complete']:
+        completion = report['coverage'].get('completion_time_s')
+        test.assertIsNotNone(completion, 'a complete run without coverage.completion_time_s')
+        test.assertGreater(completion, 0.0)
+        test.assertLessEqual(completion, sim_time + 1.0)
+    if kind == 'bullet':
+        for rb in report['robots']:
+            test.assertIn('energy_j', rb, 'robot %d has no energy_j' % rb['id'])
+            test.assertGreaterEqual(rb['energy_j'], 0.5 * HOVER_POWER_W * sim_time, 'robot %d' % rb['id'])
+            test.assertLessEqual(rb['energy_j'], 210.0 * sim_time, 'robot %d' % rb['id'])
+
+
 def assert_images_are_pictures(test, report, min_side):
     """"images" lists top_view.png, perspective_view.png and heat_map.png, each an existing PNG of at least
     min_side pixels a side whose pixels are not all one colour."""
@@ -166,6 +190,9 @@ class ReportHeaderTests(VisibleSkips):
         for key, value in sorted(self.header_extras.items()):
             self.assertEqual(r[key], value, key)
         assert_sim_figures(self, r, self.sim)
+
+    def test_physical_measures(self):
+        assert_physical_measures(self, self.report, self.sim)
 
     def test_algorithm(self):
         if not self.algorithm:

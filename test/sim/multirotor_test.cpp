@@ -20,6 +20,19 @@ TEST(Multirotor, PelicanDefaultsAreConsistent) {
   EXPECT_NEAR(p.collisionRadius(), 0.338, 1e-12);
 }
 
+TEST(Multirotor, InducedPowerIsMomentumTheoryPerRotor) {
+  Multirotor m(pelicanParams());
+  m.resetRotors(0.0);
+  EXPECT_EQ(m.inducedPower(), 0.0);
+  // Hover: each of the 4 rotors carries m g / 4 = 3.67875 N; P = T^1.5 / sqrt(2 rho pi r^2) per rotor with
+  // rho = 1.225 kg/m^3, r = 0.128 m: 7.0560 / 0.35512 = 19.869 W per rotor, 79.48 W in all.
+  m.resetRotors(pelicanParams().hoverThrust());
+  EXPECT_NEAR(m.inducedPower(), 79.48, 0.01);
+  // 1.5 times the thrust costs 1.5^1.5 times the power.
+  m.resetRotors(1.5 * pelicanParams().hoverThrust());
+  EXPECT_NEAR(m.inducedPower(), 79.48 * std::pow(1.5, 1.5), 0.03);
+}
+
 TEST(Multirotor, RejectsImpossibleVehicles) {
   MultirotorParams p;
   p.mass = 0.0;

@@ -95,6 +95,24 @@ TEST(SimWorld, HoverHoldsAltitudeWithin5cm) {
   EXPECT_EQ(world.crashedCount(), 0);
 }
 
+TEST(SimWorld, RotorEnergyOfAHoverIsHoverPowerTimesTime) {
+  SimWorld world(openField());
+  world.addVehicle(0.5, 0.5, 3.0);
+  EXPECT_EQ(world.rotorEnergy(0), 0.0);
+  world.step(10.0);
+  // 79.48 W (Multirotor.InducedPowerIsMomentumTheoryPerRotor) for 10 s, within 2 % (the hover settles)
+  EXPECT_NEAR(world.rotorEnergy(0), 794.8, 794.8 * 0.02);
+  // flying to a point 4 m away and back costs more than hovering as long
+  SimWorld flying(openField());
+  flying.addVehicle(0.5, 0.5, 3.0);
+  flying.setTarget(0, Eigen::Vector3d(4.5, 0.5, 3.0));
+  flying.step(5.0);
+  flying.setTarget(0, Eigen::Vector3d(0.5, 0.5, 3.0));
+  flying.step(5.0);
+  EXPECT_GT(flying.rotorEnergy(0), world.rotorEnergy(0));
+  EXPECT_THROW(world.rotorEnergy(1), std::out_of_range);
+}
+
 TEST(SimWorld, HoversAt500HzToo) {
   SimWorldParams params;
   params.physics_rate = 500.0;

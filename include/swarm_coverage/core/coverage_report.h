@@ -19,6 +19,8 @@ struct RobotResult {
   int id = 0;
   VertexId start = 0;
   Path path;  ///< start first; offline plans end at the start too
+  double distance_m = -1.0;  ///< launch runs: metres flown, from the vehicle's poses (TrajectoryLength); < 0: unknown
+  double energy_j = -1.0;    ///< Bullet runs: rotor energy [J] (SimWorld::rotorEnergy); < 0: unknown
 };
 
 /// "sim" of a launch run (interfaces.md): the figures of the simulator that flew the vehicles.
@@ -51,6 +53,9 @@ struct CoverageReport {
   std::string lower_bound_kind;  ///< which bound, e.g. "closed-walk: max(even ceil((|V|-k)/N + 1), 2 max_v min_i d)"
   int min_visits = 1;
   bool complete = false;
+  /// Launch runs: sim time from the run's start until every free cell had min_visits visits (online) or every
+  /// robot had flown its plan (offline) [s]; written in "coverage" when >= 0.
+  double completion_time_s = -1.0;
   double runtime_s = 0.0;
   int unreachable_cells = -1;  ///< written only when >= 0 (runs with --allow-unreachable); see addUnreachableCells
   bool has_sim = false;        ///< write "sim"

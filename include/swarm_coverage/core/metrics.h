@@ -35,6 +35,26 @@ int countUndercovered(const NavigationGraph& graph, const std::vector<int>& visi
 /// Coverage criterion of thesis eq. 5.1 generalised to C visits: min_v c(v) >= min_visits over all free vertices.
 bool isCoverageComplete(const NavigationGraph& graph, const std::vector<int>& visits, int min_visits);
 
+/// Distance flown along a sampled trajectory [m]: the length of the polyline through the positions given, in
+/// order (a launch run's "distance_m" per robot, from the vehicle's poses). Samples closer than `min_step_m` to
+/// the last counted one are skipped, so that the noise of a hovering vehicle's poses does not add up (at most
+/// min_step_m of the last stretch is thus left out).
+class TrajectoryLength {
+ public:
+  /// @throw std::invalid_argument unless min_step_m >= 0.
+  explicit TrajectoryLength(double min_step_m = 0.01);
+  /// Adds the next position (x, y, z) [m]. @throw std::invalid_argument for a non-finite coordinate.
+  void add(double x, double y, double z);
+  /// Metres flown so far (0 before the second sample).
+  double metres() const { return metres_; }
+
+ private:
+  double min_step_m_;
+  bool started_ = false;
+  double x_ = 0.0, y_ = 0.0, z_ = 0.0;  // the last counted sample
+  double metres_ = 0.0;
+};
+
 /// Checks that `path` is a walk on `graph`: non-empty, every id a vertex, consecutive ids adjacent.
 /// Returns an empty string when valid, otherwise a description of the first defect.
 std::string describeWalkDefect(const NavigationGraph& graph, const Path& path);

@@ -14,6 +14,7 @@
 #include "swarm_coverage/FieldVehicleState.h"
 #include "swarm_coverage/MissionCommand.h"
 #include "swarm_coverage/core/coverage_report.h"
+#include "swarm_coverage/core/metrics.h"
 #include "swarm_coverage/online/coverage_tracker.h"
 #include "swarm_coverage/ros/node_params.h"
 
@@ -104,6 +105,7 @@ class CoverageMonitorNode {
   std::unique_ptr<CoverageTracker> tracker_;
   std::vector<bool> has_pose_;
   std::vector<geometry_msgs::PoseStamped> poses_;
+  std::vector<TrajectoryLength> flown_;  ///< metres flown per robot, from every pose (robots[i].distance_m)
   ros::Time start_time_;
   double counts_complete_at_ = -1.0;  ///< elapsed() when the counts became complete; -1 before
   ros::WallTime wall_start_;

@@ -15,6 +15,7 @@
 #include "swarm_coverage/FieldVehicleState.h"
 #include "swarm_coverage/MissionCommand.h"
 #include "swarm_coverage/PathCompleted.h"
+#include "swarm_coverage/core/metrics.h"
 #include "swarm_coverage/offline/coverage_planner.h"
 #include "swarm_coverage/offline/replan_mission.h"
 #include "swarm_coverage/ros/node_params.h"
@@ -125,6 +126,7 @@ class KernelNode {
     /// last pose [m] (the end of a return / land)
     double x = 0.0, y = 0.0;
     bool has_pose = false;
+    TrajectoryLength flown;  ///< metres flown, from every pose (the report's robots[i].distance_m)
   };
 
   void onCompleted(const PathCompleted& report);

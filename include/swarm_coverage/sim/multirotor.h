@@ -41,6 +41,13 @@ class Multirotor {
   const Eigen::VectorXd& rotorThrusts() const { return rotor_thrust_; }
   /// Body-frame position of rotor i [m].
   Eigen::Vector3d rotorPosition(int i) const;
+  /// Aerodynamic power the rotors take now [W]: the ideal induced power of momentum theory, sum over the rotors
+  /// of T_i^(3/2) / sqrt(2 rho A) with A = pi rotor_radius^2 and rho = kAirDensity (Leishman, "Principles of
+  /// Helicopter Aerodynamics", ch. 2). Profile drag and motor losses are left out, so it is a lower bound on the
+  /// electrical power (a Pelican-class quad hovering: about 80 W).
+  double inducedPower() const;
+  /// Air density of inducedPower() [kg/m^3] (ISA sea level).
+  static constexpr double kAirDensity = 1.225;
 
  private:
   MultirotorParams params_;

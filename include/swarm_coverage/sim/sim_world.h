@@ -114,6 +114,9 @@ class SimWorld {
   const PositionController& positionController(int i) const;
   /// Steps in which vehicle i's position controller hit a limit since it was added. @throw std::out_of_range.
   long saturatedSteps(int i) const;
+  /// Energy vehicle i's rotors have taken since it was added [J]: Multirotor::inducedPower() integrated over
+  /// the fixed steps (ideal induced power of momentum theory; a lower bound on the battery energy).
+  double rotorEnergy(int i) const;
 
   /// Crashes so far, in order (a vehicle crashes at most once; a vehicle-vehicle crash gives one event each).
   const std::vector<CollisionEvent>& collisions() const;
