@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -121,6 +122,23 @@ TEST(LowerBound, DeadEndsHandValues) {
   EXPECT_EQ(by_bfs.distance, boundOf(room, {0}).distance);
 }
 
+/// Calls visit(graph, description) for every connected map of 2x5 and 3x3 cells (every pattern of blocked cells)
+/// with at least min_vertices free cells: the small maps the bound parts are checked on against brute force.
+template <typename Visit>
+void forEachSmallConnectedMap(int min_vertices, Visit visit) {
+  for (const auto& size : std::vector<std::pair<int, int>>{{5, 2}, {3, 3}}) {
+    const int cells = size.first * size.second;
+    for (int mask = 0; mask < (1 << cells); ++mask) {
+      GridMap map(size.first, size.second);
+      for (int c = 0; c < cells; ++c) map.setBlocked(c, (mask >> c) & 1);
+      const NavigationGraph graph(map);
+      if (graph.vertexCount() < min_vertices || graph.components().count() != 1) continue;
+      visit(graph, "map mask " + std::to_string(mask) + " on " + std::to_string(size.first) + "x" +
+                       std::to_string(size.second));
+    }
+  }
+}
+
 // The dead-end part against brute force on every connected map of 2x5 and 3x3 cells (trees, rooms with
 // corridors) and 1 or 2 robots: never above the optimum, and on the maps with pendant bridges it raises the
 // best of the other parts on many instances and is the optimum itself on most tree-shaped ones.
@@ -129,29 +147,22 @@ TEST(LowerBound, DeadEndBoundNeverExceedsTheBruteForceOptimumAndIsOftenTighter) 
   int raised = 0;       // dead_end > max(counting, colour, distance)
   int trees = 0;        // maps with |E| = |V| - 1
   int tight_trees = 0;  // ... where dead_end is the optimum
-  for (const auto& size : std::vector<std::pair<int, int>>{{5, 2}, {3, 3}}) {
-    const int cells = size.first * size.second;
-    for (int mask = 0; mask < (1 << cells); ++mask) {
-      GridMap map(size.first, size.second);
-      for (int c = 0; c < cells; ++c) map.setBlocked(c, (mask >> c) & 1);
-      const NavigationGraph graph(map);
-      if (graph.vertexCount() < 3 || graph.components().count() != 1) continue;
-      const std::vector<VertexId>& v = graph.vertices();
-      for (const std::vector<VertexId>& starts : std::vector<std::vector<VertexId>>{
-               {v.front()}, {v[v.size() / 2]}, {v.front(), v.back()}, {v[v.size() / 2], v[v.size() / 2]}}) {
-        const int optimum = testing_support::exactMinMaxCoverage(graph, starts);
-        const CoverageLowerBound b = boundOf(graph, starts);
-        ASSERT_LE(b.dead_end, optimum) << "map mask " << mask << " on " << size.first << "x" << size.second;
-        ASSERT_GE(b.dead_end, b.counting);
-        ++instances;
-        raised += b.dead_end > std::max({b.counting, b.colour, b.distance}) ? 1 : 0;
-        if (graph.edgeCount() == graph.vertexCount() - 1 && starts.size() == 1) {
-          ++trees;
-          tight_trees += b.dead_end == optimum ? 1 : 0;
-        }
+  forEachSmallConnectedMap(3, [&](const NavigationGraph& graph, const std::string& which) {
+    const std::vector<VertexId>& v = graph.vertices();
+    for (const std::vector<VertexId>& starts : std::vector<std::vector<VertexId>>{
+             {v.front()}, {v[v.size() / 2]}, {v.front(), v.back()}, {v[v.size() / 2], v[v.size() / 2]}}) {
+      const int optimum = testing_support::exactMinMaxCoverage(graph, starts);
+      const CoverageLowerBound b = boundOf(graph, starts);
+      ASSERT_LE(b.dead_end, optimum) << which;
+      ASSERT_GE(b.dead_end, b.counting) << which;
+      ++instances;
+      raised += b.dead_end > std::max({b.counting, b.colour, b.distance}) ? 1 : 0;
+      if (graph.edgeCount() == graph.vertexCount() - 1 && starts.size() == 1) {
+        ++trees;
+        tight_trees += b.dead_end == optimum ? 1 : 0;
       }
     }
-  }
+  });
   EXPECT_GT(instances, 500);
   EXPECT_GT(raised, instances / 5);
   EXPECT_GT(trees, 50);
@@ -163,25 +174,18 @@ TEST(LowerBound, DeadEndBoundNeverExceedsTheBruteForceOptimumAndIsOftenTighter) 
 TEST(LowerBound, ReachBoundNeverExceedsTheBruteForceOptimum) {
   int instances = 0;
   int raised = 0;  // reach > max(counting, dead_end, colour, distance)
-  for (const auto& size : std::vector<std::pair<int, int>>{{5, 2}, {3, 3}}) {
-    const int cells = size.first * size.second;
-    for (int mask = 0; mask < (1 << cells); ++mask) {
-      GridMap map(size.first, size.second);
-      for (int c = 0; c < cells; ++c) map.setBlocked(c, (mask >> c) & 1);
-      const NavigationGraph graph(map);
-      if (graph.vertexCount() < 4 || graph.components().count() != 1) continue;
-      const std::vector<VertexId>& v = graph.vertices();
-      for (const std::vector<VertexId>& starts :
-           std::vector<std::vector<VertexId>>{{v[0], v[1]}, {v[0], v[0], v[1]}, {v[0], v.back(), v[1]}}) {
-        const int optimum = testing_support::exactMinMaxCoverage(graph, starts);
-        const CoverageLowerBound b = boundOf(graph, starts);
-        ASSERT_LE(b.reach, optimum) << "map mask " << mask << " on " << size.first << "x" << size.second;
-        ASSERT_EQ(b.reach % 2, 0);
-        ++instances;
-        raised += b.reach > std::max({b.counting, b.dead_end, b.colour, b.distance}) ? 1 : 0;
-      }
+  forEachSmallConnectedMap(4, [&](const NavigationGraph& graph, const std::string& which) {
+    const std::vector<VertexId>& v = graph.vertices();
+    for (const std::vector<VertexId>& starts :
+         std::vector<std::vector<VertexId>>{{v[0], v[1]}, {v[0], v[0], v[1]}, {v[0], v.back(), v[1]}}) {
+      const int optimum = testing_support::exactMinMaxCoverage(graph, starts);
+      const CoverageLowerBound b = boundOf(graph, starts);
+      ASSERT_LE(b.reach, optimum) << which;
+      ASSERT_EQ(b.reach % 2, 0) << which;
+      ++instances;
+      raised += b.reach > std::max({b.counting, b.dead_end, b.colour, b.distance}) ? 1 : 0;
     }
-  }
+  });
   EXPECT_GT(instances, 500);
   EXPECT_GT(raised, instances / 50);  // 43 of 1215 when written
 }

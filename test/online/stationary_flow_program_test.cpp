@@ -9,6 +9,7 @@
 
 #include "swarm_coverage/core/map_io.h"
 #include "swarm_coverage/online/transition_matrix.h"
+#include "online/test_graphs.h"
 
 namespace swarm_coverage {
 namespace {
@@ -17,20 +18,8 @@ Eigen::VectorXd uniformTarget(const NavigationGraph& g) {
   return Eigen::VectorXd::Constant(g.vertexCount(), 1.0 / g.vertexCount());
 }
 
-/// 5x4 map with dead ends (delta = 1):
-///   . . . . .
-///   . # . # .
-///   . # . # .
-///   # # . # #
-NavigationGraph deadEnds() {
-  GridMap map(5, 4);
-  for (int c : {1, 3}) {
-    map.setBlocked(1, c, true);
-    map.setBlocked(2, c, true);
-  }
-  for (int c : {0, 1, 3, 4}) map.setBlocked(3, c, true);
-  return NavigationGraph(map);
-}
+/// The 5x4 map with dead ends of test_graphs.h.
+NavigationGraph deadEnds() { return testing_support::deadEndsGraph(); }
 
 /// ||lambda* - lambda(P)||^2 of a path of 4 cells 0-1-2-3 with p_10 = a, p_21 = b. A walk on a tree is
 /// reversible, so detailed balance gives lambda proportional to (a, 1, (1-a)/b, (1-a)(1-b)/b).

@@ -16,6 +16,7 @@
 #include "swarm_coverage/online/patrol_graph_star.h"
 #include "swarm_coverage/online/swarm_simulator.h"
 #include "swarm_coverage/online/online_algorithm.h"
+#include "online/test_graphs.h"
 
 namespace swarm_coverage {
 namespace {
@@ -26,20 +27,8 @@ NavigationGraph ring8() {  // 3x3 with the centre blocked: a cycle of 8
   return NavigationGraph(map);
 }
 
-/// 5x4 map with dead ends (delta = 1):
-///   . . . . .
-///   . # . # .
-///   . # . # .
-///   # # . # #
-NavigationGraph deadEnds() {
-  GridMap map(5, 4);
-  for (int c : {1, 3}) {
-    map.setBlocked(1, c, true);
-    map.setBlocked(2, c, true);
-  }
-  for (int c : {0, 1, 3, 4}) map.setBlocked(3, c, true);
-  return NavigationGraph(map);
-}
+/// The 5x4 map with dead ends of test_graphs.h.
+NavigationGraph deadEnds() { return testing_support::deadEndsGraph(); }
 
 void expectFeasible(const NavigationGraph& g, const TransitionMatrix& p, double eps) {
   for (VertexId v : g.vertices()) {
