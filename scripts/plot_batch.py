@@ -36,9 +36,13 @@ def series(rows, column, scale=1.0):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[1])
-    parser.add_argument("results", metavar="RESULTS.csv")
+    parser.add_argument("results", metavar="RESULTS.csv", nargs="?")
     parser.add_argument("--out", metavar="PNG")
-    args = parser.parse_args()
+    args, unknown = parser.parse_known_args()
+    if unknown:
+        parser.error("unknown argument %s" % " ".join("'%s'" % u for u in unknown))
+    if args.results is None:
+        parser.error("no RESULTS.csv given")
     if not os.path.isfile(args.results):
         parser.error("%s does not exist" % args.results)
     with open(args.results, encoding="utf-8") as stream:
