@@ -40,6 +40,8 @@
   <arg name="console_linger" default="30" doc="console: seconds it stays up after the run, for the downloads"/>
   <arg name="console_url_file" default="" doc="console: if set, 'URL TOKEN' is written there"/>
   <arg name="start_held" default="false" doc="the quads wait at their starts for the console's start"/>
+  <arg name="drop_probability" default="0"
+       doc="message-loss fault: each quad drops each update of another robot with this probability (seeded by seed); counted in the report's dropped_updates"/>
 
   <!-- a bad robots, sim or algorithm value ends roslaunch here, before any node starts -->
   <include file="$(dirname)/include/check_args.launch">
@@ -113,5 +115,6 @@
     <arg name="allow_unreachable" value="$(arg allow_unreachable)"/>
     <arg name="output" value="$(arg output)"/>
     <arg name="start_held" value="$(arg start_held)"/>
+    <arg name="drop_probability" value="$(arg drop_probability)"/>
   </include>
 </launch>

@@ -16,6 +16,7 @@
   <arg name="allow_unreachable"/>
   <arg name="output"/>
   <arg name="start_held" default="false"/>
+  <arg name="drop_probability" default="0"/>
 
   <node pkg="swarm_coverage" type="$(arg executable)" name="quad_$(arg i)_coverage" output="$(arg output)">
     <param name="robot_id" value="$(arg i)"/>
@@ -28,6 +29,7 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="allow_unreachable" value="$(arg allow_unreachable)"/>
     <param name="start_held" value="$(arg start_held)"/>
+    <param name="drop_probability" type="double" value="$(arg drop_probability)"/>
   </node>
 
   <node if="$(eval arg('sim') == 'kinematic')" pkg="swarm_coverage" type="kinematic_vehicle"
@@ -54,5 +56,6 @@
     <arg name="allow_unreachable" value="$(arg allow_unreachable)"/>
     <arg name="output" value="$(arg output)"/>
     <arg name="start_held" value="$(arg start_held)"/>
+    <arg name="drop_probability" value="$(arg drop_probability)"/>
   </include>
 </launch>

@@ -34,7 +34,7 @@ TOP_LEVEL_KEYS = {
 }
 # launch args the runner sets itself, so an experiment may not override them
 RUNNER_LAUNCH_ARGS = ("map", "robots", "algorithm", "min_visits", "starts", "sim", "report", "seed", "required",
-                      "allow_unreachable")
+                      "allow_unreachable", "drop_probability")
 
 
 class ExperimentError(Exception):
@@ -141,21 +141,37 @@ def _parse_starts(path, index, value):
 
 
 def _parse_fault(path, index, value):
+    """A fault: 'none', or a mapping with a robot failure (kill_robot and at_s), a message loss (loss: the
+    probability that an online robot drops an update of another robot) or both, and an optional name. Only the
+    keys given enter the scenario, so the hashes of the runs without loss stay as they were."""
     key = "faults[%d]" % index
     if value == "none" or value is None:
         return {"name": "none"}
     if not isinstance(value, dict):
-        _fail(path, key, "must be 'none' or a mapping with kill_robot and at_s, not %r" % (value,))
-    for extra in sorted(set(value) - {"name", "kill_robot", "at_s"}):
-        _fail(path, "%s.%s" % (key, extra), "unknown key (a fault takes name, kill_robot, at_s)")
-    if "kill_robot" not in value or "at_s" not in value:
+        _fail(path, key, "must be 'none' or a mapping with kill_robot and at_s and/or loss, not %r" % (value,))
+    for extra in sorted(set(value) - {"name", "kill_robot", "at_s", "loss"}):
+        _fail(path, "%s.%s" % (key, extra), "unknown key (a fault takes name, kill_robot, at_s, loss)")
+    if ("kill_robot" in value) != ("at_s" in value):
         _fail(path, key, "a robot failure needs both kill_robot and at_s")
-    robot = _int_at_least(path, key + ".kill_robot", value["kill_robot"], 0)
-    at_s = _positive_number(path, key + ".at_s", value["at_s"])
-    name = value.get("name") or "kill%d@%gs" % (robot, at_s)
+    if "kill_robot" not in value and "loss" not in value:
+        _fail(path, key, "a fault needs kill_robot and at_s, or loss")
+    fault = {}
+    names = []
+    if "kill_robot" in value:
+        fault["kill_robot"] = _int_at_least(path, key + ".kill_robot", value["kill_robot"], 0)
+        fault["at_s"] = _positive_number(path, key + ".at_s", value["at_s"])
+        names.append("kill%d@%gs" % (fault["kill_robot"], fault["at_s"]))
+    if "loss" in value:
+        loss = value["loss"]
+        if isinstance(loss, bool) or not isinstance(loss, (int, float)) or not 0.0 < loss <= 1.0:
+            _fail(path, key + ".loss", "must be a probability in (0, 1], not %r" % (loss,))
+        fault["loss"] = float(loss)
+        names.append("loss%g" % fault["loss"])
+    name = value.get("name") or "+".join(names)
     if not isinstance(name, str):
         _fail(path, key + ".name", "must be a string")
-    return {"name": name, "kill_robot": robot, "at_s": at_s}
+    fault["name"] = name
+    return fault
 
 
 def load_experiment(path, repo_root):
@@ -223,6 +239,9 @@ def load_experiment(path, repo_root):
         if "kill_robot" in fault and fault["kill_robot"] >= min(settings["robots"]):
             _fail(path, "faults[%d].kill_robot" % index, "robot %d does not exist in a run of %d robots" % (
                 fault["kill_robot"], min(settings["robots"])))
+        if "loss" in fault and any(mode["mode"] != "online" for mode in settings["modes"]):
+            _fail(path, "faults[%d].loss" % index, "drops the online robots' updateLRTACount messages; the offline "
+                  "modes of this file have none (put them in a file of their own)")
     for index, starts in enumerate(settings["starts"]):
         count = len(starts.split(",")) if starts not in ("first", "spread") else 1
         if count > 1 and any(n != count for n in settings["robots"]):

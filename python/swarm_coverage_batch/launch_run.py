@@ -56,6 +56,8 @@ def launch_command(scenario, port, report, starts):
     }
     if online:
         args["seed"] = scenario["seed"]
+        if "loss" in scenario["fault"]:
+            args["drop_probability"] = scenario["fault"]["loss"]
     args.update(scenario["launch_args"])
     return ["roslaunch", "-p", str(port), "swarm_coverage", "online.launch" if online else "offline.launch"] + [
         "%s:=%s" % (name, value) for name, value in args.items()]
@@ -165,7 +167,7 @@ def processes_by_run(keys):
 def flatten_report(report):
     """The report's figures as flat columns: every metric, the coverage and its completion time, the robots'
     distance flown and (Bullet) rotor energy summed and max, the simulator's figures (sim_*), the end reason and
-    the number of failures."""
+    the number of failures, and with message loss the dropped updates (total, and per robot)."""
     row = {}
     for name, value in report.get("metrics", {}).items():
         row[name] = value
@@ -183,6 +185,10 @@ def flatten_report(report):
     for name in ("ended_by", "runtime_s", "unreachable_cells", "rejected_updates", "duplicate_updates"):
         if name in report:
             row[name] = report[name]
+    if "dropped_updates" in report:  # the message-loss fault: updates of other robots each robot dropped
+        dropped = report["dropped_updates"]
+        row["dropped_updates"] = sum(n for n in dropped if n >= 0)
+        row["dropped_updates_per_robot"] = " ".join(str(n) for n in dropped)
     row["failures"] = len(report.get("failures", []))
     row["free_cells"] = report.get("map", {}).get("free_cells")
     return row

@@ -1,7 +1,9 @@
 #include "swarm_coverage/ros/coverage_monitor_node.h"
 
 #include <std_msgs/Float32.h>
+#include <std_msgs/UInt32.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "swarm_coverage/core/atomic_file.h"
@@ -61,6 +63,12 @@ CoverageMonitorNode::CoverageMonitorNode(ros::NodeHandle private_node)
         [this, i](const FieldVehicleState::ConstPtr& state) { onVehicleState(i, *state); }));
   }
   lost_.assign(static_cast<std::size_t>(params_.robots), false);
+  dropped_updates_.assign(static_cast<std::size_t>(params_.robots), -1);
+  for (int i = 0; i < params_.robots; ++i)
+    dropped_subs_.push_back(node_.subscribe<std_msgs::UInt32>(
+        droppedUpdatesTopic(i), 10, [this, i](const std_msgs::UInt32::ConstPtr& count) {
+          dropped_updates_[static_cast<std::size_t>(i)] = static_cast<int>(count->data);
+        }));
   update_sub_ =
       node_.subscribe(kUpdateTopic, 10000, &CoverageMonitorNode::onUpdate, this, ros::TransportHints().tcpNoDelay());
   timer_ = node_.createTimer(ros::Duration(1.0 / params_.publish_rate), &CoverageMonitorNode::onTimer, this);
@@ -203,6 +211,8 @@ void CoverageMonitorNode::finish(bool timed_out) {
   addExtraField(&report, "not_arrived", not_arrived);
   addExtraField(&report, "rejected_updates", tracker_->rejectedCount());
   addExtraField(&report, "duplicate_updates", tracker_->duplicateCount());
+  if (std::any_of(dropped_updates_.begin(), dropped_updates_.end(), [](int n) { return n >= 0; }))
+    addExtraField(&report, "dropped_updates", dropped_updates_);
   publishState();
   exit_code_ = report.complete ? 0 : kExitTimeout;
   try {

@@ -1,5 +1,7 @@
 #include "swarm_coverage/ros/online_quad_node.h"
 
+#include <std_msgs/UInt32.h>
+
 #include <cmath>
 
 #include "swarm_coverage/core/bfs_distances.h"
@@ -39,6 +41,7 @@ OnlineQuadParams OnlineQuadParams::read(const ParameterReader& params, const std
   p.uniform_p = params.optionalBool("uniform_p", p.uniform_p);
   p.epsilon = params.optionalDouble("epsilon", p.epsilon);
   p.offline_cache = params.optionalString("offline_cache", defaultOfflinePhaseCacheDir());
+  p.drop_probability = params.optionalDouble("drop_probability", p.drop_probability);
 
   if (p.robots < 1) throw ParameterError("parameter ~robots must be at least 1, not " + std::to_string(p.robots));
   if (p.robot_id < 0 || p.robot_id >= p.robots)
@@ -51,6 +54,8 @@ OnlineQuadParams OnlineQuadParams::read(const ParameterReader& params, const std
   if (p.seed < 0) throw ParameterError("parameter ~seed must be non-negative");
   if (!(p.epsilon > 0.0 && p.epsilon <= 0.25))
     throw ParameterError("parameter ~epsilon must be in (0, 0.25], not " + std::to_string(p.epsilon));
+  if (!(p.drop_probability >= 0.0 && p.drop_probability <= 1.0))
+    throw ParameterError("parameter ~drop_probability must be in [0, 1], not " + std::to_string(p.drop_probability));
   return p;
 }
 
@@ -106,6 +111,12 @@ OnlineQuadNode::OnlineQuadNode(ros::NodeHandle private_node, const std::string& 
                               ros::TransportHints().tcpNoDelay());
   held_ = params_.start_held;
   ctrl_sub_ = node_.subscribe(kCtrlSignalTopic, 10, &OnlineQuadNode::onCtrlSignal, this);
+  if (params_.drop_probability > 0.0) {
+    const std::uint64_t kLossStream = 0x6C6F7373ULL;  // "loss": a stream apart from the tie-breaking one
+    loss_random_.reseed(robotSeed(static_cast<std::uint64_t>(params_.seed) ^ kLossStream, params_.robot_id));
+    dropped_pub_ = node_.advertise<std_msgs::UInt32>(droppedUpdatesTopic(params_.robot_id), 1, true);
+    publishDroppedCount();
+  }
   ROS_INFO("robot %d/%d (%s) on %s: start %d, z %.2f m, %s mode, min visits %d", params_.robot_id, params_.robots,
            algorithm_->name().c_str(), params_.map_file.c_str(), start_, params_.z,
            params_.control_mode == ControlMode::kSim ? "sim" : "field", params_.min_visits);
@@ -189,7 +200,18 @@ void OnlineQuadNode::decideAt(VertexId current, const Eigen::Vector3d& position)
   planner_->setTargetVertex(update.to, position);
 }
 
+void OnlineQuadNode::publishDroppedCount() {
+  std_msgs::UInt32 count;
+  count.data = dropped_updates_;
+  dropped_pub_.publish(count);
+}
+
 void OnlineQuadNode::onUpdate(const CountUpdateStamped& message) {
+  if (message.robot != params_.robot_id && loss_random_.bernoulli(params_.drop_probability)) {
+    ++dropped_updates_;
+    publishDroppedCount();
+    return;
+  }
   try {
     agent_->receive(fromMessage(message));
   } catch (const std::exception& e) {  // a malformed message from elsewhere must not stop this robot

@@ -103,6 +103,12 @@ class ExperimentFileTest(BatchCase):
         self.expect_refused(self.GOOD.replace("robots: [2]\n", ""), "robots", "missing")
         self.expect_refused("maps: [a\n", "not valid YAML")
         self.expect_refused(self.GOOD + "starts: ['0,5,7']\n", "starts[0]", "3 starts")
+        self.expect_refused(self.GOOD + "faults: [{loss: 1.5}]\n", "faults[0].loss", "probability")
+        self.expect_refused(self.GOOD + "faults: [{loss: high}]\n", "faults[0].loss", "probability")
+        self.expect_refused(self.GOOD + "faults: [{name: quiet}]\n", "faults[0]", "kill_robot and at_s, or loss")
+        self.expect_refused(self.GOOD.replace("online:nc", "offline") + "faults: [{loss: 0.2}]\n", "faults[0].loss",
+                            "offline")
+        self.expect_refused(self.GOOD + "launch_args: {drop_probability: 0.5}\n", "launch_args.drop_probability")
 
     def test_unknown_option_and_no_file_exit_2(self):
         proc = self.batch("--no-such-option")
@@ -127,6 +133,18 @@ class GridTest(BatchCase):
         self.assertEqual([run.scenario["seed"] for run in runs[:3]], [10, 11, 12])
         self.assertEqual(runs[0].scenario["map"], os.path.realpath(MAP_A))
         self.assertEqual(runs[-1].scenario["planner"], "partition")
+
+    def test_a_loss_fault_keeps_the_keys_of_the_runs_without_it(self):
+        base = "maps: [%s]\nmodes: [online:nc]\nrobots: [2]\nfaults: %s\n"
+        plain = experiment.expand_runs(experiment.load_experiment(self.write_experiment(
+            base % (MAP_A, "[none, {kill_robot: 1, at_s: 5}]"), "a.yaml"), SOURCE))
+        lossy = experiment.expand_runs(experiment.load_experiment(self.write_experiment(
+            base % (MAP_A, "[none, {kill_robot: 1, at_s: 5}, {loss: 0.2}, {kill_robot: 1, at_s: 5, loss: 0.2}]"),
+            "b.yaml"), SOURCE))
+        self.assertEqual([run.key for run in lossy[:2]], [run.key for run in plain])
+        self.assertEqual([run.scenario["fault"] for run in lossy[2:]],
+                         [{"name": "loss0.2", "loss": 0.2},
+                          {"name": "kill1@5s+loss0.2", "kill_robot": 1, "at_s": 5.0, "loss": 0.2}])
 
     def test_the_store_skips_a_line_cut_by_a_killed_runner(self):
         out = self.tmp
@@ -202,6 +220,34 @@ class LaunchBatchTest(BatchCase):
             self.assertIn("roslaunch", log.readline())
         self.assertIn("timeout", proc.stderr)
         self.assertLess(time.monotonic() - started, 300)
+        self.assert_nothing_left(out)
+
+    def test_a_batch_with_message_loss_completes_and_counts_the_drops(self):
+        # 4 robots on the 27-cell map: each robot receives the others' moves, (N - 1) * sum l_i updates in all,
+        # and drops each with probability 0.3 (seeded); coverage completes all the same (the monitor's counts)
+        path = self.write_experiment("name: loss\nmaps: [%s]\nmodes: [online:nc]\nrobots: [4]\nsim: kinematic\n"
+                                     "faults: [none, {loss: 0.3}]\ntimeout_s: 240\n" % MAP_A)
+        out = os.path.join(self.tmp, "out")
+        proc = self.batch(path, "--out", out, "--workers", "2")
+        self.assertEqual(proc.returncode, 0, proc.stdout + proc.stderr)
+        rows = {row["fault"]: row for row in self.rows(out)}
+        self.assertEqual(sorted(rows), ["loss0.3", "none"])
+        self.assertTrue(rows["none"]["complete"] and rows["loss0.3"]["complete"])
+        self.assertNotIn("dropped_updates", rows["none"])
+        lossy = rows["loss0.3"]
+        per_robot = [int(n) for n in lossy["dropped_updates_per_robot"].split()]
+        self.assertEqual(len(per_robot), 4)
+        self.assertTrue(all(n >= 0 for n in per_robot), per_robot)
+        self.assertEqual(sum(per_robot), lossy["dropped_updates"])
+        received = 3 * lossy["total_length"]
+        self.assertGreater(received, 40)
+        self.assertTrue(0.15 * received <= lossy["dropped_updates"] <= 0.45 * received,
+                        "%d of about %d updates dropped at p = 0.3" % (lossy["dropped_updates"], received))
+        with open(os.path.join(out, "results.csv"), encoding="utf-8") as stream:
+            header = stream.readline().strip().split(",")
+        self.assertIn("dropped_updates", header)
+        with open(lossy["log"], encoding="utf-8") as log:
+            self.assertIn("drop_probability:=0.3", log.read())
         self.assert_nothing_left(out)
 
     def test_a_killed_batch_resumes_without_redoing_finished_runs(self):

@@ -51,6 +51,10 @@ class ParameterErrorTest(unittest.TestCase):
         self.expect_error('quadPatrolGRAPH', ['_robot_id:=1', '_robots:=2', '_map:=' + self.obstacle_map,
                                               '_starts:=0,99'], '99', 'outside')
 
+    def test_drop_probability_outside_0_1(self):
+        self.expect_error('quadNodeCount', ['_robot_id:=0', '_robots:=1', '_map:=' + self.obstacle_map,
+                                            '_drop_probability:=1.5'], '~drop_probability', '[0, 1]')
+
     def test_missing_robot_count(self):
         self.expect_error('quadNodeCount', ['_robot_id:=0', '_map:=' + self.obstacle_map],
                           'missing required parameter ~robots')

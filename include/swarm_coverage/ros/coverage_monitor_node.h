@@ -56,6 +56,8 @@ struct CoverageMonitorParams {
 /// Subscribes `updateLRTACount` and every `quad_<i>/pose`; publishes (latched) `coverage` (std_msgs/Float32,
 /// the fraction of free cells visited >= min_visits times), `count_map` (nav_msgs/OccupancyGrid of the true
 /// visit counts, full scale = min_visits) and `quad_<i>/trail` (nav_msgs/Path of robot i's walk).
+/// Also subscribes `quad_<i>/dropped_updates` (std_msgs/UInt32, the quad nodes' message-loss fault): when any
+/// robot published one, the report gets "dropped_updates", one count per robot (-1: none received from it).
 ///
 /// The true counts come from the updates (CoverageTracker): robot i's path is its start, then the `to` of each
 /// of its updates. The run is over when every free cell has >= min_visits visits AND every robot's pose has
@@ -121,6 +123,8 @@ class CoverageMonitorNode {
   std::vector<ros::Subscriber> pose_subs_;
   std::vector<ros::Subscriber> vehicle_state_subs_;  ///< quad_<i>/state (field runs)
   std::vector<bool> lost_;                           ///< robot i's vehicle was reported lost
+  std::vector<ros::Subscriber> dropped_subs_;        ///< quad_<i>/dropped_updates
+  std::vector<int> dropped_updates_;                 ///< their last counts; -1 before the first
   ros::Publisher coverage_pub_;
   ros::Publisher count_map_pub_;
   std::vector<ros::Publisher> trail_pubs_;

@@ -13,6 +13,7 @@
 #include "swarm_coverage/CountUpdateStamped.h"
 #include "swarm_coverage/online/coverage_agent.h"
 #include "swarm_coverage/QuadCtrlSignal.h"
+#include "swarm_coverage/core/seeded_random.h"
 #include "swarm_coverage/online/online_algorithm.h"
 #include "swarm_coverage/ros/node_params.h"
 #include "swarm_coverage/sim/waypoint_planner.h"
@@ -30,6 +31,8 @@ namespace swarm_coverage {
 /// quadPatrolGRAPH only: ~uniform_p (default false: run the offline phase, thesis 3.4.1, optimizeTransitionMatrix
 /// through its cache), ~epsilon (the offline phase's floor, default 0.1), ~offline_cache (cache folder, default
 /// defaultOfflinePhaseCacheDir(); "" = no cache).
+/// ~drop_probability (default 0; issue 13's message-loss fault): each update of another robot received on
+/// updateLRTACount is dropped with this probability, never this robot's own echo; seeded by ~seed and robot_id.
 /// The thesis's positional arguments (Table 7.1) override the same parameters when given:
 /// `ROBOT_ID MAP Z CONTROL_MODE START_VERTEX MIN_VISITS` (any leading part of that list).
 struct OnlineQuadParams {
@@ -51,6 +54,7 @@ struct OnlineQuadParams {
   bool uniform_p = false;
   double epsilon = 0.1;
   std::string offline_cache;
+  double drop_probability = 0.0;  ///< in [0, 1]
 
   /// Reads and checks the parameters (not yet against the map).
   /// @throw ParameterError for a missing or malformed one.
@@ -78,6 +82,9 @@ struct OnlineQuadParams {
 /// that move is already out): HOLD hovers there (no decision) until RESUME or START; STOP (to this robot: left
 /// out of the mission) hovers there for good; RETURN flies the shortest street path back to the start vertex
 /// and hovers; LAND descends to z = 0 at that vertex. No count update is published after STOP, RETURN or LAND.
+///
+/// Message loss (~drop_probability > 0): the updates it drops are counted on `quad_<i>/dropped_updates`
+/// (std_msgs/UInt32, latched, 0 at start), which the coverage monitor writes into its report.
 class OnlineQuadNode {
  public:
   /// @param algorithm "nc", "lrta", "ec" or "pg" (fixed per executable)
@@ -93,7 +100,9 @@ class OnlineQuadNode {
 
  private:
   void onPose(const geometry_msgs::PoseStamped& pose);
+  /// Drops another robot's update with ~drop_probability (counted), else hands it to the agent.
   void onUpdate(const CountUpdateStamped& message);
+  void publishDroppedCount();
   /// Mission commands relayed by the monitor on quadCtrlSignal (issue 14).
   void onCtrlSignal(const QuadCtrlSignal& signal);
   /// At a reached vertex while a mission command holds the robot: the next return hop, or nothing.
@@ -119,6 +128,8 @@ class OnlineQuadNode {
   bool stopped_ = false;    ///< STOP: left out of the mission, hovers for good
   bool returning_ = false;  ///< RETURN: flies home, then hovers
   bool landing_ = false;    ///< LAND: descends at the reached vertex
+  SeededRandom loss_random_;     ///< ~drop_probability's draws
+  std::uint32_t dropped_updates_ = 0;  ///< other robots' updates dropped so far
 
   ros::NodeHandle node_;
   ros::Publisher target_pub_;
@@ -126,6 +137,7 @@ class OnlineQuadNode {
   ros::Subscriber pose_sub_;
   ros::Subscriber update_sub_;
   ros::Subscriber ctrl_sub_;
+  ros::Publisher dropped_pub_;  ///< quad_<i>/dropped_updates, only with ~drop_probability > 0
 };
 
 /// The main() of one quad executable: ros::init has run; builds and spins an OnlineQuadNode.

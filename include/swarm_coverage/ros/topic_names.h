@@ -17,6 +17,8 @@ constexpr const char* kCountMapTopic = "count_map";
 inline std::string targetTopic(int robot) { return "quad_" + std::to_string(robot) + "/target"; }
 /// `quad_<i>/pose`: where vehicle i is.
 inline std::string poseTopic(int robot) { return "quad_" + std::to_string(robot) + "/pose"; }
+/// `quad_<i>/dropped_updates`: how many updates of other robots robot i's node dropped (message-loss fault).
+inline std::string droppedUpdatesTopic(int robot) { return "quad_" + std::to_string(robot) + "/dropped_updates"; }
 /// `quad_<i>/trail`: robot i's walk so far (coverage monitor).
 inline std::string trailTopic(int robot) { return "quad_" + std::to_string(robot) + "/trail"; }
 
