@@ -8,7 +8,7 @@ robots: [3]
 min_visits: [1]
 starts: [first]       # first | spread | vertex ids "0,5,17"
 sim: [kinematic, bullet]
-faults: [none]        # or {kill_robot: 1, at_s: 10}
+faults: [none]        # or {kill_robot: 1, at_s: 10}, {loss: 0.2} (online modes only), or both in one mapping
 repetitions: 1
 seed: 0
 timeout_s: 600        # wall seconds per run; a run still going then is killed and recorded as timeout
