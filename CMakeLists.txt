@@ -128,10 +128,17 @@ if(TARGET swarm_coverage_field)
     list(APPEND field_tools ${field_tool})
   endforeach()
 endif()
+# The pictures of a recorded run, from its poses (scripts/replay, issue 13): ROS-free, the bag is read in Python.
+set(sim_tools "")
+if(TARGET swarm_coverage_sim)
+  add_executable(render_replay ${PROJECT_SOURCE_DIR}/src/sim/main/render_replay_main.cpp)
+  target_link_libraries(render_replay swarm_coverage_sim)
+  list(APPEND sim_tools render_replay)
+endif()
 catkin_install_python(PROGRAMS nodes/field_bridge nodes/field_emulator
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-install(TARGETS ${SWARM_COVERAGE_LIBRARIES} coverage swarm_coverage_ros ${ros_node_targets} ${field_tools}
+install(TARGETS ${SWARM_COVERAGE_LIBRARIES} coverage swarm_coverage_ros ${ros_node_targets} ${field_tools} ${sim_tools}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -202,6 +209,9 @@ if(CATKIN_ENABLE_TESTING)
 
   # scripts/batch (python/swarm_coverage_batch): experiment files, isolated parallel launch runs on Dask, timeouts, resume.
   add_test(NAME batch_runner_test COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/batch/batch_runner_test.py
+           --build ${CMAKE_CURRENT_BINARY_DIR})
+  # scripts/replay: a bag written by the test drawn again through render_replay (SceneRenderer); pixels checked.
+  add_test(NAME replay_test COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/batch/replay_test.py
            --build ${CMAKE_CURRENT_BINARY_DIR})
 
   # rostests (test/ros/*.test): launch the nodes under their own master; the checkers are python scripts there.

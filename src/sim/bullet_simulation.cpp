@@ -18,18 +18,17 @@ std::vector<Eigen::Vector3d> spawnPositions(const GridMap& map, const std::vecto
 
 BulletSimulation::BulletSimulation(const GridMap& map, const SimWorldParams& params,
                                    const std::vector<Eigen::Vector3d>& spawns, double trail_spacing)
-    : map_(map),
-      world_(map, params),
-      trail_spacing_(trail_spacing),
-      visits_(static_cast<std::size_t>(map.cellCount()), 0) {
-  if (!(trail_spacing > 0.0) || !std::isfinite(trail_spacing))
-    throw std::invalid_argument("BulletSimulation: trail spacing must be positive");
+    : map_(map), world_(map, params), flights_(map, checkedSpacing(trail_spacing)) {
   for (const Eigen::Vector3d& p : spawns) {
     world_.addVehicle(p.x(), p.y(), p.z());
-    trails_.push_back({world_.vehicleState(world_.vehicleCount() - 1).position});
-    last_cell_.push_back(map_.cellAt(trails_.back().back().x(), trails_.back().back().y()));
-    if (last_cell_.back() >= 0) ++visits_[static_cast<std::size_t>(last_cell_.back())];
+    flights_.record(world_.vehicleCount() - 1, world_.vehicleState(world_.vehicleCount() - 1).position);
   }
+}
+
+double BulletSimulation::checkedSpacing(double trail_spacing) {
+  if (!(trail_spacing > 0.0) || !std::isfinite(trail_spacing))
+    throw std::invalid_argument("BulletSimulation: trail spacing must be positive");
+  return trail_spacing;
 }
 
 void BulletSimulation::setTarget(int i, const Eigen::Vector3d& target, double yaw) {
@@ -48,22 +47,14 @@ std::vector<CollisionEvent> BulletSimulation::advance(double dt) {
 void BulletSimulation::record() {
   for (int i = 0; i < world_.vehicleCount(); ++i) {
     const VehicleState s = world_.vehicleState(i);
-    const auto k = static_cast<std::size_t>(i);
-    if (s.crashed) continue;
-    if ((s.position - trails_[k].back()).norm() >= trail_spacing_) trails_[k].push_back(s.position);
-    const VertexId cell = map_.cellAt(s.position.x(), s.position.y());
-    if (cell != last_cell_[k]) {
-      if (cell >= 0) ++visits_[static_cast<std::size_t>(cell)];
-      last_cell_[k] = cell;
-    }
+    if (!s.crashed) flights_.record(i, s.position);
   }
 }
 
 SceneState BulletSimulation::sceneState() const {
-  SceneState state;
-  state.trails = trails_;
+  SceneState state = flights_.sceneState();
+  state.vehicles.clear();  // every vehicle where it is now, crashed ones too
   for (int i = 0; i < world_.vehicleCount(); ++i) state.vehicles.push_back(world_.vehicleState(i).position);
-  state.visit_counts = visits_;
   return state;
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "swarm_coverage/core/grid_map.h"
+#include "swarm_coverage/sim/flight_recorder.h"
 #include "swarm_coverage/sim/scene_renderer.h"
 #include "swarm_coverage/sim/sim_world.h"
 
@@ -25,10 +26,9 @@ std::vector<Eigen::Vector3d> spawnPositions(const GridMap& map, const std::vecto
 /// pictures need. Sub-targets (thesis §2.1) are NOT made here: the coverage nodes' WaypointPlanner already sends
 /// the current sub-target as the target, and the simulator flies straight to whatever target it receives.
 ///
-/// Trails: a vehicle's position is appended whenever it is >= trail_spacing from the last point kept (the
-/// spawn point is the first). Visits: the cell under a vehicle is counted each time the vehicle enters it
-/// (its spawn cell counts once): the physical counterpart of the coverage counts, used for the heat map.
-/// Crashed vehicles (SimWorld collisions) stop recording.
+/// Trails and visits are a FlightRecorder's (flight_recorder.h), fed the spawn points and then every vehicle's
+/// position after each advance: a point every trail_spacing, and a visit each time a vehicle enters a cell (its
+/// spawn cell once), used for the heat map. Crashed vehicles (SimWorld collisions) stop recording.
 class BulletSimulation {
  public:
   /// @param spawns one position per vehicle [m] (see spawnPositions); @param trail_spacing [m] > 0.
@@ -56,7 +56,7 @@ class BulletSimulation {
   /// Trails, current positions and visit counts (size map.cellCount()) for SceneRenderer.
   SceneState sceneState() const;
   /// Cell entries per cell id (see the class comment).
-  const std::vector<int>& visits() const { return visits_; }
+  const std::vector<int>& visits() const { return flights_.visits(); }
 
   /// Renders the end-of-run pictures into `folder` (SceneRenderer::writeImages: top_view.png,
   /// perspective_view.png, heat_map.png) and returns their paths. The renderer is made on first use and kept.
@@ -69,13 +69,11 @@ class BulletSimulation {
  private:
   void record();
   SceneRenderer& renderer();
+  static double checkedSpacing(double trail_spacing);
 
   GridMap map_;
   SimWorld world_;
-  double trail_spacing_;
-  std::vector<std::vector<Eigen::Vector3d>> trails_;
-  std::vector<VertexId> last_cell_;
-  std::vector<int> visits_;
+  FlightRecorder flights_;
   std::unique_ptr<SceneRenderer> renderer_;
 };
 
