@@ -2,19 +2,16 @@
 """Unit tests of the vehicle emulator's autopilot semantics (issue 12) with a scripted airframe and link:
 COMMAND_ACK for every command, OFFBOARD refused until setpoints streamed 1 s, offboard loss -> AUTO.LAND ->
 disarm, arming refusal with STATUSTEXT, ArduPilot GUIDED + NAV_TAKEOFF + GCS failsafe, link cut from arming."""
+import os
+import sys
 import unittest
 
 from swarm_coverage_field.emulator import Px4Emulator
 from swarm_coverage_field.link_faults import LinkFaults
 from swarm_coverage_field.mavlink import mavlink2, new_parser
 
-
-class Capture(object):
-    def __init__(self):
-        self.frames = []
-
-    def write(self, data):
-        self.frames.append(bytes(data))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), 'common'))
+from mavlink_doubles import FrameCapture  # noqa: E402
 
 
 class FakeConnection(object):
@@ -54,7 +51,7 @@ class Bridge(object):
     """Frames what a ground station sends; reads what the emulator sent."""
 
     def __init__(self, emulator, connection):
-        self.sink = Capture()
+        self.sink = FrameCapture()
         self.mav = new_parser(255, 190, self.sink)
         self.emulator = emulator
         self.connection = connection

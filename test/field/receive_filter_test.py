@@ -2,24 +2,21 @@
 """Unit tests of the receive path (issue 12): ReceiveFilter and MavlinkVehicleLink.feed fed random bytes,
 truncated frames, foreign system ids, replayed and old sequence numbers: each drop counted by cause, no exception
 escapes, and nothing dropped changes the vehicle's telemetry."""
+import os
 import random
+import sys
 import unittest
 
 from swarm_coverage_field.mavlink import mavlink2, new_parser
 from swarm_coverage_field.mavlink_link import MavlinkVehicleLink
 from swarm_coverage_field.receive_filter import DROP_CAUSES, ReceiveFilter
 
-
-class Capture(object):
-    def __init__(self):
-        self.frames = []
-
-    def write(self, data):
-        self.frames.append(bytes(data))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), 'common'))
+from mavlink_doubles import FrameCapture, NullConnection  # noqa: E402
 
 
 def framer(sysid=1, compid=1):
-    sink = Capture()
+    sink = FrameCapture()
     return new_parser(sysid, compid, sink), sink
 
 
@@ -29,17 +26,6 @@ def heartbeat(mav):
 
 def position(mav, x):
     mav.send(mavlink2.MAVLink_local_position_ned_message(0, x, 0.0, -1.0, 0.0, 0.0, 0.0))
-
-
-class NullConnection(object):
-    def recv(self, n=None):
-        return b''
-
-    def write(self, data):
-        pass
-
-    def close(self):
-        pass
 
 
 class ReceiveFilterTest(unittest.TestCase):

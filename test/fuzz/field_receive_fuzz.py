@@ -16,31 +16,15 @@ import time
 from swarm_coverage_field.mavlink import mavlink2, new_parser
 from swarm_coverage_field.mavlink_link import MavlinkVehicleLink
 
-
-class Capture(object):
-    def __init__(self):
-        self.frames = []
-
-    def write(self, data):
-        self.frames.append(bytes(data))
-
-
-class NullConnection(object):
-    def recv(self, n=None):
-        return b''
-
-    def write(self, data):
-        pass
-
-    def close(self):
-        pass
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), 'common'))
+from mavlink_doubles import FrameCapture, NullConnection  # noqa: E402
 
 
 def seed_frames():
     """Valid frames of every message the bridge reads, from the vehicle (sysid 1) and from a stranger (sysid 9)."""
     frames = []
     for sysid in (1, 9):
-        sink = Capture()
+        sink = FrameCapture()
         mav = new_parser(sysid, 1, sink)
         for _ in range(3):
             mav.send(mavlink2.MAVLink_heartbeat_message(2, 12, 129, 6 << 16, 4, 3))
