@@ -313,9 +313,10 @@ CoverageReport makeOnlineReport(const Options& o, const CoverageProblem& problem
   report.lower_bound_kind = kOnlineLowerBoundKind;
   report.runtime_s = runtime_s;
   if (o.allow_unreachable) addUnreachableCells(&report, problem.unreachable_cells);
-  report.extra.emplace_back("simulation", simulationSection(o.sim, result));
-  if (!transition_json.empty()) report.extra.emplace_back("transition_matrix", transition_json);
-  if (!o.sim.failures.empty()) report.extra.emplace_back("failures", failuresSection(o.sim.failures));
+  // the online command's own sections, after the common ones (coverage_report.h: extra, in the order added)
+  addExtraJson(&report, "simulation", simulationSection(o.sim, result));
+  if (!transition_json.empty()) addExtraJson(&report, "transition_matrix", transition_json);
+  if (!o.sim.failures.empty()) addExtraJson(&report, "failures", failuresSection(o.sim.failures));
   return report;
 }
 

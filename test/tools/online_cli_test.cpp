@@ -161,6 +161,30 @@ TEST(OnlineCommand, StartsFaultsAndReproducibility) {
   EXPECT_NE(j1.find("\"mode\":\"asynchronous\""), std::string::npos);
 }
 
+// The command's own sections (simulation, transition_matrix, failures) go through addExtraJson: they close the
+// report, in this order and in this layout, as before (issue 10; checked byte for byte against the hand-built
+// version when it changed).
+TEST(OnlineCommand, ItsOwnSectionsCloseTheReportInTheirLayout) {
+  const std::string out = tmpPath("sections.json");
+  ASSERT_EQ(online("--map '" + sourcePath("maps/omega2_6x6.txt") +
+                   "' --robots 2 --algorithm pg --uniform-p --seed 5 --fail 0:3 --fail 1:7 --out '" + out + "'")
+                .exit_code,
+            0);
+  const std::string json = slurp(out);
+  const std::size_t simulation = json.find(",\"simulation\":{\"mode\":\"synchronous\",\"seed\":5,\"steps\":");
+  ASSERT_NE(simulation, std::string::npos) << json;
+  const long long steps = intField(json, "steps", simulation);
+  const std::string tail = ",\"max_steps\":10000000,\"messages_sent\":" + std::to_string(intField(json, "messages_sent")) +
+                           ",\"deliveries\":" + std::to_string(intField(json, "deliveries")) +
+                           ",\"lost\":0,\"duplicates_ignored\":0},\"transition_matrix\":{\"kind\":\"uniform\"},"
+                           "\"failures\":[{\"robot\":0,\"at\":3.0},{\"robot\":1,\"at\":7.0}]}\n";
+  const std::string steps_and_time = "\"steps\":" + std::to_string(steps) + ",\"time\":" + std::to_string(steps) + ".0";
+  EXPECT_NE(json.find(steps_and_time, simulation), std::string::npos) << json;
+  ASSERT_GE(json.size(), tail.size());
+  EXPECT_EQ(json.substr(json.size() - tail.size()), tail);
+  EXPECT_LT(json.find("\"runtime_s\":"), simulation);  // after every common section
+}
+
 TEST(OnlineCommand, UnreachableCellsNeedTheFlag) {
   const std::string map_path = tmpPath("courtyard.txt");
   {
