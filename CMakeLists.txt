@@ -203,6 +203,8 @@ if(CATKIN_ENABLE_TESTING)
   # scripts/batch (python/swarm_coverage_batch): experiment files, isolated parallel launch runs on Dask, timeouts, resume.
   add_test(NAME batch_runner_test COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/batch/batch_runner_test.py
            --build ${CMAKE_CURRENT_BINARY_DIR})
+  # The join of the quad nodes' update-latency logs and its percentiles (scripts/bench-swarm, issue 11), no ROS.
+  add_test(NAME update_latency_test COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/batch/update_latency_test.py)
 
   # rostests (test/ros/*.test): launch the nodes under their own master; the checkers are python scripts there.
   find_package(rostest REQUIRED)

@@ -40,6 +40,8 @@
   <arg name="console_linger" default="30" doc="console: seconds it stays up after the run, for the downloads"/>
   <arg name="console_url_file" default="" doc="console: if set, 'URL TOKEN' is written there"/>
   <arg name="start_held" default="false" doc="the quads wait at their starts for the console's start"/>
+  <arg name="latency_log_dir" default="" doc="if set (an existing folder): every quad writes its wall publish and receive
+       times on updateLRTACount to DIR/quad_i_updates.csv (update latency, scripts/bench-swarm); empty: off"/>
 
   <!-- a bad robots, sim or algorithm value ends roslaunch here, before any node starts -->
   <include file="$(dirname)/include/check_args.launch">
@@ -49,6 +51,9 @@
     <arg name="algorithm" value="$(arg algorithm)"/>
     <arg name="algorithms" value="nc,lrta,ec,pg"/>
   </include>
+
+  <!-- read by every quad node (OnlineQuadParams ~latency_log), however it is started -->
+  <param if="$(eval arg('latency_log_dir') != '')" name="/latency_log_dir" value="$(arg latency_log_dir)"/>
 
   <!-- sim:=bullet: bullet_sim is the clock (always sim time) and flies every vehicle -->
   <param unless="$(eval arg('sim') == 'bullet')" name="/use_sim_time" value="$(arg use_sim_time)"/>

@@ -12,6 +12,11 @@
 #include "swarm_coverage/ros/topic_names.h"
 
 namespace swarm_coverage {
+namespace {
+
+std::int64_t wallNanoseconds() { return static_cast<std::int64_t>(ros::WallTime::now().toNSec()); }
+
+}  // namespace
 
 OnlineQuadParams OnlineQuadParams::read(const ParameterReader& params, const std::vector<std::string>& positional) {
   if (positional.size() > 6)
@@ -39,6 +44,10 @@ OnlineQuadParams OnlineQuadParams::read(const ParameterReader& params, const std
   p.uniform_p = params.optionalBool("uniform_p", p.uniform_p);
   p.epsilon = params.optionalDouble("epsilon", p.epsilon);
   p.offline_cache = params.optionalString("offline_cache", defaultOfflinePhaseCacheDir());
+  p.latency_log = params.optionalString("latency_log", "");
+  const std::string latency_dir = params.optionalString("/latency_log_dir", "");
+  if (p.latency_log.empty() && !latency_dir.empty())
+    p.latency_log = latency_dir + "/quad_" + std::to_string(p.robot_id) + "_updates.csv";
 
   if (p.robots < 1) throw ParameterError("parameter ~robots must be at least 1, not " + std::to_string(p.robots));
   if (p.robot_id < 0 || p.robot_id >= p.robots)
@@ -95,6 +104,8 @@ OnlineQuadNode::OnlineQuadNode(ros::NodeHandle private_node, const std::string& 
     throw ParameterError(e.what());
   }
   agent_->reset(counted);
+  if (!params_.latency_log.empty())
+    latency_log_ = std::make_unique<UpdateLatencyLog>(params_.latency_log, params_.robot_id);
   expected_subscribers_ = params_.robots + (params_.wait_for_monitor ? 1 : 0);
 
   const int queue = 1000;  // never drop an update because a callback was slow
@@ -185,11 +196,13 @@ void OnlineQuadNode::decideAt(VertexId current, const Eigen::Vector3d& position)
     ROS_WARN("robot %d: vertex %d has no neighbour; hovering", params_.robot_id, current);
     return;
   }
+  if (latency_log_) latency_log_->published(update.robot, update.seq, wallNanoseconds());
   update_pub_.publish(toMessage(update, ros::Time::now()));
   planner_->setTargetVertex(update.to, position);
 }
 
 void OnlineQuadNode::onUpdate(const CountUpdateStamped& message) {
+  if (latency_log_) latency_log_->received(message.robot, message.seq, wallNanoseconds());
   try {
     agent_->receive(fromMessage(message));
   } catch (const std::exception& e) {  // a malformed message from elsewhere must not stop this robot

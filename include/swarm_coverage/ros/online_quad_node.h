@@ -15,6 +15,7 @@
 #include "swarm_coverage/QuadCtrlSignal.h"
 #include "swarm_coverage/online/online_algorithm.h"
 #include "swarm_coverage/ros/node_params.h"
+#include "swarm_coverage/ros/update_latency_log.h"
 #include "swarm_coverage/sim/waypoint_planner.h"
 
 namespace swarm_coverage {
@@ -30,6 +31,9 @@ namespace swarm_coverage {
 /// quadPatrolGRAPH only: ~uniform_p (default false: run the offline phase, thesis 3.4.1, optimizeTransitionMatrix
 /// through its cache), ~epsilon (the offline phase's floor, default 0.1), ~offline_cache (cache folder, default
 /// defaultOfflinePhaseCacheDir(); "" = no cache).
+/// ~latency_log (default off): a CSV of this node's wall publish and receive times on updateLRTACount
+/// (UpdateLatencyLog, issue 11); when not given and the global /latency_log_dir is set (online.launch
+/// latency_log_dir:=DIR), DIR/quad_<robot_id>_updates.csv.
 /// The thesis's positional arguments (Table 7.1) override the same parameters when given:
 /// `ROBOT_ID MAP Z CONTROL_MODE START_VERTEX MIN_VISITS` (any leading part of that list).
 struct OnlineQuadParams {
@@ -51,6 +55,7 @@ struct OnlineQuadParams {
   bool uniform_p = false;
   double epsilon = 0.1;
   std::string offline_cache;
+  std::string latency_log;  ///< "" = no latency log
 
   /// Reads and checks the parameters (not yet against the map).
   /// @throw ParameterError for a missing or malformed one.
@@ -111,6 +116,7 @@ class OnlineQuadNode {
   std::unique_ptr<OnlineCoverageAlgorithm> algorithm_;
   std::unique_ptr<CoverageAgent> agent_;
   std::unique_ptr<WaypointPlanner> planner_;
+  std::unique_ptr<UpdateLatencyLog> latency_log_;  ///< null unless ~latency_log
   VertexId start_ = -1;
   bool finished_ = false;
   int expected_subscribers_ = 1;
