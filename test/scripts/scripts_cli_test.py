@@ -106,6 +106,10 @@ class ScriptsCliTest(unittest.TestCase):
         self.expect_arg_error("ros", [], "COMMAND")
         self.expect_arg_error("install-deps", ["extra"], "extra")
         self.expect_arg_error("check-workspace-builds", ["extra"], "extra")
+        self.expect_arg_error("bench-swarm", ["--robots", "0"], "--robots")
+        self.expect_arg_error("bench-swarm", ["--sims", "kinematic,gazebo"], "--sims", "gazebo")
+        self.expect_arg_error("bench-swarm", ["--map", os.path.join(self.tmp, "no_such_map.txt")], "no_such_map.txt")
+        self.expect_arg_error("bench-swarm", ["--timeout", "0"], "--timeout")
 
     def test_experiments_online_refuses_the_options_it_sets(self):
         # its two runs set these themselves: forwarding them collided in the second run after the first had

@@ -1,0 +1,301 @@
+"""scripts/bench-swarm: the swarm-size table of issue 11 (docs/benchmarks.md, "Swarm-size table (issue 11)").
+
+Every row is one headless launch run (online.launch or offline.launch), isolated as scripts/batch isolates its
+runs (launch_run: its own master port and ROS_HOME, the environment marker by which all its processes are found,
+a wall-clock timeout that ends them all), measured from outside:
+- startup: `procs_started_s`, wall seconds from roslaunch's start to the creation of the run's last process (as
+  sampled every launch_run.POLL_S); `ready_s`, to the swarm's first move: online the first count update on
+  updateLRTACount (a quad's first decision waits for every robot and the monitor to subscribe), offline kernelNode's
+  START (which waits for every robot: the report's file time minus its runtime_s);
+- completion (`complete`, `ended_by`, `sim_time_s`, `completion_time_s`) and `real_time_factor` from the report;
+  `wall_time_s`, from roslaunch's start to its end;
+- update latency (online): publish -> last subscriber, p50/p99 (update_latency.py, the quads' ~latency_log);
+- `peak_rss_mb`: the peak of the SUM of the resident memory (RSS) of all the run's processes, sampled every POLL_S;
+  RSS counts the shared libraries once per process, so `peak_pss_mb`, the peak of the summed proportional set size
+  (each shared page split among the processes mapping it; sampled every PSS_EVERY-th poll), is the run's real
+  footprint;
+- `false_failures`: the report's `failures` (no robot is killed in these runs, so every failure is false);
+- after roslaunch's end: `left_at_end` processes of the run still alive, `left_after_5s` five seconds later,
+  `killed` (SIGKILLed by the cleanup) and `left_after_cleanup` (a fresh scan; 0 unless something resisted SIGKILL);
+- Bullet rows: the physics alone (sim_benchmark, same map, vehicles, physics rate and 1 m cells) right after the
+  run, and `ros_cost_ratio` = ROS real-time factor / physics real-time factor.
+"""
+import csv
+import datetime
+import json
+import os
+import platform
+import re
+import signal
+import subprocess
+import time
+
+from swarm_coverage_batch import launch_run
+from swarm_coverage_batch import update_latency
+
+PSS_EVERY = 4  # the proportional set size (shared pages split among their users) is read every 4th poll
+LINGER_S = 5.0  # after roslaunch's end, how long the run's processes may take to go [s wall]
+COLUMNS = ["sim", "mode", "robots", "map", "status", "complete", "ended_by", "procs_started_s", "ready_s",
+           "sim_time_s", "completion_time_s", "wall_time_s", "real_time_factor", "latency_p50_ms", "latency_p99_ms",
+           "latency_max_ms", "latency_updates", "latency_partial", "peak_rss_mb", "peak_pss_mb", "peak_processes", "false_failures",
+           "left_at_end", "left_after_5s", "killed", "left_after_cleanup", "physics_rtf", "ros_cost_ratio",
+           "collisions", "max_length", "exit_code", "date_utc", "load_avg_1m", "cpu", "rerun", "command", "error"]
+
+
+def row_name(sim, mode, robots):
+    return "%s-%s-%d" % (sim, mode, robots)
+
+
+def rerun_command(sim, mode, robots, map_arg):
+    """The bench-swarm command that measures this one row again."""
+    extra = "" if map_arg is None else " --map %s" % map_arg
+    return "scripts/bench-swarm --sims %s --modes %s --robots %d%s" % (sim, mode, robots, extra)
+
+
+def cpu_model():
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8") as stream:
+            for line in stream:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
+
+
+def physics_alone(sim_benchmark, map_path, vehicles, sim_time_s, physics_hz):
+    """sim_benchmark's real-time factor for the same vehicles, map, physics rate and 1 m cells, or None."""
+    command = [sim_benchmark, "--map", map_path, "--vehicles", str(vehicles), "--sim-time", "%.1f" % sim_time_s,
+               "--cell-size", "1", "--rate", str(physics_hz)]
+    try:
+        out = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True,
+                             timeout=1800, check=True).stdout
+    except (OSError, subprocess.SubprocessError):
+        return None, " ".join(command)
+    match = re.search(r"\breal_time_factor ([0-9.]+)", out)
+    return (float(match.group(1)) if match else None), " ".join(command)
+
+
+def run_row(settings, sim, mode, robots):
+    """Runs one row in settings["runs_dir"]/NAME (emptied first); returns its dict (COLUMNS)."""
+    name = row_name(sim, mode, robots)
+    run_dir = os.path.join(settings["runs_dir"], name)
+    latency_dir = os.path.join(run_dir, "latency")
+    if os.path.isdir(run_dir):
+        for folder, _, files in os.walk(run_dir, topdown=False):
+            for file_name in files:
+                os.remove(os.path.join(folder, file_name))
+            os.rmdir(folder)
+    os.makedirs(latency_dir)
+    report_path = os.path.join(run_dir, "report.json")
+    key = "bench-swarm-%s-%d-%d" % (name, os.getpid(), int(time.time()))
+    scenario = {"mode": mode, "map": settings["map"], "robots": robots, "min_visits": 1, "sim": sim,
+                "algorithm": settings["algorithm"], "planner": settings["planner"], "seed": 0,
+                "launch_args": {"timeout" if mode == "online" else "run_timeout": settings["sim_timeout"]}}
+    if mode == "online":
+        scenario["launch_args"]["latency_log_dir"] = latency_dir
+    port = launch_run.free_port()
+    command = launch_run.launch_command(scenario, port, report_path, "")
+    row = {"sim": sim, "mode": mode, "robots": robots, "map": settings["map_arg"], "status": "error",
+           "date_utc": datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"), "load_avg_1m": os.getloadavg()[0],
+           "cpu": cpu_model(), "rerun": rerun_command(sim, mode, robots, settings["map_option"]),
+           "command": " ".join(command)}
+    env = dict(settings["ros_env"])
+    env.update({"ROS_MASTER_URI": "http://127.0.0.1:%d" % port, "ROS_HOSTNAME": "127.0.0.1",
+                "ROS_HOME": os.path.join(run_dir, "ros_home"), launch_run.RUN_MARKER: key})
+    env["ROS_LOG_DIR"] = os.path.join(env["ROS_HOME"], "log")
+    env.pop("ROS_IP", None)
+    os.makedirs(env["ROS_LOG_DIR"])
+    log_path = os.path.join(run_dir, "launch.log")
+    started_wall = time.time()
+    started = time.monotonic()
+    run = launch_run.RunProcesses(key)
+    with open(log_path, "w", encoding="utf-8") as log:
+        log.write("$ %s\n" % row["command"])
+        log.flush()
+        launch = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, env=env,
+                                  cwd=run_dir, start_new_session=True)
+        watched = watch_counting(launch, run, settings["wall_timeout"], settings["memory_mb"] * 1048576)
+    row["wall_time_s"] = round(time.monotonic() - started, 2)
+    row.update(watched)
+    row.update(cleanup(run, launch))
+    created = [created_at for (_, created_at), belongs in run.known.items() if belongs]
+    if created:
+        row["procs_started_s"] = round(max(created) - started_wall, 2)
+    report = read_report(report_path)
+    if report is not None:
+        row.update(report_columns(report, report_path, started_wall, mode))
+    elif row["status"] == "finished":
+        row["status"] = "failed"
+        row["error"] = "no report (see %s)" % log_path
+    if mode == "online":
+        try:
+            summary = update_latency.summarize_folder(latency_dir)
+        except (OSError, update_latency.LatencyLogError) as error:
+            row["error"] = "latency logs: %s" % error
+        else:
+            for field in ("p50_ms", "p99_ms", "max_ms"):
+                row["latency_" + field] = summary[field]
+            row["latency_updates"] = summary["updates"]
+            row["latency_partial"] = summary["partial"]
+            if summary["first_publish_ns"] is not None:
+                row["ready_s"] = round(summary["first_publish_ns"] / 1e9 - started_wall, 2)
+    if sim == "bullet" and settings["physics"] and row.get("real_time_factor"):
+        physics, physics_command = physics_alone(settings["sim_benchmark"], settings["map"], robots,
+                                                 min(float(row.get("sim_time_s") or 60.0), 120.0), 500)
+        row["physics_rtf"] = physics
+        row["command"] += "  ||  physics: " + physics_command
+        if physics:
+            row["ros_cost_ratio"] = round(float(row["real_time_factor"]) / physics, 3)
+    return row
+
+
+def watch_counting(launch, run, timeout_s, memory_bytes):
+    """launch_run.watch's loop, also counting the run's processes: waits for roslaunch to end, ends the whole run
+    at the timeout or when its summed RSS exceeds memory_bytes. Returns status, exit code, peaks."""
+    deadline = time.monotonic() + timeout_s
+    peak_rss = 0
+    peak_count = 0
+    peak_pss = 0
+    polls = 0
+    status = "finished"
+    while launch.poll() is None:
+        members = run.members()
+        peak_count = max(peak_count, len(members))
+        rss = 0
+        pss = 0
+        for process in members:
+            try:
+                rss += process.memory_info().rss
+                if polls % PSS_EVERY == 0:
+                    pss += process.memory_full_info().pss
+            except launch_run.psutil.Error:
+                continue
+        polls += 1
+        peak_rss = max(peak_rss, rss)
+        peak_pss = max(peak_pss, pss)
+        if rss > memory_bytes:
+            status = "memory_limit"
+            break
+        if time.monotonic() > deadline:
+            status = "timeout"
+            break
+        time.sleep(launch_run.POLL_S)
+    if status != "finished":
+        try:
+            os.killpg(launch.pid, signal.SIGINT)  # roslaunch's own group first, then every marked process
+        except OSError:
+            pass
+        run.end()
+        launch.wait()
+    return {"status": status, "exit_code": launch.returncode, "peak_rss_mb": round(peak_rss / 1048576.0, 1),
+            "peak_pss_mb": round(peak_pss / 1048576.0, 1), "peak_processes": peak_count}
+
+
+def cleanup(run, launch):
+    """After roslaunch's end: how many of the run's processes were left, 5 s later, killed, and after it all."""
+    left_at_end = len(run.members())
+    deadline = time.monotonic() + LINGER_S
+    while time.monotonic() < deadline and run.members():
+        time.sleep(launch_run.POLL_S)
+    left_after = len(run.members())
+    try:
+        os.killpg(launch.pid, signal.SIGKILL)
+    except OSError:
+        pass
+    killed = run.end(grace_s=2.0) if left_after else 0
+    time.sleep(launch_run.POLL_S)
+    remaining = len(launch_run.RunProcesses(run.key).members())
+    return {"left_at_end": left_at_end, "left_after_5s": left_after, "killed": killed,
+            "left_after_cleanup": remaining}
+
+
+def read_report(path):
+    try:
+        with open(path, encoding="utf-8") as stream:
+            return json.load(stream)
+    except (OSError, ValueError):
+        return None
+
+
+def report_columns(report, report_path, started_wall, mode):
+    """The row's columns taken from the run's report."""
+    flat = launch_run.flatten_report(report)
+    columns = {"complete": flat.get("complete"), "ended_by": flat.get("ended_by"),
+               "completion_time_s": flat.get("completion_time_s"), "sim_time_s": flat.get("sim_sim_time_s"),
+               "real_time_factor": round(flat["sim_real_time_factor"], 2) if flat.get("sim_real_time_factor")
+               else None,
+               "collisions": flat.get("sim_collisions"), "max_length": flat.get("max_length"),
+               "false_failures": flat.get("failures")}
+    columns["status"] = "ok" if flat.get("complete") else "incomplete"
+    if mode == "offline":
+        columns["ready_s"] = offline_ready_s(report, report_path, started_wall)
+    return columns
+
+
+def offline_ready_s(report, report_path, started_wall):
+    """kernelNode's START, seconds after roslaunch's start: the report's file time minus its runtime_s."""
+    if "runtime_s" not in report:
+        return None
+    return round(os.path.getmtime(report_path) - float(report["runtime_s"]) - started_wall, 2)
+
+
+def write_outputs(rows, out_dir, table_path):
+    """docs/data/swarm/NAME.csv per row (kept across invocations), swarm_size.csv of all of them and the markdown
+    table table_path."""
+    for row in rows:
+        write_csv(os.path.join(out_dir, row_name(row["sim"], row["mode"], int(row["robots"])) + ".csv"), [row])
+    every = []
+    for file_name in sorted(os.listdir(out_dir)):
+        if re.match(r"^(kinematic|bullet)-(online|offline)-[0-9]+\.csv$", file_name):
+            with open(os.path.join(out_dir, file_name), encoding="utf-8", newline="") as stream:
+                every.extend(csv.DictReader(stream))
+    order = {"kinematic": 0, "bullet": 1, "online": 0, "offline": 1}
+    every.sort(key=lambda r: (order.get(r["sim"], 9), order.get(r["mode"], 9), int(r["robots"])))
+    write_csv(os.path.join(out_dir, "swarm_size.csv"), every)
+    with open(table_path, "w", encoding="utf-8") as stream:
+        stream.write(markdown_table(every))
+    return every
+
+
+def write_csv(path, rows):
+    tmp = path + ".tmp"
+    with open(tmp, "w", encoding="utf-8", newline="") as stream:
+        writer = csv.DictWriter(stream, fieldnames=COLUMNS, extrasaction="ignore")
+        writer.writeheader()
+        for row in rows:
+            writer.writerow(row)
+    os.replace(tmp, path)
+
+
+def text(value, digits=None):
+    if value in (None, ""):
+        return "-"
+    if digits is not None:
+        try:
+            return ("%." + str(digits) + "f") % float(value)
+        except ValueError:
+            return str(value)
+    return str(value)
+
+
+def markdown_table(rows):
+    lines = ["| sim | mode | N | startup: procs / ready [s] | complete (sim s) | wall [s] | RTF | "
+             "latency p50 / p99 [ms] | peak memory: RSS sum / PSS sum [MB] | false failures | left at end / +5 s / after cleanup | "
+             "physics RTF, ratio | measured (UTC, load 1 min) | command |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        complete = r.get("complete") in (True, "True")
+        completion = ("yes (%s)" % text(r.get("completion_time_s"), 1)) if complete else (
+            "no: %s, %s (%s)" % (r.get("status"), text(r.get("ended_by")), text(r.get("sim_time_s"), 1)))
+        latency = "-" if r["mode"] != "online" else "%s / %s" % (text(r.get("latency_p50_ms"), 1),
+                                                                text(r.get("latency_p99_ms"), 1))
+        physics = "-" if r["sim"] != "bullet" else "%s, %s" % (text(r.get("physics_rtf"), 1),
+                                                              text(r.get("ros_cost_ratio"), 2))
+        lines.append("| %s | %s | %s | %s / %s | %s | %s | %s | %s | %s | %s | %s / %s / %s | %s | %s, %s | `%s` |" % (
+            r["sim"], r["mode"], r["robots"], text(r.get("procs_started_s"), 1), text(r.get("ready_s"), 1),
+            completion, text(r.get("wall_time_s"), 1), text(r.get("real_time_factor"), 1), latency,
+            "%s / %s" % (text(r.get("peak_rss_mb"), 0), text(r.get("peak_pss_mb"), 0)), text(r.get("false_failures")), text(r.get("left_at_end")),
+            text(r.get("left_after_5s")), text(r.get("left_after_cleanup")), physics, r.get("date_utc"),
+            text(r.get("load_avg_1m"), 1), r.get("rerun")))
+    return "\n".join(lines) + "\n"
