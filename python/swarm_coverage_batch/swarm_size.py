@@ -17,8 +17,12 @@ a wall-clock timeout that ends them all), measured from outside:
 - `false_failures`: the report's `failures` (no robot is killed in these runs, so every failure is false);
 - after roslaunch's end: `left_at_end` processes of the run still alive, `left_after_5s` five seconds later,
   `killed` (SIGKILLed by the cleanup) and `left_after_cleanup` (a fresh scan; 0 unless something resisted SIGKILL);
-- Bullet rows: the physics alone (sim_benchmark, same map, vehicles, physics rate and 1 m cells) right after the
-  run, and `ros_cost_ratio` = ROS real-time factor / physics real-time factor.
+- `cpu_s`: the CPU time (user + system) of all the run's processes, as last sampled, and `cpu_by_program`, the same
+  per executable (bullet_sim, quadNodeCount, roslaunch, ...);
+- Bullet rows: the physics alone (sim_benchmark, same map, vehicles, physics rate and 1 m cells) just before and
+  just after the run, and `ros_cost_ratio` = ROS real-time factor (bullet_sim's: sim time / wall time spent
+  stepping) / physics real-time factor (mean of the two); `cpu_cost_ratio` compares sim seconds per CPU second
+  (the whole run's CPU, startup included, against sim_benchmark's own), which a loaded machine disturbs less.
 """
 import csv
 import datetime
@@ -26,6 +30,7 @@ import json
 import os
 import platform
 import re
+import shutil
 import signal
 import subprocess
 import time
@@ -34,11 +39,15 @@ from swarm_coverage_batch import launch_run
 from swarm_coverage_batch import update_latency
 
 PSS_EVERY = 4  # the proportional set size (shared pages split among their users) is read every 4th poll
-LINGER_S = 5.0  # after roslaunch's end, how long the run's processes may take to go [s wall]
+LINGER_S = 5.0
+PHYSICS_HZ = 500  # the launch files' physics_hz
+PHYSICS_SIM_S = 60.0  # sim seconds of each physics-alone run  # after roslaunch's end, how long the run's processes may take to go [s wall]
 COLUMNS = ["sim", "mode", "robots", "map", "status", "complete", "ended_by", "procs_started_s", "ready_s",
            "sim_time_s", "completion_time_s", "wall_time_s", "real_time_factor", "latency_p50_ms", "latency_p99_ms",
            "latency_max_ms", "latency_updates", "latency_partial", "peak_rss_mb", "peak_pss_mb", "peak_processes", "false_failures",
-           "left_at_end", "left_after_5s", "killed", "left_after_cleanup", "physics_rtf", "ros_cost_ratio",
+           "left_at_end", "left_after_5s", "killed", "left_after_cleanup", "cpu_s", "cpu_by_program", "physics_rtf", "ros_cost_ratio",
+           "physics_rtf_before", "physics_rtf_after", "cpu_rtf", "physics_cpu_rtf", "cpu_cost_ratio",
+           "physics_command",
            "collisions", "max_length", "exit_code", "date_utc", "load_avg_1m", "cpu", "rerun", "command", "error"]
 
 
@@ -64,16 +73,21 @@ def cpu_model():
 
 
 def physics_alone(sim_benchmark, map_path, vehicles, sim_time_s, physics_hz):
-    """sim_benchmark's real-time factor for the same vehicles, map, physics rate and 1 m cells, or None."""
+    """sim_benchmark's (wall real-time factor, CPU real-time factor, command) for the same vehicles, map, physics
+    rate and 1 m cells as the launch files' Bullet runs; the factors are None when it failed."""
     command = [sim_benchmark, "--map", map_path, "--vehicles", str(vehicles), "--sim-time", "%.1f" % sim_time_s,
                "--cell-size", "1", "--rate", str(physics_hz)]
+    text_command = " ".join([os.path.relpath(command[0])] + command[1:])
     try:
         out = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True,
                              timeout=1800, check=True).stdout
     except (OSError, subprocess.SubprocessError):
-        return None, " ".join(command)
-    match = re.search(r"\breal_time_factor ([0-9.]+)", out)
-    return (float(match.group(1)) if match else None), " ".join(command)
+        return None, None, text_command
+    wall = re.search(r"\breal_time_factor ([0-9.]+)", out)
+    cpu = re.search(r"\bcpu_real_time_factor ([0-9.]+)", out)
+    if not wall or not cpu:
+        return None, None, text_command
+    return float(wall.group(1)), float(cpu.group(1)), text_command
 
 
 def run_row(settings, sim, mode, robots):
@@ -82,10 +96,7 @@ def run_row(settings, sim, mode, robots):
     run_dir = os.path.join(settings["runs_dir"], name)
     latency_dir = os.path.join(run_dir, "latency")
     if os.path.isdir(run_dir):
-        for folder, _, files in os.walk(run_dir, topdown=False):
-            for file_name in files:
-                os.remove(os.path.join(folder, file_name))
-            os.rmdir(folder)
+        shutil.rmtree(run_dir)
     os.makedirs(latency_dir)
     report_path = os.path.join(run_dir, "report.json")
     key = "bench-swarm-%s-%d-%d" % (name, os.getpid(), int(time.time()))
@@ -94,6 +105,9 @@ def run_row(settings, sim, mode, robots):
                 "launch_args": {"timeout" if mode == "online" else "run_timeout": settings["sim_timeout"]}}
     if mode == "online":
         scenario["launch_args"]["latency_log_dir"] = latency_dir
+    before = (None, None, None)
+    if sim == "bullet" and settings["physics"]:
+        before = physics_alone(settings["sim_benchmark"], settings["map"], robots, PHYSICS_SIM_S, PHYSICS_HZ)
     port = launch_run.free_port()
     command = launch_run.launch_command(scenario, port, report_path, "")
     row = {"sim": sim, "mode": mode, "robots": robots, "map": settings["map_arg"], "status": "error",
@@ -140,24 +154,43 @@ def run_row(settings, sim, mode, robots):
             row["latency_partial"] = summary["partial"]
             if summary["first_publish_ns"] is not None:
                 row["ready_s"] = round(summary["first_publish_ns"] / 1e9 - started_wall, 2)
-    if sim == "bullet" and settings["physics"] and row.get("real_time_factor"):
-        physics, physics_command = physics_alone(settings["sim_benchmark"], settings["map"], robots,
-                                                 min(float(row.get("sim_time_s") or 60.0), 120.0), 500)
-        row["physics_rtf"] = physics
-        row["command"] += "  ||  physics: " + physics_command
-        if physics:
-            row["ros_cost_ratio"] = round(float(row["real_time_factor"]) / physics, 3)
+    if sim == "bullet" and settings["physics"]:
+        after = physics_alone(settings["sim_benchmark"], settings["map"], robots, PHYSICS_SIM_S, PHYSICS_HZ)
+        row.update(physics_columns(before, after, row))
     return row
+
+
+def physics_columns(before, after, row):
+    """The physics-alone figures measured just before and just after the ROS run (the mean of the two is the
+    reference, so that a load that changes during the run weighs on both sides alike) and the ratios."""
+    columns = {"physics_command": before[2] or after[2]}
+    measured = [m for m in (before, after) if m[0]]
+    if not measured:
+        return columns
+    columns["physics_rtf_before"], columns["physics_rtf_after"] = before[0], after[0]
+    physics = sum(m[0] for m in measured) / len(measured)
+    physics_cpu = sum(m[1] for m in measured) / len(measured)
+    columns["physics_rtf"] = round(physics, 2)
+    columns["physics_cpu_rtf"] = round(physics_cpu, 2)
+    if row.get("real_time_factor"):
+        columns["ros_cost_ratio"] = round(float(row["real_time_factor"]) / physics, 3)
+    if row.get("cpu_s") and row.get("sim_time_s"):
+        columns["cpu_rtf"] = round(float(row["sim_time_s"]) / float(row["cpu_s"]), 2)
+        columns["cpu_cost_ratio"] = round(columns["cpu_rtf"] / physics_cpu, 3)
+    return columns
 
 
 def watch_counting(launch, run, timeout_s, memory_bytes):
     """launch_run.watch's loop, also counting the run's processes: waits for roslaunch to end, ends the whole run
-    at the timeout or when its summed RSS exceeds memory_bytes. Returns status, exit code, peaks."""
+    at the timeout or when its summed PSS exceeds memory_bytes. Returns status, exit code, peaks."""
     deadline = time.monotonic() + timeout_s
     peak_rss = 0
     peak_count = 0
     peak_pss = 0
     polls = 0
+    cpu = {}  # pid -> its last seen CPU time [s]
+    programs = {}  # pid -> program name
+    last_pss = 0
     status = "finished"
     while launch.poll() is None:
         members = run.members()
@@ -166,15 +199,21 @@ def watch_counting(launch, run, timeout_s, memory_bytes):
         pss = 0
         for process in members:
             try:
+                times = process.cpu_times()
+                cpu[process.pid] = times.user + times.system
+                if process.pid not in programs:
+                    programs[process.pid] = program_name(process)
                 rss += process.memory_info().rss
                 if polls % PSS_EVERY == 0:
                     pss += process.memory_full_info().pss
             except launch_run.psutil.Error:
                 continue
+        if polls % PSS_EVERY == 0:
+            last_pss = pss
         polls += 1
         peak_rss = max(peak_rss, rss)
         peak_pss = max(peak_pss, pss)
-        if rss > memory_bytes:
+        if last_pss > memory_bytes:
             status = "memory_limit"
             break
         if time.monotonic() > deadline:
@@ -189,7 +228,29 @@ def watch_counting(launch, run, timeout_s, memory_bytes):
         run.end()
         launch.wait()
     return {"status": status, "exit_code": launch.returncode, "peak_rss_mb": round(peak_rss / 1048576.0, 1),
-            "peak_pss_mb": round(peak_pss / 1048576.0, 1), "peak_processes": peak_count}
+            "peak_pss_mb": round(peak_pss / 1048576.0, 1), "peak_processes": peak_count,
+            "cpu_s": round(sum(cpu.values()), 1), "cpu_by_program": cpu_by_program(cpu, programs)}
+
+
+def program_name(process):
+    """The node executable or the ROS tool a process runs (roslaunch, rosmaster, rosout, ...)."""
+    try:
+        words = process.cmdline()
+    except launch_run.psutil.Error:
+        return "?"
+    for word in words[:3]:
+        base = os.path.basename(word)
+        if base and not base.startswith("python"):
+            return base
+    return os.path.basename(words[0]) if words else "?"
+
+
+def cpu_by_program(cpu, programs):
+    """`name=CPU_S` per program, the largest first, e.g. "quadNodeCount=12.1;bullet_sim=6.0"."""
+    totals = {}
+    for pid, seconds in cpu.items():
+        totals[programs.get(pid, "?")] = totals.get(programs.get(pid, "?"), 0.0) + seconds
+    return ";".join("%s=%.1f" % item for item in sorted(totals.items(), key=lambda item: -item[1]))
 
 
 def cleanup(run, launch):
@@ -282,7 +343,7 @@ def text(value, digits=None):
 def markdown_table(rows):
     lines = ["| sim | mode | N | startup: procs / ready [s] | complete (sim s) | wall [s] | RTF | "
              "latency p50 / p99 [ms] | peak memory: RSS sum / PSS sum [MB] | false failures | left at end / +5 s / after cleanup | "
-             "physics RTF, ratio | measured (UTC, load 1 min) | command |",
+             "physics-alone RTF, ROS/physics ratio | measured (UTC, load 1 min) | command |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         complete = r.get("complete") in (True, "True")
@@ -290,8 +351,8 @@ def markdown_table(rows):
             "no: %s, %s (%s)" % (r.get("status"), text(r.get("ended_by")), text(r.get("sim_time_s"), 1)))
         latency = "-" if r["mode"] != "online" else "%s / %s" % (text(r.get("latency_p50_ms"), 1),
                                                                 text(r.get("latency_p99_ms"), 1))
-        physics = "-" if r["sim"] != "bullet" else "%s, %s" % (text(r.get("physics_rtf"), 1),
-                                                              text(r.get("ros_cost_ratio"), 2))
+        physics = "-" if r["sim"] != "bullet" else "%s, %s (CPU: %s)" % (
+            text(r.get("physics_rtf"), 1), text(r.get("ros_cost_ratio"), 2), text(r.get("cpu_cost_ratio"), 2))
         lines.append("| %s | %s | %s | %s / %s | %s | %s | %s | %s | %s | %s | %s / %s / %s | %s | %s, %s | `%s` |" % (
             r["sim"], r["mode"], r["robots"], text(r.get("procs_started_s"), 1), text(r.get("ready_s"), 1),
             completion, text(r.get("wall_time_s"), 1), text(r.get("real_time_factor"), 1), latency,
