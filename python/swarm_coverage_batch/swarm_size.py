@@ -14,7 +14,8 @@ a wall-clock timeout that ends them all), measured from outside:
   RSS counts the shared libraries once per process, so `peak_pss_mb`, the peak of the summed proportional set size
   (each shared page split among the processes mapping it; sampled every PSS_EVERY-th poll), is the run's real
   footprint;
-- `false_failures`: the report's `failures` (no robot is killed in these runs, so every failure is false);
+- `false_failures`: the report's `failures` (no robot is killed in these runs, so every failure is false); for a
+  run that wrote no report, `failures_in_log` counts the robots its log declares failed;
 - after roslaunch's end: `left_at_end` processes of the run still alive, `left_after_5s` five seconds later,
   `killed` (SIGKILLed by the cleanup) and `left_after_cleanup` (a fresh scan; 0 unless something resisted SIGKILL);
 - `cpu_s`: the CPU time (user + system) of all the run's processes, as last sampled, and `cpu_by_program`, the same
@@ -44,7 +45,7 @@ PHYSICS_HZ = 500  # the launch files' physics_hz
 PHYSICS_SIM_S = 60.0  # sim seconds of each physics-alone run  # after roslaunch's end, how long the run's processes may take to go [s wall]
 COLUMNS = ["sim", "mode", "robots", "map", "status", "complete", "ended_by", "procs_started_s", "ready_s",
            "sim_time_s", "completion_time_s", "wall_time_s", "real_time_factor", "latency_p50_ms", "latency_p99_ms",
-           "latency_max_ms", "latency_updates", "latency_partial", "peak_rss_mb", "peak_pss_mb", "peak_processes", "false_failures",
+           "latency_max_ms", "latency_updates", "latency_partial", "peak_rss_mb", "peak_pss_mb", "peak_processes", "false_failures", "failures_in_log",
            "left_at_end", "left_after_5s", "killed", "left_after_cleanup", "cpu_s", "cpu_by_program", "physics_rtf", "ros_cost_ratio",
            "physics_rtf_before", "physics_rtf_after", "cpu_rtf", "physics_cpu_rtf", "cpu_cost_ratio",
            "physics_command",
@@ -139,9 +140,11 @@ def run_row(settings, sim, mode, robots):
     report = read_report(report_path)
     if report is not None:
         row.update(report_columns(report, report_path, started_wall, mode))
-    elif row["status"] == "finished":
-        row["status"] = "failed"
-        row["error"] = "no report (see %s)" % log_path
+    else:
+        row["failures_in_log"] = failures_in_log(log_path)
+        if row["status"] == "finished":
+            row["status"] = "failed"
+            row["error"] = "no report (see %s)" % log_path
     if mode == "online":
         try:
             summary = update_latency.summarize_folder(latency_dir)
@@ -271,6 +274,21 @@ def cleanup(run, launch):
             "left_after_cleanup": remaining}
 
 
+def failures_in_log(log_path):
+    """Without a report: how many robots the run's log says were declared failed (kernelNode's and the monitor's
+    "robot N failed at" lines; roslaunch prints the mission node's output to the log)."""
+    failed = set()
+    try:
+        with open(log_path, encoding="utf-8", errors="replace") as stream:
+            for line in stream:
+                match = re.search(r"\brobot ([0-9]+) failed at\b", line)
+                if match:
+                    failed.add(int(match.group(1)))
+    except OSError:
+        return None
+    return len(failed)
+
+
 def read_report(path):
     try:
         with open(path, encoding="utf-8") as stream:
@@ -340,6 +358,14 @@ def text(value, digits=None):
     return str(value)
 
 
+def failures_text(row):
+    if row.get("false_failures") not in (None, ""):
+        return text(row["false_failures"])
+    if row.get("failures_in_log") not in (None, ""):
+        return "%s (log; no report)" % row["failures_in_log"]
+    return "-"
+
+
 def markdown_table(rows):
     lines = ["| sim | mode | N | startup: procs / ready [s] | complete (sim s) | wall [s] | RTF | "
              "latency p50 / p99 [ms] | peak memory: RSS sum / PSS sum [MB] | false failures | left at end / +5 s / after cleanup | "
@@ -356,7 +382,7 @@ def markdown_table(rows):
         lines.append("| %s | %s | %s | %s / %s | %s | %s | %s | %s | %s | %s | %s / %s / %s | %s | %s, %s | `%s` |" % (
             r["sim"], r["mode"], r["robots"], text(r.get("procs_started_s"), 1), text(r.get("ready_s"), 1),
             completion, text(r.get("wall_time_s"), 1), text(r.get("real_time_factor"), 1), latency,
-            "%s / %s" % (text(r.get("peak_rss_mb"), 0), text(r.get("peak_pss_mb"), 0)), text(r.get("false_failures")), text(r.get("left_at_end")),
+            "%s / %s" % (text(r.get("peak_rss_mb"), 0), text(r.get("peak_pss_mb"), 0)), failures_text(r), text(r.get("left_at_end")),
             text(r.get("left_after_5s")), text(r.get("left_after_cleanup")), physics, r.get("date_utc"),
             text(r.get("load_avg_1m"), 1), r.get("rerun")))
     return "\n".join(lines) + "\n"
