@@ -56,9 +56,13 @@ def row_name(sim, mode, robots):
     return "%s-%s-%d" % (sim, mode, robots)
 
 
-def rerun_command(sim, mode, robots, map_arg):
+def rerun_command(sim, mode, robots, map_arg, sim_timeout=600.0, algorithm="nc"):
     """The bench-swarm command that measures this one row again."""
     extra = "" if map_arg is None else " --map %s" % map_arg
+    if float(sim_timeout) != 600.0:
+        extra += " --sim-timeout %g" % float(sim_timeout)
+    if mode == "online" and algorithm != "nc":
+        extra += " --algorithm %s" % algorithm
     return "scripts/bench-swarm --sims %s --modes %s --robots %d%s" % (sim, mode, robots, extra)
 
 
@@ -113,7 +117,8 @@ def run_row(settings, sim, mode, robots):
     command = launch_run.launch_command(scenario, port, report_path, "")
     row = {"sim": sim, "mode": mode, "robots": robots, "map": settings["map_arg"], "status": "error",
            "date_utc": datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"), "load_avg_1m": os.getloadavg()[0],
-           "cpu": cpu_model(), "rerun": rerun_command(sim, mode, robots, settings["map_option"]),
+           "cpu": cpu_model(), "rerun": rerun_command(sim, mode, robots, settings["map_option"], settings["sim_timeout"],
+                                    settings["algorithm"]),
            "command": " ".join(command)}
     env = dict(settings["ros_env"])
     env.update({"ROS_MASTER_URI": "http://127.0.0.1:%d" % port, "ROS_HOSTNAME": "127.0.0.1",
