@@ -6,7 +6,7 @@ a wall-clock timeout that ends them all), measured from outside:
 - startup: `procs_started_s`, wall seconds from roslaunch's start to the creation of the run's last process (as
   sampled every launch_run.POLL_S); `ready_s`, to the swarm's first move: online the first count update on
   updateLRTACount (a quad's first decision waits for every robot and the monitor to subscribe), offline kernelNode's
-  START (which waits for every robot: the report's file time minus its runtime_s);
+  start (offline_ready_s: kernelNode's START, or bullet_sim's first step, both of which wait for every robot);
 - completion (`complete`, `ended_by`, `sim_time_s`, `completion_time_s`) and `real_time_factor` from the report;
   `wall_time_s`, from roslaunch's start to its end;
 - update latency (online): publish -> last subscriber, p50/p99 (update_latency.py, the quads' ~latency_log);
@@ -49,7 +49,7 @@ COLUMNS = ["sim", "mode", "robots", "map", "status", "complete", "ended_by", "pr
            "left_at_end", "left_after_5s", "killed", "left_after_cleanup", "cpu_s", "cpu_by_program", "physics_rtf", "ros_cost_ratio",
            "physics_rtf_before", "physics_rtf_after", "cpu_rtf", "physics_cpu_rtf", "cpu_cost_ratio",
            "physics_command",
-           "collisions", "max_length", "exit_code", "date_utc", "load_avg_1m", "cpu", "rerun", "command", "error"]
+           "collisions", "max_length", "exit_code", "started_at", "date_utc", "load_avg_1m", "cpu", "rerun", "command", "error"]
 
 
 def row_name(sim, mode, robots):
@@ -128,6 +128,7 @@ def run_row(settings, sim, mode, robots):
     os.makedirs(env["ROS_LOG_DIR"])
     log_path = os.path.join(run_dir, "launch.log")
     started_wall = time.time()
+    row["started_at"] = round(started_wall, 3)
     started = time.monotonic()
     run = launch_run.RunProcesses(key)
     with open(log_path, "w", encoding="utf-8") as log:
@@ -318,10 +319,13 @@ def report_columns(report, report_path, started_wall, mode):
 
 
 def offline_ready_s(report, report_path, started_wall):
-    """kernelNode's START, seconds after roslaunch's start: the report's file time minus its runtime_s."""
-    if "runtime_s" not in report:
+    """When the offline swarm started, seconds after roslaunch's start: the report's file time minus the wall time
+    of its `sim` section, which kernelNode counts from its START (sent once every robot listens) with sim:=kinematic
+    and bullet_sim from its first step (taken once every robot is connected) with sim:=bullet."""
+    wall = report.get("sim", {}).get("wall_time_s")
+    if not wall:
         return None
-    return round(os.path.getmtime(report_path) - float(report["runtime_s"]) - started_wall, 2)
+    return round(os.path.getmtime(report_path) - float(wall) - started_wall, 2)
 
 
 def write_outputs(rows, out_dir, table_path):
