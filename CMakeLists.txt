@@ -213,6 +213,8 @@ if(CATKIN_ENABLE_TESTING)
   # scripts/replay: a bag written by the test drawn again through render_replay (SceneRenderer); pixels checked.
   add_test(NAME replay_test COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/batch/replay_test.py
            --build ${CMAKE_CURRENT_BINARY_DIR})
+  # The join of the quad nodes' update-latency logs and its percentiles (scripts/bench-swarm, issue 11), no ROS.
+  add_test(NAME update_latency_test COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/batch/update_latency_test.py)
 
   # rostests (test/ros/*.test): launch the nodes under their own master; the checkers are python scripts there.
   find_package(rostest REQUIRED)
