@@ -10,7 +10,7 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 # The ROS layer (src/ros) is the only one that uses these; the ROS-free layers never link them.
-set(SWARM_COVERAGE_ROS_DEPENDENCIES roscpp std_msgs geometry_msgs nav_msgs rosgraph_msgs)
+set(SWARM_COVERAGE_ROS_DEPENDENCIES roscpp std_msgs geometry_msgs nav_msgs rosgraph_msgs nodelet pluginlib)
 find_package(catkin REQUIRED COMPONENTS ${SWARM_COVERAGE_ROS_DEPENDENCIES} message_generation)
 find_package(Eigen3 REQUIRED)
 find_package(PNG REQUIRED)
@@ -106,7 +106,7 @@ add_dependencies(swarm_coverage_ros ${PROJECT_NAME}_generate_messages_cpp ${catk
 set(ros_nodes
   quadNodeCount:quad_node_count_main quadLRTA:quad_lrta_main quadEdgeCount:quad_edge_count_main
   quadPatrolGRAPH:quad_patrol_graph_main kinematic_vehicle:kinematic_vehicle_main sim_clock:sim_clock_main
-  coverage_monitor:coverage_monitor_main bullet_sim:bullet_sim_main)
+  coverage_monitor:coverage_monitor_main bullet_sim:bullet_sim_main kinematic_vehicles:kinematic_vehicles_main)
 # the offline network (thesis ch. 4, Fig. 4.1)
 list(APPEND ros_nodes kernelNode:kernel_node_main quadOffline:quad_offline_main)
 set(ros_node_targets "")
@@ -118,6 +118,16 @@ foreach(entry ${ros_nodes})
   target_link_libraries(${node_name} swarm_coverage_ros)
   list(APPEND ros_node_targets ${node_name})
 endforeach()
+
+# The nodelet layout (issue 11): every node class as a nodelet (src/ros/nodelets, types in nodelet_plugins.xml,
+# exported in package.xml), and swarm_manager, the manager of a run that loads its ~nodelets list itself and
+# exits with the run's exit code (it links the plugin library, so both share one record of the exit code).
+file(GLOB nodelet_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/ros/nodelets/*.cpp)
+add_library(swarm_coverage_nodelets SHARED ${nodelet_sources})
+target_link_libraries(swarm_coverage_nodelets swarm_coverage_ros)
+add_executable(swarm_manager ${PROJECT_SOURCE_DIR}/src/ros/swarm_manager_main.cpp)
+target_link_libraries(swarm_manager swarm_coverage_nodelets)
+list(APPEND ros_node_targets swarm_coverage_nodelets swarm_manager)
 
 # The field layer's executables (ROS-free; driven by the Python field nodes in nodes/, docs/field.md).
 set(field_tools "")
@@ -136,6 +146,7 @@ install(TARGETS ${SWARM_COVERAGE_LIBRARIES} coverage swarm_coverage_ros ${ros_no
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # the ground-station console (issue 14): its node, and its Python modules and page, which the node finds in the
 # package's share folder when installed
 catkin_install_python(PROGRAMS scripts/ground_station DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -18,6 +18,8 @@
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>rosgraph_msgs</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
   <depend>eigen</depend>
   <depend>libpng-dev</depend>
   <depend>bullet</depend>
@@ -27,4 +29,9 @@
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>
+
+  <export>
+    <!-- the nodelets of the coverage network (issue 11, launch/README.md) -->
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

@@ -5,6 +5,9 @@
      sim:=bullet (the default) flies the vehicles in one bullet_sim node (include/bullet_sim.launch), which is also
      the run's /clock; kernelNode stops it at the end through its FinishSim service and lists its pictures (images_dir)
      and figures in the report. sim:=kinematic uses straight-line stand-ins on sim_clock's /clock.
+     nodelets:=true (the default) runs all of them as nodelets in one process, swarm_manager (every robot in one
+     OfflineQuads nodelet, every kinematic vehicle in one KinematicVehicles nodelet); nodelets:=false starts one
+     process per node as before (include/offline_robot.launch per robot).
      Headless; topics for rviz: coverage, quad_<i>/trail, quad_<i>/pose, quad_<i>/target.
      Example: scripts/ros roslaunch swarm_coverage offline.launch map:=$PWD/maps/city_20x20.txt robots:=6 -->
 <launch>
@@ -42,6 +45,8 @@
   <arg name="console_linger" default="30" doc="console: seconds it stays up after the run, for the downloads"/>
   <arg name="console_url_file" default="" doc="console: if set, 'URL TOKEN' is written there"/>
   <arg name="start_held" default="false" doc="kernelNode plans, then waits for the console's start"/>
+  <arg name="nodelets" default="true" doc="true: every node a nodelet of one swarm_manager process; false: one process per node"/>
+  <arg name="worker_threads" default="4" doc="nodelets:=true: the manager's callback threads (its ~num_worker_threads)"/>
 
   <!-- a bad robots, sim or algorithm value ends roslaunch here, before any node starts -->
   <include file="$(dirname)/include/check_args.launch">
@@ -55,10 +60,12 @@
   <!-- sim:=bullet: bullet_sim is the clock (always sim time) and flies every vehicle -->
   <param unless="$(eval arg('sim') == 'bullet')" name="/use_sim_time" value="$(arg use_sim_time)"/>
   <param if="$(eval arg('sim') == 'bullet')" name="/use_sim_time" value="true"/>
-  <node if="$(eval arg('sim') == 'kinematic' and arg('use_sim_time'))" pkg="swarm_coverage" type="sim_clock"
-        name="sim_clock" output="$(arg output)">
+  <arg name="with_clock" value="$(eval arg('sim') == 'kinematic' and arg('use_sim_time'))"/>
+  <group if="$(arg with_clock)" ns="sim_clock">
     <param name="rate_factor" value="$(arg rate_factor)"/>
-  </node>
+  </group>
+  <node if="$(eval arg('with_clock') and not arg('nodelets'))" pkg="swarm_coverage" type="sim_clock"
+        name="sim_clock" output="$(arg output)"/>
   <include if="$(eval arg('sim') == 'bullet')" file="$(dirname)/include/bullet_sim.launch">
     <arg name="map" value="$(arg map)"/>
     <arg name="robots" value="$(arg robots)"/>
@@ -71,9 +78,13 @@
     <arg name="physics_hz" value="$(arg physics_hz)"/>
     <arg name="frame_period_s" value="$(arg frame_period_s)"/>
     <arg name="output" value="$(arg output)"/>
+    <arg name="nodelets" value="$(arg nodelets)"/>
   </include>
 
-  <node pkg="swarm_coverage" type="kernelNode" name="kernelNode" required="$(eval arg('required') and not arg('console'))" output="screen">
+  <!-- the mission node (its parameters in its private namespace, for both layouts) -->
+  <node unless="$(arg nodelets)" pkg="swarm_coverage" type="kernelNode" name="kernelNode"
+        required="$(eval arg('required') and not arg('console'))" output="screen"/>
+  <group ns="kernelNode">
     <param name="map" value="$(arg map)"/>
     <param name="robots" value="$(arg robots)"/>
     <param name="starts" type="str" value="$(arg starts)"/>
@@ -87,7 +98,7 @@
     <param name="allow_unreachable" value="$(arg allow_unreachable)"/>
     <param name="sim_service" type="str" value="$(eval 'finish_sim' if arg('sim') == 'bullet' else '')"/>
     <param name="wait_for_start" value="$(arg start_held)"/>
-  </node>
+  </group>
 
   <include if="$(arg console)" file="$(dirname)/include/ground_station.launch">
     <arg name="robots" value="$(arg robots)"/>
@@ -101,8 +112,35 @@
     <arg name="required" value="$(arg required)"/>
   </include>
 
-  <!-- robots robots-1 .. 0: offline_robot.launch includes itself with i - 1 -->
-  <include file="$(dirname)/include/offline_robot.launch">
+  <!-- nodelets:=true: one manager process; vehicles first (their first poses are latched), the clock last -->
+  <group if="$(arg nodelets)">
+    <node pkg="swarm_coverage" type="swarm_manager" name="swarm_manager"
+          required="$(eval arg('required') and not arg('console'))" output="screen">
+      <param name="num_worker_threads" value="$(arg worker_threads)"/>
+      <param name="nodelets" value="$(eval ' '.join(
+          (['kinematic_vehicles=swarm_coverage/KinematicVehicles'] if arg('sim') == 'kinematic' else
+           ['bullet_sim=swarm_coverage/BulletSim']) +
+          ['offline_quads=swarm_coverage/OfflineQuads', 'kernelNode=swarm_coverage/KernelNode'] +
+          (['sim_clock=swarm_coverage/SimClock'] if arg('with_clock') else [])))"/>
+    </node>
+    <group ns="offline_quads">
+      <param name="robots" value="$(arg robots)"/>
+      <param name="map" value="$(arg map)"/>
+      <param name="z" value="$(arg z)"/>
+      <param name="z_step" value="$(arg z_step)"/>
+      <param name="control_mode" value="$(arg control_mode)"/>
+    </group>
+    <group if="$(eval arg('sim') == 'kinematic')" ns="kinematic_vehicles">
+      <param name="robots" value="$(arg robots)"/>
+      <param name="map" value="$(arg map)"/>
+      <param name="starts" type="str" value="$(arg starts)"/>
+      <param name="speed" value="$(arg speed)"/>
+    </group>
+  </group>
+
+  <!-- nodelets:=false: robots robots-1 .. 0, one quadOffline and one vehicle process each; offline_robot.launch
+       includes itself with i - 1 -->
+  <include unless="$(arg nodelets)" file="$(dirname)/include/offline_robot.launch">
     <arg name="i" value="$(eval int(arg('robots')) - 1)"/>
     <arg name="map" value="$(arg map)"/>
     <arg name="starts" value="$(arg starts)"/>

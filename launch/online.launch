@@ -4,6 +4,9 @@
      sim:=bullet replaces the stand-ins and sim_clock by one bullet_sim node (include/bullet_sim.launch): the
      Bullet multirotor simulator of every vehicle, the run's /clock, and the end-of-run pictures in images_dir,
      which the monitor lists in the report with the simulator's figures (its FinishSim service).
+     nodelets:=true (the default) runs all of them as nodelets in one process, swarm_manager: every robot in one
+     OnlineQuads nodelet, every kinematic vehicle in one KinematicVehicles nodelet, so a run of any size is a
+     handful of processes; nodelets:=false starts one process per node as before (include/robot.launch per robot).
      Headless; topics for rviz: coverage, count_map, quad_<i>/trail, quad_<i>/pose, quad_<i>/target.
      Example: scripts/ros roslaunch swarm_coverage online.launch map:=$PWD/maps/city_20x20.txt robots:=6 -->
 <launch>
@@ -40,6 +43,8 @@
   <arg name="console_linger" default="30" doc="console: seconds it stays up after the run, for the downloads"/>
   <arg name="console_url_file" default="" doc="console: if set, 'URL TOKEN' is written there"/>
   <arg name="start_held" default="false" doc="the quads wait at their starts for the console's start"/>
+  <arg name="nodelets" default="true" doc="true: every node a nodelet of one swarm_manager process; false: one process per node"/>
+  <arg name="worker_threads" default="4" doc="nodelets:=true: the manager's callback threads (its ~num_worker_threads)"/>
 
   <!-- a bad robots, sim or algorithm value ends roslaunch here, before any node starts -->
   <include file="$(dirname)/include/check_args.launch">
@@ -53,10 +58,12 @@
   <!-- sim:=bullet: bullet_sim is the clock (always sim time) and flies every vehicle -->
   <param unless="$(eval arg('sim') == 'bullet')" name="/use_sim_time" value="$(arg use_sim_time)"/>
   <param if="$(eval arg('sim') == 'bullet')" name="/use_sim_time" value="true"/>
-  <node if="$(eval arg('sim') == 'kinematic' and arg('use_sim_time'))" pkg="swarm_coverage" type="sim_clock"
-        name="sim_clock" output="$(arg output)">
+  <arg name="with_clock" value="$(eval arg('sim') == 'kinematic' and arg('use_sim_time'))"/>
+  <group if="$(arg with_clock)" ns="sim_clock">
     <param name="rate_factor" value="$(arg rate_factor)"/>
-  </node>
+  </group>
+  <node if="$(eval arg('with_clock') and not arg('nodelets'))" pkg="swarm_coverage" type="sim_clock"
+        name="sim_clock" output="$(arg output)"/>
   <include if="$(eval arg('sim') == 'bullet')" file="$(dirname)/include/bullet_sim.launch">
     <arg name="map" value="$(arg map)"/>
     <arg name="robots" value="$(arg robots)"/>
@@ -69,9 +76,13 @@
     <arg name="physics_hz" value="$(arg physics_hz)"/>
     <arg name="frame_period_s" value="$(arg frame_period_s)"/>
     <arg name="output" value="$(arg output)"/>
+    <arg name="nodelets" value="$(arg nodelets)"/>
   </include>
 
-  <node pkg="swarm_coverage" type="coverage_monitor" name="coverage_monitor" required="$(eval arg('required') and not arg('console'))" output="screen">
+  <!-- the mission node (its parameters in its private namespace, for both layouts) -->
+  <node unless="$(arg nodelets)" pkg="swarm_coverage" type="coverage_monitor" name="coverage_monitor"
+        required="$(eval arg('required') and not arg('console'))" output="screen"/>
+  <group ns="coverage_monitor">
     <param name="map" value="$(arg map)"/>
     <param name="robots" value="$(arg robots)"/>
     <param name="starts" type="str" value="$(arg starts)"/>
@@ -82,7 +93,7 @@
     <param name="sim_kind" value="$(arg sim)"/>
     <param name="allow_unreachable" value="$(arg allow_unreachable)"/>
     <param name="sim_service" type="str" value="$(eval 'finish_sim' if arg('sim') == 'bullet' else '')"/>
-  </node>
+  </group>
 
   <include if="$(arg console)" file="$(dirname)/include/ground_station.launch">
     <arg name="robots" value="$(arg robots)"/>
@@ -96,8 +107,41 @@
     <arg name="required" value="$(arg required)"/>
   </include>
 
-  <!-- robots robots-1 .. 0: robot.launch includes itself with i - 1 -->
-  <include file="$(dirname)/include/robot.launch">
+  <!-- nodelets:=true: one manager process; vehicles first (their first poses are latched), the clock last -->
+  <group if="$(arg nodelets)">
+    <node pkg="swarm_coverage" type="swarm_manager" name="swarm_manager"
+          required="$(eval arg('required') and not arg('console'))" output="screen">
+      <param name="num_worker_threads" value="$(arg worker_threads)"/>
+      <param name="nodelets" value="$(eval ' '.join(
+          (['kinematic_vehicles=swarm_coverage/KinematicVehicles'] if arg('sim') == 'kinematic' else
+           ['bullet_sim=swarm_coverage/BulletSim']) +
+          ['online_quads=swarm_coverage/OnlineQuads', 'coverage_monitor=swarm_coverage/CoverageMonitor'] +
+          (['sim_clock=swarm_coverage/SimClock'] if arg('with_clock') else [])))"/>
+    </node>
+    <group ns="online_quads">
+      <param name="algorithm" value="$(arg algorithm)"/>
+      <param name="robots" value="$(arg robots)"/>
+      <param name="map" value="$(arg map)"/>
+      <param name="z" value="$(arg z)"/>
+      <param name="z_step" value="$(arg z_step)"/>
+      <param name="control_mode" value="$(arg control_mode)"/>
+      <param name="starts" type="str" value="$(arg starts)"/>
+      <param name="min_visits" value="$(arg min_visits)"/>
+      <param name="seed" value="$(arg seed)"/>
+      <param name="allow_unreachable" value="$(arg allow_unreachable)"/>
+      <param name="start_held" value="$(arg start_held)"/>
+    </group>
+    <group if="$(eval arg('sim') == 'kinematic')" ns="kinematic_vehicles">
+      <param name="robots" value="$(arg robots)"/>
+      <param name="map" value="$(arg map)"/>
+      <param name="starts" type="str" value="$(arg starts)"/>
+      <param name="speed" value="$(arg speed)"/>
+    </group>
+  </group>
+
+  <!-- nodelets:=false: robots robots-1 .. 0, one quad and one vehicle process each; robot.launch includes itself
+       with i - 1 -->
+  <include unless="$(arg nodelets)" file="$(dirname)/include/robot.launch">
     <arg name="i" value="$(eval int(arg('robots')) - 1)"/>
     <arg name="executable" value="$(eval {'nc': 'quadNodeCount', 'lrta': 'quadLRTA', 'ec': 'quadEdgeCount', 'pg': 'quadPatrolGRAPH'}[arg('algorithm')])"/>
     <arg name="map" value="$(arg map)"/>

@@ -1,6 +1,8 @@
 <!-- The Bullet simulator of online.launch / offline.launch (sim:=bullet): one bullet_sim node flies every robot's
      vehicle in one physics world over the map and is the run's /clock (use_sim_time). See
-     include/swarm_coverage/ros/bullet_sim_node.h for every parameter. -->
+     include/swarm_coverage/ros/bullet_sim_node.h for every parameter. The parameters go into /bullet_sim/ (the
+     node's private namespace); with nodelets:=true the including file loads swarm_coverage/BulletSim named
+     bullet_sim into its manager instead of starting the node here. -->
 <launch>
   <arg name="map"/>
   <arg name="robots"/>
@@ -15,8 +17,10 @@
   <arg name="pose_rate" default="25" doc="/clock and poses every 1/pose_rate s of sim time [Hz]"/>
   <arg name="frame_period_s" default="0" doc="a video frame into images_dir/frames every this many sim seconds; 0: none"/>
   <arg name="output" default="log"/>
+  <arg name="nodelets" default="false" doc="true: only the parameters (the manager loads the nodelet)"/>
 
-  <node pkg="swarm_coverage" type="bullet_sim" name="bullet_sim" output="$(arg output)">
+  <node unless="$(arg nodelets)" pkg="swarm_coverage" type="bullet_sim" name="bullet_sim" output="$(arg output)"/>
+  <group ns="bullet_sim">
     <param name="map" value="$(arg map)"/>
     <param name="robots" value="$(arg robots)"/>
     <param name="starts" type="str" value="$(arg starts)"/>
@@ -29,5 +33,5 @@
     <param name="gains" value="$(arg gains)"/>
     <param name="frame_period_s" value="$(arg frame_period_s)"/>
     <param name="pose_rate" value="$(arg pose_rate)"/>
-  </node>
+  </group>
 </launch>

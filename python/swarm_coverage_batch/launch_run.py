@@ -56,6 +56,8 @@ def launch_command(scenario, port, report, starts):
     }
     if online:
         args["seed"] = scenario["seed"]
+    if "kill_robot" in scenario["fault"]:
+        args["nodelets"] = "false"  # the fault injector kills one robot's process (fault_command)
     args.update(scenario["launch_args"])
     return ["roslaunch", "-p", str(port), "swarm_coverage", "online.launch" if online else "offline.launch"] + [
         "%s:=%s" % (name, value) for name, value in args.items()]

@@ -6,8 +6,10 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "swarm_coverage/ros/conversions.h"
+#include "swarm_coverage/ros/intra_process.h"
 #include "swarm_coverage/ros/topic_names.h"
 #include "swarm_coverage/sim/controller_gains.h"
 
@@ -112,11 +114,12 @@ std::unique_ptr<BulletSimulation> makeSimulation(const BulletSimParams& p) {
 
 }  // namespace
 
-BulletSimNode::BulletSimNode(ros::NodeHandle private_node)
+BulletSimNode::BulletSimNode(ros::NodeHandle node, ros::NodeHandle private_node)
     : params_(BulletSimParams::read(ParameterReader(private_node))),
       sim_(makeSimulation(params_)),
       stamp_(params_.start_time),
-      lock_step_(params_.robots, params_.sync_lag, params_.sync_drop_after) {
+      lock_step_(params_.robots, params_.sync_lag, params_.sync_drop_after),
+      node_(std::move(node)) {
   clock_pub_ = node_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   for (int i = 0; i < params_.robots; ++i) {
     pose_pubs_.push_back(node_.advertise<geometry_msgs::PoseStamped>(poseTopic(i), 10));
@@ -147,7 +150,7 @@ bool BulletSimNode::robotsConnected() const {
   for (int i = 0; i < params_.robots; ++i) {
     const auto k = static_cast<std::size_t>(i);
     if (target_subs_[k].getNumPublishers() < 1) return false;
-    if (static_cast<int>(pose_pubs_[k].getNumSubscribers()) < params_.pose_subscribers) return false;
+    if (subscriberCount(pose_pubs_[k]) < params_.pose_subscribers) return false;
   }
   return true;
 }
@@ -155,7 +158,7 @@ bool BulletSimNode::robotsConnected() const {
 void BulletSimNode::waitForRobots() {
   const ros::WallTime begin = ros::WallTime::now();
   ros::WallTime connected;
-  ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
+  ros::CallbackQueue* queue = callbackQueue();
   while (ros::ok()) {
     // Poses at the start time let the quad nodes take off (answer) while the clock stands still.
     publishClockAndPoses();
@@ -174,17 +177,18 @@ void BulletSimNode::waitForRobots() {
 void BulletSimNode::publishClockAndPoses() {
   rosgraph_msgs::Clock clock;
   clock.clock = stamp_;
-  clock_pub_.publish(clock);
+  publishShared(clock_pub_, clock);
   for (int i = 0; i < params_.robots; ++i) {
     const VehicleState s = sim_->state(i);
     if (s.crashed) continue;
-    pose_pubs_[static_cast<std::size_t>(i)].publish(toPoseStamped(s.position, s.orientation, params_.frame_id, stamp_));
+    publishShared(pose_pubs_[static_cast<std::size_t>(i)],
+                  toPoseStamped(s.position, s.orientation, params_.frame_id, stamp_));
     lock_step_.posePublished(i);
   }
 }
 
 void BulletSimNode::waitForTargets() {
-  ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
+  ros::CallbackQueue* queue = callbackQueue();
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(params_.sync_timeout);
   while (ros::ok()) {
     bool all = true;
@@ -217,7 +221,7 @@ void BulletSimNode::dropLateRobots() {
 }
 
 void BulletSimNode::pace() {
-  ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
+  ros::CallbackQueue* queue = callbackQueue();
   if (!(params_.rate_factor > 0.0)) {
     queue->callAvailable(ros::WallDuration(0));
     return;
@@ -227,6 +231,12 @@ void BulletSimNode::pace() {
     const ros::WallTime now = ros::WallTime::now();
     queue->callAvailable(now < due ? std::min(ros::WallDuration(0.01), due - now) : ros::WallDuration(0));
   } while (ros::ok() && !finished_ && ros::WallTime::now() < due);
+}
+
+ros::CallbackQueue* BulletSimNode::callbackQueue() const {
+  auto* queue = dynamic_cast<ros::CallbackQueue*>(node_.getCallbackQueue());
+  if (queue == nullptr) throw std::logic_error("bullet_sim: its NodeHandle's callback queue is not a ros::CallbackQueue");
+  return queue;
 }
 
 double BulletSimNode::wallElapsed() const {
@@ -241,7 +251,7 @@ void BulletSimNode::run() {
   stepping_ = true;
   next_frame_time_ = 0.0;
   const double period = 1.0 / params_.pose_rate;
-  ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
+  ros::CallbackQueue* queue = callbackQueue();
   while (ros::ok()) {
     if (finished_) {
       queue->callAvailable(ros::WallDuration(0.05));

@@ -7,6 +7,7 @@
 #include "swarm_coverage/core/atomic_file.h"
 #include "swarm_coverage/online/online_lower_bound.h"
 #include "swarm_coverage/ros/conversions.h"
+#include "swarm_coverage/ros/intra_process.h"
 #include "swarm_coverage/ros/mission_command.h"
 #include "swarm_coverage/ros/offline_network.h"
 #include "swarm_coverage/ros/sim_report.h"
@@ -39,7 +40,7 @@ CoverageMonitorParams CoverageMonitorParams::read(const ParameterReader& params)
   return p;
 }
 
-CoverageMonitorNode::CoverageMonitorNode(ros::NodeHandle private_node)
+CoverageMonitorNode::CoverageMonitorNode(ros::NodeHandle node, ros::NodeHandle private_node)
     : params_(CoverageMonitorParams::read(ParameterReader(private_node))),
       problem_(loadCoverageProblemParameters(params_.map_file, params_.starts_text, params_.robots,
                                              params_.allow_unreachable)),
@@ -48,7 +49,8 @@ CoverageMonitorNode::CoverageMonitorNode(ros::NodeHandle private_node)
       poses_(static_cast<std::size_t>(params_.robots)),
       flown_(static_cast<std::size_t>(params_.robots)),
       wall_start_(ros::WallTime::now()),
-      left_out_(static_cast<std::size_t>(params_.robots), false) {
+      left_out_(static_cast<std::size_t>(params_.robots), false),
+      node_(std::move(node)) {
   const bool latch = true;
   coverage_pub_ = node_.advertise<std_msgs::Float32>(kCoverageTopic, 1, latch);
   count_map_pub_ = node_.advertise<nav_msgs::OccupancyGrid>(kCountMapTopic, 1, latch);
@@ -56,6 +58,7 @@ CoverageMonitorNode::CoverageMonitorNode(ros::NodeHandle private_node)
     trail_pubs_.push_back(node_.advertise<nav_msgs::Path>(trailTopic(i), 1, latch));
     pose_subs_.push_back(node_.subscribe<geometry_msgs::PoseStamped>(
         poseTopic(i), 10, [this, i](const geometry_msgs::PoseStamped::ConstPtr& pose) { onPose(i, *pose); }));
+    noteSubscriber(node_, poseTopic(i));
     vehicle_state_subs_.push_back(node_.subscribe<FieldVehicleState>(
         "quad_" + std::to_string(i) + "/state", 10,
         [this, i](const FieldVehicleState::ConstPtr& state) { onVehicleState(i, *state); }));
@@ -63,6 +66,7 @@ CoverageMonitorNode::CoverageMonitorNode(ros::NodeHandle private_node)
   lost_.assign(static_cast<std::size_t>(params_.robots), false);
   update_sub_ =
       node_.subscribe(kUpdateTopic, 10000, &CoverageMonitorNode::onUpdate, this, ros::TransportHints().tcpNoDelay());
+  noteSubscriber(node_, kUpdateTopic);
   timer_ = node_.createTimer(ros::Duration(1.0 / params_.publish_rate), &CoverageMonitorNode::onTimer, this);
   ctrl_pub_ = node_.advertise<QuadCtrlSignal>(kCtrlSignalTopic, 10);
   command_service_ = node_.advertiseService(kMissionCommandService, &CoverageMonitorNode::onMissionCommand, this);

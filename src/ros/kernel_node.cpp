@@ -11,6 +11,7 @@
 #include "swarm_coverage/core/coverage_report.h"
 #include "swarm_coverage/core/json_writer.h"
 #include "swarm_coverage/ros/conversions.h"
+#include "swarm_coverage/ros/intra_process.h"
 #include "swarm_coverage/ros/mission_command.h"
 #include "swarm_coverage/ros/offline_network.h"
 #include "swarm_coverage/ros/sim_report.h"
@@ -82,11 +83,12 @@ KernelParams KernelParams::read(const ParameterReader& params, const std::vector
   return p;
 }
 
-KernelNode::KernelNode(ros::NodeHandle private_node, const std::vector<std::string>& positional)
+KernelNode::KernelNode(ros::NodeHandle node, ros::NodeHandle private_node, const std::vector<std::string>& positional)
     : params_(KernelParams::read(ParameterReader(private_node), positional)),
       problem_(loadCoverageProblemParameters(params_.map_file, params_.starts_text, params_.robots,
                                              params_.allow_unreachable)),
-      wall_start_(ros::WallTime::now()) {
+      wall_start_(ros::WallTime::now()),
+      node_(std::move(node)) {
   PlannerAlgorithm algorithm = defaultAlgorithm(problem_.graph.vertexCount());
   if (!params_.algorithm.empty()) parseAlgorithm(params_.algorithm, &algorithm);
   if (params_.min_visits > 1)
@@ -119,6 +121,7 @@ KernelNode::KernelNode(ros::NodeHandle private_node, const std::vector<std::stri
     pose_subs_.push_back(node_.subscribe<geometry_msgs::PoseStamped>(
         poseTopic(i), queue, [this, i](const geometry_msgs::PoseStamped::ConstPtr& pose) { onPose(i, *pose); },
         ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
+    noteSubscriber(node_, poseTopic(i));
     heartbeat_subs_.push_back(node_.subscribe<geometry_msgs::PoseStamped>(
         targetTopic(i), 10, [this, i](const geometry_msgs::PoseStamped::ConstPtr&) { onHeartbeat(i); }));
     vehicle_state_subs_.push_back(node_.subscribe<FieldVehicleState>(
@@ -202,7 +205,7 @@ void KernelNode::onTimer(const ros::WallTimerEvent& /*event*/) {
     return;
   }
   if (!started_) {
-    const int listeners = static_cast<int>(command_pub_.getNumSubscribers());
+    const int listeners = subscriberCount(command_pub_);
     const bool waited_too_long = (ros::WallTime::now() - wall_start_).toSec() > params_.startup_timeout;
     if (listeners < params_.robots && !waited_too_long) {
       ROS_INFO_THROTTLE(5.0, "kernelNode: waiting for %d robots on %s (%d so far)", params_.robots,

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "swarm_coverage/ros/conversions.h"
+#include "swarm_coverage/ros/intra_process.h"
 #include "swarm_coverage/ros/topic_names.h"
 
 namespace swarm_coverage {
@@ -39,12 +40,15 @@ Eigen::Vector3d startPosition(const KinematicVehicleParams& p) {
 
 }  // namespace
 
-KinematicVehicleNode::KinematicVehicleNode(ros::NodeHandle private_node)
+KinematicVehicleNode::KinematicVehicleNode(ros::NodeHandle node, ros::NodeHandle private_node)
     : params_(KinematicVehicleParams::read(ParameterReader(private_node))),
-      vehicle_(startPosition(params_), params_.speed) {
-  pose_pub_ = node_.advertise<geometry_msgs::PoseStamped>(poseTopic(params_.robot_id), 10);
+      vehicle_(startPosition(params_), params_.speed),
+      node_(std::move(node)) {
+  const bool latch = true;  // the first pose stays available to a robot that subscribes late
+  pose_pub_ = node_.advertise<geometry_msgs::PoseStamped>(poseTopic(params_.robot_id), 10, latch);
   target_sub_ = node_.subscribe(targetTopic(params_.robot_id), 10, &KinematicVehicleNode::onTarget, this,
                                 ros::TransportHints().tcpNoDelay());
+  publishShared(pose_pub_, toPoseStamped(vehicle_.position(), params_.frame_id, ros::Time::now()));
   timer_ = node_.createTimer(ros::Duration(1.0 / params_.rate), &KinematicVehicleNode::onTimer, this);
 }
 
@@ -56,7 +60,7 @@ void KinematicVehicleNode::onTimer(const ros::TimerEvent& event) {
   const ros::Time now = event.current_real;
   if (!last_update_.isZero()) vehicle_.update((now - last_update_).toSec());
   last_update_ = now;
-  pose_pub_.publish(toPoseStamped(vehicle_.position(), params_.frame_id, now));
+  publishShared(pose_pub_, toPoseStamped(vehicle_.position(), params_.frame_id, now));
 }
 
 }  // namespace swarm_coverage

@@ -4,6 +4,7 @@
 
 #include "swarm_coverage/core/bfs_distances.h"
 #include "swarm_coverage/ros/conversions.h"
+#include "swarm_coverage/ros/intra_process.h"
 #include "swarm_coverage/ros/offline_network.h"
 #include "swarm_coverage/ros/topic_names.h"
 
@@ -30,9 +31,11 @@ OfflineQuadParams OfflineQuadParams::read(const ParameterReader& params, const s
   return p;
 }
 
-OfflineQuadNode::OfflineQuadNode(ros::NodeHandle private_node, const std::vector<std::string>& positional)
+OfflineQuadNode::OfflineQuadNode(ros::NodeHandle node, ros::NodeHandle private_node,
+                                 const std::vector<std::string>& positional)
     : params_(OfflineQuadParams::read(ParameterReader(private_node), positional)),
-      graph_(loadMapParameter(params_.map_file)) {
+      graph_(loadMapParameter(params_.map_file)),
+      node_(std::move(node)) {
   try {
     planner_ = std::make_unique<WaypointPlanner>(graph_.map(), params_.z, params_.planner);
   } catch (const std::invalid_argument& e) {
@@ -43,8 +46,10 @@ OfflineQuadNode::OfflineQuadNode(ros::NodeHandle private_node, const std::vector
   completed_pub_ = node_.advertise<PathCompleted>(kPathCompletedTopic, queue);
   command_sub_ =
       node_.subscribe(kCtrlSignalTopic, queue, &OfflineQuadNode::onCommand, this, ros::TransportHints().tcpNoDelay());
+  noteSubscriber(node_, kCtrlSignalTopic);
   pose_sub_ = node_.subscribe(poseTopic(params_.robot_id), 10, &OfflineQuadNode::onPose, this,
                               ros::TransportHints().tcpNoDelay());
+  noteSubscriber(node_, poseTopic(params_.robot_id));
   ROS_INFO("quadOffline %d on %s: z %.2f m, %s mode; waiting for START", params_.robot_id, params_.map_file.c_str(),
            params_.z, params_.control_mode == ControlMode::kSim ? "sim" : "field");
 }
@@ -156,7 +161,7 @@ void OfflineQuadNode::onPose(const geometry_msgs::PoseStamped& pose) {
   }
   Eigen::Vector3d target = planner_->command();
   if (landing_ && !flying_) target.z() = 0.0;
-  target_pub_.publish(toPoseStamped(target, params_.frame_id, ros::Time::now()));
+  publishShared(target_pub_, toPoseStamped(target, params_.frame_id, ros::Time::now()));
 }
 
 void OfflineQuadNode::onMissionCommand(const QuadCtrlSignal& signal) {

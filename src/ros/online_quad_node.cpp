@@ -8,6 +8,7 @@
 #include "swarm_coverage/online/patrol_graph_star.h"
 #include "swarm_coverage/online/offline_phase_cache.h"
 #include "swarm_coverage/ros/conversions.h"
+#include "swarm_coverage/ros/intra_process.h"
 #include "swarm_coverage/ros/offline_network.h"
 #include "swarm_coverage/ros/topic_names.h"
 
@@ -54,9 +55,9 @@ OnlineQuadParams OnlineQuadParams::read(const ParameterReader& params, const std
   return p;
 }
 
-OnlineQuadNode::OnlineQuadNode(ros::NodeHandle private_node, const std::string& algorithm,
+OnlineQuadNode::OnlineQuadNode(ros::NodeHandle node, ros::NodeHandle private_node, const std::string& algorithm,
                                const std::vector<std::string>& positional)
-    : params_(OnlineQuadParams::read(ParameterReader(private_node), positional)) {
+    : params_(OnlineQuadParams::read(ParameterReader(private_node), positional)), node_(std::move(node)) {
   // All robots count all starts: with only this robot's start (thesis positional use) the starts list is it.
   std::string starts_text = params_.starts_text;
   if (starts_text.empty() && params_.start >= 0) {
@@ -101,9 +102,11 @@ OnlineQuadNode::OnlineQuadNode(ros::NodeHandle private_node, const std::string& 
   update_pub_ = node_.advertise<CountUpdateStamped>(kUpdateTopic, queue);
   update_sub_ =
       node_.subscribe(kUpdateTopic, queue, &OnlineQuadNode::onUpdate, this, ros::TransportHints().tcpNoDelay());
+  noteSubscriber(node_, kUpdateTopic);
   target_pub_ = node_.advertise<geometry_msgs::PoseStamped>(targetTopic(params_.robot_id), 10);
   pose_sub_ = node_.subscribe(poseTopic(params_.robot_id), 10, &OnlineQuadNode::onPose, this,
                               ros::TransportHints().tcpNoDelay());
+  noteSubscriber(node_, poseTopic(params_.robot_id));
   held_ = params_.start_held;
   ctrl_sub_ = node_.subscribe(kCtrlSignalTopic, 10, &OnlineQuadNode::onCtrlSignal, this);
   ROS_INFO("robot %d/%d (%s) on %s: start %d, z %.2f m, %s mode, min visits %d", params_.robot_id, params_.robots,
@@ -113,7 +116,7 @@ OnlineQuadNode::OnlineQuadNode(ros::NodeHandle private_node, const std::string& 
 
 bool OnlineQuadNode::networkReady() {
   if (network_ready_) return true;  // checked before the first decision only: robots may fail later
-  const int n = static_cast<int>(update_pub_.getNumSubscribers());
+  const int n = subscriberCount(update_pub_);
   network_ready_ = n >= expected_subscribers_;
   if (network_ready_) return true;
   ROS_INFO_THROTTLE(5.0, "robot %d: waiting for %d subscribers on %s (%d so far)", params_.robot_id,
@@ -130,7 +133,7 @@ void OnlineQuadNode::onPose(const geometry_msgs::PoseStamped& pose) {
     else
       decideAt(planner_->targetVertex(), position);
   }
-  target_pub_.publish(toPoseStamped(commandedTarget(), params_.frame_id, ros::Time::now()));
+  publishShared(target_pub_, toPoseStamped(commandedTarget(), params_.frame_id, ros::Time::now()));
 }
 
 void OnlineQuadNode::onCtrlSignal(const QuadCtrlSignal& signal) {
@@ -185,7 +188,7 @@ void OnlineQuadNode::decideAt(VertexId current, const Eigen::Vector3d& position)
     ROS_WARN("robot %d: vertex %d has no neighbour; hovering", params_.robot_id, current);
     return;
   }
-  update_pub_.publish(toMessage(update, ros::Time::now()));
+  publishShared(update_pub_, toMessage(update, ros::Time::now()));
   planner_->setTargetVertex(update.to, position);
 }
 

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "swarm_coverage/ros/intra_process.h"
+
 namespace swarm_coverage {
 
 SimClockParams SimClockParams::read(const ParameterReader& params) {
@@ -18,10 +20,11 @@ SimClockParams SimClockParams::read(const ParameterReader& params) {
   return p;
 }
 
-SimClockNode::SimClockNode(ros::NodeHandle private_node)
+SimClockNode::SimClockNode(ros::NodeHandle node, ros::NodeHandle private_node)
     : params_(SimClockParams::read(ParameterReader(private_node))),
       step_(params_.rate_factor / params_.publish_rate),
-      now_(params_.start_time) {
+      now_(params_.start_time),
+      node_(std::move(node)) {
   clock_pub_ = node_.advertise<rosgraph_msgs::Clock>("/clock", 10);
   timer_ = node_.createWallTimer(ros::WallDuration(1.0 / params_.publish_rate), &SimClockNode::onTick, this);
   ROS_INFO("sim_clock: %.1fx real time, %.3f s steps", params_.rate_factor, step_);
@@ -30,7 +33,7 @@ SimClockNode::SimClockNode(ros::NodeHandle private_node)
 void SimClockNode::onTick(const ros::WallTimerEvent& /*event*/) {
   rosgraph_msgs::Clock clock;
   clock.clock = ros::Time(now_);
-  clock_pub_.publish(clock);
+  publishShared(clock_pub_, clock);
   now_ += step_;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <geometry_msgs/PoseStamped.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 
 #include <memory>
@@ -89,7 +90,10 @@ struct BulletSimParams {
 class BulletSimNode {
  public:
   /// @throw ParameterError for a bad parameter, map, start, gains file, or a spawn point inside a building.
-  explicit BulletSimNode(ros::NodeHandle private_node);
+  explicit BulletSimNode(ros::NodeHandle private_node) : BulletSimNode(ros::NodeHandle(), private_node) {}
+  /// `node` is the handle of the topics and the service; its callback queue must be a ros::CallbackQueue (the
+  /// global one by default, a nodelet's own one in BulletSimNodelet), which run() serves itself.
+  BulletSimNode(ros::NodeHandle node, ros::NodeHandle private_node);
 
   /// Waits for the robots, then steps, publishes and paces until ros::ok() is false; renders the pictures at
   /// the end unless FinishSim did.
@@ -109,6 +113,8 @@ class BulletSimNode {
   void dropLateRobots();
   void writePictures();
   double wallElapsed() const;
+  /// The queue of node_'s callbacks, which run() serves. @throw std::logic_error when it is not a ros::CallbackQueue.
+  ros::CallbackQueue* callbackQueue() const;
 
   BulletSimParams params_;
   std::unique_ptr<BulletSimulation> sim_;

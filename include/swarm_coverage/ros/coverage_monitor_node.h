@@ -78,7 +78,10 @@ struct CoverageMonitorParams {
 class CoverageMonitorNode {
  public:
   /// @throw ParameterError for a bad parameter, map or start.
-  explicit CoverageMonitorNode(ros::NodeHandle private_node);
+  explicit CoverageMonitorNode(ros::NodeHandle private_node) : CoverageMonitorNode(ros::NodeHandle(), private_node) {}
+  /// `node` is the handle of the node's topics, timers and services (a nodelet's getNodeHandle(); the one-arg
+  /// form uses the root namespace of the process); the parameters are read from `private_node`.
+  CoverageMonitorNode(ros::NodeHandle node, ros::NodeHandle private_node);
   int exitCode() const { return exit_code_; }
 
  private:

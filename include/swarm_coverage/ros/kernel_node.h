@@ -111,7 +111,11 @@ class KernelNode {
  public:
   /// @throw ParameterError for bad parameters, map or starts, an unknown algorithm, a map too large for it, or a
   /// plan that does not cover the map.
-  KernelNode(ros::NodeHandle private_node, const std::vector<std::string>& positional);
+  KernelNode(ros::NodeHandle private_node, const std::vector<std::string>& positional)
+      : KernelNode(ros::NodeHandle(), private_node, positional) {}
+  /// `node` is the handle of the node's topics, timers and services (a nodelet's getNodeHandle(); the one-arg
+  /// form uses the root namespace of the process); the parameters are read from `private_node`.
+  KernelNode(ros::NodeHandle node, ros::NodeHandle private_node, const std::vector<std::string>& positional);
   int exitCode() const { return exit_code_; }
 
  private:

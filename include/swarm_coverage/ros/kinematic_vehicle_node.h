@@ -29,11 +29,16 @@ struct KinematicVehicleParams {
   static KinematicVehicleParams read(const ParameterReader& params);
 };
 
-/// Vehicle `robot_id`: subscribes `quad_<i>/target`, publishes `quad_<i>/pose` at ~rate.
+/// Vehicle `robot_id`: subscribes `quad_<i>/target`, publishes `quad_<i>/pose` at ~rate (latched; the first pose
+/// already in the constructor, so the robot sees where it stands while the clock is still stopped).
 class KinematicVehicleNode {
  public:
   /// @throw ParameterError (see KinematicVehicleParams; also a robot id without a start in ~starts).
-  explicit KinematicVehicleNode(ros::NodeHandle private_node);
+  explicit KinematicVehicleNode(ros::NodeHandle private_node)
+      : KinematicVehicleNode(ros::NodeHandle(), private_node) {}
+  /// `node` is the handle of the node's topics, timers and services (a nodelet's getNodeHandle(); the one-arg
+  /// form uses the root namespace of the process); the parameters are read from `private_node`.
+  KinematicVehicleNode(ros::NodeHandle node, ros::NodeHandle private_node);
   int exitCode() const { return 0; }
 
  private:

@@ -65,7 +65,11 @@ struct OfflineQuadParams {
 class OfflineQuadNode {
  public:
   /// @throw ParameterError for missing/bad parameters (bad map, negative robot id, bad control mode or z).
-  OfflineQuadNode(ros::NodeHandle private_node, const std::vector<std::string>& positional);
+  OfflineQuadNode(ros::NodeHandle private_node, const std::vector<std::string>& positional)
+      : OfflineQuadNode(ros::NodeHandle(), private_node, positional) {}
+  /// `node` is the handle of the node's topics, timers and services (a nodelet's getNodeHandle(); the one-arg
+  /// form uses the root namespace of the process); the parameters are read from `private_node`.
+  OfflineQuadNode(ros::NodeHandle node, ros::NodeHandle private_node, const std::vector<std::string>& positional);
 
   /// 0: the node only ends by ros::shutdown().
   int exitCode() const { return 0; }

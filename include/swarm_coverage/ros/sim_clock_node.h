@@ -25,7 +25,10 @@ struct SimClockParams {
 class SimClockNode {
  public:
   /// @throw ParameterError for a bad parameter.
-  explicit SimClockNode(ros::NodeHandle private_node);
+  explicit SimClockNode(ros::NodeHandle private_node) : SimClockNode(ros::NodeHandle(), private_node) {}
+  /// `node` is the handle of the node's topics, timers and services (a nodelet's getNodeHandle(); the one-arg
+  /// form uses the root namespace of the process); the parameters are read from `private_node`.
+  SimClockNode(ros::NodeHandle node, ros::NodeHandle private_node);
   int exitCode() const { return 0; }
 
  private:

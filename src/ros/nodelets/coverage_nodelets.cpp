@@ -1,0 +1,143 @@
+// The nodelets of the coverage network (issue 11; node_nodelet.h): one per node executable, with the same
+// parameters, plus the swarm hosts OnlineQuads / OfflineQuads (every robot of a run in one nodelet) and
+// KinematicVehicles. Types and descriptions: nodelet_plugins.xml.
+#include <pluginlib/class_list_macros.hpp>
+
+#include "swarm_coverage/ros/coverage_monitor_node.h"
+#include "swarm_coverage/ros/kernel_node.h"
+#include "swarm_coverage/ros/kinematic_vehicle_node.h"
+#include "swarm_coverage/ros/kinematic_vehicles_node.h"
+#include "swarm_coverage/ros/nodelets/node_nodelet.h"
+#include "swarm_coverage/ros/offline_quad_node.h"
+#include "swarm_coverage/ros/online_quad_node.h"
+#include "swarm_coverage/ros/sim_clock_node.h"
+
+namespace swarm_coverage {
+
+using CoverageMonitorNodelet = PlainNodeNodelet<CoverageMonitorNode>;
+using SimClockNodelet = PlainNodeNodelet<SimClockNode>;
+using KinematicVehicleNodelet = PlainNodeNodelet<KinematicVehicleNode>;
+using KinematicVehiclesNodelet = PlainNodeNodelet<KinematicVehiclesNode>;
+
+/// kernelNode; positional arguments `MAP ROBOTS` (Table 7.1) from the nodelet's argv, as for the executable.
+class KernelNodelet : public NodeNodelet<KernelNode> {
+ protected:
+  std::unique_ptr<KernelNode> makeNode() override {
+    return std::make_unique<KernelNode>(getNodeHandle(), getPrivateNodeHandle(), getMyArgv());
+  }
+};
+
+/// quadOffline; positional arguments `ROBOT_ID Z CONTROL_MODE` from the nodelet's argv.
+class OfflineQuadNodelet : public NodeNodelet<OfflineQuadNode> {
+ protected:
+  std::unique_ptr<OfflineQuadNode> makeNode() override {
+    return std::make_unique<OfflineQuadNode>(getNodeHandle(), getPrivateNodeHandle(), getMyArgv());
+  }
+};
+
+/// One online robot running `algorithm`; positional arguments `ROBOT_ID MAP Z CONTROL_MODE START_VERTEX MIN_VISITS`.
+class OnlineQuadNodelet : public NodeNodelet<OnlineQuadNode> {
+ public:
+  explicit OnlineQuadNodelet(const char* algorithm) : algorithm_(algorithm) {}
+
+ protected:
+  std::unique_ptr<OnlineQuadNode> makeNode() override {
+    return std::make_unique<OnlineQuadNode>(getNodeHandle(), getPrivateNodeHandle(), algorithm_, getMyArgv());
+  }
+
+ private:
+  const char* algorithm_;
+};
+
+/// quadNodeCount, quadLRTA, quadEdgeCount, quadPatrolGRAPH (thesis ch. 7).
+class QuadNodeCountNodelet : public OnlineQuadNodelet {
+ public:
+  QuadNodeCountNodelet() : OnlineQuadNodelet("nc") {}
+};
+class QuadLRTANodelet : public OnlineQuadNodelet {
+ public:
+  QuadLRTANodelet() : OnlineQuadNodelet("lrta") {}
+};
+class QuadEdgeCountNodelet : public OnlineQuadNodelet {
+ public:
+  QuadEdgeCountNodelet() : OnlineQuadNodelet("ec") {}
+};
+class QuadPatrolGRAPHNodelet : public OnlineQuadNodelet {
+ public:
+  QuadPatrolGRAPHNodelet() : OnlineQuadNodelet("pg") {}
+};
+
+/// Reads the private parameters every swarm host needs: ~robots (>= 1), ~map, ~z and ~z_step [m] (robot i flies at
+/// z + i * z_step, as the launch files compute it for the executables).
+struct SwarmHostParams {
+  int robots = 1;
+  std::string map_file;
+  double z = 1.0;
+  double z_step = 0.5;
+
+  static SwarmHostParams read(const ParameterReader& params) {
+    SwarmHostParams p;
+    p.robots = params.requiredInt("robots");
+    p.map_file = params.requiredString("map");
+    p.z = params.optionalDouble("z", p.z);
+    p.z_step = params.optionalDouble("z_step", p.z_step);
+    if (p.robots < 1) throw ParameterError("parameter ~robots must be at least 1, not " + std::to_string(p.robots));
+    return p;
+  }
+  double height(int robot) const { return z + robot * z_step; }
+};
+
+/// Every online robot of a run in one nodelet (online.launch's nodelet layout): robots 0..~robots-1, each an
+/// OnlineQuadNode with the host's private parameters (those of a quad node: ~starts, ~min_visits, ~seed,
+/// ~control_mode, ...) and its own id and height as positional arguments, plus ~algorithm (nc | lrta | ec | pg).
+/// All robots share the nodelet's single-threaded callback queue, so their callbacks never run at the same time.
+class OnlineQuadsNodelet : public nodelet::Nodelet {
+ private:
+  void onInit() override {
+    constructNodeletNode(getName(), [this] {
+      const ParameterReader params(getPrivateNodeHandle());
+      const SwarmHostParams host = SwarmHostParams::read(params);
+      const std::string algorithm = params.requiredString("algorithm");
+      for (int i = 0; i < host.robots; ++i)
+        quads_.push_back(std::make_unique<OnlineQuadNode>(
+            getNodeHandle(), getPrivateNodeHandle(), algorithm,
+            std::vector<std::string>{std::to_string(i), host.map_file, exactText(host.height(i))}));
+      NODELET_INFO("%s: %d %s robots", getName().c_str(), host.robots, algorithm.c_str());
+    });
+  }
+
+  std::vector<std::unique_ptr<OnlineQuadNode>> quads_;
+};
+
+/// Every offline robot of a run in one nodelet (offline.launch's nodelet layout): robots 0..~robots-1, each an
+/// OfflineQuadNode with the host's private parameters (~map, ~control_mode, ...) and its id and height.
+class OfflineQuadsNodelet : public nodelet::Nodelet {
+ private:
+  void onInit() override {
+    constructNodeletNode(getName(), [this] {
+      const SwarmHostParams host = SwarmHostParams::read(ParameterReader(getPrivateNodeHandle()));
+      for (int i = 0; i < host.robots; ++i)
+        quads_.push_back(std::make_unique<OfflineQuadNode>(
+            getNodeHandle(), getPrivateNodeHandle(),
+            std::vector<std::string>{std::to_string(i), exactText(host.height(i))}));
+      NODELET_INFO("%s: %d offline robots", getName().c_str(), host.robots);
+    });
+  }
+
+  std::vector<std::unique_ptr<OfflineQuadNode>> quads_;
+};
+
+}  // namespace swarm_coverage
+
+PLUGINLIB_EXPORT_CLASS(swarm_coverage::CoverageMonitorNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(swarm_coverage::KernelNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(swarm_coverage::SimClockNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(swarm_coverage::KinematicVehicleNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(swarm_coverage::KinematicVehiclesNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(swarm_coverage::OfflineQuadNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(swarm_coverage::QuadNodeCountNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(swarm_coverage::QuadLRTANodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(swarm_coverage::QuadEdgeCountNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(swarm_coverage::QuadPatrolGRAPHNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(swarm_coverage::OnlineQuadsNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(swarm_coverage::OfflineQuadsNodelet, nodelet::Nodelet)
