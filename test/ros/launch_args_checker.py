@@ -97,13 +97,21 @@ class LaunchArgsTest(unittest.TestCase):
         return set(out.split())
 
     def test_valid_values_list_the_nodes(self):
-        self.assertEqual(self.nodes('online', 'robots:=2', 'sim:=kinematic', 'algorithm:=pg'),
+        self.assertEqual(self.nodes('online', 'robots:=2', 'sim:=kinematic', 'algorithm:=pg', 'nodelets:=false'),
                          {'/sim_clock', '/coverage_monitor', '/quad_0_coverage', '/quad_1_coverage',
                           '/quad_0_vehicle', '/quad_1_vehicle'})
-        self.assertEqual(self.nodes('offline', 'robots:=1', 'algorithm:=partition'),
+        self.assertEqual(self.nodes('offline', 'robots:=1', 'algorithm:=partition', 'nodelets:=false'),
                          {'/bullet_sim', '/kernelNode', '/quad_0_offline'})
-        self.assertEqual(self.nodes('offline', 'robots:=1', 'algorithm:=', 'sim:=bullet'),
+        self.assertEqual(self.nodes('offline', 'robots:=1', 'algorithm:=', 'sim:=bullet', 'nodelets:=false'),
                          {'/bullet_sim', '/kernelNode', '/quad_0_offline'})
+
+    def test_nodelet_layout_is_one_node(self):
+        # the default (issue 11): every node a nodelet of swarm_manager, whatever the number of robots
+        self.assertEqual(self.nodes('online', 'robots:=40', 'sim:=kinematic'), {'/swarm_manager'})
+        self.assertEqual(self.nodes('offline', 'robots:=40', 'sim:=bullet'), {'/swarm_manager'})
+        self.assertEqual(self.params('online', 'robots:=3', 'sim:=kinematic')['/swarm_manager/nodelets'],
+                         'kinematic_vehicles=swarm_coverage/KinematicVehicles online_quads=swarm_coverage/OnlineQuads '
+                         'coverage_monitor=swarm_coverage/CoverageMonitor sim_clock=swarm_coverage/SimClock')
 
     def params(self, launch, *args, env=None):
         code, out = run(['roslaunch', '--dump-params', PKG, launch + '.launch'] + list(args), env=env)
