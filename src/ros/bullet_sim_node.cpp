@@ -235,7 +235,8 @@ void BulletSimNode::pace() {
 
 ros::CallbackQueue* BulletSimNode::callbackQueue() const {
   auto* queue = dynamic_cast<ros::CallbackQueue*>(node_.getCallbackQueue());
-  if (queue == nullptr) throw std::logic_error("bullet_sim: its NodeHandle's callback queue is not a ros::CallbackQueue");
+  if (queue == nullptr)
+    throw std::logic_error("bullet_sim: its NodeHandle's callback queue is not a ros::CallbackQueue");
   return queue;
 }
 

@@ -34,8 +34,7 @@ struct KinematicVehicleParams {
 class KinematicVehicleNode {
  public:
   /// @throw ParameterError (see KinematicVehicleParams; also a robot id without a start in ~starts).
-  explicit KinematicVehicleNode(ros::NodeHandle private_node)
-      : KinematicVehicleNode(ros::NodeHandle(), private_node) {}
+  explicit KinematicVehicleNode(ros::NodeHandle private_node) : KinematicVehicleNode(ros::NodeHandle(), private_node) {}
   /// `node` is the handle of the node's topics, timers and services (a nodelet's getNodeHandle(); the one-arg
   /// form uses the root namespace of the process); the parameters are read from `private_node`.
   KinematicVehicleNode(ros::NodeHandle node, ros::NodeHandle private_node);

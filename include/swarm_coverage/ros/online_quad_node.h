@@ -83,8 +83,7 @@ class OnlineQuadNode {
   /// @param algorithm "nc", "lrta", "ec" or "pg" (fixed per executable)
   /// @throw ParameterError for missing/bad parameters: bad map (MapFormatError text), robot id out of range,
   /// start on an obstacle or outside the map, unreachable cells, bad control mode.
-  OnlineQuadNode(ros::NodeHandle private_node, const std::string& algorithm,
-                 const std::vector<std::string>& positional)
+  OnlineQuadNode(ros::NodeHandle private_node, const std::string& algorithm, const std::vector<std::string>& positional)
       : OnlineQuadNode(ros::NodeHandle(), private_node, algorithm, positional) {}
   /// `node` is the handle of the node's topics, timers and services (a nodelet's getNodeHandle(); the one-arg
   /// form uses the root namespace of the process); the parameters are read from `private_node`.

@@ -1,10 +1,10 @@
 // bullet_sim as a nodelet (issue 11): BulletSimNode drives its own loop (it is the run's clock), so the nodelet
 // gives it a callback queue of its own and runs BulletSimNode::run() in a thread of its own, as the executable's
 // main() does; the thread ends when ROS shuts down (the run's end).
-#include <pluginlib/class_list_macros.hpp>
 #include <ros/callback_queue.h>
 
 #include <memory>
+#include <pluginlib/class_list_macros.hpp>
 #include <thread>
 
 #include "swarm_coverage/ros/bullet_sim_node.h"

@@ -117,9 +117,9 @@ class OfflineQuadsNodelet : public nodelet::Nodelet {
     constructNodeletNode(getName(), [this] {
       const SwarmHostParams host = SwarmHostParams::read(ParameterReader(getPrivateNodeHandle()));
       for (int i = 0; i < host.robots; ++i)
-        quads_.push_back(std::make_unique<OfflineQuadNode>(
-            getNodeHandle(), getPrivateNodeHandle(),
-            std::vector<std::string>{std::to_string(i), exactText(host.height(i))}));
+        quads_.push_back(
+            std::make_unique<OfflineQuadNode>(getNodeHandle(), getPrivateNodeHandle(),
+                                              std::vector<std::string>{std::to_string(i), exactText(host.height(i))}));
       NODELET_INFO("%s: %d offline robots", getName().c_str(), host.robots);
     });
   }
