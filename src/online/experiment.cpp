@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "swarm_coverage/core/json_writer.h"
+#include "swarm_coverage/core/map_io.h"
 #include "swarm_coverage/core/metrics.h"
 #include "swarm_coverage/core/navigation_graph.h"
 #include "swarm_coverage/core/random_map.h"
@@ -44,8 +45,10 @@ void validate(const ExperimentConfiguration& c) {
   if (!knownAlgorithm(c.algorithm)) throw std::invalid_argument("experiment: unknown algorithm '" + c.algorithm + "'");
   if (c.robots < 1) throw std::invalid_argument("experiment: robots must be >= 1");
   if (c.min_visits < 1) throw std::invalid_argument("experiment: min_visits must be >= 1");
-  if (c.size < 4) throw std::invalid_argument("experiment: size must be >= 4");
-  if (c.omega < 0 || c.omega > 3) throw std::invalid_argument("experiment: omega must be in 0..3");
+  if (c.map_file.empty()) {
+    if (c.size < 4) throw std::invalid_argument("experiment: size must be >= 4");
+    if (c.omega < 0 || c.omega > 3) throw std::invalid_argument("experiment: omega must be in 0..3");
+  }
   if (c.lrta_value_stopping && (c.algorithm != "lrta" || c.robots != 1))
     throw std::invalid_argument("experiment: lrta_value_stopping needs lrta and one robot");
 }
@@ -85,6 +88,12 @@ std::unique_ptr<OnlineCoverageAlgorithm> makeAlgorithm(const std::string& name, 
   return makeOnlineAlgorithm(name, graph);
 }
 
+/// "dir/Berlin_1_256.map" -> "Berlin_1_256.map".
+std::string baseName(const std::string& file) {
+  const std::size_t slash = file.find_last_of('/');
+  return slash == std::string::npos ? file : file.substr(slash + 1);
+}
+
 void writeSummary(JsonWriter* w, const char* name, const SampleSummary& s) {
   w->key(name);
   w->beginObject();
@@ -111,7 +120,14 @@ std::uint64_t sampleRunSeed(std::uint64_t seed, int k) {
 }
 
 GridMap sampleMap(const ExperimentConfiguration& config, std::uint64_t seed, int k) {
+  if (!config.map_file.empty()) return fixedMapOf(config.map_file);
   return generateRandomMap(config.omega, config.size, config.size, sampleMapSeed(seed, config.size, config.omega, k));
+}
+
+GridMap fixedMapOf(const std::string& file) {
+  const NavigationGraph graph(loadMap(file));
+  if (graph.vertexCount() == 0) throw std::invalid_argument(file + ": the map has no free cell");
+  return blockUnreachable(graph, {graph.vertices().front()});
 }
 
 std::vector<ExperimentConfiguration> chapter5Configurations(const std::vector<std::string>& algorithms) {
@@ -131,6 +147,26 @@ std::vector<ExperimentConfiguration> chapter5Configurations(const std::vector<st
   return out;
 }
 
+std::vector<ExperimentConfiguration> fixedMapConfigurations(const std::vector<std::string>& algorithms,
+                                                            const std::vector<std::string>& map_files,
+                                                            const std::vector<int>& robots,
+                                                            const std::vector<int>& min_visits) {
+  std::vector<ExperimentConfiguration> out;
+  for (const std::string& a : algorithms) {
+    if (!knownAlgorithm(a)) throw std::invalid_argument("fixedMapConfigurations: unknown algorithm '" + a + "'");
+    for (const std::string& file : map_files) {
+      if (file.empty()) throw std::invalid_argument("fixedMapConfigurations: empty map file name");
+      for (int r : robots)
+        for (int c : min_visits) {
+          ExperimentConfiguration config{a, "maps", 0, -1, r, c};
+          config.map_file = file;
+          out.push_back(config);
+        }
+    }
+  }
+  return out;
+}
+
 OnlineExperimentRunner::OnlineExperimentRunner(const ExperimentOptions& options) : options_(options) {
   if (options_.samples < 1) throw std::invalid_argument("OnlineExperimentRunner: samples must be >= 1");
   if (options_.max_steps < 1) throw std::invalid_argument("OnlineExperimentRunner: max_steps must be >= 1");
@@ -146,15 +182,22 @@ const TransitionOptimizationResult& OnlineExperimentRunner::optimisedMatrix(cons
   return it->second;
 }
 
+GridMap OnlineExperimentRunner::mapOfSample(const ExperimentConfiguration& config, int k) {
+  if (config.map_file.empty()) return sampleMap(config, options_.seed, k);
+  auto it = fixed_maps_.find(config.map_file);
+  if (it == fixed_maps_.end()) it = fixed_maps_.emplace(config.map_file, fixedMapOf(config.map_file)).first;
+  return it->second;
+}
+
 ExperimentRow OnlineExperimentRunner::run(const ExperimentConfiguration& config) {
   validate(config);
   ExperimentRow row;
   row.config = config;
   row.samples = options_.samples;
   std::vector<double> max_length, total_length, std_length, steps, free_cells;
-  double residual = 0.0, uniform_residual = 0.0;
+  double residual = 0.0, uniform_residual = 0.0, certified = 0.0;
   for (int k = 0; k < options_.samples; ++k) {
-    const GridMap map = sampleMap(config, options_.seed, k);
+    const GridMap map = mapOfSample(config, k);
     const NavigationGraph graph(map);
     const TransitionMatrix* transition = nullptr;
     if (config.algorithm == "pg" && options_.optimise_pg) {
@@ -162,6 +205,7 @@ ExperimentRow OnlineExperimentRunner::run(const ExperimentConfiguration& config)
       transition = &r.p;
       residual += r.residual;
       uniform_residual += r.uniform_residual;
+      certified += r.certified ? 1.0 : 0.0;
     }
     const std::unique_ptr<OnlineCoverageAlgorithm> algorithm = makeAlgorithm(config.algorithm, graph, transition);
     SimulationOptions sim;
@@ -199,6 +243,7 @@ ExperimentRow OnlineExperimentRunner::run(const ExperimentConfiguration& config)
   if (config.algorithm == "pg" && options_.optimise_pg) {
     row.mean_pg_residual = residual / options_.samples;
     row.mean_pg_uniform_residual = uniform_residual / options_.samples;
+    row.pg_certified = certified / options_.samples;
   }
   return row;
 }
@@ -227,7 +272,8 @@ std::vector<double> meanCountMap(const GridMap& map, const std::string& algorith
 
 std::string experimentCsvHeader() {
   return "algorithm,set,size,omega,robots,min_c,samples,completion_rate,max_mean,max_ci95,total_mean,total_ci95,"
-         "std_mean,std_ci95,steps_mean,free_cells_mean,pg_residual,pg_uniform_residual,max_sd,total_sd,std_sd";
+         "std_mean,std_ci95,steps_mean,free_cells_mean,pg_residual,pg_uniform_residual,max_sd,total_sd,std_sd,"
+         "map,pg_certified";
 }
 
 std::string experimentCsvLine(const ExperimentRow& row) {
@@ -240,7 +286,7 @@ std::string experimentCsvLine(const ExperimentRow& row) {
     << row.total_length.ci95_half << "," << row.std_length.mean << "," << row.std_length.ci95_half << ","
     << row.steps.mean << "," << row.free_cells.mean << "," << row.mean_pg_residual << ","
     << row.mean_pg_uniform_residual << "," << row.max_length.stddev << "," << row.total_length.stddev << ","
-    << row.std_length.stddev;
+    << row.std_length.stddev << "," << baseName(c.map_file) << "," << row.pg_certified;
   return s.str();
 }
 
@@ -259,6 +305,10 @@ std::string experimentJson(const ExperimentRow& row) {
   w.value(row.config.robots);
   w.key("min_c");
   w.value(row.config.min_visits);
+  if (!row.config.map_file.empty()) {
+    w.key("map");
+    w.value(row.config.map_file);
+  }
   w.key("samples");
   w.value(row.samples);
   w.key("completed");
@@ -273,6 +323,8 @@ std::string experimentJson(const ExperimentRow& row) {
     w.value(row.mean_pg_residual);
     w.key("pg_uniform_residual");
     w.value(row.mean_pg_uniform_residual);
+    w.key("pg_certified");
+    w.value(row.pg_certified);
   }
   w.endObject();
   return w.str();

@@ -15,6 +15,7 @@
 #include "commands.h"
 #include "swarm_coverage/core/atomic_file.h"
 #include "swarm_coverage/core/json_writer.h"
+#include "swarm_coverage/core/map_io.h"
 #include "swarm_coverage/online/experiment.h"
 #include "swarm_coverage/online/online_algorithm_factory.h"
 
@@ -27,6 +28,7 @@ const char* const kUsage =
     "usage: coverage experiments-online --out-dir DIR [--samples N] [--seed S] [--algorithms A,B,..]\n"
     "                                   [--sets S,T,..] [--max-steps S] [--lambda L1,L2,L3]\n"
     "                                   [--heatmap-steps T1,T2,..] [--async-jitter J] [--quiet]\n"
+    "                                   [--maps MAP1,MAP2,.. [--map-robots R1,..] [--map-min-visits C1,..]]\n"
     "\n"
     "Runs the experiments of thesis chapter 5 for the online algorithms on N seeded samples per configuration\n"
     "and writes into DIR (which must exist):\n"
@@ -44,20 +46,27 @@ const char* const kUsage =
     "                       mix(S, k): all algorithms see the same k-th map; every robot starts at the map's\n"
     "                       first free cell\n"
     "  --algorithms A,..    subset of nc,lrta,ec,pg (default all four)\n"
-    "  --sets S,..          subset of 1,2,3,4,single,single_lrta_values,sweep (default all)\n"
+    "  --sets S,..          subset of 1,2,3,4,single,single_lrta_values,sweep,maps (default all; maps only\n"
+    "                       with --maps)\n"
     "  --max-steps S        step budget of one run (default 1000000); incomplete samples are left out of the\n"
     "                       statistics and lower the completion rate\n"
     "  --lambda L1,L2,L3    weights of eq. 5.2 for max, total, std (default 1,0.5,0.05)\n"
     "  --async-jitter J     asynchronous simulation, a move lasts 1 +- J time units (0 < J < 1; default:\n"
     "                       synchronous steps); --max-steps is then a time budget\n"
     "  --heatmap-steps T,.. steps of the count maps (default 100,200; 'none' skips them)\n"
+    "  --maps MAP1,..       set 'maps' (issue 16): the algorithms on these map files (any format of\n"
+    "                       `coverage check-map`), each cut to the part reachable from its first free cell,\n"
+    "                       where every robot starts; sample k differs from the others only in the\n"
+    "                       simulation seed mix(S, k). The CSV's last column names the map\n"
+    "  --map-robots R1,..   robot counts of set 'maps' (default 10,50)\n"
+    "  --map-min-visits C,. min c values of set 'maps' (default 1,2,10)\n"
     "  --quiet              no progress on stderr\n"
     "  -h, --help           this text\n"
     "\n"
     "pg runs PatrolGRAPH*'s offline phase (epsilon 0.1) once per distinct map. Progress ('configuration k of K')\n"
     "goes to stderr. Exit codes: 0 ok, 2 bad arguments or unwritable DIR (nothing written), 1 internal error.\n";
 
-const std::vector<std::string> kSets = {"1", "2", "3", "4", "single", "single_lrta_values", "sweep"};
+const std::vector<std::string> kSets = {"1", "2", "3", "4", "single", "single_lrta_values", "sweep", "maps"};
 
 constexpr double kNoMax = std::numeric_limits<double>::infinity();
 
@@ -68,8 +77,19 @@ struct Options {
   std::vector<std::string> sets = kSets;
   LossWeights weights;
   std::vector<long long> heatmap_steps = {100, 200};
+  std::vector<std::string> maps;  ///< set "maps": the map files
+  std::vector<int> map_robots = {10, 50};
+  std::vector<int> map_min_visits = {1, 2, 10};
   bool quiet = false;
 };
+
+/// The integers of a comma-separated option value, each in [min, max]. @throw UsageError naming `option`.
+std::vector<int> parseIntegerList(const std::string& option, const std::string& text, int min, int max) {
+  std::vector<int> out;
+  for (const std::string& item : splitList(text)) out.push_back(static_cast<int>(parseInteger(option, item, min, max)));
+  if (out.empty()) throw UsageError(option + " lists no value");
+  return out;
+}
 
 bool contains(const std::vector<std::string>& list, const std::string& item) {
   for (const std::string& s : list)
@@ -101,8 +121,21 @@ Options parse(const ParsedArguments& parsed) {
     if (o.sets.empty()) throw UsageError("--sets lists no set");
     for (const std::string& s : o.sets)
       if (!contains(kSets, s))
-        throw UsageError("--sets: '" + s + "' is not one of 1, 2, 3, 4, single, single_lrta_values, sweep");
+        throw UsageError("--sets: '" + s + "' is not one of 1, 2, 3, 4, single, single_lrta_values, sweep, maps");
   }
+  if (parsed.has("--maps")) {
+    o.maps = splitList(parsed.value("--maps"));
+    if (o.maps.empty()) throw UsageError("--maps lists no map file");
+  }
+  if (parsed.has("--map-robots"))
+    o.map_robots = parseIntegerList("--map-robots", parsed.value("--map-robots"), 1, kMaxRobots);
+  if (parsed.has("--map-min-visits"))
+    o.map_min_visits = parseIntegerList("--map-min-visits", parsed.value("--map-min-visits"), 1, 1000000);
+  if (o.maps.empty() && parsed.has("--sets") && contains(o.sets, "maps"))
+    throw UsageError("--sets maps needs --maps MAP1,..");
+  if (o.maps.empty() && (parsed.has("--map-robots") || parsed.has("--map-min-visits")))
+    throw UsageError("--map-robots and --map-min-visits apply to --maps only");
+  if (!o.maps.empty() && !contains(o.sets, "maps")) throw UsageError("--maps needs the set 'maps' in --sets");
   if (parsed.has("--lambda")) {
     const std::vector<std::string> l = splitList(parsed.value("--lambda"));
     if (l.size() != 3) throw UsageError("--lambda needs three comma-separated weights");
@@ -204,6 +237,15 @@ std::string countMapsCsv(OnlineExperimentRunner* runner, const Options& o, std::
   return out.str();
 }
 
+/// The map files of set "maps" as a JSON array of strings.
+std::string mapsJson(const std::vector<std::string>& maps) {
+  JsonWriter w;
+  w.beginArray();
+  for (const std::string& m : maps) w.value(m);
+  w.endArray();
+  return w.str();
+}
+
 }  // namespace
 
 std::string experimentsOnlineUsage() { return kUsage; }
@@ -215,7 +257,9 @@ int experimentsOnlineCommand(const Arguments& args) {
                                          {"--seed", true, false},         {"--algorithms", true, false},
                                          {"--sets", true, false},         {"--max-steps", true, false},
                                          {"--lambda", true, false},       {"--heatmap-steps", true, false},
-                                         {"--async-jitter", true, false}, {"--quiet", false, false}};
+                                         {"--async-jitter", true, false}, {"--quiet", false, false},
+                                         {"--maps", true, false},         {"--map-robots", true, false},
+                                         {"--map-min-visits", true, false}};
   if (!readCommandLine(
           args, specs, "experiments-online", kUsage, [&o](const ParsedArguments& parsed) { o = parse(parsed); },
           &exit_code)) {
@@ -229,10 +273,23 @@ int experimentsOnlineCommand(const Arguments& args) {
     return reportBadInput(std::cerr, e.what());
   }
   std::remove(probe.c_str());
+  // Read every map file of set "maps" now (exit 2 naming the file), not after minutes of other sets.
+  for (const std::string& file : o.maps) {
+    try {
+      fixedMapOf(file);
+    } catch (const MapFormatError& e) {
+      return reportBadInput(std::cerr, e.what());
+    } catch (const std::invalid_argument& e) {
+      return reportBadInput(std::cerr, e.what());
+    }
+  }
 
   std::vector<ExperimentConfiguration> configs;
   for (const ExperimentConfiguration& c : chapter5Configurations(o.algorithms))
     if (contains(o.sets, c.set)) configs.push_back(c);
+  if (!o.maps.empty())
+    for (const ExperimentConfiguration& c : fixedMapConfigurations(o.algorithms, o.maps, o.map_robots, o.map_min_visits))
+      configs.push_back(c);
 
   const auto t0 = std::chrono::steady_clock::now();
   OnlineExperimentRunner runner(o.experiment);
@@ -241,10 +298,14 @@ int experimentsOnlineCommand(const Arguments& args) {
   csv << experimentCsvHeader() << "\n";
   for (std::size_t i = 0; i < configs.size(); ++i) {
     const ExperimentConfiguration& c = configs[i];
-    if (!o.quiet)
-      std::cerr << "configuration " << i + 1 << " of " << configs.size() << ": " << c.algorithm << " set " << c.set
-                << " " << c.size << "x" << c.size << " omega " << c.omega << " robots " << c.robots << " min c "
-                << c.min_visits << "\n";
+    if (!o.quiet) {
+      std::cerr << "configuration " << i + 1 << " of " << configs.size() << ": " << c.algorithm << " set " << c.set;
+      if (c.map_file.empty())
+        std::cerr << " " << c.size << "x" << c.size << " omega " << c.omega;
+      else
+        std::cerr << " " << c.map_file;
+      std::cerr << " robots " << c.robots << " min c " << c.min_visits << "\n";
+    }
     rows.push_back(runner.run(c));
     csv << experimentCsvLine(rows.back()) << "\n";
   }
@@ -261,6 +322,7 @@ int experimentsOnlineCommand(const Arguments& args) {
        << (o.experiment.move_time_jitter > 0.0 ? "asynchronous" : "synchronous")
        << "\",\"move_time_jitter\":" << o.experiment.move_time_jitter << ",\"lambda\":[" << o.weights.max_length << ","
        << o.weights.total_length << "," << o.weights.std_length << "],\"runtime_s\":" << fixed(runtime, 4)
+       << ",\"maps\":" << mapsJson(o.maps)
        << ",\"count_maps\":" << count_json << ",\"rows\":[";
   for (std::size_t i = 0; i < rows.size(); ++i) json << (i ? "," : "") << experimentJson(rows[i]);
   json << "]}\n";

@@ -8,8 +8,10 @@
 #include <set>
 #include <stdexcept>
 
+#include "swarm_coverage/core/map_io.h"
 #include "swarm_coverage/core/navigation_graph.h"
 #include "swarm_coverage/core/random_map.h"
+#include "common/test_folders.h"
 
 namespace swarm_coverage {
 namespace {
@@ -202,6 +204,84 @@ TEST(MeanCountMap, CountsEveryMoveOfAFixedNumberOfSteps) {
   EXPECT_THROW(meanCountMap(blocked, "nc", 3, start, 10, 1, 1), std::invalid_argument);
   EXPECT_THROW(meanCountMap(map, "nc", 3, start, -1, 1, 1), std::invalid_argument);
   EXPECT_THROW(meanCountMap(map, "xx", 3, start, 1, 1, 1), std::invalid_argument);
+}
+
+TEST(FixedMapConfigurations, NestAlgorithmMapRobotsAndMinC) {
+  const std::vector<ExperimentConfiguration> c =
+      fixedMapConfigurations({"ec", "pg"}, {"a.txt", "b.map"}, {10, 50}, {1, 2, 10});
+  ASSERT_EQ(c.size(), 2u * 2 * 2 * 3);
+  EXPECT_EQ(c[0].algorithm, "ec");
+  EXPECT_EQ(c[0].map_file, "a.txt");
+  EXPECT_EQ(c[0].robots, 10);
+  EXPECT_EQ(c[0].min_visits, 1);
+  EXPECT_EQ(c[2].min_visits, 10);
+  EXPECT_EQ(c[3].robots, 50);
+  EXPECT_EQ(c[6].map_file, "b.map");
+  EXPECT_EQ(c[12].algorithm, "pg");
+  for (const ExperimentConfiguration& x : c) {
+    EXPECT_EQ(x.set, "maps");
+    EXPECT_EQ(x.size, 0);
+    EXPECT_EQ(x.omega, -1);
+  }
+  EXPECT_THROW(fixedMapConfigurations({"dfs"}, {"a.txt"}, {1}, {1}), std::invalid_argument);
+  EXPECT_THROW(fixedMapConfigurations({"nc"}, {""}, {1}, {1}), std::invalid_argument);
+}
+
+/// A 6x4 thesis grid cut by a wall in column 3: 12 free cells left of it (with cell 0), 8 right of it.
+std::string mapWithAWall() {
+  const std::string file = testing_support::testTmpPath("experiment_wall_6x4.txt");
+  GridMap map(6, 4);
+  for (int row = 0; row < 4; ++row) map.setBlocked(map.idOf(row, 3), true);
+  saveMap(map, file);
+  return file;
+}
+
+TEST(FixedMapOf, BlocksWhatTheFirstFreeCellCannotReach) {
+  const GridMap map = fixedMapOf(mapWithAWall());
+  const NavigationGraph g(map);
+  EXPECT_EQ(g.vertexCount(), 12);
+  EXPECT_FALSE(map.isBlocked(map.idOf(3, 2)));
+  EXPECT_TRUE(map.isBlocked(map.idOf(0, 4)));
+  EXPECT_THROW(fixedMapOf(testing_support::testTmpPath("experiment_missing.txt")), MapFormatError);
+  const std::string blocked = testing_support::testTmpPath("experiment_all_blocked.txt");
+  GridMap none(2, 2);
+  for (VertexId id = 0; id < 4; ++id) none.setBlocked(id, true);
+  saveMap(none, blocked);
+  EXPECT_THROW(fixedMapOf(blocked), std::invalid_argument);
+}
+
+TEST(OnlineExperimentRunner, FixedMapSamplesShareTheMapAndDifferInTheSeed) {
+  ExperimentOptions o = fewSamples();
+  o.samples = 8;
+  OnlineExperimentRunner runner(o);
+  const std::vector<ExperimentConfiguration> configs =
+      fixedMapConfigurations({"ec", "pg"}, {mapWithAWall(), "maps/city_20x20.txt"}, {3}, {2});
+  for (const ExperimentConfiguration& c : configs) {
+    SCOPED_TRACE(c.algorithm + " " + c.map_file);
+    const ExperimentRow row = runner.run(c);
+    const int cells = c.map_file == "maps/city_20x20.txt" ? 211 : 12;
+    EXPECT_EQ(row.completed, 8);
+    EXPECT_DOUBLE_EQ(row.free_cells.mean, cells);  // the reachable part only, the same in every sample
+    EXPECT_DOUBLE_EQ(row.free_cells.stddev, 0.0);
+    EXPECT_GE(row.max_length.mean, (2.0 * cells - 3) / 3.0);  // 2 |V| visits by 3 robots, the start once
+    if (c.map_file == "maps/city_20x20.txt") {
+      EXPECT_GT(row.max_length.stddev, 0.0);  // the simulation seed changes the walk
+    }
+    if (c.algorithm == "pg") {
+      EXPECT_LT(row.mean_pg_residual, row.mean_pg_uniform_residual);
+      EXPECT_DOUBLE_EQ(row.pg_certified, 1.0);
+    }
+  }
+  // The city map's EC and PG* rows differ: the optimised P is used (PG* with the uniform P is EC).
+  const ExperimentRow ec = runner.run(configs[1]);
+  const ExperimentRow pg = runner.run(configs[3]);
+  EXPECT_NE(ec.total_length.mean, pg.total_length.mean);
+  const std::string line = experimentCsvLine(pg);
+  EXPECT_NE(line.find(",city_20x20.txt,1"), std::string::npos) << line;
+  EXPECT_NE(experimentJson(pg).find("\"map\":\"maps/city_20x20.txt\""), std::string::npos);
+  ExperimentConfiguration missing = configs[0];
+  missing.map_file = testing_support::testTmpPath("experiment_missing.txt");
+  EXPECT_THROW(runner.run(missing), MapFormatError);
 }
 
 TEST(ExperimentCsv, HeaderAndLineHaveTheSameColumns) {

@@ -117,6 +117,33 @@ bool exists(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0;
 }
 
+// Set "maps" (issue 16): one row per algorithm, map file, robot count and min c, the map named in the CSV.
+TEST(ExperimentsOnlineCommand, MapsSetRunsTheGivenMapFiles) {
+  const std::string dir = tmpDir("maps");
+  std::remove((dir + "/online_experiments.csv").c_str());
+  const CommandResult r = run("--out-dir '" + dir +
+                              "' --samples 3 --sets maps --maps maps/city_20x20.txt,maps/omega3_8x8.txt "
+                              "--map-robots 2,5 --map-min-visits 1,2 --algorithms ec,pg --heatmap-steps none");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("configuration 16 of 16: pg set maps maps/omega3_8x8.txt robots 5 min c 2"), std::string::npos)
+      << r.err;
+  const std::vector<std::string> csv = lines(slurp(dir + "/online_experiments.csv"));
+  ASSERT_EQ(csv.size(), 1u + 2 * 2 * 2 * 2);
+  const std::vector<std::string> header = fields(csv[0]);
+  ASSERT_EQ(header[header.size() - 2], "map");
+  ASSERT_EQ(header[header.size() - 1], "pg_certified");
+  for (std::size_t i = 1; i < csv.size(); ++i) {
+    const std::vector<std::string> f = fields(csv[i]);
+    ASSERT_EQ(f.size(), header.size()) << csv[i];
+    EXPECT_EQ(f[1], "maps");
+    EXPECT_EQ(f[f.size() - 2], i <= 4 || (i >= 9 && i <= 12) ? "city_20x20.txt" : "omega3_8x8.txt") << csv[i];
+    EXPECT_EQ(std::stod(f[7]), 1.0) << csv[i];  // completion rate
+    EXPECT_EQ(std::stod(f[f.size() - 1]), f[0] == "pg" ? 1.0 : 0.0) << csv[i];  // certified P for pg
+  }
+  EXPECT_NE(slurp(dir + "/online_experiments.json").find("\"maps\":[\"maps/city_20x20.txt\",\"maps/omega3_8x8.txt\"]"),
+            std::string::npos);
+}
+
 // scripts/plot_online.py turns a small run into the PNGs and the report beside the thesis's tables.
 TEST(PlotOnlineScript, WritesThePlotsAndTheReportFromASmallRun) {
   const std::string dir = tmpDir("plot");
@@ -145,11 +172,20 @@ TEST(ExperimentsOnlineCommand, BadArgumentsExitTwo) {
                                   "--out-dir '" + dir + "' --sets 5", "--out-dir '" + dir + "' --algorithms nc,dfs",
                                   "--out-dir '" + dir + "' --lambda 1,2", "--out-dir '" + dir + "' --heatmap-steps 0",
                                   "--out-dir '" + dir + "' --async-jitter 1", "--out-dir '" + dir + "' extra",
-                                  "--out-dir '" + dir + "' --unknown", std::string("--out-dir /nonexistent/dir")}) {
+                                  "--out-dir '" + dir + "' --unknown", std::string("--out-dir /nonexistent/dir"),
+                                  "--out-dir '" + dir + "' --sets maps", "--out-dir '" + dir + "' --map-robots 10",
+                                  "--out-dir '" + dir + "' --sets 1 --maps maps/city_20x20.txt",
+                                  "--out-dir '" + dir + "' --maps maps/city_20x20.txt --map-robots 0",
+                                  "--out-dir '" + dir + "' --maps maps/city_20x20.txt --map-min-visits x"}) {
     const CommandResult r = run(args);
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_NE(r.err.find("error"), std::string::npos) << args << ": " << r.err;
   }
+  // A map file that cannot be read is named, before any configuration runs.
+  const CommandResult missing = run("--out-dir '" + dir + "' --maps maps/city_20x20.txt,maps/no_such_map.txt");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("maps/no_such_map.txt"), std::string::npos) << missing.err;
+  EXPECT_EQ(missing.err.find("configuration 1 of"), std::string::npos) << missing.err;
 }
 
 }  // namespace
