@@ -4,10 +4,14 @@
 Reads DATA/online_experiments.csv, robot_sweep_loss.csv, count_maps.csv and online_experiments.json (written by
 `coverage experiments-online --out-dir DATA`) and scripts/thesis_tables_online.csv (the thesis's Tables 5.1-5.5),
 writes PNGs into IMG and the markdown report MD (docs/results-online.md), which puts our numbers beside the
-thesis's. Usage: plot_online.py [--data DIR] [--img DIR] [--md FILE] [--thesis CSV] [--command TEXT]
+thesis's. Optional: an asynchronous run (--data-async) for sigma, and a run of the set 'maps' (--data-maps, issue
+16) for PatrolGRAPH* against the others on fixed city and Moving AI maps.
+Usage: plot_online.py [--data DIR] [--img DIR] [--md FILE] [--data-async DIR] [--data-maps DIR] [--thesis CSV]
+                      [--command TEXT]
 """
 import argparse
 import csv
+import glob
 import io
 import json
 import math
@@ -444,6 +448,157 @@ def write_sigma_section(w, ours, async_rows, async_meta, thesis_rows):
       "with the waypoint planner and the controller, which our model does not represent.\n")
 
 
+def map_rows_by_key(map_rows):
+    """Set 'maps' rows keyed by (algorithm, map, robots, min c)."""
+    return {(r["algorithm"], r["map"], int(r["robots"]), int(r["min_c"])): r for r in map_rows}
+
+
+def map_names(map_rows):
+    """The maps of set 'maps' in run order."""
+    names = []
+    for r in map_rows:
+        if r["map"] not in names:
+            names.append(r["map"])
+    return names
+
+
+def difference(a, b):
+    """-1 when row a's mean max(l_i) is below b's by more than the combined 95% half-widths
+    sqrt(ci_a^2 + ci_b^2), +1 when above by more, 0 otherwise (not resolved by these samples)."""
+    ma, mb = float(a["max_mean"]), float(b["max_mean"])
+    tolerance = math.hypot(float(a["max_ci95"]), float(b["max_ci95"]))
+    return 0 if abs(ma - mb) <= tolerance else (-1 if ma < mb else 1)
+
+
+def pg_vs_ec_counts(map_rows, min_c=None):
+    """(PG* shorter, not resolved, PG* longer, total) over the (map, robots, min c) cells with both rows complete."""
+    by = map_rows_by_key(map_rows)
+    counts = [0, 0, 0]
+    for (a, m, robots, c), pg in by.items():
+        ec = by.get(("ec", m, robots, c))
+        if a != "pg" or ec is None or (min_c is not None and c != min_c):
+            continue
+        if float(pg["completion_rate"]) < 1 or float(ec["completion_rate"]) < 1:
+            continue
+        counts[difference(pg, ec) + 1] += 1
+    return counts[0], counts[1], counts[2], sum(counts)
+
+
+def plot_maps(map_rows, img_dir):
+    """Set 'maps': max(l_i) against min c per map, one colour per algorithm, solid 10 robots / dashed the larger
+    count, 95% CI bars. Returns the file name, or None without rows."""
+    if not map_rows:
+        return None
+    names = map_names(map_rows)
+    robot_counts = sorted({int(r["robots"]) for r in map_rows})
+    min_cs = sorted({int(r["min_c"]) for r in map_rows})
+    styles = ["-", "--", ":", "-."]
+    columns = min(4, len(names))
+    lines_ = (len(names) + columns - 1) // columns
+    fig, axes = plt.subplots(lines_, columns, figsize=(4.3 * columns, 3.6 * lines_), squeeze=False)
+    by = map_rows_by_key(map_rows)
+    for i, m in enumerate(names):
+        ax = axes[i // columns][i % columns]
+        for algorithm in ALGORITHMS:
+            for j, robots in enumerate(robot_counts):
+                sel = sorted((r for (a, mm, rr, _), r in by.items() if a == algorithm and mm == m and rr == robots),
+                             key=lambda r: int(r["min_c"]))
+                if not sel:
+                    continue
+                ax.errorbar([int(r["min_c"]) for r in sel], [float(r["max_mean"]) for r in sel],
+                            yerr=[float(r["max_ci95"]) for r in sel], marker="o", ms=3, capsize=3,
+                            linestyle=styles[j % len(styles)], color=COLOURS[algorithm],
+                            label=f"{SHORT[algorithm]}, {robots} robots")
+        free = float(next(r for r in map_rows if r["map"] == m)["free_cells_mean"])
+        ax.set_title(f"{m} ({free:.0f} cells)", fontsize=9)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xticks(min_cs)
+        ax.set_xticklabels([str(c) for c in min_cs])
+        ax.minorticks_off()
+        ax.set_xlabel("min c (visits per cell)")
+        ax.set_ylabel(r"$\max(\ell_i)$ [moves]")
+        ax.grid(True, alpha=0.3)
+    for k in range(len(names), lines_ * columns):
+        axes[k // columns][k % columns].axis("off")
+    axes[0][0].legend(fontsize=6, ncol=2)
+    fig.suptitle("Fixed maps: longest path until every cell has min c visits (mean ± 95% CI over seeds)")
+    fig.tight_layout()
+    name = "maps.png"
+    fig.savefig(os.path.join(img_dir, name), dpi=90)
+    plt.close(fig)
+    return name
+
+
+def write_maps_section(w, map_rows, map_meta, images):
+    """Issue 16: PatrolGRAPH* (with its certified P) against EC, NC and LRTA* on fixed maps, with a verdict.
+    map_meta: the JSON of each run of the set 'maps' (with its 'folder')."""
+    by = map_rows_by_key(map_rows)
+    names = map_names(map_rows)
+    robot_counts = sorted({int(r["robots"]) for r in map_rows})
+    min_cs = sorted({int(r["min_c"]) for r in map_rows})
+    present = [a for a in ALGORITHMS if any(r["algorithm"] == a for r in map_rows)]
+    w("## PatrolGRAPH\\* against EC, NC and LRTA\\* on fixed maps (issue 16)\n")
+    runs = "; ".join(f"`{m['folder']}/`: {', '.join(os.path.basename(x) for x in m.get('maps', []))}, "
+                     f"{m['samples']} samples per configuration, seed {m['seed']}, {m['runtime_s']:.0f} s wall-clock"
+                     for m in map_meta)
+    w(f"Set `maps` of `coverage experiments-online` ({runs}; wall-clock as measured by the runner on the shared, "
+      "loaded machine): each map file is cut to the part reachable from its first free cell, where all robots "
+      "start, as `coverage online --allow-unreachable` does; sample k differs from the others only in the "
+      "simulation seed `sampleRunSeed(seed, k)` (tie-breaking), so the intervals measure the spread over seeds "
+      "on one map. Synchronous steps, so sum(l_i) is the robot count times max(l_i) within one move per robot and only "
+      "max(l_i) is shown. PatrolGRAPH\\* runs with the P of its offline phase (the certified optimum of the flow "
+      f"program, epsilon {map_meta[0]['pg_epsilon']}), computed once per map.\n")
+    w("| map | free cells (reachable) | samples (seeds) | PG* residual ‖λ* - λ(P)‖₂ | uniform P residual | "
+      "certified |")
+    w("|---|---|---|---|---|---|")
+    for m in names:
+        pg = next((r for r in map_rows if r["map"] == m and r["algorithm"] == "pg"), None)
+        any_row = next(r for r in map_rows if r["map"] == m)
+        if pg is None:
+            w(f"| {m} | {float(any_row['free_cells_mean']):.0f} | {any_row['samples']} | — | — | — |")
+            continue
+        w(f"| {m} | {float(pg['free_cells_mean']):.0f} | {pg['samples']} | {float(pg['pg_residual']):.3g} | "
+          f"{float(pg['pg_uniform_residual']):.3g} | {'yes' if float(pg['pg_certified']) == 1 else 'no'} |")
+    w("")
+    w("max(l_i) [moves], mean ± 95% CI. Last column: PG\\* against EC, 'shorter'/'longer' when the difference "
+      "exceeds the combined interval sqrt(ci_PG\\*^2 + ci_EC^2), else 'not resolved'. A cell marked (k/n) "
+      "completed only k of n samples within the step budget.\n")
+    w("| map | robots | min c | " + " | ".join(NAMES[a] for a in present) + " | PG* / EC |")
+    w("|---|---|---|" + "---|" * len(present) + "---|")
+    for m in names:
+        for robots in robot_counts:
+            for c in min_cs:
+                cells = []
+                for a in present:
+                    r = by.get((a, m, robots, c))
+                    if r is None:
+                        cells.append("—")
+                        continue
+                    text = fmt(float(r["max_mean"]), float(r["max_ci95"]), 0) if float(r["completion_rate"]) > 0 \
+                        else "none complete"
+                    if float(r["completion_rate"]) < 1:
+                        done = round(float(r["completion_rate"]) * int(r["samples"]))
+                        text += f" ({done}/{r['samples']})"
+                    cells.append(text)
+                pg, ec = by.get(("pg", m, robots, c)), by.get(("ec", m, robots, c))
+                versus = "—"
+                if pg and ec and float(pg["completion_rate"]) == 1 and float(ec["completion_rate"]) == 1:
+                    ratio = float(pg["max_mean"]) / float(ec["max_mean"])
+                    versus = f"x{ratio:.2f} " + {-1: "shorter", 0: "not resolved", 1: "longer"}[difference(pg, ec)]
+                w(f"| {m} | {robots} | {c} | " + " | ".join(cells) + f" | {versus} |")
+    w("")
+    if images.get("maps"):
+        w(f"![fixed maps](img/online/{images['maps']})\n")
+    shorter, unresolved, longer, total = pg_vs_ec_counts(map_rows)
+    top_c = max(min_cs)
+    s_c, u_c, l_c, t_c = pg_vs_ec_counts(map_rows, top_c)
+    w(f"**Does PG\\* beat EC once its P is really optimised?** Over the {total} (map, robots, min c) cells above, "
+      f"PG\\* has the shorter max(l_i) in {shorter}, the longer in {longer}, and {unresolved} are not resolved by "
+      f"the intervals; at min c = {top_c}, the 'long run' of thesis §5.1.5, {s_c} shorter, {l_c} longer, "
+      f"{u_c} not resolved of {t_c}.\n")
+
+
 def write_intro(w, rows, meta, command):
     """Title, how to regenerate the page and what the run was."""
     w("# Online coverage: thesis chapter 5 reproduced\n")
@@ -500,13 +655,31 @@ def write_setup(w, rows, meta, thesis_rows):
       "sample spread. Other rows get a one-line explanation.\n")
 
 
-def write_headline(w, ours, loss_rows, thesis_rows):
+def claim_pg_beats_ec_on_maps(map_rows):
+    """Thesis §5.1.5's 'PG* better than EC in the long run' on the fixed maps of set 'maps' at their largest min c
+    (None without such rows)."""
+    if not map_rows:
+        return None
+    top_c = max(int(r["min_c"]) for r in map_rows)
+    shorter, unresolved, longer, total = pg_vs_ec_counts(map_rows, top_c)
+    if total == 0:
+        return None
+    text = (f"at min c = {top_c} on {len(map_names(map_rows))} maps: PG* shorter max in {shorter}, longer in "
+            f"{longer}, not resolved in {unresolved} of {total} (map, robots) cells")
+    return ("5.1.5 on the fixed city and Moving AI maps (issue 16), PG* with its certified P: better than EC in "
+            "the long run", "(not run on such maps)", text, verdict(shorter, total))
+
+
+def write_headline(w, ours, loss_rows, thesis_rows, map_rows=()):
     """The thesis's conclusions checked on our numbers, and how many thesis values ours match."""
     w("## Headline: the thesis's conclusions on our numbers\n")
     w("Mean values over our samples (see the tables below for the 95% intervals).\n")
     w("| thesis claim (section) | thesis | ours | verdict |")
     w("|---|---|---|---|")
     checked = claims(ours, loss_rows, thesis_as_rows(thesis_rows), thesis_rows)
+    on_maps = claim_pg_beats_ec_on_maps(map_rows)
+    if on_maps:
+        checked.append(on_maps)
     for claim, thesis_says, ours_says, verdict_text in checked:
         w(f"| {claim} | {thesis_says} | {ours_says} | {verdict_text} |")
     matched = {"max": [0, 0], "total": [0, 0]}
@@ -700,15 +873,16 @@ def write_count_maps(w, cm, images):
         w(f"![count maps](img/online/{images['count_maps']})\n")
 
 
-def write_markdown(rows, loss_rows, thesis_rows, meta, images, md_path, command, async_rows=(), async_meta=None):
-    """docs/results-online.md: intro, setup, the claims, Tables 5.1-5.5, §5.2, sigma in asynchronous time and the
-    count maps, in that order."""
+def write_markdown(rows, loss_rows, thesis_rows, meta, images, md_path, command, async_rows=(), async_meta=None,
+                   map_rows=(), map_meta=None):
+    """docs/results-online.md: intro, setup, the claims, Tables 5.1-5.5, §5.2, sigma in asynchronous time, the
+    count maps and the fixed maps, in that order."""
     ours = {key(r): r for r in rows}
     out = []
     w = out.append
     write_intro(w, rows, meta, command)
     write_setup(w, rows, meta, thesis_rows)
-    write_headline(w, ours, loss_rows, thesis_rows)
+    write_headline(w, ours, loss_rows, thesis_rows, map_rows)
     write_table_5_1(w, ours, thesis_rows)
     for algorithm in ALGORITHMS:
         write_algorithm_table(w, ours, thesis_rows, algorithm)
@@ -717,6 +891,8 @@ def write_markdown(rows, loss_rows, thesis_rows, meta, images, md_path, command,
         write_sigma_section(w, ours, async_rows, async_meta, thesis_rows)
     if meta.get("count_maps"):
         write_count_maps(w, meta["count_maps"], images)
+    if map_rows and map_meta:
+        write_maps_section(w, map_rows, map_meta, images)
     with open(md_path, "w") as f:
         f.write("\n".join(out) + "\n")
 
@@ -729,6 +905,11 @@ def main():
     parser.add_argument("--md", default=os.path.join(root, "docs/results-online.md"))
     parser.add_argument("--data-async", default=os.path.join(root, "docs/data/online/async"),
                         help="a run with --async-jitter (optional): adds the sigma comparison")
+    parser.add_argument("--data-maps", nargs="+", metavar="DIR",
+                        default=[os.path.join(root, "docs/data/online/maps")]
+                        + sorted(glob.glob(os.path.join(root, "docs/data/online/maps-city/*/"))),
+                        help="runs of the set 'maps' (optional; folders that do not exist are skipped): adds PG* "
+                             "against the others on fixed maps")
     parser.add_argument("--thesis", default=os.path.join(root, "scripts/thesis_tables_online.csv"))
     parser.add_argument("--command", default="scripts/experiments-online")
     args = parser.parse_args()
@@ -752,7 +933,19 @@ def main():
         async_rows = read_csv(async_csv)
         with open(os.path.join(args.data_async, "online_experiments.json")) as f:
             async_meta = json.load(f)
-    write_markdown(rows, loss_rows, thesis_rows, meta, images, args.md, args.command, async_rows, async_meta)
+    map_rows, map_meta = [], []
+    for folder in args.data_maps:
+        maps_csv = os.path.join(folder, "online_experiments.csv")
+        if os.path.exists(maps_csv):
+            map_rows += [r for r in read_csv(maps_csv) if r["set"] == "maps"]
+            with open(os.path.join(folder, "online_experiments.json")) as f:
+                map_meta.append(json.load(f))
+            map_meta[-1]["folder"] = os.path.relpath(os.path.normpath(folder), root)
+    maps_image = plot_maps(map_rows, args.img)
+    if maps_image:
+        images["maps"] = maps_image
+    write_markdown(rows, loss_rows, thesis_rows, meta, images, args.md, args.command, async_rows, async_meta,
+                   map_rows, map_meta)
     print(f"wrote {args.md} and {len(images)} images in {args.img}", file=sys.stderr)
 
 

@@ -14,6 +14,7 @@
 #include "swarm_coverage/core/random_map.h"
 #include "swarm_coverage/core/seeded_random.h"
 #include "swarm_coverage/online/coverage_agent.h"
+#include "swarm_coverage/online/offline_phase_cache.h"
 #include "swarm_coverage/online/online_algorithm_factory.h"
 #include "swarm_coverage/online/patrol_graph_star.h"
 #include "swarm_coverage/online/swarm_simulator.h"
@@ -174,11 +175,14 @@ OnlineExperimentRunner::OnlineExperimentRunner(const ExperimentOptions& options)
     throw std::invalid_argument("OnlineExperimentRunner: move_time_jitter must be in [0, 1)");
 }
 
-const TransitionOptimizationResult& OnlineExperimentRunner::optimisedMatrix(const GridMap& map) {
+const TransitionOptimizationResult& OnlineExperimentRunner::optimisedMatrix(const GridMap& map, bool from_disk_cache) {
   const std::string key = mapKey(map);
   auto it = matrices_.find(key);
-  if (it == matrices_.end())
-    it = matrices_.emplace(key, optimizeTransitionMatrix(NavigationGraph(map), {}, options_.offline)).first;
+  if (it == matrices_.end()) {
+    const NavigationGraph graph(map);
+    const std::string dir = from_disk_cache ? options_.offline_cache_dir : std::string();
+    it = matrices_.emplace(key, optimizeTransitionMatrixCached(graph, {}, options_.offline, dir).result).first;
+  }
   return it->second;
 }
 
@@ -201,7 +205,7 @@ ExperimentRow OnlineExperimentRunner::run(const ExperimentConfiguration& config)
     const NavigationGraph graph(map);
     const TransitionMatrix* transition = nullptr;
     if (config.algorithm == "pg" && options_.optimise_pg) {
-      const TransitionOptimizationResult& r = optimisedMatrix(map);
+      const TransitionOptimizationResult& r = optimisedMatrix(map, !config.map_file.empty());
       transition = &r.p;
       residual += r.residual;
       uniform_residual += r.uniform_residual;

@@ -28,7 +28,8 @@ const char* const kUsage =
     "usage: coverage experiments-online --out-dir DIR [--samples N] [--seed S] [--algorithms A,B,..]\n"
     "                                   [--sets S,T,..] [--max-steps S] [--lambda L1,L2,L3]\n"
     "                                   [--heatmap-steps T1,T2,..] [--async-jitter J] [--quiet]\n"
-    "                                   [--maps MAP1,MAP2,.. [--map-robots R1,..] [--map-min-visits C1,..]]\n"
+    "                                   [--maps MAP1,MAP2,.. [--map-robots R1,..] [--map-min-visits C1,..]\n"
+    "                                   [--offline-cache DIR]]\n"
     "\n"
     "Runs the experiments of thesis chapter 5 for the online algorithms on N seeded samples per configuration\n"
     "and writes into DIR (which must exist):\n"
@@ -57,9 +58,11 @@ const char* const kUsage =
     "  --maps MAP1,..       set 'maps' (issue 16): the algorithms on these map files (any format of\n"
     "                       `coverage check-map`), each cut to the part reachable from its first free cell,\n"
     "                       where every robot starts; sample k differs from the others only in the\n"
-    "                       simulation seed mix(S, k). The CSV's last column names the map\n"
+    "                       simulation seed mix(S, k). The CSV's column 'map' names the map\n"
     "  --map-robots R1,..   robot counts of set 'maps' (default 10,50)\n"
     "  --map-min-visits C,. min c values of set 'maps' (default 1,2,10)\n"
+    "  --offline-cache DIR  set 'maps': read PG*'s offline phase from DIR, or write it there (the cache of\n"
+    "                       `coverage online --offline-cache DIR`; default: none, computed in every run)\n"
     "  --quiet              no progress on stderr\n"
     "  -h, --help           this text\n"
     "\n"
@@ -133,8 +136,12 @@ Options parse(const ParsedArguments& parsed) {
     o.map_min_visits = parseIntegerList("--map-min-visits", parsed.value("--map-min-visits"), 1, 1000000);
   if (o.maps.empty() && parsed.has("--sets") && contains(o.sets, "maps"))
     throw UsageError("--sets maps needs --maps MAP1,..");
-  if (o.maps.empty() && (parsed.has("--map-robots") || parsed.has("--map-min-visits")))
-    throw UsageError("--map-robots and --map-min-visits apply to --maps only");
+  if (o.maps.empty() && (parsed.has("--map-robots") || parsed.has("--map-min-visits") || parsed.has("--offline-cache")))
+    throw UsageError("--map-robots, --map-min-visits and --offline-cache apply to --maps only");
+  if (parsed.has("--offline-cache")) {
+    o.experiment.offline_cache_dir = parsed.value("--offline-cache");
+    if (o.experiment.offline_cache_dir.empty()) throw UsageError("--offline-cache needs a folder");
+  }
   if (!o.maps.empty() && !contains(o.sets, "maps")) throw UsageError("--maps needs the set 'maps' in --sets");
   if (parsed.has("--lambda")) {
     const std::vector<std::string> l = splitList(parsed.value("--lambda"));
@@ -259,7 +266,7 @@ int experimentsOnlineCommand(const Arguments& args) {
                                          {"--lambda", true, false},       {"--heatmap-steps", true, false},
                                          {"--async-jitter", true, false}, {"--quiet", false, false},
                                          {"--maps", true, false},         {"--map-robots", true, false},
-                                         {"--map-min-visits", true, false}};
+                                         {"--map-min-visits", true, false}, {"--offline-cache", true, false}};
   if (!readCommandLine(
           args, specs, "experiments-online", kUsage, [&o](const ParsedArguments& parsed) { o = parse(parsed); },
           &exit_code)) {
@@ -287,9 +294,11 @@ int experimentsOnlineCommand(const Arguments& args) {
   std::vector<ExperimentConfiguration> configs;
   for (const ExperimentConfiguration& c : chapter5Configurations(o.algorithms))
     if (contains(o.sets, c.set)) configs.push_back(c);
-  if (!o.maps.empty())
-    for (const ExperimentConfiguration& c : fixedMapConfigurations(o.algorithms, o.maps, o.map_robots, o.map_min_visits))
-      configs.push_back(c);
+  if (!o.maps.empty()) {
+    const std::vector<ExperimentConfiguration> fixed =
+        fixedMapConfigurations(o.algorithms, o.maps, o.map_robots, o.map_min_visits);
+    configs.insert(configs.end(), fixed.begin(), fixed.end());
+  }
 
   const auto t0 = std::chrono::steady_clock::now();
   OnlineExperimentRunner runner(o.experiment);

@@ -1,6 +1,7 @@
 // The chapter-5 experiment runner on a few samples: consistent rows, seeded reproducibility, count maps.
 #include "swarm_coverage/online/experiment.h"
 
+#include <dirent.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include "swarm_coverage/core/map_io.h"
 #include "swarm_coverage/core/navigation_graph.h"
 #include "swarm_coverage/core/random_map.h"
+#include "swarm_coverage/online/offline_phase_cache.h"
 #include "common/test_folders.h"
 
 namespace swarm_coverage {
@@ -282,6 +284,38 @@ TEST(OnlineExperimentRunner, FixedMapSamplesShareTheMapAndDifferInTheSeed) {
   ExperimentConfiguration missing = configs[0];
   missing.map_file = testing_support::testTmpPath("experiment_missing.txt");
   EXPECT_THROW(runner.run(missing), MapFormatError);
+}
+
+/// Entries of folder `dir` other than . and ..
+int countEntries(const std::string& dir) {
+  int n = 0;
+  if (DIR* d = opendir(dir.c_str())) {
+    while (const dirent* e = readdir(d))
+      if (std::string(e->d_name) != "." && std::string(e->d_name) != "..") ++n;
+    closedir(d);
+  }
+  return n;
+}
+
+TEST(OnlineExperimentRunner, FixedMapsUseTheDiskCacheOfTheOfflinePhase) {
+  ExperimentOptions o = fewSamples();
+  o.samples = 2;
+  o.offline_cache_dir = testing_support::freshTestDir("experiment_offline_cache");
+  const ExperimentConfiguration pg = fixedMapConfigurations({"pg"}, {"maps/city_20x20.txt"}, {3}, {1})[0];
+  OnlineExperimentRunner first(o);
+  const ExperimentRow computed = first.run(pg);
+  // The file the cache wrote is the one `coverage online --offline-cache` reads for this map and options.
+  const NavigationGraph graph(fixedMapOf("maps/city_20x20.txt"));
+  const CachedOfflinePhase cached = optimizeTransitionMatrixCached(graph, {}, o.offline, o.offline_cache_dir);
+  EXPECT_TRUE(cached.from_cache);
+  EXPECT_DOUBLE_EQ(cached.result.residual, computed.mean_pg_residual);
+  OnlineExperimentRunner second(o);
+  EXPECT_EQ(experimentJson(second.run(pg)), experimentJson(computed));
+  // Generated maps never touch the disk cache.
+  const int files_before = countEntries(o.offline_cache_dir);
+  EXPECT_GE(files_before, 2);  // KEY.ptm and KEY.result
+  second.run({"pg", "1", 6, 1, 3, 1});
+  EXPECT_EQ(countEntries(o.offline_cache_dir), files_before);
 }
 
 TEST(ExperimentCsv, HeaderAndLineHaveTheSameColumns) {

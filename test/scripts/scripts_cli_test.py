@@ -91,7 +91,8 @@ class ScriptsCliTest(unittest.TestCase):
         self.expect_arg_error("bench-offline", ["a", "no-such-step"], "no-such-step")
 
     def test_missing_option_value_exits_2_naming_it(self):
-        for option in ("--samples", "--seed", "--jitter", "--algorithms", "--max-steps", "--lambda"):
+        for option in ("--samples", "--seed", "--jitter", "--algorithms", "--max-steps", "--lambda", "--maps-samples",
+                       "--maps", "--city-samples", "--city-maps"):
             self.expect_arg_error("experiments-online", [option], option)
             self.expect_arg_error("experiments-online", [option, "--skip-build"], option)
         self.expect_arg_error("bench_ortools.py", ["--map"], "--map")
@@ -114,6 +115,8 @@ class ScriptsCliTest(unittest.TestCase):
             self.expect_arg_error("experiments-online", [option, "1"], option)
         self.expect_arg_error("experiments-online", ["--jitter", "1"], "--jitter")
         self.expect_arg_error("experiments-online", ["--samples", "many"], "--samples")
+        self.expect_arg_error("experiments-online", ["--maps-samples", "many"], "--maps-samples")
+        self.expect_arg_error("experiments-online", ["--only-maps", "--skip-maps"], "--only-maps")
 
     def test_ros_gives_the_command_its_own_arguments(self):
         # setup.bash must not see the arguments (catkin's _setup_util.py used to take them as its own)

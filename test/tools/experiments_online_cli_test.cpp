@@ -174,6 +174,7 @@ TEST(ExperimentsOnlineCommand, BadArgumentsExitTwo) {
                                   "--out-dir '" + dir + "' --async-jitter 1", "--out-dir '" + dir + "' extra",
                                   "--out-dir '" + dir + "' --unknown", std::string("--out-dir /nonexistent/dir"),
                                   "--out-dir '" + dir + "' --sets maps", "--out-dir '" + dir + "' --map-robots 10",
+                                  "--out-dir '" + dir + "' --offline-cache '" + dir + "'",
                                   "--out-dir '" + dir + "' --sets 1 --maps maps/city_20x20.txt",
                                   "--out-dir '" + dir + "' --maps maps/city_20x20.txt --map-robots 0",
                                   "--out-dir '" + dir + "' --maps maps/city_20x20.txt --map-min-visits x"}) {

@@ -44,6 +44,9 @@ struct ExperimentOptions {
   /// (which makes exactly Edge Counting's choices, see PatrolGraphStar).
   bool optimise_pg = true;
   TransitionOptimizerOptions offline;  ///< options of the offline phase
+  /// Set "maps": the disk cache of the offline phase (optimizeTransitionMatrixCached; the P that `coverage online
+  /// --allow-unreachable --offline-cache DIR` computes for the same map and options); "" = none.
+  std::string offline_cache_dir;
 };
 
 /// The result of one configuration over its samples. Lengths are in moves (pathLength: a path of k vertices
@@ -115,8 +118,9 @@ class OnlineExperimentRunner {
   /// omega outside 0..3, lrta_value_stopping without lrta and one robot); as fixedMapOf for a map file.
   ExperimentRow run(const ExperimentConfiguration& config);
 
-  /// PatrolGRAPH*'s optimised P for `map` (computed once per distinct map). @throw as optimizeTransitionMatrix.
-  const TransitionOptimizationResult& optimisedMatrix(const GridMap& map);
+  /// PatrolGRAPH*'s optimised P for `map` (computed once per distinct map; with `from_disk_cache` read from or
+  /// written to options.offline_cache_dir when that is set). @throw as optimizeTransitionMatrix.
+  const TransitionOptimizationResult& optimisedMatrix(const GridMap& map, bool from_disk_cache = false);
 
   const ExperimentOptions& options() const { return options_; }
 
