@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <utility>
@@ -52,10 +53,13 @@ bool sharedStart(const std::vector<VertexId>& starts) {
   return starts.size() > 1 && std::all_of(starts.begin(), starts.end(), [&](VertexId s) { return s == starts[0]; });
 }
 
+/// Kicks per vertex of the giant tour's search (a work cap, the same whatever the budget).
+constexpr long kGiantTourKicksPerVertex = 2;
+
 /// One closed tour from starts[0] through every vertex: one robot's greedy walk, reduced to first visits and
-/// shortened by improveSingleTour (deterministic on small maps: a kick cap of 20 per vertex).
+/// shortened by improveSingleTour (kGiantTourKicksPerVertex kicks per vertex; `deadline` only cuts it short).
 Path giantTour(const NavigationGraph& graph, const std::vector<VertexId>& starts, const ShortestPathSource& paths,
-               const PlannerOptions& options, double budget_s) {
+               const PlannerOptions& options, const Deadline& deadline) {
   const OfflinePlan single = planGreedyFloydWarshallFast(graph, {starts[0]}, paths);
   const Path& walk = single.walks.at(0);
   std::vector<bool> seen(graph.vertices().size(), false);  // by dense index
@@ -71,8 +75,8 @@ Path giantTour(const NavigationGraph& graph, const std::vector<VertexId>& starts
   const AllPairsPaths* matrix = dynamic_cast<const AllPairsPaths*>(&paths);
   if (matrix != nullptr && giant.size() > 3) {
     TourSearchOptions tour;
-    tour.time_limit_s = budget_s;
-    tour.max_kicks = 20L * static_cast<long>(giant.size());
+    tour.time_limit_s = std::max(0.0, deadline.secondsLeft());
+    tour.max_kicks = kGiantTourKicksPerVertex * static_cast<long>(giant.size());
     tour.seed = options.seed;
     improveSingleTour(&giant, *matrix, tour);
   }
@@ -83,8 +87,9 @@ Path giantTour(const NavigationGraph& graph, const std::vector<VertexId>& starts
 /// both directions, the better kept (empty when one tour cannot reach every vertex). A shared start takes
 /// splitClosedTour, distinct starts splitCycleAtStarts.
 std::vector<Path> splitGiantTour(const NavigationGraph& graph, const std::vector<VertexId>& starts,
-                                 const ShortestPathSource& paths, const PlannerOptions& options, double budget_s) {
-  Path giant = giantTour(graph, starts, paths, options, budget_s);
+                                 const ShortestPathSource& paths, const PlannerOptions& options,
+                                 const Deadline& deadline) {
+  Path giant = giantTour(graph, starts, paths, options, deadline);
   if (static_cast<int>(giant.size()) - 1 != graph.vertexCount()) return {};  // starts in several components
   auto split = [&](const Path& cycle) {
     return sharedStart(starts) ? splitClosedTour(cycle, static_cast<int>(starts.size()), paths)
@@ -117,6 +122,17 @@ void polishTours(std::vector<Path>* tours, const ShortestPathSource& paths, std:
   }
 }
 
+/// True when every vertex of `graph` is reachable from one of `starts`.
+bool everyVertexReachable(const NavigationGraph& graph, const std::vector<VertexId>& starts,
+                          const AllPairsPaths& paths) {
+  for (VertexId v : graph.vertices()) {
+    if (std::none_of(starts.begin(), starts.end(), [&](VertexId s) { return paths.distance(s, v) >= 0; })) {
+      return false;
+    }
+  }
+  return true;
+}
+
 /// True when there are several robots, all at different starts.
 bool distinctStarts(const std::vector<VertexId>& starts) {
   std::vector<VertexId> sorted = starts;
@@ -137,72 +153,142 @@ constexpr double kCandidateSlack = 1.1;
 constexpr int kStallEpochs = 3;
 constexpr double kNearBound = 1.05;
 constexpr long kSaturationRoundsPerVertex = 20;
-/// Budget of the partition-first candidate [s] (a constant, not a share of the budget, so that a larger budget
-/// repeats the same first steps: see planImproved).
-constexpr double kPartitionCandidateSeconds = 1.0;
-/// Budget of the giant tour's search in the shared-start split [s].
-constexpr double kSplitTourSeconds = 0.5;
 
-/// The anytime search of "improved". Candidates: greedy-fw-fast; with several robots also partition-first (at most
-/// kPartitionCandidateSeconds); with a shared start or distinct starts also the giant-tour split (route first, cluster
-/// second; its tour search at most kSplitTourSeconds). Then epochs e = 0, 1, ...: each candidate in turn, best first,
-/// is polished tour by tour (polishTours) and gets local search (improveTours, seed = options.seed + 1009 e + c, at
-/// most kFirstEpochRounds << e rounds) continuing from its own best tours; the best plan (leximax) over all is kept.
-/// Stops when the budget ends, the longest tour meets `bound` (it cannot get shorter), or after kStallEpochs epochs
-/// without a shorter plan once it is within kNearBound of the bound or an epoch's rounds reach
-/// kSaturationRoundsPerVertex x |V|. No step's work depends on the budget (the two time limits above are constants),
-/// only where the sequence is cut, and each step keeps its best: a larger budget runs the same steps first and never
-/// returns a longer plan, as long as the two time-limited steps get the same CPU (same machine and load); when the
-/// search ends before the budget, the plan depends only on the seed and those two steps.
+/// The steps of planImproved's anytime sequence: the wall-clock budget is checked only here and as an abort
+/// inside the steps, never to size a step's work.
+class StepBudget {
+ public:
+  StepBudget(const Deadline& deadline, long max_steps) : deadline_(deadline), max_steps_(max_steps) {}
+  /// True (and counted) when another step may start.
+  bool startStep() {
+    if (deadline_.passed() || (max_steps_ >= 0 && taken_ >= max_steps_)) return false;
+    ++taken_;
+    return true;
+  }
+  /// True once the budget has ended: the step running may have been cut short.
+  bool cut() const { return deadline_.passed(); }
+  const Deadline& deadline() const { return deadline_; }
+
+ private:
+  const Deadline deadline_;
+  const long max_steps_;
+  long taken_ = 0;
+};
+
+/// The anytime search of "improved", monotone in its budget by construction: every step's work is counted in
+/// iterations (kicks, perturbation rounds, moves), never in seconds, and depends only on the seed and on the
+/// steps before it, so a run with a larger budget goes through the same states first; only the outer sequence is
+/// timed (StepBudget), and the best plan (leximax) over every state reached is kept. A step the budget cuts short
+/// contributes its state only when that state lies on the uncut step's own path and the uncut step keeps its best
+/// (the local searches do: their cut state is never better than what the uncut step returns); a cut construction
+/// (giant tour, partition) is dropped. So a larger budget never returns a longer plan, whatever the load, and with
+/// a step cap (PlannerOptions::max_steps) that the budget does not reach the plan depends only on the seed.
+///
+/// Candidates: for several robots a partition-first plan (the first phases of partition_planner.h with work-only
+/// limits, then re-split; built whatever the budget and never cut, so that a plan is always returned); then, as
+/// steps, for distinct or shared starts the giant-tour split (route first, cluster second, tour_split.h; its
+/// tour search kGiantTourKicksPerVertex kicks per vertex); greedy-fw-fast (thesis §4.5, made incremental:
+/// built first, whatever the budget, when some vertex is unreachable or there is one robot, else last). Then
+/// epochs e = 0, 1, ...: each candidate in turn, best first, is one step: polished tour by tour (polishTours), searched by improveTours (seed =
+/// options.seed + 1009 e + c, kFirstEpochRounds << e perturbation rounds), and, for distinct starts, re-split
+/// (resplitTours: concatenate its tours and cut the cycle optimally, which shifts work along the chain of
+/// neighbouring tours). Ends when the budget or the step cap ends, the longest tour meets `bound`, or after
+/// kStallEpochs epochs without a shorter plan once it is within kNearBound of the bound or an epoch's rounds reach
+/// kSaturationRoundsPerVertex x |V|.
 OfflinePlan planImproved(const NavigationGraph& graph, const std::vector<VertexId>& starts, const AllPairsPaths& paths,
                          const PlannerOptions& options, int bound) {
-  const Deadline deadline = Deadline::after(options.time_limit_s);
-  OfflinePlan plan = planGreedyFloydWarshallFast(graph, starts, paths);
-  const bool complete = plan.status == PlanStatus::kComplete;
-  std::vector<std::vector<Path>> candidates{plan.tours};
-  std::vector<long> best_key = leximaxKey(plan.tours, paths);
+  StepBudget budget(Deadline::after(options.time_limit_s), options.max_steps);
+  const Deadline& deadline = budget.deadline();
+  // With several robots and every vertex reachable, the thesis greedy (the slowest construction with many robots,
+  // and rarely the best start for spread ones) comes after the others; otherwise it is the plan.
+  const bool reachable = starts.size() > 1 && everyVertexReachable(graph, starts, paths);
+  OfflinePlan plan;
+  plan.starts = starts;
+  std::vector<std::vector<Path>> candidates;
+  std::vector<long> best_key;
   auto consider = [&](const std::vector<Path>& tours) {
     std::vector<long> key = leximaxKey(tours, paths);
-    if (key < best_key) {
+    if (best_key.empty() || key < best_key) {
       best_key = std::move(key);
       plan.tours = tours;
     }
   };
+  auto addCandidate = [&](std::vector<Path> tours) {
+    candidates.push_back(std::move(tours));
+    consider(candidates.back());
+  };
+  auto greedyCandidate = [&] {
+    OfflinePlan greedy = planGreedyFloydWarshallFast(graph, starts, paths);
+    plan.status = greedy.status;
+    plan.unvisited = greedy.unvisited;
+    addCandidate(std::move(greedy.tours));
+  };
+  if (!reachable) greedyCandidate();
+  const bool complete = plan.status == PlanStatus::kComplete;
   auto boundMet = [&] { return !best_key.empty() && best_key[0] <= bound; };
-  if (complete && starts.size() > 1 && !boundMet() && !deadline.passed()) {
+  const bool distinct = distinctStarts(starts);
+  const bool connected = everyVertexReachable(graph, {starts[0]}, paths);  // one component holds every vertex
+  // Re-splitting (tour_split.h) is cheap and deterministic: applied to each new candidate and before each search.
+  auto resplit = [&](std::vector<Path>* tours) {
+    if (!distinct || !connected) return;
+    bool changed = false;
+    std::vector<Path> pieces = resplitTours(*tours, starts, paths, &changed);
+    if (changed) {
+      *tours = std::move(pieces);
+      consider(*tours);
+    }
+  };
+  if (reachable) {
+    // The first construction runs whatever the budget and is never cut (a plan is always returned, and the same
+    // one), so it is a cheap one: the partition's first phases only, with work-only limits; the searches below
+    // continue its tours.
     PartitionOptions partition;
-    partition.time_limit_s = std::min(kPartitionCandidateSeconds, deadline.secondsLeft());
+    partition.time_limit_s = std::numeric_limits<double>::infinity();
+    partition.work_only = true;
+    partition.max_cycles = 0;
+    partition.rebalance_by_length = false;
     partition.balance_iterations = 8;
     partition.seed = options.seed;
-    candidates.push_back(planPartitioned(graph, starts, partition).tours);
-    consider(candidates.back());
+    partition.threads = 1;
+    addCandidate(planPartitioned(graph, starts, partition).tours);
+    resplit(&candidates.back());
   }
-  if (complete && (sharedStart(starts) || distinctStarts(starts)) && !boundMet() && !deadline.passed()) {
-    std::vector<Path> pieces =
-        splitGiantTour(graph, starts, paths, options, std::min(kSplitTourSeconds, deadline.secondsLeft()));
-    if (!pieces.empty()) {
-      candidates.push_back(std::move(pieces));
-      consider(candidates.back());
-    }
+  if (complete && connected && (sharedStart(starts) || distinct) && !boundMet() && budget.startStep()) {
+    std::vector<Path> pieces = splitGiantTour(graph, starts, paths, options, deadline);
+    if (!pieces.empty() && !budget.cut()) addCandidate(std::move(pieces));  // a cut giant tour is not the uncut one's
   }
+  if (reachable && !boundMet() && budget.startStep()) greedyCandidate();
   int stalled = 0;
-  for (int epoch = 0; complete && !boundMet() && !deadline.passed(); ++epoch) {
+  bool stop = false;
+  for (int epoch = 0; complete && !boundMet() && !stop; ++epoch) {
     const int rounds = kFirstEpochRounds << std::min(epoch, kMaxEpochShift);
     const std::vector<long> key_before = best_key;
     // The most promising candidate first (leximax order; stable, so ties keep their order).
     std::stable_sort(candidates.begin(), candidates.end(), [&](const std::vector<Path>& a, const std::vector<Path>& b) {
       return leximaxKey(a, paths) < leximaxKey(b, paths);
     });
-    for (std::size_t c = 0; c < candidates.size() && !boundMet() && !deadline.passed(); ++c) {
+    for (std::size_t c = 0; c < candidates.size() && !boundMet(); ++c) {
+      if (!budget.startStep()) {
+        stop = true;
+        break;
+      }
+      resplit(&candidates[c]);
       LocalSearchOptions search;
       search.seed = options.seed + 1009u * static_cast<std::uint32_t>(epoch) + static_cast<std::uint32_t>(c);
       search.target_max = bound;
       search.max_rounds = rounds;
-      search.time_limit_s = deadline.secondsLeft();
       polishTours(&candidates[c], paths, search.seed, deadline);
-      improveTours(&candidates[c], paths, search);
-      consider(candidates[c]);
+      if (!budget.cut()) {
+        search.time_limit_s = std::max(0.0, deadline.secondsLeft());  // only cuts the search short
+        improveTours(&candidates[c], paths, search);
+      }
+      consider(candidates[c]);  // on the uncut step's path, and that path keeps its best
+      if (budget.cut()) {
+        stop = true;
+        break;
+      }
     }
+    if (stop) break;
     if (epoch + 1 == kPruneAfterEpochs && candidates.size() > 1) {
       std::vector<std::vector<Path>> kept;
       for (std::vector<Path>& tours : candidates) {

@@ -394,7 +394,7 @@ class PartitionSearch {
     growEvenRegions();
     // Growth cannot shrink a region that sealed others in: move boundary cells towards the smaller neighbours.
     rebalanceRegions(graph_, starts_, std::vector<double>(robots_, 1.0), kRebalanceTolerance, &regions_,
-                     graph_.vertexCount(), deadline_.within(kMovesBudgetShare * reference_s_));
+                     graph_.vertexCount(), phaseDeadline());
     std::vector<int> everyone(static_cast<std::size_t>(robots_));
     std::iota(everyone.begin(), everyone.end(), 0);
     const Stopwatch first_tours;
@@ -402,7 +402,7 @@ class PartitionSearch {
     planFirstTours(regions_, everyone, &tours_);
     double round_s = first_tours.seconds();
     for (int round = 1; options_.rebalance_by_length && round <= kRebalanceRounds; ++round) {
-      if (elapsed_.seconds() + round_s > kRebalanceBudgetShare * reference_s_) break;
+      if (!options_.work_only && elapsed_.seconds() + round_s > kRebalanceBudgetShare * reference_s_) break;
       const Stopwatch this_round;
       const bool kept = rebalanceByLength(round);
       round_s = this_round.seconds();
@@ -413,7 +413,7 @@ class PartitionSearch {
     // cycles in a row changed nothing while the plan is within kNearBound of the bound (kMaxIdleCycles
     // whatever the gap). Each step only keeps what is shorter.
     int fruitless = 0;
-    for (int cycle = 0; !deadline_.passed(); ++cycle) {
+    for (int cycle = 0; !deadline_.passed() && (options_.max_cycles < 0 || cycle < options_.max_cycles); ++cycle) {
       const long before = longest();
       const bool at_bound = continueLongest();
       if (at_bound) break;
@@ -466,7 +466,7 @@ class PartitionSearch {
       const int i = which[k];
       const double left = std::max(0.0, deadline_.secondsLeft());
       RegionSearch search;
-      search.seconds = std::min(left, left * workers / static_cast<double>(count - k));
+      search.seconds = options_.work_only ? left : std::min(left, left * workers / static_cast<double>(count - k));
       search.kicks_per_vertex = options_.kicks_per_vertex;
       search.seed = options_.seed + static_cast<std::uint32_t>(i);
       (*tours)[i] = planRegion(graph_, regions[i], starts_[i], search, nullptr);
@@ -483,7 +483,7 @@ class PartitionSearch {
     }
     std::vector<std::vector<VertexId>> regions = regions_;
     rebalanceRegions(graph_, starts_, ratio, kRebalanceTolerance, &regions, graph_.vertexCount() / kLengthMovesDivisor,
-                     deadline_.within(kMovesBudgetShare * reference_s_));
+                     phaseDeadline());
     std::vector<int> changed;
     for (int i = 0; i < robots_; ++i) {
       if (regions[i] != regions_[i]) changed.push_back(i);
@@ -517,6 +517,12 @@ class PartitionSearch {
       if (improved.length <= tours_[i].length) tours_[i] = std::move(improved);
     }
     return false;
+  }
+
+  /// The deadline of one round of boundary moves: a share of the reference budget, or the run's own deadline when
+  /// the phases are limited by work only.
+  Deadline phaseDeadline() const {
+    return options_.work_only ? deadline_ : deadline_.within(kMovesBudgetShare * reference_s_);
   }
 
   static long longestOf(const std::vector<RegionTour>& tours) {

@@ -1,8 +1,10 @@
 #include "swarm_coverage/offline/tour_split.h"
 
 #include <algorithm>
+#include <functional>
 #include <stdexcept>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace swarm_coverage {
 namespace {
@@ -213,6 +215,80 @@ std::vector<Path> splitClosedTour(const Path& giant, int count, const ShortestPa
     tour.push_back(start);
   }
   return tours;
+}
+
+namespace {
+
+std::vector<long> sortedLengths(const std::vector<Path>& tours, const ShortestPathSource& paths) {
+  std::vector<long> key;
+  for (const Path& tour : tours) {
+    long length = 0;
+    for (std::size_t k = 1; k < tour.size(); ++k) {
+      const int d = paths.distance(tour[k - 1], tour[k]);
+      if (d < 0) throw std::invalid_argument("resplitTours: two tour vertices are not connected");
+      length += d;
+    }
+    key.push_back(length);
+  }
+  std::sort(key.begin(), key.end(), std::greater<long>());
+  return key;
+}
+
+}  // namespace
+
+std::vector<Path> resplitTours(const std::vector<Path>& tours, const std::vector<VertexId>& starts,
+                               const ShortestPathSource& paths, bool* changed) {
+  if (changed != nullptr) *changed = false;
+  if (tours.size() != starts.size()) throw std::invalid_argument("resplitTours: one tour per start is needed");
+  std::unordered_set<VertexId> seen(starts.begin(), starts.end());
+  if (seen.size() != starts.size()) throw std::invalid_argument("resplitTours: the starts are not distinct");
+  // Each tour as an arc: its start, then its other vertices in order of first visit (the other starts left out).
+  std::vector<Path> arcs(tours.size());
+  for (std::size_t i = 0; i < tours.size(); ++i) {
+    const Path& tour = tours[i];
+    if (tour.empty() || tour.front() != starts[i] || tour.back() != starts[i]) {
+      throw std::invalid_argument("resplitTours: a tour is not closed at its start");
+    }
+    arcs[i].push_back(starts[i]);
+    for (VertexId v : tour) {
+      if (seen.insert(v).second) arcs[i].push_back(v);
+    }
+  }
+  if (tours.size() < 2) return tours;
+  // Chain the arcs: next, the unused arc whose start is nearest to the end of the chain so far.
+  std::vector<char> used(arcs.size(), 0);
+  Path cycle;
+  std::size_t current = 0;
+  for (std::size_t count = 0; count < arcs.size(); ++count) {
+    used[current] = 1;
+    cycle.insert(cycle.end(), arcs[current].begin(), arcs[current].end());
+    long nearest = -1;
+    std::size_t next = current;
+    for (std::size_t j = 0; j < arcs.size(); ++j) {
+      if (used[j]) continue;
+      const int d = paths.distance(cycle.back(), starts[j]);
+      if (d >= 0 && (nearest < 0 || d < nearest)) {
+        nearest = d;
+        next = j;
+      }
+    }
+    if (nearest < 0 && count + 1 < arcs.size()) return tours;  // another component: nothing to chain
+    current = next;
+  }
+  cycle.push_back(cycle.front());
+  std::vector<Path> best = tours;
+  std::vector<long> best_key = sortedLengths(tours, paths);
+  for (int direction = 0; direction < 2; ++direction) {
+    if (direction == 1) std::reverse(cycle.begin(), cycle.end());
+    std::vector<Path> split = splitCycleAtStarts(cycle, starts, paths);
+    std::vector<long> key = sortedLengths(split, paths);
+    if (key < best_key) {
+      best_key = std::move(key);
+      best = std::move(split);
+      if (changed != nullptr) *changed = true;
+    }
+  }
+  return best;
 }
 
 }  // namespace swarm_coverage

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <functional>
+#include <limits>
+
 #include "offline/plan_checker.h"
 
 namespace swarm_coverage {
@@ -71,6 +75,58 @@ TEST(CoveragePlanner, ImprovedWithASharedStartIsValidAndSeedDeterministic) {
     EXPECT_GE(longest, first.lower_bound.value) << robots;
     EXPECT_LE(longest, computePathMetrics(greedy.plan.walks).max_length) << robots;
   }
+}
+
+/// Sorted tour lengths of a plan's walks, longest first.
+std::vector<long> sortedWalkLengths(const OfflinePlan& plan) {
+  std::vector<long> key;
+  for (const Path& walk : plan.walks) key.push_back(static_cast<long>(walk.size()) - 1);
+  std::sort(key.begin(), key.end(), std::greater<long>());
+  return key;
+}
+
+TEST(CoveragePlanner, ImprovedIsMonotoneInItsWorkAndReproducible) {
+  // Only the outer sequence of "improved" is bounded (here by a step cap, the budget unbounded): a run allowed more
+  // steps goes through the same states first and keeps its best, so its plan is never longer (leximax), and one cap
+  // gives one plan. Spread and shared starts, on two small maps with rooms and dead ends.
+  const std::vector<NavigationGraph> graphs = {
+      NavigationGraph(gridFromRows({"...#......", ".#.#.####.", ".#...#....", ".####.#.#.", "......#.#.", "##.#.##.#.",
+                                    "...#......"})),
+      NavigationGraph(gridFromRows({"....#....", "....#....", "........#", "....#....", "##.###.##", "....#....",
+                                    "........."}))};
+  int improved_somewhere = 0;
+  for (std::size_t g = 0; g < graphs.size(); ++g) {
+    const NavigationGraph& graph = graphs[g];
+    const std::vector<VertexId>& cells = graph.vertices();
+    const std::vector<std::vector<VertexId>> start_sets = {
+        {cells.front(), cells.back()},
+        {cells.front(), cells[cells.size() / 2], cells.back()},
+        {cells.front(), cells[cells.size() / 3], cells[2 * cells.size() / 3], cells.back()},
+        {cells[5], cells[5], cells[5]}};
+    for (const std::vector<VertexId>& starts : start_sets) {
+      PlannerOptions options;
+      options.time_limit_s = std::numeric_limits<double>::infinity();
+      std::vector<long> previous;
+      for (long steps = 0; steps <= 10; ++steps) {
+        options.max_steps = steps;
+        const CoveragePlanResult result = planCoverage(graph, starts, PlannerAlgorithm::kImproved, options);
+        ASSERT_TRUE(isValidClosedCoverage(graph, starts, result.plan.walks)) << g << " steps " << steps;
+        const std::vector<long> key = sortedWalkLengths(result.plan);
+        EXPECT_GE(key[0], result.lower_bound.value);
+        if (!previous.empty()) {
+          EXPECT_LE(key[0], previous[0]) << "map " << g << ", " << starts.size() << " robots, steps " << steps;
+          improved_somewhere += key[0] < previous[0] ? 1 : 0;
+        }
+        if (steps == 4 || steps == 10) {
+          const CoveragePlanResult again = planCoverage(graph, starts, PlannerAlgorithm::kImproved, options);
+          EXPECT_EQ(again.plan.walks, result.plan.walks) << "map " << g << ", steps " << steps;
+        }
+        previous = key;
+      }
+    }
+  }
+  // The property is not vacuous: more steps did shorten some plans.
+  EXPECT_GE(improved_somewhere, 3);
 }
 
 TEST(CoveragePlanner, MatrixPlannersRefuseHugeMaps) {

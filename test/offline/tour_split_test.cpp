@@ -167,6 +167,75 @@ TEST(TourSplit, CycleAtStartsMatchesExhaustiveArcs) {
   EXPECT_THROW(splitCycleAtStarts({0, 1, 0}, {6}, d), std::invalid_argument);
 }
 
+/// Sorted lengths, longest first.
+std::vector<long> sortedLengths(const std::vector<Path>& tours, const ShortestPathSource& d) {
+  std::vector<long> key;
+  for (const Path& t : tours) key.push_back(tourLength(t, d));
+  std::sort(key.begin(), key.end(), std::greater<long>());
+  return key;
+}
+
+TEST(TourSplit, ResplitNeverLengthensAPlanAndKeepsItsVertices) {
+  const NavigationGraph graph(gridFromRows({"......", ".#.##.", "......", "..#...", "......"}));
+  const AllPairsPaths d(graph);
+  std::mt19937 random(5);
+  int shorter = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    // Random distinct starts and a random assignment of the other vertices, each tour in random order.
+    Path order = graph.vertices();
+    std::shuffle(order.begin(), order.end(), random);
+    const int robots = 2 + trial % 4;
+    const std::vector<VertexId> starts(order.begin(), order.begin() + robots);
+    std::vector<Path> tours;
+    for (VertexId s : starts) tours.push_back({s});
+    for (std::size_t k = static_cast<std::size_t>(robots); k < order.size(); ++k) {
+      tours[std::uniform_int_distribution<int>(0, robots - 1)(random)].push_back(order[k]);
+    }
+    for (int i = 0; i < robots; ++i) tours[i].push_back(starts[i]);
+    bool changed = false;
+    const std::vector<Path> result = resplitTours(tours, starts, d, &changed);
+    ASSERT_EQ(result.size(), tours.size());
+    std::vector<VertexId> covered;
+    for (int i = 0; i < robots; ++i) {
+      EXPECT_EQ(result[i].front(), starts[i]);
+      EXPECT_EQ(result[i].back(), starts[i]);
+      covered.insert(covered.end(), result[i].begin(), result[i].end());
+    }
+    std::sort(covered.begin(), covered.end());
+    covered.erase(std::unique(covered.begin(), covered.end()), covered.end());
+    EXPECT_EQ(covered, graph.vertices()) << "trial " << trial;
+    const std::vector<long> before = sortedLengths(tours, d);
+    const std::vector<long> after = sortedLengths(result, d);
+    EXPECT_LE(after, before) << "trial " << trial;
+    EXPECT_EQ(changed, after < before) << "trial " << trial;
+    if (!changed) {
+      EXPECT_EQ(result, tours);
+    }
+    shorter += after[0] < before[0] ? 1 : 0;
+  }
+  // Random assignments are far from balanced: the optimal cut of their chain shortens most of them.
+  EXPECT_GE(shorter, 40);
+}
+
+TEST(TourSplit, ResplitMovesWorkAlongAChainOfTours) {
+  // A corridor of 12 cells with robots at 0, 4 and 8: robot 0 holds 1, 2, 3, 5, 6 (12 moves), robot 4 nothing,
+  // robot 8 holds 7, 9, 10, 11 (8 moves). The chain is 0 1 2 3 5 6 | 4 | 8 7 9 10 11; its optimal cut gives robot 4
+  // the cells 5 and 6 (4 moves) and robot 0 the cells 1..3 (6 moves), robot 8 keeps its 8: work moved from robot 0
+  // to robot 4, which no move between the longest tour and one other reaches in one step.
+  const NavigationGraph graph(gridFromRows({"............"}));
+  const AllPairsPaths d(graph);
+  const std::vector<VertexId> starts = {0, 4, 8};
+  const std::vector<Path> tours = {{0, 1, 2, 3, 5, 6, 0}, {4, 4}, {8, 7, 9, 10, 11, 8}};
+  ASSERT_EQ(sortedLengths(tours, d), (std::vector<long>{12, 8, 0}));
+  bool changed = false;
+  const std::vector<Path> result = resplitTours(tours, starts, d, &changed);
+  EXPECT_TRUE(changed);
+  EXPECT_EQ(sortedLengths(result, d), (std::vector<long>{8, 6, 4}));
+  EXPECT_THROW(resplitTours(tours, {0, 4}, d), std::invalid_argument);
+  EXPECT_THROW(resplitTours(tours, {0, 4, 4}, d), std::invalid_argument);
+  EXPECT_THROW(resplitTours({{1, 0}, {4, 4}, {8, 8}}, starts, d), std::invalid_argument);
+}
+
 TEST(TourSplit, RejectsBrokenInput) {
   const NavigationGraph graph(gridFromRows({"..#.."}));
   const AllPairsPaths d(graph);

@@ -44,9 +44,12 @@ PlannerAlgorithm defaultAlgorithm(int vertex_count);
 /// Options common to the planners.
 struct PlannerOptions {
   double time_limit_s = 5.0;  ///< budget of the improving planners [s] (the greedy ones ignore it); they search
-                              ///< until it ends unless the plan meets the bound or stalls near it, and a larger
-                              ///< budget never gives a longer plan (same seed, same machine and load)
+                              ///< until it ends unless the plan meets the bound or stalls near it. For
+                              ///< `improved` a larger budget never gives a longer plan (same seed), whatever the
+                              ///< load: only its outer loop is timed (coverage_planner.cpp, planImproved)
   std::uint32_t seed = 1;     ///< seed of the local search's perturbation
+  long max_steps = -1;        ///< `improved` only: cap on the steps of its anytime sequence (-1: none); with a
+                              ///< cap the budget does not reach, the plan depends only on the seed and the cap
 };
 
 /// A plan with its lower bound.

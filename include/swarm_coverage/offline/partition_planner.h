@@ -41,6 +41,10 @@ struct PartitionOptions {
   long kicks_per_vertex = 1;        ///< kicks of each region's first tour per region vertex (tour_search.h)
   bool rebalance_by_length = true;  ///< rebalance (up to 3 rounds) by the tours' measured lengths per cell
   int threads = 0;                  ///< threads planning the first tours (0: std::thread::hardware_concurrency())
+  bool work_only = false;           ///< phases limited by work only (kicks, moves, rounds, stall counts), not by
+                                    ///< shares of the budget: the plan then depends only on the seed, and
+                                    ///< time_limit_s only cuts the run short (a cut run's plan is not that one)
+  int max_cycles = -1;              ///< cap on the anytime cycles after the first phases (-1: none)
 };
 
 /// Partition-first planner: grows regions (growBalancedRegions), regrowing `balance_iterations` times with

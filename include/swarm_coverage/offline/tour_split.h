@@ -35,4 +35,18 @@ std::vector<Path> splitClosedTour(const Path& giant, int count, const ShortestPa
 std::vector<Path> splitCycleAtStarts(const Path& cycle, const std::vector<VertexId>& starts,
                                      const ShortestPathSource& paths);
 
+/// Re-splits a plan of closed tours at distinct starts (concatenate, then split): the tours, each rotated to begin
+/// at its start and its repeated vertices dropped, are chained into one cycle (from tour 0, next the tour whose
+/// start is nearest to the end of the chain so far, ties smaller index), and the cycle, in both directions, is cut
+/// by splitCycleAtStarts. Every current tour is one arc of that cycle, so the optimal cut is never longer than
+/// the longest current tour; it moves work along the whole chain of neighbouring tours at once (the boundary
+/// shifts of a robot's work that one-vertex relocations from the longest tour reach only step by step).
+/// Returns the result when its sorted lengths (longest first) are lexicographically smaller than the input's,
+/// else the input unchanged; `changed` (optional) tells which. Cost O(n log L x g) for n vertices, L the
+/// total length and g the shortest tour (splitCycleAtStarts).
+/// @throw std::invalid_argument if `tours` and `starts` differ in size, the starts are not distinct, a tour is not
+/// closed at its start, or two vertices are not connected.
+std::vector<Path> resplitTours(const std::vector<Path>& tours, const std::vector<VertexId>& starts,
+                               const ShortestPathSource& paths, bool* changed = nullptr);
+
 }  // namespace swarm_coverage
