@@ -186,10 +186,11 @@ class StepBudget {
 ///
 /// Candidates: for several robots a partition-first plan (the first phases of partition_planner.h with work-only
 /// limits, then re-split; built whatever the budget and never cut, so that a plan is always returned); then, as
-/// steps, for distinct or shared starts the giant-tour split (route first, cluster second, tour_split.h; its
-/// tour search kGiantTourKicksPerVertex kicks per vertex); greedy-fw-fast (thesis §4.5, made incremental:
-/// built first, whatever the budget, when some vertex is unreachable or there is one robot, else last). Then
-/// epochs e = 0, 1, ...: each candidate in turn, best first, is one step: polished tour by tour (polishTours), searched by improveTours (seed =
+/// steps of their own, for distinct or shared starts the giant-tour split (route first, cluster second,
+/// tour_split.h; its tour search kGiantTourKicksPerVertex kicks per vertex) and greedy-fw-fast (thesis §4.5, made
+/// incremental). With several robots and every vertex reachable these two come after the first search step (of
+/// the partition-first plan); otherwise the greedy is built first, whatever the budget. Then epochs
+/// e = 0, 1, ...: each candidate in turn, best first, is one step: polished tour by tour (polishTours), searched by improveTours (seed =
 /// options.seed + 1009 e + c, kFirstEpochRounds << e perturbation rounds), and, for distinct starts, re-split
 /// (resplitTours: concatenate its tours and cut the cycle optimally, which shifts work along the chain of
 /// neighbouring tours). Ends when the budget or the step cap ends, the longest tour meets `bound`, or after
@@ -253,11 +254,17 @@ OfflinePlan planImproved(const NavigationGraph& graph, const std::vector<VertexI
     addCandidate(planPartitioned(graph, starts, partition).tours);
     resplit(&candidates.back());
   }
-  if (complete && connected && (sharedStart(starts) || distinct) && !boundMet() && budget.startStep()) {
-    std::vector<Path> pieces = splitGiantTour(graph, starts, paths, options, deadline);
-    if (!pieces.empty() && !budget.cut()) addCandidate(std::move(pieces));  // a cut giant tour is not the uncut one's
-  }
-  if (reachable && !boundMet() && budget.startStep()) greedyCandidate();
+  // The other constructions, each a step of its own: with several robots they come after the first search of the
+  // partition-first plan (under load that search gets the CPU first; the greedy is the slowest with many robots).
+  auto constructOthers = [&] {
+    if (complete && connected && (sharedStart(starts) || distinct) && !boundMet() && budget.startStep()) {
+      std::vector<Path> pieces = splitGiantTour(graph, starts, paths, options, deadline);
+      if (!pieces.empty() && !budget.cut()) addCandidate(std::move(pieces));  // a cut giant tour is dropped
+    }
+    if (reachable && !boundMet() && budget.startStep()) greedyCandidate();
+  };
+  if (!reachable) constructOthers();
+  bool constructed = !reachable;
   int stalled = 0;
   bool stop = false;
   for (int epoch = 0; complete && !boundMet() && !stop; ++epoch) {
@@ -286,6 +293,10 @@ OfflinePlan planImproved(const NavigationGraph& graph, const std::vector<VertexI
       if (budget.cut()) {
         stop = true;
         break;
+      }
+      if (!constructed) {  // after the first search step; the new candidates are searched in this epoch too
+        constructed = true;
+        constructOthers();
       }
     }
     if (stop) break;

@@ -35,7 +35,9 @@ std::vector<Path> splitClosedTour(const Path& giant, int count, const ShortestPa
 std::vector<Path> splitCycleAtStarts(const Path& cycle, const std::vector<VertexId>& starts,
                                      const ShortestPathSource& paths);
 
-/// Re-splits a plan of closed tours at distinct starts (concatenate, then split): the tours, each rotated to begin
+/// Re-splits a plan of closed tours at distinct starts (concatenate, then split; the min-max objective of thesis
+/// §4.1, eq. 4.1, minimised exactly over the cuts of one visiting order, where the greedy of §4.2 and §4.5 builds
+/// the tours by insertion and never moves a vertex again): the tours, each rotated to begin
 /// at its start and its repeated vertices dropped, are chained into one cycle (from tour 0, next the tour whose
 /// start is nearest to the end of the chain so far, ties smaller index), and the cycle, in both directions, is cut
 /// by splitCycleAtStarts. Every current tour is one arc of that cycle, so the optimal cut is never longer than
