@@ -6,7 +6,7 @@ Reads DATA/online_experiments.csv, robot_sweep_loss.csv, count_maps.csv and onli
 writes PNGs into IMG and the markdown report MD (docs/results-online.md), which puts our numbers beside the
 thesis's. Optional: an asynchronous run (--data-async) for sigma, and a run of the set 'maps' (--data-maps, issue
 16) for PatrolGRAPH* against the others on fixed city and Moving AI maps.
-Usage: plot_online.py [--data DIR] [--img DIR] [--md FILE] [--data-async DIR] [--data-maps DIR] [--thesis CSV]
+Usage: plot_online.py [--data DIR] [--img DIR] [--md FILE] [--data-async DIR] [--data-maps DIR ...] [--thesis CSV]
                       [--command TEXT]
 """
 import argparse
@@ -597,6 +597,36 @@ def write_maps_section(w, map_rows, map_meta, images):
       f"PG\\* has the shorter max(l_i) in {shorter}, the longer in {longer}, and {unresolved} are not resolved by "
       f"the intervals; at min c = {top_c}, the 'long run' of thesis §5.1.5, {s_c} shorter, {l_c} longer, "
       f"{u_c} not resolved of {t_c}.\n")
+    low_c = min(min_cs)
+    if top_c > low_c:
+        trend, growth = [], {a: [] for a in present}
+        for m in names:
+            for robots in robot_counts:
+                rows_ = {(a, c): by.get((a, m, robots, c)) for a in present for c in (low_c, top_c)}
+                if any(r is None or float(r["completion_rate"]) < 1 for r in rows_.values()):
+                    continue
+                for a in present:
+                    growth[a].append(float(rows_[(a, top_c)]["max_mean"]) / float(rows_[(a, low_c)]["max_mean"]))
+                if ("pg", low_c) in rows_ and ("ec", low_c) in rows_:
+                    ratio = [float(rows_[("pg", c)]["max_mean"]) / float(rows_[("ec", c)]["max_mean"])
+                             for c in (low_c, top_c)]
+                    trend.append(f"{m} {robots} robots x{ratio[0]:.2f} to x{ratio[1]:.2f}")
+        if trend:
+            w(f"PG\\* / EC of max(l_i) from min c = {low_c} to {top_c}: " + "; ".join(trend) + ".\n")
+        spans = [f"{NAMES[a]} x{min(g):.2f}-x{max(g):.2f}" for a, g in growth.items() if g]
+        if spans:
+            w(f"Growth of max(l_i) from min c = {low_c} to {top_c} over the same cells: " + ", ".join(spans) + ".")
+        if growth.get("pg") and growth.get("ec") and max(growth["pg"]) < min(growth["ec"]):
+            wins = [f"{m} with {robots} robots at min c = {c}" for (a, m, robots, c), pg in by.items()
+                    if a == "pg" and ("ec", m, robots, c) in by and float(pg["completion_rate"]) == 1
+                    and float(by[("ec", m, robots, c)]["completion_rate"]) == 1
+                    and difference(pg, by[("ec", m, robots, c)]) < 0]
+            w("PatrolGRAPH\\*'s longest path grows least with min c, which suggests that most of it goes to "
+              "reaching the last cells it covers, when the others already have many visits. So its ratio to EC "
+              "shrinks as min c grows (the thesis's 'long run'), but up to min c = "
+              f"{top_c} PG\\* is resolved shorter than EC "
+              + (f"only on {', '.join(wins)}." if wins else "nowhere."))
+        w("")
 
 
 def write_intro(w, rows, meta, command):
@@ -666,8 +696,16 @@ def claim_pg_beats_ec_on_maps(map_rows):
         return None
     text = (f"at min c = {top_c} on {len(map_names(map_rows))} maps: PG* shorter max in {shorter}, longer in "
             f"{longer}, not resolved in {unresolved} of {total} (map, robots) cells")
+    if shorter == total:
+        judged = "holds"
+    elif shorter == 0:
+        judged = "does not hold"
+    elif shorter <= total // 4:
+        judged = f"does not hold ({shorter} exception{'s' if shorter > 1 else ''}, see the fixed-map section)"
+    else:
+        judged = verdict(shorter, total)
     return ("5.1.5 on the fixed city and Moving AI maps (issue 16), PG* with its certified P: better than EC in "
-            "the long run", "(not run on such maps)", text, verdict(shorter, total))
+            "the long run", "(not run on such maps)", text, judged)
 
 
 def write_headline(w, ours, loss_rows, thesis_rows, map_rows=()):
@@ -906,10 +944,8 @@ def main():
     parser.add_argument("--data-async", default=os.path.join(root, "docs/data/online/async"),
                         help="a run with --async-jitter (optional): adds the sigma comparison")
     parser.add_argument("--data-maps", nargs="+", metavar="DIR",
-                        default=[os.path.join(root, "docs/data/online/maps")]
-                        + sorted(glob.glob(os.path.join(root, "docs/data/online/maps-city/*/"))),
-                        help="runs of the set 'maps' (optional; folders that do not exist are skipped): adds PG* "
-                             "against the others on fixed maps")
+                        help="runs of the set 'maps' (default DATA/maps and DATA/maps-city/*/; folders that do not "
+                             "exist are skipped): adds PG* against the others on fixed maps")
     parser.add_argument("--thesis", default=os.path.join(root, "scripts/thesis_tables_online.csv"))
     parser.add_argument("--command", default="scripts/experiments-online")
     args = parser.parse_args()
@@ -934,6 +970,8 @@ def main():
         with open(os.path.join(args.data_async, "online_experiments.json")) as f:
             async_meta = json.load(f)
     map_rows, map_meta = [], []
+    if args.data_maps is None:
+        args.data_maps = [os.path.join(args.data, "maps")] + sorted(glob.glob(os.path.join(args.data, "maps-city/*/")))
     for folder in args.data_maps:
         maps_csv = os.path.join(folder, "online_experiments.csv")
         if os.path.exists(maps_csv):

@@ -142,6 +142,23 @@ TEST(ExperimentsOnlineCommand, MapsSetRunsTheGivenMapFiles) {
   }
   EXPECT_NE(slurp(dir + "/online_experiments.json").find("\"maps\":[\"maps/city_20x20.txt\",\"maps/omega3_8x8.txt\"]"),
             std::string::npos);
+  // plot_online.py turns it into the fixed-map section of the report (beside a small chapter-5 run).
+  const std::string chapter5 = tmpDir("maps_chapter5"), md = dir + "/report.md";
+  ASSERT_EQ(run("--out-dir '" + chapter5 + "' --samples 2 --sets 1 --algorithms ec --heatmap-steps none --quiet")
+                .exit_code,
+            0);
+  std::remove(md.c_str());
+  const std::string plot = "/usr/bin/python3 '" + std::string(SWARM_COVERAGE_SOURCE_DIR) +
+                           "/scripts/plot_online.py' --data '" + chapter5 + "' --img '" + dir + "/img' --md '" + md +
+                           "' --data-maps '" + dir + "' >/dev/null 2>&1";
+  ASSERT_EQ(std::system(plot.c_str()), 0);
+  const std::string report = slurp(md);
+  EXPECT_NE(report.find("## PatrolGRAPH\\* against EC, NC and LRTA\\* on fixed maps"), std::string::npos) << report;
+  EXPECT_NE(report.find("| city_20x20.txt | 211 | 3 | "), std::string::npos) << report;  // cells, samples, residual
+  EXPECT_NE(report.find("| omega3_8x8.txt | 5 | 2 | "), std::string::npos) << report;  // robots, min c
+  EXPECT_EQ(report.find("| Node Counting |"), std::string::npos);  // only EC and PG* ran
+  EXPECT_NE(report.find("**Does PG\\* beat EC once its P is really optimised?** Over the 8 "), std::string::npos);
+  EXPECT_TRUE(exists(dir + "/img/maps.png"));
 }
 
 // scripts/plot_online.py turns a small run into the PNGs and the report beside the thesis's tables.
