@@ -190,12 +190,12 @@ class StepBudget {
 /// tour_split.h; its tour search kGiantTourKicksPerVertex kicks per vertex) and greedy-fw-fast (thesis §4.5, made
 /// incremental). With several robots and every vertex reachable these two come after the first search step (of
 /// the partition-first plan); otherwise the greedy is built first, whatever the budget. Then epochs
-/// e = 0, 1, ...: each candidate in turn, best first, is one step: polished tour by tour (polishTours), searched by improveTours (seed =
-/// options.seed + 1009 e + c, kFirstEpochRounds << e perturbation rounds), and, for distinct starts, re-split
-/// (resplitTours: concatenate its tours and cut the cycle optimally, which shifts work along the chain of
-/// neighbouring tours). Ends when the budget or the step cap ends, the longest tour meets `bound`, or after
-/// kStallEpochs epochs without a shorter plan once it is within kNearBound of the bound or an epoch's rounds reach
-/// kSaturationRoundsPerVertex x |V|.
+/// e = 0, 1, ...: each candidate in turn, best first, is one step: for distinct starts re-split first (resplitTours:
+/// concatenate its tours and cut the cycle optimally, which shifts work along the chain of neighbouring tours),
+/// then polished tour by tour (polishTours) and searched by improveTours (seed = options.seed + 1009 e + c,
+/// kFirstEpochRounds << e perturbation rounds). Ends when the budget or the step cap ends, the longest tour meets
+/// `bound`, or after kStallEpochs epochs without a shorter plan once it is within kNearBound of the bound or an
+/// epoch's rounds reach kSaturationRoundsPerVertex x |V|.
 OfflinePlan planImproved(const NavigationGraph& graph, const std::vector<VertexId>& starts, const AllPairsPaths& paths,
                          const PlannerOptions& options, int bound) {
   StepBudget budget(Deadline::after(options.time_limit_s), options.max_steps);
