@@ -63,6 +63,7 @@ catkin_python_setup()
 # Messages of the coverage network (msg/README.md).
 add_message_files(FILES CountUpdateStamped.msg QuadCtrlSignal.msg PathCompleted.msg)
 add_message_files(FILES FieldVehicleState.msg)
+add_message_files(FILES RunState.msg Heartbeat.msg)
 add_service_files(FILES FinishSim.srv MissionCommand.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
@@ -203,6 +204,14 @@ if(CATKIN_ENABLE_TESTING)
   # scripts/batch (python/swarm_coverage_batch): experiment files, isolated parallel launch runs on Dask, timeouts, resume.
   add_test(NAME batch_runner_test COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/batch/batch_runner_test.py
            --build ${CMAKE_CURRENT_BINARY_DIR})
+
+  # The run's life at swarm scale (issue 11): nothing left running after an interrupted startup, a killed master or
+  # the end of the run; no false failures of 50 robots under two busy loops (5-run evidence: docs/benchmarks.md).
+  add_test(NAME run_lifecycle_test COMMAND ${CATKIN_ENV} /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/ros/run_lifecycle_test.py
+           --build ${CMAKE_CURRENT_BINARY_DIR})
+  add_test(NAME false_failures_test COMMAND ${CATKIN_ENV} /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/ros/false_failures_test.py
+           --build ${CMAKE_CURRENT_BINARY_DIR} --runs 1 --kill)
+  set_tests_properties(run_lifecycle_test false_failures_test PROPERTIES TIMEOUT 900)
 
   # rostests (test/ros/*.test): launch the nodes under their own master; the checkers are python scripts there.
   find_package(rostest REQUIRED)

@@ -30,6 +30,7 @@
   <arg name="physics_hz" default="500" doc="sim:=bullet: physics rate [Hz]"/>
   <arg name="frame_period_s" default="0" doc="sim:=bullet: a video frame every this many sim seconds (0: none)"/>
   <arg name="timeout" default="600" doc="the monitor gives up after this many sim seconds"/>
+  <arg name="startup_timeout" default="120" doc="[s wall] the run ends (ended_by startup_timeout) unless every robot is ready by then"/>
   <arg name="allow_unreachable" default="false" doc="cover only the part the starts reach"/>
   <arg name="required" default="true" doc="the monitor's exit ends the launch (rostests set false)"/>
   <arg name="output" default="log" doc="screen | log"/>
@@ -56,6 +57,7 @@
   <node if="$(eval arg('sim') == 'kinematic' and arg('use_sim_time'))" pkg="swarm_coverage" type="sim_clock"
         name="sim_clock" output="$(arg output)">
     <param name="rate_factor" value="$(arg rate_factor)"/>
+    <param name="robots" value="$(arg robots)"/>
   </node>
   <include if="$(eval arg('sim') == 'bullet')" file="$(dirname)/include/bullet_sim.launch">
     <arg name="map" value="$(arg map)"/>
@@ -80,6 +82,7 @@
     <param name="report" value="$(arg report)"/>
     <param name="timeout" value="$(arg timeout)"/>
     <param name="sim_kind" value="$(arg sim)"/>
+    <param name="startup_timeout" value="$(arg startup_timeout)"/>
     <param name="allow_unreachable" value="$(arg allow_unreachable)"/>
     <param name="sim_service" type="str" value="$(eval 'finish_sim' if arg('sim') == 'bullet' else '')"/>
   </node>

@@ -45,10 +45,7 @@ BulletSimParams BulletSimParams::read(const ParameterReader& params) {
   p.sync_timeout = params.optionalDouble("sync_timeout", p.sync_timeout);
   p.sync_lag = params.optionalInt("sync_lag", p.sync_lag);
   p.sync_drop_after = params.optionalDouble("sync_drop_after", p.sync_drop_after);
-  p.wait_for_robots = params.optionalBool("wait_for_robots", p.wait_for_robots);
-  p.pose_subscribers = params.optionalInt("pose_subscribers", p.pose_subscribers);
-  p.settle_time = params.optionalDouble("settle_time", p.settle_time);
-  p.startup_timeout = params.optionalDouble("startup_timeout", p.startup_timeout);
+  p.wait_for_run = params.optionalBool("wait_for_run", p.wait_for_run);
   p.start_time = params.optionalDouble("start_time", p.start_time);
   p.images_dir = params.optionalString("images_dir", "");
   p.frame_period_s = params.optionalDouble("frame_period_s", p.frame_period_s);
@@ -69,9 +66,6 @@ BulletSimParams BulletSimParams::read(const ParameterReader& params) {
   requirePositive(p.sync_timeout, "sync_timeout");
   requirePositive(p.sync_drop_after, "sync_drop_after");
   if (p.sync_lag < 0) throw ParameterError("parameter ~sync_lag must be >= 0");
-  if (p.pose_subscribers < 0) throw ParameterError("parameter ~pose_subscribers must be >= 0");
-  requireNonNegative(p.settle_time, "settle_time");
-  requireNonNegative(p.startup_timeout, "startup_timeout");
   requireNonNegative(p.start_time, "start_time");
   requireNonNegative(p.frame_period_s, "frame_period_s");
   if (p.frame_period_s > 0.0 && p.images_dir.empty())
@@ -125,6 +119,7 @@ BulletSimNode::BulletSimNode(ros::NodeHandle private_node)
         ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
   }
   finish_srv_ = node_.advertiseService(kFinishSimService, &BulletSimNode::onFinish, this);
+  lifecycle_ = std::make_unique<RunLifecycle>(node_, "bullet_sim");
   const std::string pacing = params_.rate_factor > 0.0
                                  ? "at most " + std::to_string(params_.rate_factor) + "x real time"
                                  : std::string("as fast as possible");
@@ -143,31 +138,15 @@ void BulletSimNode::onTarget(int robot, const geometry_msgs::PoseStamped& target
   lock_step_.targetReceived(robot, ros::WallTime::now().toSec());
 }
 
-bool BulletSimNode::robotsConnected() const {
-  for (int i = 0; i < params_.robots; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    if (target_subs_[k].getNumPublishers() < 1) return false;
-    if (static_cast<int>(pose_pubs_[k].getNumSubscribers()) < params_.pose_subscribers) return false;
-  }
-  return true;
-}
-
-void BulletSimNode::waitForRobots() {
-  const ros::WallTime begin = ros::WallTime::now();
-  ros::WallTime connected;
+void BulletSimNode::waitForRun() {
   ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
-  while (ros::ok()) {
-    // Poses at the start time let the quad nodes take off (answer) while the clock stands still.
+  bool waiting_logged = false;
+  while (ros::ok() && params_.wait_for_run && !lifecycle_->started()) {
+    // Poses at the start time let the quad nodes see their vehicles and take off while the clock stands still.
     publishClockAndPoses();
     queue->callAvailable(ros::WallDuration(0.05));
-    const ros::WallTime now = ros::WallTime::now();
-    if (!params_.wait_for_robots) return;
-    if (connected.isZero() && robotsConnected()) connected = now;
-    if (!connected.isZero() && (now - connected).toSec() >= params_.settle_time) return;
-    if (params_.startup_timeout > 0.0 && (now - begin).toSec() > params_.startup_timeout) {
-      ROS_WARN("bullet_sim: starting after %.0f s although not every robot is connected", params_.startup_timeout);
-      return;
-    }
+    if (!waiting_logged) ROS_INFO("bullet_sim: the clock stands until the run starts (run_state)");
+    waiting_logged = true;
   }
 }
 
@@ -235,7 +214,7 @@ double BulletSimNode::wallElapsed() const {
 }
 
 void BulletSimNode::run() {
-  waitForRobots();
+  waitForRun();
   lock_step_.forgive();  // the start-up poses need no answer
   wall_start_ = ros::WallTime::now();
   stepping_ = true;

@@ -30,6 +30,8 @@ CoverageMonitorParams CoverageMonitorParams::read(const ParameterReader& params)
   p.frame_id = params.optionalString("frame_id", p.frame_id);
   p.allow_unreachable = params.optionalBool("allow_unreachable", p.allow_unreachable);
   p.sim_service = params.optionalString("sim_service", "");
+  p.startup_timeout = params.optionalDouble("startup_timeout", p.startup_timeout);
+  requirePositive(p.startup_timeout, "startup_timeout", "[s]");
   if (p.report_file.empty()) throw ParameterError("parameter ~report must name the result JSON file");
   if (p.min_visits < 1) throw ParameterError("parameter ~min_visits must be at least 1");
   if (!(p.timeout >= 0.0)) throw ParameterError("parameter ~timeout must be >= 0 [s] (0: none)");
@@ -67,11 +69,32 @@ CoverageMonitorNode::CoverageMonitorNode(ros::NodeHandle private_node)
   ctrl_pub_ = node_.advertise<QuadCtrlSignal>(kCtrlSignalTopic, 10);
   command_service_ = node_.advertiseService(kMissionCommandService, &CoverageMonitorNode::onMissionCommand, this);
   publishState();
+  gatekeeper_ = std::make_unique<RunGatekeeper>(node_, params_.robots, params_.startup_timeout,
+                                                [this](StartupGate::State state) { onGate(state); });
   ROS_INFO("coverage_monitor: %d robots on %s (%d free cells), min visits %d, report %s", params_.robots,
            params_.map_file.c_str(), problem_.graph.vertexCount(), params_.min_visits, params_.report_file.c_str());
 }
 
+void CoverageMonitorNode::onGate(StartupGate::State state) {
+  if (done_) return;
+  if (state == StartupGate::State::kOpen) {
+    run_started_ = true;
+    start_time_ = ros::Time::now();  // zero when no clock has come yet: elapsed() takes the first one
+    wall_start_ = ros::WallTime::now();
+    gatekeeper_->stopListening();  // online, the heartbeats serve the gate only
+    return;
+  }
+  std::string missing;
+  for (int robot : gatekeeper_->gate().missing()) missing += (missing.empty() ? "" : ", ") + std::to_string(robot);
+  ROS_ERROR("coverage_monitor: %d of %d robots not ready after %.0f s (wall): %s; the run ends",
+            static_cast<int>(gatekeeper_->gate().missing().size()), params_.robots, params_.startup_timeout,
+            missing.c_str());
+  startup_timed_out_ = true;
+  finish(false);
+}
+
 double CoverageMonitorNode::elapsed() {
+  if (!run_started_) return 0.0;
   const ros::Time now = ros::Time::now();
   if (now.isZero()) return 0.0;
   if (start_time_.isZero()) start_time_ = now;
@@ -108,7 +131,7 @@ void CoverageMonitorNode::onVehicleState(int robot, const FieldVehicleState& sta
 }
 
 void CoverageMonitorNode::onTimer(const ros::TimerEvent& /*event*/) {
-  if (done_) return;
+  if (done_ || !run_started_) return;
   if (dirty_) publishState();
   checkDone();  // the arrival timeout
   if (done_) return;
@@ -171,7 +194,7 @@ void CoverageMonitorNode::checkDone() {
 void CoverageMonitorNode::finish(bool timed_out) {
   done_ = true;
   const double sim_time = elapsed();
-  const double wall_time = (ros::WallTime::now() - wall_start_).toSec();
+  const double wall_time = run_started_ ? (ros::WallTime::now() - wall_start_).toSec() : 0.0;
   std::vector<RobotResult> robots;
   std::vector<int> not_arrived;  // the robots whose last move was dropped
   for (int i = 0; i < params_.robots; ++i) {
@@ -195,12 +218,14 @@ void CoverageMonitorNode::finish(bool timed_out) {
                        &report);
   std::string ended_by = timed_out ? "timeout" : not_arrived.empty() ? "coverage" : "arrival_timeout";
   if (!timed_out && !abort_command_.empty()) ended_by = abort_command_;
+  if (startup_timed_out_) ended_by = "startup_timeout";
   report.ended_by = ended_by;
   std::vector<int> left_out;
   for (int i = 0; i < params_.robots; ++i)
     if (left_out_[static_cast<std::size_t>(i)]) left_out.push_back(i);
   addExtraField(&report, "left_out", left_out);
   addExtraField(&report, "not_arrived", not_arrived);
+  addExtraField(&report, "not_ready", startup_timed_out_ ? gatekeeper_->gate().missing() : std::vector<int>());
   addExtraField(&report, "rejected_updates", tracker_->rejectedCount());
   addExtraField(&report, "duplicate_updates", tracker_->duplicateCount());
   publishState();
@@ -216,7 +241,9 @@ void CoverageMonitorNode::finish(bool timed_out) {
     ROS_ERROR("coverage_monitor: cannot write the report: %s", e.what());
     exit_code_ = kExitReportFailed;
   }
-  ros::shutdown();
+  gatekeeper_->end(ended_by);  // every node of the run exits on it
+  shutdown_timer_ = node_.createWallTimer(
+      ros::WallDuration(0.5), [](const ros::WallTimerEvent&) { ros::shutdown(); }, true);
 }
 
 }  // namespace swarm_coverage

@@ -119,14 +119,19 @@ KernelNode::KernelNode(ros::NodeHandle private_node, const std::vector<std::stri
     pose_subs_.push_back(node_.subscribe<geometry_msgs::PoseStamped>(
         poseTopic(i), queue, [this, i](const geometry_msgs::PoseStamped::ConstPtr& pose) { onPose(i, *pose); },
         ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
-    heartbeat_subs_.push_back(node_.subscribe<geometry_msgs::PoseStamped>(
-        targetTopic(i), 10, [this, i](const geometry_msgs::PoseStamped::ConstPtr&) { onHeartbeat(i); }));
     vehicle_state_subs_.push_back(node_.subscribe<FieldVehicleState>(
         "quad_" + std::to_string(i) + "/state", 10,
         [this, i](const FieldVehicleState::ConstPtr& state) { onVehicleState(i, *state); }));
   }
   timer_ = node_.createWallTimer(ros::WallDuration(kTickPeriod), &KernelNode::onTimer, this);
   command_service_ = node_.advertiseService(kMissionCommandService, &KernelNode::onMissionCommand, this);
+  FailureDetectorParams detection;
+  detection.timeout_s = params_.timeout;
+  detection.min_wall_silence_s = params_.min_wall_silence;
+  detector_ = std::make_unique<FailureDetector>(params_.robots, detection);
+  gatekeeper_ = std::make_unique<RunGatekeeper>(
+      node_, params_.robots, params_.startup_timeout, [this](StartupGate::State state) { onGate(state); },
+      [this](const Heartbeat& heartbeat) { onHeartbeat(heartbeat); });
   publishState();
   ROS_INFO("kernelNode: %s planned %d robots on %s (%d free cells) in %.2f s: max length %d, lower bound %d",
            algorithmName(algorithm).c_str(), params_.robots, params_.map_file.c_str(), problem_.graph.vertexCount(),
@@ -146,12 +151,25 @@ void KernelNode::sendCommand(int i) {
   command_pub_.publish(makeCtrlSignal(command, i, mission_->planId(i), mission_->plan(i), link.last_sent));
 }
 
-void KernelNode::onHeartbeat(int i) {
-  if (done_ || !started_) return;
-  RobotLink& link = links_[static_cast<std::size_t>(i)];
-  link.heard = true;
-  link.last_heard = ros::Time::now();
-  link.last_heard_wall = ros::WallTime::now();
+void KernelNode::onHeartbeat(const Heartbeat& heartbeat) {
+  if (done_) return;
+  detector_->heard(heartbeat.robot, heartbeat.seq, heartbeat.header.stamp.toSec(), ros::Time::now().toSec(),
+                   ros::WallTime::now().toSec());
+}
+
+void KernelNode::onGate(StartupGate::State state) {
+  if (done_) return;
+  if (state == StartupGate::State::kOpen) {
+    gate_open_ = true;
+    detector_->start(ros::Time::now().toSec(), ros::WallTime::now().toSec());
+    return;
+  }
+  std::string missing;
+  for (int robot : gatekeeper_->gate().missing()) missing += (missing.empty() ? "" : ", ") + std::to_string(robot);
+  ROS_ERROR("kernelNode: %d of %d robots not ready after %.0f s (wall): %s; the run ends",
+            static_cast<int>(gatekeeper_->gate().missing().size()), params_.robots, params_.startup_timeout,
+            missing.c_str());
+  finish("startup_timeout");
 }
 
 void KernelNode::onVehicleState(int i, const FieldVehicleState& state) {
@@ -197,22 +215,23 @@ void KernelNode::onTimer(const ros::WallTimerEvent& /*event*/) {
     if (missionAbortDone() || (now - abort_at_).toSec() > kAbortGrace) finish(abort_command_);
     return;
   }
+  if (!gate_open_) return;  // the gatekeeper's poll opens it (or ends the run)
   if (!started_ && params_.wait_for_start && !start_commanded_) {
     ROS_INFO_THROTTLE(10.0, "kernelNode: planned; waiting for the ground station's start (~wait_for_start)");
     return;
   }
   if (!started_) {
-    const int listeners = static_cast<int>(command_pub_.getNumSubscribers());
-    const bool waited_too_long = (ros::WallTime::now() - wall_start_).toSec() > params_.startup_timeout;
-    if (listeners < params_.robots && !waited_too_long) {
-      ROS_INFO_THROTTLE(5.0, "kernelNode: waiting for %d robots on %s (%d so far)", params_.robots,
-                        command_pub_.getTopic().c_str(), listeners);
-      return;
-    }
     started_ = true;
     start_time_ = now;
     started_wall_ = ros::WallTime::now();
-    ROS_INFO("kernelNode: START to %d robots (%d listening)", params_.robots, listeners);
+    ROS_INFO("kernelNode: START to %d robots", params_.robots);
+  }
+  for (int i : detector_->check(now.toSec(), ros::WallTime::now().toSec())) {
+    if (!mission_->alive(i) || mission_->done(i)) continue;
+    std::ostringstream why;
+    why << "no heartbeat on " << heartbeatTopic(i) << ": the newest was sent " << detector_->silence(i, now.toSec())
+        << " s ago (timeout " << params_.timeout << " s)";
+    fail(i, why.str());
   }
   for (int i = 0; i < params_.robots && !done_; ++i) {
     RobotLink& link = links_[static_cast<std::size_t>(i)];
@@ -221,19 +240,6 @@ void KernelNode::onTimer(const ros::WallTimerEvent& /*event*/) {
       ROS_WARN("kernelNode: robot %d reported plan %u completed but its pose was seen at %zu of %zu vertices", i,
                mission_->planId(i), mission_->reachedIndex(i) + 1, mission_->plan(i).size());
       mission_->acceptCompletion(i);
-      continue;
-    }
-    if (link.heard && (now - link.last_heard).toSec() > params_.timeout &&
-        (ros::WallTime::now() - link.last_heard_wall).toSec() > params_.min_wall_silence) {
-      std::ostringstream why;
-      why << "no heartbeat on " << targetTopic(i) << " for " << params_.timeout << " s";
-      fail(i, why.str());
-      continue;
-    }
-    if (!link.heard && (ros::WallTime::now() - started_wall_).toSec() > params_.startup_timeout) {
-      std::ostringstream why;
-      why << "no answer to START within " << params_.startup_timeout << " s (wall)";
-      fail(i, why.str());
       continue;
     }
     if (link.last_sent.isZero() || now < link.last_sent || (now - link.last_sent).toSec() >= params_.resend_period)
@@ -251,6 +257,7 @@ void KernelNode::onTimer(const ros::WallTimerEvent& /*event*/) {
 
 void KernelNode::fail(int i, const std::string& reason) {
   if (!mission_->alive(i)) return;
+  detector_->remove(i);
   const double time_s = elapsed();
   ROS_WARN("kernelNode: robot %d failed at %.2f s: %s (last seen at vertex %d)", i, time_s, reason.c_str(),
            mission_->flown(i).back());
@@ -341,6 +348,9 @@ void KernelNode::finish(const std::string& ended_by) {
   addExtraJson(&report, "plan", first_plan.str());
   addExtraField(&report, "paths_from", "pose");
   if (params_.min_visits > 1) addExtraField(&report, "requested_min_visits", params_.min_visits);
+  const bool startup_failed = gatekeeper_->gate().state() == StartupGate::State::kTimedOut;
+  addExtraField(&report, "not_ready", startup_failed ? gatekeeper_->gate().missing() : std::vector<int>());
+  addExtraField(&report, "missed_heartbeats", static_cast<long long>(detector_->missedTotal()));
 
   publishState();
   exit_code_ = report.complete ? 0 : kKernelExitIncomplete;
@@ -359,6 +369,7 @@ void KernelNode::finish(const std::string& ended_by) {
   // STOP to everyone, then give TCPROS time to deliver it before the node (and, required, the launch) ends.
   command_pub_.publish(
       makeCtrlSignal(QuadCtrlSignal::STOP, QuadCtrlSignal::ALL_ROBOTS, mission_->latestPlanId(), {}, ros::Time::now()));
+  gatekeeper_->end(ended_by);  // every node of the run exits on it
   shutdown_timer_ = node_.createWallTimer(
       ros::WallDuration(std::max(params_.shutdown_delay, 1e-3)), [](const ros::WallTimerEvent&) { ros::shutdown(); },
       true);

@@ -42,10 +42,13 @@ Eigen::Vector3d startPosition(const KinematicVehicleParams& p) {
 KinematicVehicleNode::KinematicVehicleNode(ros::NodeHandle private_node)
     : params_(KinematicVehicleParams::read(ParameterReader(private_node))),
       vehicle_(startPosition(params_), params_.speed) {
-  pose_pub_ = node_.advertise<geometry_msgs::PoseStamped>(poseTopic(params_.robot_id), 10);
+  const bool latch = true;  // the first pose reaches the robot while the startup gate still holds the clock (issue 11)
+  pose_pub_ = node_.advertise<geometry_msgs::PoseStamped>(poseTopic(params_.robot_id), 10, latch);
+  pose_pub_.publish(toPoseStamped(vehicle_.position(), params_.frame_id, ros::Time::now()));
   target_sub_ = node_.subscribe(targetTopic(params_.robot_id), 10, &KinematicVehicleNode::onTarget, this,
                                 ros::TransportHints().tcpNoDelay());
   timer_ = node_.createTimer(ros::Duration(1.0 / params_.rate), &KinematicVehicleNode::onTimer, this);
+  lifecycle_ = std::make_unique<RunLifecycle>(node_, "vehicle " + std::to_string(params_.robot_id));
 }
 
 void KinematicVehicleNode::onTarget(const geometry_msgs::PoseStamped& target) {

@@ -23,10 +23,12 @@ OfflineQuadParams OfflineQuadParams::read(const ParameterReader& params, const s
   p.planner.crit_dist = params.optionalDouble("crit_dist", p.planner.crit_dist);
   p.planner.reach_threshold = params.optionalDouble("reach_threshold", p.planner.reach_threshold);
   p.settle_speed = params.optionalDouble("settle_speed", p.settle_speed);
+  p.heartbeat_period = params.optionalDouble("heartbeat_period", p.heartbeat_period);
   p.planner.mode = p.control_mode;
   if (p.robot_id < 0) throw ParameterError("robot id must be non-negative, not " + std::to_string(p.robot_id));
   if (!std::isfinite(p.z)) throw ParameterError("flight height z must be a finite number");
   requirePositive(p.settle_speed, "settle_speed", "[m/s]");
+  requirePositive(p.heartbeat_period, "heartbeat_period", "[s]");
   return p;
 }
 
@@ -45,6 +47,11 @@ OfflineQuadNode::OfflineQuadNode(ros::NodeHandle private_node, const std::vector
       node_.subscribe(kCtrlSignalTopic, queue, &OfflineQuadNode::onCommand, this, ros::TransportHints().tcpNoDelay());
   pose_sub_ = node_.subscribe(poseTopic(params_.robot_id), 10, &OfflineQuadNode::onPose, this,
                               ros::TransportHints().tcpNoDelay());
+  lifecycle_ = std::make_unique<RunLifecycle>(node_, "quadOffline " + std::to_string(params_.robot_id));
+  heartbeat_ = std::make_unique<RobotHeartbeat>(node_, params_.robot_id, params_.heartbeat_period, [this] {
+    return has_pose_ && command_sub_.getNumPublishers() > 0 && completed_pub_.getNumSubscribers() > 0 &&
+           target_pub_.getNumSubscribers() > 0;
+  });
   ROS_INFO("quadOffline %d on %s: z %.2f m, %s mode; waiting for START", params_.robot_id, params_.map_file.c_str(),
            params_.z, params_.control_mode == ControlMode::kSim ? "sim" : "field");
 }
@@ -123,6 +130,7 @@ void OfflineQuadNode::estimateSpeed(const Eigen::Vector3d& position, const ros::
 
 void OfflineQuadNode::onPose(const geometry_msgs::PoseStamped& pose) {
   const Eigen::Vector3d position = positionOf(pose);
+  has_pose_ = true;
   estimateSpeed(position, pose.header.stamp);
   if (!commanded_) return;  // on the ground until the first command (thesis ch. 4)
   if (hold_request_) {

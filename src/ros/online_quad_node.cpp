@@ -32,6 +32,8 @@ OnlineQuadParams OnlineQuadParams::read(const ParameterReader& params, const std
   p.frame_id = params.optionalString("frame_id", p.frame_id);
   p.allow_unreachable = params.optionalBool("allow_unreachable", p.allow_unreachable);
   p.wait_for_monitor = params.optionalBool("wait_for_monitor", p.wait_for_monitor);
+  p.wait_for_run = params.optionalBool("wait_for_run", p.wait_for_run);
+  p.heartbeat_period = params.optionalDouble("heartbeat_period", p.heartbeat_period);
   p.start_held = params.optionalBool("start_held", p.start_held);
   p.planner.crit_dist = params.optionalDouble("crit_dist", p.planner.crit_dist);
   p.planner.reach_threshold = params.optionalDouble("reach_threshold", p.planner.reach_threshold);
@@ -49,6 +51,7 @@ OnlineQuadParams OnlineQuadParams::read(const ParameterReader& params, const std
                          std::to_string(p.min_visits));
   if (!std::isfinite(p.z)) throw ParameterError("flight height z must be a finite number");
   if (p.seed < 0) throw ParameterError("parameter ~seed must be non-negative");
+  requirePositive(p.heartbeat_period, "heartbeat_period", "[s]");
   if (!(p.epsilon > 0.0 && p.epsilon <= 0.25))
     throw ParameterError("parameter ~epsilon must be in (0, 0.25], not " + std::to_string(p.epsilon));
   return p;
@@ -106,6 +109,10 @@ OnlineQuadNode::OnlineQuadNode(ros::NodeHandle private_node, const std::string& 
                               ros::TransportHints().tcpNoDelay());
   held_ = params_.start_held;
   ctrl_sub_ = node_.subscribe(kCtrlSignalTopic, 10, &OnlineQuadNode::onCtrlSignal, this);
+  lifecycle_ = std::make_unique<RunLifecycle>(node_, "robot " + std::to_string(params_.robot_id));
+  heartbeat_ = std::make_unique<RobotHeartbeat>(node_, params_.robot_id, params_.heartbeat_period, [this] {
+    return has_pose_ && target_pub_.getNumSubscribers() > 0 && networkReady();
+  });
   ROS_INFO("robot %d/%d (%s) on %s: start %d, z %.2f m, %s mode, min visits %d", params_.robot_id, params_.robots,
            algorithm_->name().c_str(), params_.map_file.c_str(), start_, params_.z,
            params_.control_mode == ControlMode::kSim ? "sim" : "field", params_.min_visits);
@@ -123,6 +130,7 @@ bool OnlineQuadNode::networkReady() {
 
 void OnlineQuadNode::onPose(const geometry_msgs::PoseStamped& pose) {
   const Eigen::Vector3d position = positionOf(pose);
+  has_pose_ = true;
   if (!planner_->hasTarget()) planner_->setTargetVertex(start_, position);  // take off to the start
   if (planner_->update(position) && !finished_) {
     if (held_ || stopped_ || returning_ || landing_)
@@ -173,6 +181,7 @@ Eigen::Vector3d OnlineQuadNode::commandedTarget() const {
 
 void OnlineQuadNode::decideAt(VertexId current, const Eigen::Vector3d& position) {
   if (!networkReady()) return;  // hover at `current` until every robot and the monitor listen
+  if (params_.wait_for_run && !lifecycle_->started()) return;  // ... and until the monitor starts the run
   if (agent_->believesCoverageComplete(params_.min_visits)) {
     finished_ = true;
     ROS_INFO("robot %d: coverage complete (every vertex visited >= %d times); hovering at %d", params_.robot_id,

@@ -12,6 +12,7 @@
 
 #include "swarm_coverage/FinishSim.h"
 #include "swarm_coverage/ros/node_params.h"
+#include "swarm_coverage/ros/run_lifecycle.h"
 #include "swarm_coverage/sim/bullet_simulation.h"
 #include "swarm_coverage/sim/lock_step.h"
 
@@ -37,10 +38,10 @@ constexpr const char* kFinishSimService = "finish_sim";
 /// answers. When stepping starts, and after a timeout, the missing answers are forgiven (a late answer then counts
 /// for a later step). A robot silent for ~sync_drop_after wall seconds (2; its node died) is no longer waited for,
 /// so the clock runs on without it; its next target, if any, counts for the latest pose and makes it a member of the
-/// lock step again); ~wait_for_robots (true: the clock starts only
-/// once every quad_<i>/target has a publisher and every quad_<i>/pose ~pose_subscribers (2: the quad node, and the
-/// coverage monitor or kernelNode)
-/// subscribers, plus ~settle_time wall seconds (0.5), or after ~startup_timeout wall seconds (60)); ~start_time [s] (1:
+/// lock step again); ~wait_for_run (true: the clock stands at ~start_time, the poses published there every 0.05 s
+/// wall so the robots can see them and take off, until the run's gatekeeper (coverage_monitor, kernelNode)
+/// publishes STARTED on run_state: every robot has announced itself ready, issue 11; false: it runs at once);
+/// ~start_time [s] (1:
 /// the first clock value; 0 means "no clock" in ROS); ~images_dir (where the end-of-run pictures go; empty = none);
 /// ~frame_period_s [s of sim time] (0 = no video frames; else a top-view frame into images_dir/frames every that
 /// often); ~trail_spacing [m] (0.05); ~frame_id ("map"); ~seed (1: wind gusts, off by default); ~wind_mean_x,
@@ -60,10 +61,7 @@ struct BulletSimParams {
   double sync_timeout = 0.5;
   int sync_lag = 1;
   double sync_drop_after = 2.0;
-  bool wait_for_robots = true;
-  int pose_subscribers = 2;
-  double settle_time = 0.5;
-  double startup_timeout = 60.0;
+  bool wait_for_run = true;
   double start_time = 1.0;
   std::string images_dir;
   double frame_period_s = 0.0;
@@ -83,7 +81,7 @@ struct BulletSimParams {
 /// `quad_<i>/target` (PoseStamped: the point vehicle i flies to, yaw from its orientation). Service
 /// kFinishSimService (FinishSim): stop, render the pictures, return the statistics. A crashed vehicle is logged
 /// (ROS_ERROR), counted, and its pose is no longer published. At shutdown the pictures are rendered if no
-/// FinishSim call did it.
+/// FinishSim call did it. Exits when the run ends (ENDED on run_state) or the master is gone (RunLifecycle).
 ///
 /// Use from main(): construct, then run() until ROS shuts down (the node drives its own loop: it is the clock).
 class BulletSimNode {
@@ -99,8 +97,8 @@ class BulletSimNode {
  private:
   void onTarget(int robot, const geometry_msgs::PoseStamped& target);
   bool onFinish(FinishSim::Request& request, FinishSim::Response& response);
-  void waitForRobots();
-  bool robotsConnected() const;
+  /// Publishes the clock and poses at the start time until the run starts (~wait_for_run).
+  void waitForRun();
   void publishClockAndPoses();
   void waitForTargets();
   void pace();
@@ -130,6 +128,7 @@ class BulletSimNode {
   std::vector<ros::Publisher> pose_pubs_;
   std::vector<ros::Subscriber> target_subs_;
   ros::ServiceServer finish_srv_;
+  std::unique_ptr<RunLifecycle> lifecycle_;
 };
 
 }  // namespace swarm_coverage

@@ -17,6 +17,7 @@
 #include "swarm_coverage/core/metrics.h"
 #include "swarm_coverage/online/coverage_tracker.h"
 #include "swarm_coverage/ros/node_params.h"
+#include "swarm_coverage/ros/run_lifecycle.h"
 
 namespace swarm_coverage {
 
@@ -32,7 +33,8 @@ constexpr int kExitReportFailed = 1;
 /// complete), ~publish_rate [Hz of ROS time] (2: coverage, count_map and trails), ~sim_kind (written
 /// as "sim"."kind", default "kinematic"), ~frame_id ("map"), ~allow_unreachable (false), ~sim_service (empty;
 /// else the FinishSim service of the simulator, e.g. bullet_sim's "finish_sim": at the end the monitor calls it
-/// (waiting up to 5 s wall for it) and writes the simulator's "sim" figures and its "images" list).
+/// (waiting up to 5 s wall for it) and writes the simulator's "sim" figures and its "images" list),
+/// ~startup_timeout [s wall] (120: how long the startup gate waits for every robot, see below).
 struct CoverageMonitorParams {
   std::string map_file;
   int robots = 1;
@@ -48,6 +50,7 @@ struct CoverageMonitorParams {
   std::string frame_id = "map";
   bool allow_unreachable = false;
   std::string sim_service;
+  double startup_timeout = 120.0;
 
   /// @throw ParameterError for a missing or bad parameter.
   static CoverageMonitorParams read(const ParameterReader& params);
@@ -67,6 +70,15 @@ struct CoverageMonitorParams {
 /// real_time_factor, collisions: 0}, "ended_by": "coverage") atomically to ~report and shuts down (exit 0): with
 /// required="true" in the launch file this ends the whole run. After ~timeout it writes the report anyway
 /// ("ended_by": "timeout"). The exit code is kExitTimeout whenever the report's coverage is incomplete.
+///
+/// Startup gate and end of the run (issue 11, run_lifecycle.h): the monitor is the online run's gatekeeper. It
+/// publishes `run_state` (latched) WAITING, subscribes every `quad_<i>/heartbeat` and publishes STARTED when every
+/// robot has sent its first heartbeat (the robot is connected and has its first pose); sim_clock and bullet_sim hold
+/// /clock until then, and ~timeout, sim_time_s and wall_time_s count from then. If not every robot is ready within
+/// ~startup_timeout wall seconds, the run ends at once: "ended_by": "startup_timeout", the report's "not_ready" lists
+/// the robots that never came up (always present, empty otherwise), coverage incomplete, exit kExitTimeout. Whatever
+/// ends the run, the monitor publishes ENDED on `run_state` after writing the report (every node of the run exits on
+/// it) and shuts down 0.5 s (wall) later, so the message is delivered.
 ///
 /// Mission commands (issue 14): the service `mission_command` (srv/MissionCommand.srv) takes the ground
 /// station's commands and relays them to the quads on `quadCtrlSignal`: start, hold, resume, return and land to
@@ -93,6 +105,8 @@ class CoverageMonitorNode {
   bool allArrived() const;
   void checkDone();
   void finish(bool timed_out);
+  /// The startup gate opened (the run starts) or timed out (the run ends).
+  void onGate(StartupGate::State state);
   /// Sim seconds since the first valid ROS time seen (0 before).
   double elapsed();
   /// The `mission_command` service (issue 14): relays the command on quadCtrlSignal.
@@ -127,6 +141,10 @@ class CoverageMonitorNode {
   ros::Timer timer_;
   ros::ServiceServer command_service_;
   ros::Publisher ctrl_pub_;
+  std::unique_ptr<RunGatekeeper> gatekeeper_;
+  bool run_started_ = false;
+  bool startup_timed_out_ = false;
+  ros::WallTimer shutdown_timer_;
 };
 
 }  // namespace swarm_coverage

@@ -15,10 +15,12 @@
 #include "swarm_coverage/FieldVehicleState.h"
 #include "swarm_coverage/MissionCommand.h"
 #include "swarm_coverage/PathCompleted.h"
+#include "swarm_coverage/core/failure_detector.h"
 #include "swarm_coverage/core/metrics.h"
 #include "swarm_coverage/offline/coverage_planner.h"
 #include "swarm_coverage/offline/replan_mission.h"
 #include "swarm_coverage/ros/node_params.h"
+#include "swarm_coverage/ros/run_lifecycle.h"
 
 namespace swarm_coverage {
 
@@ -34,10 +36,11 @@ constexpr int kKernelExitReportFailed = 1;
 /// plan --algorithm` name; default defaultAlgorithm(|V|)), ~time_limit [s wall] (planner budget, default
 /// PlannerOptions' 5), ~seed (planner seed, default 1), ~min_visits (accepted for launch-file symmetry; offline
 /// plans visit every vertex at least once, so a value > 1 only draws a warning and the report states
-/// min_visits 1 with "requested_min_visits"), ~timeout [s of ROS time] (a robot whose heartbeat is silent this
-/// long, and at least ~min_wall_silence wall seconds (default 1: at 40x real time 5 s of sim time pass in 0.13 s of
-/// wall time, less than a hiccup of a loaded machine), is declared failed, default 5), ~startup_timeout [s wall] (a
-/// robot that never answers its START is declared failed, default 60), ~run_timeout [s of ROS time] (end with an
+/// min_visits 1 with "requested_min_visits"), ~timeout [s of ROS time] (a robot whose newest heartbeat on
+/// quad_<i>/heartbeat was sent this long ago, and from which nothing came for ~min_wall_silence wall seconds of
+/// listening (default 1), is declared failed, default 5; FailureDetector, core/failure_detector.h: it must exceed
+/// sim_clock's ~max_lead plus the robots' ~heartbeat_period), ~startup_timeout [s wall] (how long the startup gate
+/// waits for every robot's first heartbeat, default 120; then the run ends, "ended_by": "startup_timeout"), ~run_timeout [s of ROS time] (end with an
 /// incomplete report, default 600; 0 = none), ~resend_period [s of ROS time] (commands are repeated until answered,
 /// default 1), ~arrival_tolerance [m] (x/y distance at which a pose reaches a vertex, default 0.3), ~shutdown_delay [s
 /// wall] (between the final STOP and the shutdown, so it is delivered, default 0.5), ~sim_kind (written as
@@ -56,7 +59,7 @@ struct KernelParams {
   int min_visits = 1;
   double timeout = 5.0;
   double min_wall_silence = 1.0;
-  double startup_timeout = 60.0;
+  double startup_timeout = 120.0;
   double run_timeout = 600.0;
   double resend_period = 1.0;
   double arrival_tolerance = 0.3;
@@ -78,13 +81,17 @@ struct KernelParams {
 /// free cells on the flown paths) and `quad_<i>/trail` (nav_msgs/Path, latched); subscribes `pathCompleted`,
 /// `quad_<i>/pose` (progress) and `quad_<i>/target` (heartbeat). Protocol: offline_network.h.
 ///
-/// Run: the constructor plans (planCoverage; plan_id 1). Once `quadCtrlSignal` has ~robots subscribers (or
-/// after ~startup_timeout), each robot gets START with its closed walk, repeated every ~resend_period until it
-/// reports COMPLETED for that plan_id. A robot is done when it has reported COMPLETED and its pose has reached
+/// Run: the constructor plans (planCoverage; plan_id 1). kernelNode is the offline run's gatekeeper (issue 11,
+/// run_lifecycle.h): it publishes `run_state` WAITING and waits for every robot's first heartbeat on
+/// `quad_<i>/heartbeat` (sent once the robot hears kernelNode and has its vehicle's first pose); then it publishes
+/// STARTED (the clock starts) and each robot gets START with its closed walk, repeated every ~resend_period until
+/// it reports COMPLETED for that plan_id; ~run_timeout and the failure detection count from then. A robot not ready
+/// within ~startup_timeout ends the run at once ("ended_by": "startup_timeout", coverage incomplete, its id in the
+/// report's "not_ready", which is always present). A robot is done when it has reported COMPLETED and its pose has reached
 /// the end of its path (or ~resend_period after the report, whichever comes first).
 ///
-/// Failures (the thesis code never handled them): a robot not done whose heartbeat has been silent for
-/// ~timeout (or never came within ~startup_timeout), or that reports FAILED, is declared failed, sent STOP,
+/// Failures (the thesis code never handled them): a robot not done that the FailureDetector finds silent (its
+/// own heartbeat stamps, not the delivery of other topics), or that reports FAILED, is declared failed, sent STOP,
 /// and listed in the report's "failures" ({"robot", "time_s" (ROS time since the first START), "reason"}).
 /// The free vertices on no flown path are then replanned among the surviving robots from the last vertex each
 /// has reached (replanWalks: walks that end at each robot's start), sent as REPLAN with a new plan_id (one
@@ -95,9 +102,10 @@ struct KernelParams {
 ///
 /// End: the result JSON (makeCoverageReport; paths = the vertices each robot was seen to reach on its pose
 /// topic, so a failed robot's path ends where it failed; lower_bound = closedWalkLowerBound of the plan;
-/// extras "sim", "ended_by" (coverage | timeout | no-robots-left | replan-limit), "failures", "replans", "plan" (the
-/// first plan's max/total length), "paths_from": "pose") is written atomically to ~report, STOP goes to ALL_ROBOTS, and
-/// after ~shutdown_delay the node shuts down: exit 0 on complete coverage, kKernelExitIncomplete otherwise,
+/// extras "sim", "ended_by" (coverage | timeout | startup_timeout | no-robots-left | replan-limit), "failures",
+/// "replans", "plan" (the first plan's max/total length), "paths_from": "pose", "not_ready", "missed_heartbeats" (sum
+/// of the sequence gaps seen)) is written atomically to ~report, STOP goes to ALL_ROBOTS and ENDED to `run_state`
+/// (every node of the run exits on it), and after ~shutdown_delay the node shuts down: exit 0 on complete coverage, kKernelExitIncomplete otherwise,
 /// kKernelExitReportFailed if the report cannot be written. With required="true" this ends the launch.
 ///
 /// Mission commands (issue 14): the service `mission_command` (srv/MissionCommand.srv) takes the ground
@@ -117,9 +125,6 @@ class KernelNode {
  private:
   /// The ROS side of one robot (the mission keeps its plan and progress).
   struct RobotLink {
-    bool heard = false;  ///< a heartbeat came since the first START
-    ros::Time last_heard;
-    ros::WallTime last_heard_wall;
     ros::Time last_sent;    ///< zero: send at the next tick
     ros::Time reported_at;  ///< when its COMPLETED for the current plan came
     double z = 0.0;         ///< last pose height [m] (for the trail; the mission matches x, y to the plan)
@@ -131,7 +136,9 @@ class KernelNode {
 
   void onCompleted(const PathCompleted& report);
   void onPose(int robot, const geometry_msgs::PoseStamped& pose);
-  void onHeartbeat(int robot);
+  void onHeartbeat(const Heartbeat& heartbeat);
+  /// The startup gate opened (START follows) or timed out (the run ends).
+  void onGate(StartupGate::State state);
   /// Field runs (issue 12): a vehicle the field bridge reports out of the plan (lost, failed) is a failed robot.
   void onVehicleState(int robot, const FieldVehicleState& state);
   void onTimer(const ros::WallTimerEvent& event);
@@ -171,11 +178,13 @@ class KernelNode {
   std::vector<ros::Publisher> trail_pubs_;
   ros::Subscriber completed_sub_;
   std::vector<ros::Subscriber> pose_subs_;
-  std::vector<ros::Subscriber> heartbeat_subs_;
   std::vector<ros::Subscriber> vehicle_state_subs_;  ///< quad_<i>/state (field runs)
   ros::WallTimer timer_;
   ros::WallTimer shutdown_timer_;
   ros::ServiceServer command_service_;
+  std::unique_ptr<FailureDetector> detector_;
+  std::unique_ptr<RunGatekeeper> gatekeeper_;
+  bool gate_open_ = false;
 };
 
 }  // namespace swarm_coverage

@@ -6,9 +6,11 @@
 #include <geometry_msgs/PoseStamped.h>
 #include <ros/ros.h>
 
+#include <memory>
 #include <string>
 
 #include "swarm_coverage/ros/node_params.h"
+#include "swarm_coverage/ros/run_lifecycle.h"
 #include "swarm_coverage/sim/kinematic_vehicle.h"
 
 namespace swarm_coverage {
@@ -29,7 +31,9 @@ struct KinematicVehicleParams {
   static KinematicVehicleParams read(const ParameterReader& params);
 };
 
-/// Vehicle `robot_id`: subscribes `quad_<i>/target`, publishes `quad_<i>/pose` at ~rate.
+/// Vehicle `robot_id`: subscribes `quad_<i>/target`, publishes `quad_<i>/pose` at ~rate of ROS time, latched, the
+/// first one at construction (so the robot sees it while the startup gate still holds the clock, issue 11). Exits
+/// when the run ends or the master is gone (RunLifecycle).
 class KinematicVehicleNode {
  public:
   /// @throw ParameterError (see KinematicVehicleParams; also a robot id without a start in ~starts).
@@ -47,6 +51,7 @@ class KinematicVehicleNode {
   ros::Publisher pose_pub_;
   ros::Subscriber target_sub_;
   ros::Timer timer_;
+  std::unique_ptr<RunLifecycle> lifecycle_;
 };
 
 }  // namespace swarm_coverage

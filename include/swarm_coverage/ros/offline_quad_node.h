@@ -15,6 +15,7 @@
 #include "swarm_coverage/QuadCtrlSignal.h"
 #include "swarm_coverage/core/navigation_graph.h"
 #include "swarm_coverage/ros/node_params.h"
+#include "swarm_coverage/ros/run_lifecycle.h"
 #include "swarm_coverage/sim/waypoint_planner.h"
 
 namespace swarm_coverage {
@@ -25,7 +26,8 @@ namespace swarm_coverage {
 /// of a path into metres; the same map kernelNode plans on), ~z [m] (flight height, default 1.0),
 /// ~control_mode (sim|field, default sim), ~frame_id ("map"), ~crit_dist, ~reach_threshold [m]
 /// (WaypointPlannerParams), ~settle_speed [m/s] (0.2: a new plan's first vertex counts as reached only once the vehicle
-/// is slower than this, see OfflineQuadNode). The thesis's positional arguments (Table 7.1, offline robot controller)
+/// is slower than this, see OfflineQuadNode), ~heartbeat_period [s of ROS time] (1.0: quad_<i>/heartbeat, the heartbeat
+/// kernelNode's FailureDetector judges, RobotHeartbeat). The thesis's positional arguments (Table 7.1, offline robot controller)
 /// override the same parameters when given: `ROBOT_ID Z CONTROL_MODE` (any leading part). The thesis's controller took
 /// no map argument; ours needs ~map for the geometry.
 struct OfflineQuadParams {
@@ -36,6 +38,7 @@ struct OfflineQuadParams {
   std::string frame_id = "map";
   WaypointPlannerParams planner;
   double settle_speed = 0.2;
+  double heartbeat_period = 1.0;
 
   /// @throw ParameterError for a missing or malformed parameter.
   static OfflineQuadParams read(const ParameterReader& params, const std::vector<std::string>& positional);
@@ -44,7 +47,10 @@ struct OfflineQuadParams {
 /// Robot `robot_id` of the offline network.
 ///
 /// Topics: subscribes `quadCtrlSignal` (QuadCtrlSignal) and `quad_<i>/pose`; publishes `quad_<i>/target` (once
-/// per pose received, while it has a command: the heartbeat kernelNode watches) and `pathCompleted`.
+/// per pose received, while it has a command), `pathCompleted` and `quad_<i>/heartbeat` (Heartbeat, latched: the
+/// first one once kernelNode's commands and the vehicle are connected and the first pose arrived, the startup gate's
+/// announcement; then one every ~heartbeat_period of ROS time: what kernelNode's failure detection judges). It
+/// exits when the run ends (ENDED on `run_state`) or the master is gone (RunLifecycle).
 ///
 /// Behaviour: it publishes nothing and the vehicle stays on the ground until the first START (or REPLAN) for its
 /// id. Then it flies the path: first to path[0] at height z, then to each next vertex once the way-point planner
@@ -105,12 +111,15 @@ class OfflineQuadNode {
   bool heading_home_ = false;  ///< path_ is the way home
   bool landing_ = false;       ///< LAND
   VertexId home_ = -1;         ///< the first plan's first vertex
+  bool has_pose_ = false;      ///< a pose has arrived (readiness)
 
   ros::NodeHandle node_;
   ros::Publisher target_pub_;
   ros::Publisher completed_pub_;
   ros::Subscriber command_sub_;
   ros::Subscriber pose_sub_;
+  std::unique_ptr<RunLifecycle> lifecycle_;
+  std::unique_ptr<RobotHeartbeat> heartbeat_;
 };
 
 }  // namespace swarm_coverage

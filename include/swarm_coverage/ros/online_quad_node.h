@@ -15,6 +15,7 @@
 #include "swarm_coverage/QuadCtrlSignal.h"
 #include "swarm_coverage/online/online_algorithm.h"
 #include "swarm_coverage/ros/node_params.h"
+#include "swarm_coverage/ros/run_lifecycle.h"
 #include "swarm_coverage/sim/waypoint_planner.h"
 
 namespace swarm_coverage {
@@ -26,7 +27,9 @@ namespace swarm_coverage {
 /// ~start (this robot's start; default starts[robot_id]; must agree with ~starts when both are given),
 /// ~min_visits (default 1), ~seed (run seed, default 0; the robot's tie-breaking stream is robotSeed(seed, id)),
 /// ~frame_id (default "map"), ~allow_unreachable (default false), ~wait_for_monitor (default true: the first
-/// decision waits until the coverage monitor listens too), ~crit_dist, ~reach_threshold [m] (WaypointPlannerParams).
+/// decision waits until the coverage monitor listens too), ~wait_for_run (default true: the first decision also waits
+/// for the monitor's STARTED on run_state, issue 11), ~heartbeat_period [s of ROS time] (1.0: quad_<i>/heartbeat,
+/// RobotHeartbeat), ~crit_dist, ~reach_threshold [m] (WaypointPlannerParams).
 /// quadPatrolGRAPH only: ~uniform_p (default false: run the offline phase, thesis 3.4.1, optimizeTransitionMatrix
 /// through its cache), ~epsilon (the offline phase's floor, default 0.1), ~offline_cache (cache folder, default
 /// defaultOfflinePhaseCacheDir(); "" = no cache).
@@ -45,6 +48,8 @@ struct OnlineQuadParams {
   std::string frame_id = "map";
   bool allow_unreachable = false;
   bool wait_for_monitor = true;
+  bool wait_for_run = true;
+  double heartbeat_period = 1.0;
   /// ~start_held: begin held (hover at the start) until the monitor relays START or RESUME (issue 14).
   bool start_held = false;
   WaypointPlannerParams planner;
@@ -72,6 +77,12 @@ struct OnlineQuadParams {
 /// monitor, ~wait_for_monitor) as subscriber; TCPROS then delivers every update in order. The node never exits
 /// by itself (the thesis code published and shut down in the same tick): it hovers, and the coverage monitor
 /// ends the run.
+///
+/// Run life (issue 11, run_lifecycle.h): the robot is ready when every expected subscriber listens on
+/// `updateLRTACount`, its target has a subscriber (the vehicle) and its first pose has arrived; it then sends its
+/// first heartbeat on `quad_<i>/heartbeat` (the monitor's startup gate) and one every ~heartbeat_period. Its first
+/// decision waits for the monitor's STARTED (~wait_for_run). It exits when the run ends (ENDED on `run_state`) or the
+/// master is gone.
 ///
 /// Mission commands (issue 14): it also subscribes `quadCtrlSignal` (QuadCtrlSignal, from the coverage monitor,
 /// which relays the ground station). Each takes effect once the current move is finished (the count update of
@@ -119,6 +130,7 @@ class OnlineQuadNode {
   bool stopped_ = false;    ///< STOP: left out of the mission, hovers for good
   bool returning_ = false;  ///< RETURN: flies home, then hovers
   bool landing_ = false;    ///< LAND: descends at the reached vertex
+  bool has_pose_ = false;   ///< a pose has arrived (readiness)
 
   ros::NodeHandle node_;
   ros::Publisher target_pub_;
@@ -126,6 +138,8 @@ class OnlineQuadNode {
   ros::Subscriber pose_sub_;
   ros::Subscriber update_sub_;
   ros::Subscriber ctrl_sub_;
+  std::unique_ptr<RunLifecycle> lifecycle_;
+  std::unique_ptr<RobotHeartbeat> heartbeat_;
 };
 
 /// The main() of one quad executable: ros::init has run; builds and spins an OnlineQuadNode.

@@ -4,24 +4,44 @@
 
 #include <ros/ros.h>
 
+#include <memory>
+#include <vector>
+
+#include "swarm_coverage/Heartbeat.h"
 #include "swarm_coverage/ros/node_params.h"
+#include "swarm_coverage/ros/run_lifecycle.h"
+#include "swarm_coverage/sim/clock_leash.h"
 
 namespace swarm_coverage {
 
 /// Parameters: ~rate_factor (sim seconds per wall second, default 20), ~publish_rate (wall Hz of /clock
 /// messages, default 100; each message advances the clock by rate_factor / publish_rate [s], so a larger
 /// factor means larger steps, not more messages), ~start_time (the first clock value [s], default 1; ROS
-/// treats time 0 as "no clock yet").
+/// treats time 0 as "no clock yet"), ~wait_for_run (true: the clock stands at start_time until the run's gatekeeper
+/// publishes STARTED on run_state, issue 11), ~robots (0: no leash; N: the clock follows robots 0..N-1's heartbeats,
+/// see SimClockNode), ~max_lead [s of sim time] (2.0; must exceed the robots' ~heartbeat_period (1.0) plus one clock
+/// step), ~drop_after [s wall] (3.0: a robot silent this long no longer holds the clock).
 struct SimClockParams {
   double rate_factor = 20.0;
   double publish_rate = 100.0;
   double start_time = 1.0;
+  bool wait_for_run = true;
+  int robots = 0;
+  double max_lead = 2.0;
+  double drop_after = 3.0;
 
-  /// @throw ParameterError unless rate_factor, publish_rate > 0 and start_time >= 0.
+  /// @throw ParameterError unless rate_factor, publish_rate, max_lead, drop_after > 0, start_time >= 0, robots >= 0.
   static SimClockParams read(const ParameterReader& params);
 };
 
 /// Publishes rosgraph_msgs/Clock on /clock from a wall-clock timer (it never reads sim time itself).
+///
+/// Before the run starts it publishes start_time at every tick (so every node has a valid ROS time while the clock
+/// stands). With ~robots N it subscribes `quad_<i>/heartbeat` and never advances the clock beyond ~max_lead past the
+/// newest heartbeat stamp of the slowest robot that is still heard (ClockLeash): on a loaded machine the clock slows
+/// down to the robots' pace instead of running ahead of them, so a heartbeat timeout in sim time means a robot that
+/// is really silent (failure_detector.h). A robot silent for ~drop_after wall seconds (its node died) no longer
+/// holds the clock. Exits when the run ends or the master is gone (RunLifecycle).
 class SimClockNode {
  public:
   /// @throw ParameterError for a bad parameter.
@@ -30,13 +50,19 @@ class SimClockNode {
 
  private:
   void onTick(const ros::WallTimerEvent& event);
+  void onHeartbeat(const Heartbeat& heartbeat);
+  void publish();
 
   SimClockParams params_;
   double step_ = 0.0;  ///< [s] of sim time per message
   double now_ = 0.0;   ///< [s]
+  bool running_ = false;
+  std::unique_ptr<ClockLeash> leash_;
   ros::NodeHandle node_;
   ros::Publisher clock_pub_;
+  std::vector<ros::Subscriber> heartbeat_subs_;
   ros::WallTimer timer_;
+  std::unique_ptr<RunLifecycle> lifecycle_;
 };
 
 }  // namespace swarm_coverage

@@ -19,5 +19,9 @@ inline std::string targetTopic(int robot) { return "quad_" + std::to_string(robo
 inline std::string poseTopic(int robot) { return "quad_" + std::to_string(robot) + "/pose"; }
 /// `quad_<i>/trail`: robot i's walk so far (coverage monitor).
 inline std::string trailTopic(int robot) { return "quad_" + std::to_string(robot) + "/trail"; }
+/// `quad_<i>/heartbeat`: robot i's readiness, then its heartbeats (Heartbeat, latched; issue 11).
+inline std::string heartbeatTopic(int robot) { return "quad_" + std::to_string(robot) + "/heartbeat"; }
+/// The run's state (RunState, latched): WAITING, STARTED, ENDED, from the run's required node (issue 11).
+constexpr const char* kRunStateTopic = "run_state";
 
 }  // namespace swarm_coverage

@@ -1,0 +1,118 @@
+/// @file run_lifecycle.h
+/// The life of a run as its nodes see it (issue 11 items 1 and 3): a run starts when its required node (the
+/// gatekeeper: coverage_monitor online, kernelNode offline) has heard every robot ready, and every node of the run
+/// exits within a few seconds when the run ends for any reason: the gatekeeper's ENDED on `run_state`, or a ROS
+/// master that no longer answers (roslaunch interrupted while it was still starting nodes, a killed master).
+#pragma once
+
+#include <ros/ros.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "swarm_coverage/Heartbeat.h"
+#include "swarm_coverage/RunState.h"
+#include "swarm_coverage/core/startup_gate.h"
+
+namespace swarm_coverage {
+
+/// Seconds [wall] between two checks of the master (ros::master::check).
+constexpr double kMasterCheckPeriod = 1.0;
+/// Failed master checks in a row after which a node ends (about 2 s after the master died).
+constexpr int kMasterChecksToFail = 2;
+
+/// Every node's view of the run: subscribes `run_state` (latched) and checks the master every kMasterCheckPeriod
+/// wall seconds. Calls `on_end(why)` once, when the gatekeeper publishes ENDED or after kMasterChecksToFail failed
+/// master checks; the default action is ros::shutdown() (the node's spin returns and it exits).
+class RunLifecycle {
+ public:
+  using EndAction = std::function<void(const std::string& why)>;
+
+  /// @param who the node's name for the log ("robot 3", "sim_clock")
+  RunLifecycle(ros::NodeHandle node, const std::string& who, EndAction on_end = EndAction());
+
+  /// True once the gatekeeper has published STARTED (or ENDED).
+  bool started() const { return started_; }
+  bool ended() const { return ended_; }
+  /// Called once when STARTED arrives (e.g. a clock starts advancing).
+  void onStarted(std::function<void()> callback) { on_started_ = std::move(callback); }
+
+ private:
+  void onRunState(const RunState& state);
+  void onMasterCheck(const ros::WallTimerEvent& event);
+  void end(const std::string& why);
+
+  std::string who_;
+  EndAction on_end_;
+  std::function<void()> on_started_;
+  bool started_ = false;
+  bool ended_ = false;
+  int failed_checks_ = 0;
+  ros::NodeHandle node_;
+  ros::Subscriber state_sub_;
+  ros::WallTimer master_timer_;
+};
+
+/// The gatekeeper's side (coverage_monitor, kernelNode): subscribes every `quad_<i>/heartbeat`, opens the
+/// StartupGate when every robot has sent its first one, and publishes `run_state` (latched): WAITING at
+/// construction, STARTED when the gate opens, ENDED from end(). Polls the gate every 0.1 s of wall time (the clock
+/// stands still until it opens) and calls `on_gate` once, with kOpen or kTimedOut. Every heartbeat (before and after
+/// the gate) is passed to `on_heartbeat`.
+class RunGatekeeper {
+ public:
+  using HeartbeatCallback = std::function<void(const Heartbeat& heartbeat)>;
+  using GateCallback = std::function<void(StartupGate::State state)>;
+
+  /// @param startup_timeout_s [s wall] how long to wait for the robots, from now
+  RunGatekeeper(ros::NodeHandle node, int robots, double startup_timeout_s, GateCallback on_gate,
+                HeartbeatCallback on_heartbeat = HeartbeatCallback());
+
+  const StartupGate& gate() const { return gate_; }
+  /// Publishes ENDED with `ended_by` (and the robots never ready when the gate timed out). Idempotent.
+  void end(const std::string& ended_by);
+  /// Drops the heartbeat subscriptions (the online monitor needs them for the gate only).
+  void stopListening();
+
+ private:
+  void onHeartbeat(const Heartbeat& heartbeat);
+  void onPoll(const ros::WallTimerEvent& event);
+  void publish(std::uint8_t state, const std::string& ended_by);
+
+  StartupGate gate_;
+  GateCallback on_gate_;
+  HeartbeatCallback on_heartbeat_;
+  bool ended_ = false;
+  ros::NodeHandle node_;
+  ros::Publisher state_pub_;
+  std::vector<ros::Subscriber> heartbeat_subs_;
+  ros::WallTimer poll_timer_;
+};
+
+/// A robot's side (online quads, quadOffline): polls `is_ready` every 0.1 s of wall time; once it is true, sends
+/// the first Heartbeat on `quad_<i>/heartbeat` (latched: the gatekeeper's announcement) and then one every
+/// `period_s` of ROS time, from a ROS-time timer: under /use_sim_time a robot that gets no CPU sends nothing,
+/// and sim_clock waits for it (ClockLeash).
+class RobotHeartbeat {
+ public:
+  /// @param period_s [s of ROS time] (> 0)
+  RobotHeartbeat(ros::NodeHandle node, int robot, double period_s, std::function<bool()> is_ready);
+  bool ready() const { return ready_; }
+
+ private:
+  void onPoll(const ros::WallTimerEvent& event);
+  void beat();
+
+  int robot_;
+  double period_s_;
+  std::function<bool()> is_ready_;
+  bool ready_ = false;
+  std::uint32_t seq_ = 0;
+  ros::NodeHandle node_;
+  ros::Publisher pub_;
+  ros::WallTimer poll_timer_;
+  ros::Timer beat_timer_;
+};
+
+}  // namespace swarm_coverage
