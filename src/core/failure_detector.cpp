@@ -11,7 +11,8 @@ FailureDetector::FailureDetector(int robots, const FailureDetectorParams& params
   if (robots < 1) throw std::invalid_argument("FailureDetector: robots must be >= 1, not " + std::to_string(robots));
   if (!(params.timeout_s > 0.0) || !std::isfinite(params.timeout_s))
     throw std::invalid_argument("FailureDetector: timeout must be > 0 [s]");
-  if (!(params.min_wall_silence_s >= 0.0)) throw std::invalid_argument("FailureDetector: min wall silence must be >= 0");
+  if (!(params.min_wall_silence_s >= 0.0))
+    throw std::invalid_argument("FailureDetector: min wall silence must be >= 0");
   if (!(params.max_credited_gap_s > 0.0)) throw std::invalid_argument("FailureDetector: max credited gap must be > 0");
   robots_.resize(static_cast<std::size_t>(robots));
 }
@@ -74,9 +75,7 @@ void FailureDetector::remove(int i) { robot(i).watched = false; }
 
 bool FailureDetector::watched(int i) const { return robot(i).watched; }
 
-double FailureDetector::silence(int i, double now_s) const {
-  return started_ ? now_s - robot(i).last_sent_s : 0.0;
-}
+double FailureDetector::silence(int i, double now_s) const { return started_ ? now_s - robot(i).last_sent_s : 0.0; }
 
 double FailureDetector::wallSilence(int i) const { return listened_ - robot(i).listened_at_heard; }
 

@@ -9,19 +9,30 @@ StartupGate::StartupGate(int robots, double timeout_s, double begin_s) : timeout
   if (robots < 1) throw std::invalid_argument("StartupGate: robots must be >= 1, not " + std::to_string(robots));
   if (!(timeout_s > 0.0)) throw std::invalid_argument("StartupGate: timeout must be > 0 [s]");
   ready_.assign(static_cast<std::size_t>(robots), false);
+  heard_.assign(static_cast<std::size_t>(robots), false);
 }
 
-void StartupGate::announce(int robot) {
+void StartupGate::check(int robot) const {
   if (robot < 0 || robot >= robotCount())
     throw std::out_of_range("StartupGate: robot " + std::to_string(robot) + " outside 0.." +
                             std::to_string(robotCount() - 1));
+}
+
+void StartupGate::hear(int robot) {
+  check(robot);
+  if (state_ == State::kWaiting) heard_[static_cast<std::size_t>(robot)] = true;
+}
+
+void StartupGate::announce(int robot) {
+  check(robot);
   if (state_ != State::kWaiting || ready_[static_cast<std::size_t>(robot)]) return;
+  heard_[static_cast<std::size_t>(robot)] = true;
   ready_[static_cast<std::size_t>(robot)] = true;
   ++ready_count_;
 }
 
 bool StartupGate::ready(int robot) const {
-  if (robot < 0 || robot >= robotCount()) throw std::out_of_range("StartupGate: robot out of range");
+  check(robot);
   return ready_[static_cast<std::size_t>(robot)];
 }
 
@@ -38,6 +49,17 @@ std::vector<int> StartupGate::missing() const {
   std::vector<int> out;
   for (int i = 0; i < robotCount(); ++i)
     if (!ready_[static_cast<std::size_t>(i)]) out.push_back(i);
+  return out;
+}
+
+}  // namespace swarm_coverage
+
+namespace swarm_coverage {
+
+std::vector<int> StartupGate::unheard() const {
+  std::vector<int> out;
+  for (int i = 0; i < robotCount(); ++i)
+    if (!heard_[static_cast<std::size_t>(i)]) out.push_back(i);
   return out;
 }
 

@@ -226,6 +226,7 @@ void CoverageMonitorNode::finish(bool timed_out) {
   addExtraField(&report, "left_out", left_out);
   addExtraField(&report, "not_arrived", not_arrived);
   addExtraField(&report, "not_ready", startup_timed_out_ ? gatekeeper_->gate().missing() : std::vector<int>());
+  addExtraField(&report, "never_heard", startup_timed_out_ ? gatekeeper_->gate().unheard() : std::vector<int>());
   addExtraField(&report, "rejected_updates", tracker_->rejectedCount());
   addExtraField(&report, "duplicate_updates", tracker_->duplicateCount());
   publishState();

@@ -153,6 +153,7 @@ void KernelNode::sendCommand(int i) {
 
 void KernelNode::onHeartbeat(const Heartbeat& heartbeat) {
   if (done_) return;
+  links_[static_cast<std::size_t>(heartbeat.robot)].plan_in_hand = heartbeat.plan_id;
   detector_->heard(heartbeat.robot, heartbeat.seq, heartbeat.header.stamp.toSec(), ros::Time::now().toSec(),
                    ros::WallTime::now().toSec());
 }
@@ -242,8 +243,8 @@ void KernelNode::onTimer(const ros::WallTimerEvent& /*event*/) {
       mission_->acceptCompletion(i);
       continue;
     }
-    if (link.last_sent.isZero() || now < link.last_sent || (now - link.last_sent).toSec() >= params_.resend_period)
-      sendCommand(i);
+    const double period = params_.resend_period * (link.plan_in_hand == mission_->planId(i) ? 10.0 : 1.0);
+    if (link.last_sent.isZero() || now < link.last_sent || (now - link.last_sent).toSec() >= period) sendCommand(i);
   }
   if (done_) return;
   if (params_.run_timeout > 0.0 && elapsed() > params_.run_timeout) {
@@ -350,6 +351,7 @@ void KernelNode::finish(const std::string& ended_by) {
   if (params_.min_visits > 1) addExtraField(&report, "requested_min_visits", params_.min_visits);
   const bool startup_failed = gatekeeper_->gate().state() == StartupGate::State::kTimedOut;
   addExtraField(&report, "not_ready", startup_failed ? gatekeeper_->gate().missing() : std::vector<int>());
+  addExtraField(&report, "never_heard", startup_failed ? gatekeeper_->gate().unheard() : std::vector<int>());
   addExtraField(&report, "missed_heartbeats", static_cast<long long>(detector_->missedTotal()));
 
   publishState();

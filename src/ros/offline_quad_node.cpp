@@ -48,10 +48,11 @@ OfflineQuadNode::OfflineQuadNode(ros::NodeHandle private_node, const std::vector
   pose_sub_ = node_.subscribe(poseTopic(params_.robot_id), 10, &OfflineQuadNode::onPose, this,
                               ros::TransportHints().tcpNoDelay());
   lifecycle_ = std::make_unique<RunLifecycle>(node_, "quadOffline " + std::to_string(params_.robot_id));
-  heartbeat_ = std::make_unique<RobotHeartbeat>(node_, params_.robot_id, params_.heartbeat_period, [this] {
-    return has_pose_ && command_sub_.getNumPublishers() > 0 && completed_pub_.getNumSubscribers() > 0 &&
-           target_pub_.getNumSubscribers() > 0;
-  });
+  heartbeat_ = std::make_unique<RobotHeartbeat>(
+      node_, params_.robot_id, params_.heartbeat_period,
+      [this] { return has_pose_ && target_pub_.getNumSubscribers() > 0; },
+      [this] { return command_sub_.getNumPublishers() > 0 && completed_pub_.getNumSubscribers() > 0; },
+      [this] { return plan_id_; });
   ROS_INFO("quadOffline %d on %s: z %.2f m, %s mode; waiting for START", params_.robot_id, params_.map_file.c_str(),
            params_.z, params_.control_mode == ControlMode::kSim ? "sim" : "field");
 }
@@ -108,6 +109,7 @@ void OfflineQuadNode::onCommand(const QuadCtrlSignal& signal) {
   hold_request_ = false;
   ROS_INFO("quadOffline %d: %s plan %u, %zu vertices from %d", params_.robot_id, commandName(signal.command), plan_id_,
            path_.size(), path_.front());
+  heartbeat_->beatNow();  // kernelNode stops repeating the command once a heartbeat names its plan
 }
 
 void OfflineQuadNode::approachPlanStart(const Eigen::Vector3d& position) {

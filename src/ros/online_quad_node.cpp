@@ -110,9 +110,9 @@ OnlineQuadNode::OnlineQuadNode(ros::NodeHandle private_node, const std::string& 
   held_ = params_.start_held;
   ctrl_sub_ = node_.subscribe(kCtrlSignalTopic, 10, &OnlineQuadNode::onCtrlSignal, this);
   lifecycle_ = std::make_unique<RunLifecycle>(node_, "robot " + std::to_string(params_.robot_id));
-  heartbeat_ = std::make_unique<RobotHeartbeat>(node_, params_.robot_id, params_.heartbeat_period, [this] {
-    return has_pose_ && target_pub_.getNumSubscribers() > 0 && networkReady();
-  });
+  heartbeat_ = std::make_unique<RobotHeartbeat>(
+      node_, params_.robot_id, params_.heartbeat_period,
+      [this] { return has_pose_ && target_pub_.getNumSubscribers() > 0; }, [this] { return networkReady(); });
   ROS_INFO("robot %d/%d (%s) on %s: start %d, z %.2f m, %s mode, min visits %d", params_.robot_id, params_.robots,
            algorithm_->name().c_str(), params_.map_file.c_str(), start_, params_.z,
            params_.control_mode == ControlMode::kSim ? "sim" : "field", params_.min_visits);

@@ -63,7 +63,10 @@ void RunGatekeeper::onHeartbeat(const Heartbeat& heartbeat) {
                       gate_.robotCount());
     return;
   }
-  gate_.announce(heartbeat.robot);
+  if (heartbeat.ready)
+    gate_.announce(heartbeat.robot);
+  else
+    gate_.hear(heartbeat.robot);
   if (on_heartbeat_) on_heartbeat_(heartbeat);
 }
 
@@ -102,20 +105,35 @@ void RunGatekeeper::publish(std::uint8_t state, const std::string& ended_by) {
   state_pub_.publish(message);
 }
 
-RobotHeartbeat::RobotHeartbeat(ros::NodeHandle node, int robot, double period_s, std::function<bool()> is_ready)
-    : robot_(robot), period_s_(period_s), is_ready_(std::move(is_ready)), node_(node) {
+RobotHeartbeat::RobotHeartbeat(ros::NodeHandle node, int robot, double period_s, std::function<bool()> is_up,
+                               std::function<bool()> is_ready, std::function<std::uint32_t()> plan_id)
+    : robot_(robot),
+      period_s_(period_s),
+      is_up_(std::move(is_up)),
+      is_ready_(std::move(is_ready)),
+      plan_id_(std::move(plan_id)),
+      node_(node) {
   const bool latch = true;
   pub_ = node_.advertise<Heartbeat>(heartbeatTopic(robot_), 10, latch);
   poll_timer_ = node_.createWallTimer(ros::WallDuration(kPollPeriod), &RobotHeartbeat::onPoll, this);
 }
 
 void RobotHeartbeat::onPoll(const ros::WallTimerEvent& /*event*/) {
+  if (!up_) {
+    if (!is_up_()) return;
+    up_ = true;
+    beat_timer_ = node_.createTimer(ros::Duration(period_s_), [this](const ros::TimerEvent&) { beat(); });
+    beat();
+  }
   if (ready_ || !is_ready_()) return;
   ready_ = true;
   poll_timer_.stop();
   ROS_INFO("robot %d: ready (connected, first pose in)", robot_);
   beat();
-  beat_timer_ = node_.createTimer(ros::Duration(period_s_), [this](const ros::TimerEvent&) { beat(); });
+}
+
+void RobotHeartbeat::beatNow() {
+  if (up_) beat();
 }
 
 void RobotHeartbeat::beat() {
@@ -123,6 +141,8 @@ void RobotHeartbeat::beat() {
   message.header.stamp = ros::Time::now();
   message.robot = robot_;
   message.seq = ++seq_;
+  message.ready = ready_;
+  message.plan_id = plan_id_ ? plan_id_() : 0u;
   pub_.publish(message);
 }
 

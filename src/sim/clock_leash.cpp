@@ -10,7 +10,8 @@ namespace swarm_coverage {
 ClockLeash::ClockLeash(int robots, double max_lead_s, double drop_after_s)
     : max_lead_s_(max_lead_s), drop_after_s_(drop_after_s) {
   if (robots < 1) throw std::invalid_argument("ClockLeash: robots must be >= 1, not " + std::to_string(robots));
-  if (!(max_lead_s > 0.0) || !std::isfinite(max_lead_s)) throw std::invalid_argument("ClockLeash: max lead must be > 0");
+  if (!(max_lead_s > 0.0) || !std::isfinite(max_lead_s))
+    throw std::invalid_argument("ClockLeash: max lead must be > 0");
   if (!(drop_after_s > 0.0)) throw std::invalid_argument("ClockLeash: drop_after must be > 0 [s]");
   robots_.resize(static_cast<std::size_t>(robots));
 }

@@ -32,6 +32,18 @@ TEST(StartupGate, TimesOutNamingTheRobotsThatNeverCameUp) {
   EXPECT_EQ(gate.missing(), std::vector<int>({0, 2}));
 }
 
+TEST(StartupGate, TellsRobotsThatAreUpButNotReadyFromThoseNeverHeard) {
+  StartupGate gate(3, 1.0, 0.0);
+  gate.hear(0);      // up, waiting for its peers
+  gate.announce(1);  // ready (and so heard)
+  EXPECT_EQ(gate.poll(0.5), StartupGate::State::kWaiting);
+  EXPECT_EQ(gate.missing(), std::vector<int>({0, 2}));
+  EXPECT_EQ(gate.unheard(), std::vector<int>({2}));
+  EXPECT_EQ(gate.poll(2.0), StartupGate::State::kTimedOut);
+  gate.hear(2);  // too late
+  EXPECT_EQ(gate.unheard(), std::vector<int>({2}));
+}
+
 TEST(StartupGate, OpenAndTimedOutAreFinal) {
   StartupGate open(1, 1.0, 0.0);
   open.announce(0);
@@ -52,6 +64,7 @@ TEST(StartupGate, RejectsBadArguments) {
   StartupGate gate(2, 1.0, 0.0);
   EXPECT_THROW(gate.announce(2), std::out_of_range);
   EXPECT_THROW(gate.announce(-1), std::out_of_range);
+  EXPECT_THROW(gate.hear(2), std::out_of_range);
 }
 
 }  // namespace

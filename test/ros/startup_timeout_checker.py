@@ -5,8 +5,9 @@ that never announced themselves in "not_ready", report incomplete coverage, and 
 robot moved (every path is its start alone) and the sim time is 0. It also checks that the gatekeeper published
 ENDED on run_state with the same robots.
 
-Private params: ~report, ~robots, ~starts (comma list), ~expect_not_ready (comma list of robot ids), ~wait (wall seconds
-to wait for the report, default 60)."""
+Private params: ~report, ~robots, ~starts (comma list), ~expect_not_ready (comma list of robot ids: never ready),
+~expect_never_heard (comma list: never sent a heartbeat at all; default ~expect_not_ready), ~wait (wall seconds to wait
+for the report, default 60)."""
 import sys
 import threading
 import unittest
@@ -38,13 +39,14 @@ class StartupTimeoutTest(unittest.TestCase):
     def setUp(self):
         self.assertIsNotNone(self.report, 'no report appeared')
 
-    def expected(self):
-        text = str(rospy.get_param('~expect_not_ready'))
+    def expected(self, name='~expect_not_ready'):
+        text = str(rospy.get_param(name, rospy.get_param('~expect_not_ready')))
         return [int(x) for x in text.split(',') if x.strip()]
 
     def test_ended_by_startup_timeout_naming_the_missing_robots(self):
         self.assertEqual(self.report['ended_by'], 'startup_timeout')
         self.assertEqual(self.report['not_ready'], self.expected())
+        self.assertEqual(self.report['never_heard'], self.expected('~expect_never_heard'))  # nodes never started
         self.assertFalse(self.report['coverage']['complete'])
 
     def test_the_clock_did_not_run(self):

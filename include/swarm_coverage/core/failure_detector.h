@@ -23,8 +23,8 @@ namespace swarm_coverage {
 
 /// Thresholds of FailureDetector.
 struct FailureDetectorParams {
-  double timeout_s = 5.0;           ///< [s of ROS time] since the newest heartbeat's send stamp (> 0)
-  double min_wall_silence_s = 1.0;  ///< [s wall, listening time] with nothing received (>= 0)
+  double timeout_s = 5.0;            ///< [s of ROS time] since the newest heartbeat's send stamp (> 0)
+  double min_wall_silence_s = 1.0;   ///< [s wall, listening time] with nothing received (>= 0)
   double max_credited_gap_s = 0.25;  ///< [s wall] at most this much listening time per check() (> 0)
 };
 
@@ -75,7 +75,7 @@ class FailureDetector {
     bool watched = true;
     bool heard_any = false;
     std::uint32_t last_seq = 0;
-    double last_sent_s = 0.0;      ///< newest send stamp [ROS time]
+    double last_sent_s = 0.0;        ///< newest send stamp [ROS time]
     double listened_at_heard = 0.0;  ///< listened_ when last heard [s]
     HeartbeatStatistics stats;
   };
@@ -85,7 +85,7 @@ class FailureDetector {
   FailureDetectorParams params_;
   std::vector<Robot> robots_;
   bool started_ = false;
-  double listened_ = 0.0;     ///< listening wall time since start() [s]
+  double listened_ = 0.0;  ///< listening wall time since start() [s]
   double last_check_wall_ = 0.0;
 };
 

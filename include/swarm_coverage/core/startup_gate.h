@@ -21,9 +21,12 @@ class StartupGate {
   /// @throw std::invalid_argument for robots < 1 or timeout_s not > 0.
   StartupGate(int robots, double timeout_s, double begin_s);
 
-  /// Robot `robot` is ready (repeats are harmless). Ignored once the gate has opened or timed out.
+  /// Robot `robot` is ready (repeats are harmless); it is also heard. Ignored once the gate has opened or timed out.
   /// @throw std::out_of_range for a robot outside 0..robots-1.
   void announce(int robot);
+  /// Robot `robot` is up but not ready yet (e.g. still waiting for its peers). Ignored once the gate has opened or
+  /// timed out. @throw std::out_of_range for a robot outside 0..robots-1.
+  void hear(int robot);
   /// The state at `now_s` [s]. kOpen and kTimedOut are final: once returned, every later call returns the same.
   State poll(double now_s);
   State state() const { return state_; }
@@ -32,8 +35,12 @@ class StartupGate {
   bool ready(int robot) const;
   /// The robots that have not announced themselves, in id order.
   std::vector<int> missing() const;
+  /// The robots never heard at all (neither hear() nor announce()), in id order: their nodes never came up.
+  std::vector<int> unheard() const;
 
  private:
+  void check(int robot) const;
+  std::vector<bool> heard_;
   std::vector<bool> ready_;
   int ready_count_ = 0;
   double timeout_s_;

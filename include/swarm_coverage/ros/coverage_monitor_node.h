@@ -76,7 +76,8 @@ struct CoverageMonitorParams {
 /// robot has sent its first heartbeat (the robot is connected and has its first pose); sim_clock and bullet_sim hold
 /// /clock until then, and ~timeout, sim_time_s and wall_time_s count from then. If not every robot is ready within
 /// ~startup_timeout wall seconds, the run ends at once: "ended_by": "startup_timeout", the report's "not_ready" lists
-/// the robots that never came up (always present, empty otherwise), coverage incomplete, exit kExitTimeout. Whatever
+/// the robots that never announced themselves ready (always present, empty otherwise; "never_heard": those whose node
+/// never sent a heartbeat at all), coverage incomplete, exit kExitTimeout. Whatever
 /// ends the run, the monitor publishes ENDED on `run_state` after writing the report (every node of the run exits on
 /// it) and shuts down 0.5 s (wall) later, so the message is delivered.
 ///

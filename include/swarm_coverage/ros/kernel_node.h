@@ -40,15 +40,15 @@ constexpr int kKernelExitReportFailed = 1;
 /// quad_<i>/heartbeat was sent this long ago, and from which nothing came for ~min_wall_silence wall seconds of
 /// listening (default 1), is declared failed, default 5; FailureDetector, core/failure_detector.h: it must exceed
 /// sim_clock's ~max_lead plus the robots' ~heartbeat_period), ~startup_timeout [s wall] (how long the startup gate
-/// waits for every robot's first heartbeat, default 120; then the run ends, "ended_by": "startup_timeout"), ~run_timeout [s of ROS time] (end with an
-/// incomplete report, default 600; 0 = none), ~resend_period [s of ROS time] (commands are repeated until answered,
-/// default 1), ~arrival_tolerance [m] (x/y distance at which a pose reaches a vertex, default 0.3), ~shutdown_delay [s
-/// wall] (between the final STOP and the shutdown, so it is delivered, default 0.5), ~sim_kind (written as
-/// "sim"."kind", default "kinematic"), ~frame_id ("map"), ~allow_unreachable (false), ~sim_service (empty; else the
-/// simulator's FinishSim service, e.g. bullet_sim's "finish_sim": at the end kernelNode stops the simulator through it
-/// and writes its "sim" figures and "images", see sim_report.h). The thesis's positional arguments (Table 7.1, offline
-/// kernelNode) override the same parameters when given: `MAP ROBOTS`. ~wait_for_start (false; issue 14): plan, then
-/// send START only after the ground station's start (see KernelNode, "Mission commands").
+/// waits for every robot's first heartbeat, default 120; then the run ends, "ended_by": "startup_timeout"),
+/// ~run_timeout [s of ROS time] (end with an incomplete report, default 600; 0 = none), ~resend_period [s of ROS time]
+/// (commands are repeated until answered, default 1), ~arrival_tolerance [m] (x/y distance at which a pose reaches a
+/// vertex, default 0.3), ~shutdown_delay [s wall] (between the final STOP and the shutdown, so it is delivered, default
+/// 0.5), ~sim_kind (written as "sim"."kind", default "kinematic"), ~frame_id ("map"), ~allow_unreachable (false),
+/// ~sim_service (empty; else the simulator's FinishSim service, e.g. bullet_sim's "finish_sim": at the end kernelNode
+/// stops the simulator through it and writes its "sim" figures and "images", see sim_report.h). The thesis's positional
+/// arguments (Table 7.1, offline kernelNode) override the same parameters when given: `MAP ROBOTS`. ~wait_for_start
+/// (false; issue 14): plan, then send START only after the ground station's start (see KernelNode, "Mission commands").
 struct KernelParams {
   std::string map_file;
   int robots = 1;
@@ -85,10 +85,12 @@ struct KernelParams {
 /// run_lifecycle.h): it publishes `run_state` WAITING and waits for every robot's first heartbeat on
 /// `quad_<i>/heartbeat` (sent once the robot hears kernelNode and has its vehicle's first pose); then it publishes
 /// STARTED (the clock starts) and each robot gets START with its closed walk, repeated every ~resend_period until
-/// it reports COMPLETED for that plan_id; ~run_timeout and the failure detection count from then. A robot not ready
-/// within ~startup_timeout ends the run at once ("ended_by": "startup_timeout", coverage incomplete, its id in the
-/// report's "not_ready", which is always present). A robot is done when it has reported COMPLETED and its pose has reached
-/// the end of its path (or ~resend_period after the report, whichever comes first).
+/// its heartbeat names that plan_id (then every 10 ~resend_period, until it reports COMPLETED for it: the plans
+/// are the biggest messages of the run and every robot receives every one); ~run_timeout and the failure detection
+/// count from then. A robot not ready within ~startup_timeout ends the run at once ("ended_by": "startup_timeout",
+/// coverage incomplete, its id in the report's "not_ready", which is always present; "never_heard" lists those whose
+/// node never sent a heartbeat). A robot is done when it has reported COMPLETED and its pose has reached the end of its
+/// path (or ~resend_period after the report, whichever comes first).
 ///
 /// Failures (the thesis code never handled them): a robot not done that the FailureDetector finds silent (its
 /// own heartbeat stamps, not the delivery of other topics), or that reports FAILED, is declared failed, sent STOP,
@@ -105,8 +107,9 @@ struct KernelParams {
 /// extras "sim", "ended_by" (coverage | timeout | startup_timeout | no-robots-left | replan-limit), "failures",
 /// "replans", "plan" (the first plan's max/total length), "paths_from": "pose", "not_ready", "missed_heartbeats" (sum
 /// of the sequence gaps seen)) is written atomically to ~report, STOP goes to ALL_ROBOTS and ENDED to `run_state`
-/// (every node of the run exits on it), and after ~shutdown_delay the node shuts down: exit 0 on complete coverage, kKernelExitIncomplete otherwise,
-/// kKernelExitReportFailed if the report cannot be written. With required="true" this ends the launch.
+/// (every node of the run exits on it), and after ~shutdown_delay the node shuts down: exit 0 on complete coverage,
+/// kKernelExitIncomplete otherwise, kKernelExitReportFailed if the report cannot be written. With required="true" this
+/// ends the launch.
 ///
 /// Mission commands (issue 14): the service `mission_command` (srv/MissionCommand.srv) takes the ground
 /// station's commands. start: sends START when ~wait_for_start held it back (else refused: already started);
@@ -125,9 +128,10 @@ class KernelNode {
  private:
   /// The ROS side of one robot (the mission keeps its plan and progress).
   struct RobotLink {
-    ros::Time last_sent;    ///< zero: send at the next tick
-    ros::Time reported_at;  ///< when its COMPLETED for the current plan came
-    double z = 0.0;         ///< last pose height [m] (for the trail; the mission matches x, y to the plan)
+    std::uint32_t plan_in_hand = 0;  ///< the plan_id its newest heartbeat named
+    ros::Time last_sent;             ///< zero: send at the next tick
+    ros::Time reported_at;           ///< when its COMPLETED for the current plan came
+    double z = 0.0;                  ///< last pose height [m] (for the trail; the mission matches x, y to the plan)
     /// last pose [m] (the end of a return / land)
     double x = 0.0, y = 0.0;
     bool has_pose = false;

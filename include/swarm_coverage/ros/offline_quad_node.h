@@ -27,9 +27,9 @@ namespace swarm_coverage {
 /// ~control_mode (sim|field, default sim), ~frame_id ("map"), ~crit_dist, ~reach_threshold [m]
 /// (WaypointPlannerParams), ~settle_speed [m/s] (0.2: a new plan's first vertex counts as reached only once the vehicle
 /// is slower than this, see OfflineQuadNode), ~heartbeat_period [s of ROS time] (1.0: quad_<i>/heartbeat, the heartbeat
-/// kernelNode's FailureDetector judges, RobotHeartbeat). The thesis's positional arguments (Table 7.1, offline robot controller)
-/// override the same parameters when given: `ROBOT_ID Z CONTROL_MODE` (any leading part). The thesis's controller took
-/// no map argument; ours needs ~map for the geometry.
+/// kernelNode's FailureDetector judges, RobotHeartbeat). The thesis's positional arguments (Table 7.1, offline robot
+/// controller) override the same parameters when given: `ROBOT_ID Z CONTROL_MODE` (any leading part). The thesis's
+/// controller took no map argument; ours needs ~map for the geometry.
 struct OfflineQuadParams {
   int robot_id = 0;
   std::string map_file;

@@ -78,9 +78,9 @@ struct OnlineQuadParams {
 /// by itself (the thesis code published and shut down in the same tick): it hovers, and the coverage monitor
 /// ends the run.
 ///
-/// Run life (issue 11, run_lifecycle.h): the robot is ready when every expected subscriber listens on
-/// `updateLRTACount`, its target has a subscriber (the vehicle) and its first pose has arrived; it then sends its
-/// first heartbeat on `quad_<i>/heartbeat` (the monitor's startup gate) and one every ~heartbeat_period. Its first
+/// Run life (issue 11, run_lifecycle.h): once its first pose has arrived and its target has a subscriber (the
+/// vehicle) it heartbeats on `quad_<i>/heartbeat` every ~heartbeat_period; it is ready (heartbeat `ready`, the
+/// monitor's startup gate) when every expected subscriber listens on `updateLRTACount`. Its first
 /// decision waits for the monitor's STARTED (~wait_for_run). It exits when the run ends (ENDED on `run_state`) or the
 /// master is gone.
 ///

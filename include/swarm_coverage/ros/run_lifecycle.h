@@ -56,10 +56,10 @@ class RunLifecycle {
 };
 
 /// The gatekeeper's side (coverage_monitor, kernelNode): subscribes every `quad_<i>/heartbeat`, opens the
-/// StartupGate when every robot has sent its first one, and publishes `run_state` (latched): WAITING at
-/// construction, STARTED when the gate opens, ENDED from end(). Polls the gate every 0.1 s of wall time (the clock
-/// stands still until it opens) and calls `on_gate` once, with kOpen or kTimedOut. Every heartbeat (before and after
-/// the gate) is passed to `on_heartbeat`.
+/// StartupGate when every robot has sent one with `ready` true (a heartbeat with `ready` false means "up, not ready"),
+/// and publishes `run_state` (latched): WAITING at construction, STARTED when the gate opens, ENDED from end(). Polls
+/// the gate every 0.1 s of wall time (the clock stands still until it opens) and calls `on_gate` once, with kOpen or
+/// kTimedOut. Every heartbeat (before and after the gate) is passed to `on_heartbeat`.
 class RunGatekeeper {
  public:
   using HeartbeatCallback = std::function<void(const Heartbeat& heartbeat)>;
@@ -90,15 +90,22 @@ class RunGatekeeper {
   ros::WallTimer poll_timer_;
 };
 
-/// A robot's side (online quads, quadOffline): polls `is_ready` every 0.1 s of wall time; once it is true, sends
-/// the first Heartbeat on `quad_<i>/heartbeat` (latched: the gatekeeper's announcement) and then one every
-/// `period_s` of ROS time, from a ROS-time timer: under /use_sim_time a robot that gets no CPU sends nothing,
-/// and sim_clock waits for it (ClockLeash).
+/// A robot's side (online quads, quadOffline): polls every 0.1 s of wall time. Once `is_up` is true it sends its
+/// first Heartbeat on `quad_<i>/heartbeat` (latched) with `ready` false and then one every `period_s` of ROS time,
+/// from a ROS-time timer: under /use_sim_time a robot that gets no CPU sends nothing, and sim_clock waits for it
+/// (ClockLeash). Once `is_ready` is true too, it sends one with `ready` true at once (the gatekeeper's
+/// announcement), and `ready` stays true. Every heartbeat carries `plan_id()` (offline: the plan in hand).
 class RobotHeartbeat {
  public:
   /// @param period_s [s of ROS time] (> 0)
-  RobotHeartbeat(ros::NodeHandle node, int robot, double period_s, std::function<bool()> is_ready);
+  /// @param is_up the node's own part is up (first pose, vehicle listening)
+  /// @param is_ready every publisher and subscription the robot needs is connected
+  /// @param plan_id the plan the robot flies (empty: 0)
+  RobotHeartbeat(ros::NodeHandle node, int robot, double period_s, std::function<bool()> is_up,
+                 std::function<bool()> is_ready, std::function<std::uint32_t()> plan_id = {});
   bool ready() const { return ready_; }
+  /// Sends a heartbeat now (e.g. a new plan in hand), if the node is up.
+  void beatNow();
 
  private:
   void onPoll(const ros::WallTimerEvent& event);
@@ -106,7 +113,10 @@ class RobotHeartbeat {
 
   int robot_;
   double period_s_;
+  std::function<bool()> is_up_;
   std::function<bool()> is_ready_;
+  std::function<std::uint32_t()> plan_id_;
+  bool up_ = false;
   bool ready_ = false;
   std::uint32_t seq_ = 0;
   ros::NodeHandle node_;

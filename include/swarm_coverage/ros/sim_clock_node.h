@@ -20,7 +20,7 @@ namespace swarm_coverage {
 /// treats time 0 as "no clock yet"), ~wait_for_run (true: the clock stands at start_time until the run's gatekeeper
 /// publishes STARTED on run_state, issue 11), ~robots (0: no leash; N: the clock follows robots 0..N-1's heartbeats,
 /// see SimClockNode), ~max_lead [s of sim time] (2.0; must exceed the robots' ~heartbeat_period (1.0) plus one clock
-/// step), ~drop_after [s wall] (3.0: a robot silent this long no longer holds the clock).
+/// step), ~drop_after [s wall] (5.0: a robot silent this long no longer holds the clock).
 struct SimClockParams {
   double rate_factor = 20.0;
   double publish_rate = 100.0;
@@ -28,7 +28,7 @@ struct SimClockParams {
   bool wait_for_run = true;
   int robots = 0;
   double max_lead = 2.0;
-  double drop_after = 3.0;
+  double drop_after = 5.0;
 
   /// @throw ParameterError unless rate_factor, publish_rate, max_lead, drop_after > 0, start_time >= 0, robots >= 0.
   static SimClockParams read(const ParameterReader& params);
