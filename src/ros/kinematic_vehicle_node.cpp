@@ -50,6 +50,7 @@ KinematicVehicleNode::KinematicVehicleNode(ros::NodeHandle node, ros::NodeHandle
                                 ros::TransportHints().tcpNoDelay());
   publishShared(pose_pub_, toPoseStamped(vehicle_.position(), params_.frame_id, ros::Time::now()));
   timer_ = node_.createTimer(ros::Duration(1.0 / params_.rate), &KinematicVehicleNode::onTimer, this);
+  lifecycle_ = std::make_unique<RunLifecycle>(node_, "vehicle " + std::to_string(params_.robot_id));
 }
 
 void KinematicVehicleNode::onTarget(const geometry_msgs::PoseStamped& target) {
