@@ -141,8 +141,10 @@ class LaunchedRun:
 
 
 class RunLifecycleTest(unittest.TestCase):
+    # The one-process-per-node layout (nodelets:=false) has the most processes to end; the nodelet layout (the
+    # default) is checked by the last two tests.
     def test_interrupted_during_startup_then_master_killed(self):
-        run = LaunchedRun(['robots:=20', 'sim:=kinematic', 'map:=' + FREE_MAP])
+        run = LaunchedRun(['robots:=20', 'sim:=kinematic', 'map:=' + FREE_MAP, 'nodelets:=false'])
         try:
             spawned = run.wait_nodes(8, 120.0)
             self.assertGreaterEqual(spawned, 8, run.log_text())
@@ -156,7 +158,7 @@ class RunLifecycleTest(unittest.TestCase):
             run.cleanup()
 
     def test_master_killed_while_running(self):
-        run = LaunchedRun(['robots:=20', 'sim:=kinematic', 'map:=' + FREE_MAP, 'timeout:=100000'])
+        run = LaunchedRun(['robots:=20', 'sim:=kinematic', 'map:=' + FREE_MAP, 'timeout:=100000', 'nodelets:=false'])
         try:
             spawned = run.wait_nodes(42, 180.0)  # 20 quads, 20 vehicles, sim_clock, coverage_monitor
             self.assertEqual(spawned, 42, run.log_text())
@@ -171,7 +173,7 @@ class RunLifecycleTest(unittest.TestCase):
     def test_every_node_exits_on_the_monitors_end_of_run(self):
         # required:=false: roslaunch does not end the run when the monitor exits; ENDED on run_state must.
         run = LaunchedRun(['robots:=4', 'sim:=kinematic', 'map:=' + SMALL_MAP, 'required:=false',
-                           'rate_factor:=10'])
+                           'rate_factor:=10', 'nodelets:=false'])
         try:
             deadline = time.time() + 180.0
             while not os.path.exists(run.report) and time.time() < deadline:
@@ -183,6 +185,33 @@ class RunLifecycleTest(unittest.TestCase):
             self.assertIsNone(run.launch.poll(), 'roslaunch ended by itself: the test would prove nothing')
         finally:
             run.launch.send_signal(signal.SIGINT)
+            run.cleanup()
+
+    def test_nodelet_layout_ends_when_its_master_is_killed(self):
+        run = LaunchedRun(['robots:=20', 'sim:=kinematic', 'map:=' + FREE_MAP, 'timeout:=100000'])
+        try:
+            spawned = run.wait_nodes(1, 180.0)  # swarm_manager hosts every node of the run
+            self.assertEqual(spawned, 1, run.log_text())
+            time.sleep(3.0)
+            self.assertEqual(run.kill_master(), 1)
+            left = run.wait_gone(EXIT_GRACE_S, keep=is_node)
+            self.assertEqual(left, [], 'nodes still running %.0f s after SIGKILL of the master:\n%s' %
+                             (EXIT_GRACE_S, describe(left)))
+        finally:
+            run.cleanup()
+
+    def test_nodelet_layout_interrupted_during_startup_then_master_killed(self):
+        run = LaunchedRun(['robots:=20', 'sim:=kinematic', 'map:=' + FREE_MAP])
+        try:
+            spawned = run.wait_nodes(1, 120.0)
+            self.assertGreaterEqual(spawned, 1, run.log_text())
+            run.launch.send_signal(signal.SIGINT)  # the manager is still loading its nodelets
+            time.sleep(0.5)
+            run.kill_master()
+            left = run.wait_gone(EXIT_GRACE_S)
+            self.assertEqual(left, [], 'still running %.0f s after SIGINT + SIGKILL of the master:\n%s\n%s' %
+                             (EXIT_GRACE_S, describe(left), run.log_text()))
+        finally:
             run.cleanup()
 
 
