@@ -48,6 +48,13 @@ def members(key):
     return found
 
 
+def command_line(process):
+    try:
+        return ' '.join(process.cmdline())
+    except psutil.Error:  # it ended meanwhile
+        return ''
+
+
 def kill_all(processes):
     for p in processes:
         try:
@@ -82,7 +89,7 @@ def run_once(args, kill_robot):
                 if started:
                     time.sleep(args.kill_after)
                     name = '__name:=quad_%d_offline' % kill_robot
-                    victims = [p for p in members(key) if name in ' '.join(p.cmdline())]
+                    victims = [p for p in members(key) if name in command_line(p)]
                     kill_all(victims)
                     killed = True
                     if len(victims) != 1:
@@ -131,7 +138,7 @@ def main():
     parser.add_argument('--runs', type=int, default=1, help='clean runs (0 false failures expected)')
     parser.add_argument('--kill', action='store_true', help='one more run with a robot killed')
     parser.add_argument('--kill-robot', type=int, default=7)
-    parser.add_argument('--kill-after', type=float, default=2.0, help='wall seconds after START')
+    parser.add_argument('--kill-after', type=float, default=0.0, help='wall seconds after START is logged')
     parser.add_argument('--busy', type=int, default=2, help='busy loops loading the machine')
     parser.add_argument('--run-timeout', type=float, default=400.0, help='wall seconds per run')
     parser.add_argument('--startup-timeout', type=int, default=300, help="kernelNode's ~startup_timeout")
