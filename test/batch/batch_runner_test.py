@@ -204,9 +204,12 @@ class LaunchBatchTest(BatchCase):
         self.assert_nothing_left(out)
 
     def test_a_run_past_its_timeout_is_killed_and_the_batch_goes_on(self):
-        # 200 visits of every cell take far longer than 20 s of wall time; 1 visit takes a few seconds
+        # 200 visits of every cell take far longer than 45 s of wall time (the monitor's own timeout is put out of
+        # reach, so only the batch's can end that run); 1 visit takes a few seconds after the swarm's startup, which
+        # is most of the wall time on a loaded machine
         path = self.write_experiment("name: timeouts\nmaps: [%s]\nmodes: [online:nc]\nrobots: [2]\n"
-                                     "min_visits: [200, 1]\nsim: kinematic\ntimeout_s: 20\n" % MAP_A)
+                                     "min_visits: [200, 1]\nsim: kinematic\ntimeout_s: 45\n"
+                                     "launch_args: {timeout: 1000000}\n" % MAP_A)
         out = os.path.join(self.tmp, "out")
         started = time.monotonic()
         proc = self.batch(path, "--out", out, "--workers", "1")
@@ -215,7 +218,7 @@ class LaunchBatchTest(BatchCase):
         self.assertEqual(statuses[200]["status"], "timeout")
         self.assertEqual(statuses[1]["status"], "ok")
         self.assertTrue(statuses[1]["complete"])
-        self.assertGreaterEqual(statuses[200]["wall_time_s"], 20.0)
+        self.assertGreaterEqual(statuses[200]["wall_time_s"], 45.0)
         with open(statuses[200]["log"], encoding="utf-8") as log:
             self.assertIn("roslaunch", log.readline())
         self.assertIn("timeout", proc.stderr)
