@@ -157,6 +157,7 @@ void KernelNode::sendCommand(int i) {
 void KernelNode::onHeartbeat(const Heartbeat& heartbeat) {
   if (done_) return;
   links_[static_cast<std::size_t>(heartbeat.robot)].plan_in_hand = heartbeat.plan_id;
+  links_[static_cast<std::size_t>(heartbeat.robot)].last_heartbeat = ros::Time::now();
   detector_->heard(heartbeat.robot, heartbeat.seq, heartbeat.header.stamp.toSec(), ros::Time::now().toSec(),
                    ros::WallTime::now().toSec());
 }
@@ -440,7 +441,11 @@ bool KernelNode::missionAbortDone() const {
   const GridMap& map = problem_.graph.map();
   for (int i = 0; i < params_.robots; ++i) {
     const RobotLink& link = links_[static_cast<std::size_t>(i)];
-    if (!mission_->alive(i)) continue;
+    // A robot out of the mission (failed, or left out by the ground station) that still sends heartbeats obeys the
+    // return / land too: the run, whose end stops every node (run_state ENDED), waits for it as well.
+    const bool still_heard = !link.last_heartbeat.isZero() &&
+                             (ros::Time::now() - link.last_heartbeat).toSec() <= params_.timeout;
+    if (!mission_->alive(i) && !still_heard) continue;
     if (!link.has_pose) return false;
     if (abort_command_ == "land") {
       if (link.z > 0.3) return false;

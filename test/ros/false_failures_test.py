@@ -72,8 +72,11 @@ def run_once(args, kill_robot):
     env.update({MARKER: key, 'ROS_HOME': home, 'ROS_LOG_DIR': os.path.join(home, 'log'),
                 'ROS_MASTER_URI': 'http://localhost:%d' % free_port(), 'PATH': '/usr/bin:' + env['PATH']})
     command = ('source %s && exec roslaunch swarm_coverage offline.launch robots:=%d sim:=kinematic map:=%s '
-               'report:=%s startup_timeout:=%d nodelets:=false' % (os.path.join(args.build, 'devel', 'setup.bash'), args.robots,
-                                                   args.map, report, args.startup_timeout))
+               'report:=%s startup_timeout:=%d nodelets:=false' % (os.path.join(args.build, 'devel', 'setup.bash'),
+                                                                   args.robots, args.map, report, args.startup_timeout))
+    if kill_robot >= 0:
+        # a slower clock (sim s per wall s), so that the robot is surely still on its tour when it is killed
+        command += ' rate_factor:=4'
     log_path = os.path.join(home, 'roslaunch.log')
     begin = time.time()
     problems = []

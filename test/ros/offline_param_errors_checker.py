@@ -85,7 +85,7 @@ class OfflineParameterErrorTest(unittest.TestCase):
         out = self.run_until_interrupted([executable('kernelNode'), self.map, '2', '_report:=' + self.report,
                                           '_algorithm:=greedy-fw', fresh_node_name('positional_kernel')])
         self.assertIn('greedy-fw planned 2 robots on ' + self.map, out)
-        self.assertIn('waiting for 2 robots', out)
+        self.assertIn('waiting for the robots: 0 of 2 ready', out)
         self.assertFalse(os.path.exists(self.report), 'no robot ever completed, yet a report was written')
         out = self.run_until_interrupted([executable('quadOffline'), '1', '2.5', 'field', '_map:=' + self.map,
                                           fresh_node_name('positional_quad')], seconds=2.0)
