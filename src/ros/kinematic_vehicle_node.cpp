@@ -8,19 +8,23 @@
 
 namespace swarm_coverage {
 
+void KinematicMotionParams::readMotion(const ParameterReader& params) {
+  map_file = params.requiredString("map");
+  starts_text = params.optionalString("starts", "");
+  start_z = params.optionalDouble("start_z", start_z);
+  speed = params.optionalDouble("speed", speed);
+  rate = params.optionalDouble("rate", rate);
+  frame_id = params.optionalString("frame_id", frame_id);
+  requirePositive(speed, "speed", "[m/s]");
+  requirePositive(rate, "rate", "[Hz]");
+  if (!std::isfinite(start_z)) throw ParameterError("parameter ~start_z must be finite");
+}
+
 KinematicVehicleParams KinematicVehicleParams::read(const ParameterReader& params) {
   KinematicVehicleParams p;
   p.robot_id = params.requiredInt("robot_id");
-  p.map_file = params.requiredString("map");
-  p.starts_text = params.optionalString("starts", "");
-  p.start_z = params.optionalDouble("start_z", p.start_z);
-  p.speed = params.optionalDouble("speed", p.speed);
-  p.rate = params.optionalDouble("rate", p.rate);
-  p.frame_id = params.optionalString("frame_id", p.frame_id);
   if (p.robot_id < 0) throw ParameterError("parameter ~robot_id must be non-negative");
-  requirePositive(p.speed, "speed", "[m/s]");
-  requirePositive(p.rate, "rate", "[Hz]");
-  if (!std::isfinite(p.start_z)) throw ParameterError("parameter ~start_z must be finite");
+  p.readMotion(params);
   return p;
 }
 

@@ -11,16 +11,8 @@ namespace swarm_coverage {
 KinematicVehiclesParams KinematicVehiclesParams::read(const ParameterReader& params) {
   KinematicVehiclesParams p;
   p.robots = params.requiredInt("robots");
-  p.map_file = params.requiredString("map");
-  p.starts_text = params.optionalString("starts", "");
-  p.start_z = params.optionalDouble("start_z", p.start_z);
-  p.speed = params.optionalDouble("speed", p.speed);
-  p.rate = params.optionalDouble("rate", p.rate);
-  p.frame_id = params.optionalString("frame_id", p.frame_id);
   if (p.robots < 1) throw ParameterError("parameter ~robots must be at least 1, not " + std::to_string(p.robots));
-  requirePositive(p.speed, "speed", "[m/s]");
-  requirePositive(p.rate, "rate", "[Hz]");
-  if (!std::isfinite(p.start_z)) throw ParameterError("parameter ~start_z must be finite");
+  p.readMotion(params);
   return p;
 }
 

@@ -8,7 +8,7 @@ maps/free_40x40.txt) while BUSY busy loops (`sh -c 'while :; do :; done'`, defau
   (its cells replanned among the others).
 
 After every run no process of it may remain (environment marker SWARM_COVERAGE_FAILURE_RUN). Prints one line per
-run (wall time, sim time, failures, missed heartbeats). ctest runs `--runs 1 --kill`; the 5-run evidence of
+run (wall time, sim time, failures, missed heartbeats). ctest runs `--runs 1` (the --kill run does not pass yet); the 5-run evidence of
 docs/benchmarks.md is `test/ros/false_failures_test.py --runs 5` (about 2 min per run on a loaded 2-core machine).
 Exit 0 when every run passed, 1 otherwise."""
 import argparse
@@ -16,7 +16,6 @@ import json
 import os
 import shutil
 import signal
-import socket
 import subprocess
 import sys
 import tempfile
@@ -25,34 +24,15 @@ import uuid
 
 import psutil
 
+from run_processes import command_line, free_port, marked_processes
+
 MARKER = 'SWARM_COVERAGE_FAILURE_RUN'
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
-def free_port():
-    with socket.socket() as s:
-        s.bind(('', 0))
-        return s.getsockname()[1]
-
-
 def members(key):
-    found = []
-    for process in psutil.process_iter(['status']):
-        if process.info['status'] == psutil.STATUS_ZOMBIE:
-            continue
-        try:
-            if process.environ().get(MARKER) == key:
-                found.append(process)
-        except psutil.Error:
-            continue
-    return found
-
-
-def command_line(process):
-    try:
-        return ' '.join(process.cmdline())
-    except psutil.Error:  # it ended meanwhile
-        return ''
+    """Live processes of the run whose marker is `key`."""
+    return marked_processes(MARKER, key)
 
 
 def kill_all(processes):

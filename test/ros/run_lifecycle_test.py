@@ -13,7 +13,6 @@ import argparse
 import os
 import shutil
 import signal
-import socket
 import subprocess
 import sys
 import tempfile
@@ -22,6 +21,8 @@ import unittest
 import uuid
 
 import psutil
+
+from run_processes import command_line, free_port, marked_processes
 
 MARKER = 'SWARM_COVERAGE_LIFECYCLE_RUN'
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -32,48 +33,21 @@ SMALL_MAP = os.path.join(ROOT, 'maps', 'omega2_6x6.txt')
 EXIT_GRACE_S = 10.0
 
 
-def free_port():
-    with socket.socket() as s:
-        s.bind(('', 0))
-        return s.getsockname()[1]
-
-
 def run_members(key):
-    """Live processes whose environment carries MARKER=key."""
-    found = []
-    for process in psutil.process_iter(['status']):
-        if process.info['status'] == psutil.STATUS_ZOMBIE:
-            continue
-        try:
-            if process.environ().get(MARKER) == key:
-                found.append(process)
-        except psutil.Error:
-            continue
-    return found
+    """Live processes of the run whose marker is `key`."""
+    return marked_processes(MARKER, key)
 
 
 def describe(processes):
-    lines = []
-    for p in processes:
-        try:
-            lines.append('%d %s' % (p.pid, ' '.join(p.cmdline())[:160]))
-        except psutil.Error:
-            pass
-    return '\n'.join(lines)
+    return '\n'.join('%d %s' % (p.pid, command_line(p)[:160]) for p in processes)
 
 
 def is_node(process):
-    try:
-        return 'devel/lib/swarm_coverage' in ' '.join(process.cmdline())
-    except psutil.Error:
-        return False
+    return 'devel/lib/swarm_coverage' in command_line(process)
 
 
 def is_master(process):
-    try:
-        return 'rosmaster' in ' '.join(process.cmdline())
-    except psutil.Error:
-        return False
+    return 'rosmaster' in command_line(process)
 
 
 class LaunchedRun:
@@ -143,12 +117,12 @@ class LaunchedRun:
 class RunLifecycleTest(unittest.TestCase):
     # The one-process-per-node layout (nodelets:=false) has the most processes to end; the nodelet layout (the
     # default) is checked by the last two tests.
-    def test_interrupted_during_startup_then_master_killed(self):
-        run = LaunchedRun(['robots:=20', 'sim:=kinematic', 'map:=' + FREE_MAP, 'nodelets:=false'])
+    def check_interrupted_during_startup_then_master_killed(self, layout, processes):
+        run = LaunchedRun(['robots:=20', 'sim:=kinematic', 'map:=' + FREE_MAP, layout])
         try:
-            spawned = run.wait_nodes(8, 120.0)
-            self.assertGreaterEqual(spawned, 8, run.log_text())
-            run.launch.send_signal(signal.SIGINT)  # roslaunch is still spawning (42 nodes in all)
+            spawned = run.wait_nodes(processes, 120.0)
+            self.assertGreaterEqual(spawned, processes, run.log_text())
+            run.launch.send_signal(signal.SIGINT)  # roslaunch is still spawning nodes or loading nodelets
             time.sleep(0.5)
             run.kill_master()
             left = run.wait_gone(EXIT_GRACE_S)
@@ -157,11 +131,14 @@ class RunLifecycleTest(unittest.TestCase):
         finally:
             run.cleanup()
 
-    def test_master_killed_while_running(self):
-        run = LaunchedRun(['robots:=20', 'sim:=kinematic', 'map:=' + FREE_MAP, 'timeout:=100000', 'nodelets:=false'])
+    def test_interrupted_during_startup_then_master_killed(self):
+        self.check_interrupted_during_startup_then_master_killed('nodelets:=false', 8)  # of 42 node processes
+
+    def check_master_killed_while_running(self, layout, processes):
+        run = LaunchedRun(['robots:=20', 'sim:=kinematic', 'map:=' + FREE_MAP, 'timeout:=100000', layout])
         try:
-            spawned = run.wait_nodes(42, 180.0)  # 20 quads, 20 vehicles, sim_clock, coverage_monitor
-            self.assertEqual(spawned, 42, run.log_text())
+            spawned = run.wait_nodes(processes, 180.0)
+            self.assertEqual(spawned, processes, run.log_text())
             time.sleep(3.0)
             self.assertEqual(run.kill_master(), 1)
             left = run.wait_gone(EXIT_GRACE_S, keep=is_node)
@@ -169,6 +146,9 @@ class RunLifecycleTest(unittest.TestCase):
                              (EXIT_GRACE_S, describe(left)))
         finally:
             run.cleanup()
+
+    def test_master_killed_while_running(self):
+        self.check_master_killed_while_running('nodelets:=false', 42)  # 20 quads, 20 vehicles, sim_clock, monitor
 
     def test_every_node_exits_on_the_monitors_end_of_run(self):
         # required:=false: roslaunch does not end the run when the monitor exits; ENDED on run_state must.
@@ -188,31 +168,10 @@ class RunLifecycleTest(unittest.TestCase):
             run.cleanup()
 
     def test_nodelet_layout_ends_when_its_master_is_killed(self):
-        run = LaunchedRun(['robots:=20', 'sim:=kinematic', 'map:=' + FREE_MAP, 'timeout:=100000'])
-        try:
-            spawned = run.wait_nodes(1, 180.0)  # swarm_manager hosts every node of the run
-            self.assertEqual(spawned, 1, run.log_text())
-            time.sleep(3.0)
-            self.assertEqual(run.kill_master(), 1)
-            left = run.wait_gone(EXIT_GRACE_S, keep=is_node)
-            self.assertEqual(left, [], 'nodes still running %.0f s after SIGKILL of the master:\n%s' %
-                             (EXIT_GRACE_S, describe(left)))
-        finally:
-            run.cleanup()
+        self.check_master_killed_while_running('nodelets:=true', 1)  # swarm_manager hosts every node of the run
 
     def test_nodelet_layout_interrupted_during_startup_then_master_killed(self):
-        run = LaunchedRun(['robots:=20', 'sim:=kinematic', 'map:=' + FREE_MAP])
-        try:
-            spawned = run.wait_nodes(1, 120.0)
-            self.assertGreaterEqual(spawned, 1, run.log_text())
-            run.launch.send_signal(signal.SIGINT)  # the manager is still loading its nodelets
-            time.sleep(0.5)
-            run.kill_master()
-            left = run.wait_gone(EXIT_GRACE_S)
-            self.assertEqual(left, [], 'still running %.0f s after SIGINT + SIGKILL of the master:\n%s\n%s' %
-                             (EXIT_GRACE_S, describe(left), run.log_text()))
-        finally:
-            run.cleanup()
+        self.check_interrupted_during_startup_then_master_killed('nodelets:=true', 1)  # the manager is loading
 
 
 if __name__ == '__main__':

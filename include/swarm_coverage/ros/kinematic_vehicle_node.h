@@ -15,17 +15,26 @@
 
 namespace swarm_coverage {
 
-/// Parameters: ~robot_id (required), ~map and ~starts (as the quad nodes: the vehicle starts on the ground,
-/// z = ~start_z [m] default 0, at the centre of starts[robot_id]), ~speed [m/s] (default 2.0), ~rate [Hz]
-/// (pose publishing rate in ROS time, default 20; sim time when /use_sim_time is set), ~frame_id ("map").
-struct KinematicVehicleParams {
-  int robot_id = 0;
+/// The parameters every kinematic stand-in reads, one vehicle or all: ~map and ~starts (as the quad nodes: a
+/// vehicle starts on the ground, z = ~start_z [m] default 0, at the centre of its start), ~speed [m/s] (default
+/// 2.0), ~rate [Hz] (pose publishing rate in ROS time, default 20; sim time when /use_sim_time is set), ~frame_id
+/// ("map").
+struct KinematicMotionParams {
   std::string map_file;
   std::string starts_text;
   double start_z = 0.0;
   double speed = 2.0;
   double rate = 20.0;
   std::string frame_id = "map";
+
+  /// Reads and checks these parameters into *this.
+  /// @throw ParameterError for a missing or bad parameter.
+  void readMotion(const ParameterReader& params);
+};
+
+/// Parameters: ~robot_id (required; its start is starts[robot_id]) and those of KinematicMotionParams.
+struct KinematicVehicleParams : KinematicMotionParams {
+  int robot_id = 0;
 
   /// @throw ParameterError for a missing or bad parameter.
   static KinematicVehicleParams read(const ParameterReader& params);

@@ -10,22 +10,15 @@
 #include <string>
 #include <vector>
 
+#include "swarm_coverage/ros/kinematic_vehicle_node.h"
 #include "swarm_coverage/ros/node_params.h"
 #include "swarm_coverage/sim/kinematic_vehicle.h"
 
 namespace swarm_coverage {
 
-/// Parameters: ~robots (required, >= 1), ~map (required) and ~starts (as the quad nodes: vehicle i starts on the
-/// ground, z = ~start_z [m] default 0, at the centre of starts[i]), ~speed [m/s] (default 2.0), ~rate [Hz] (pose
-/// publishing rate in ROS time, default 20; sim time when /use_sim_time is set), ~frame_id ("map").
-struct KinematicVehiclesParams {
+/// Parameters: ~robots (required, >= 1; vehicle i starts at starts[i]) and those of KinematicMotionParams.
+struct KinematicVehiclesParams : KinematicMotionParams {
   int robots = 1;
-  std::string map_file;
-  std::string starts_text;
-  double start_z = 0.0;
-  double speed = 2.0;
-  double rate = 20.0;
-  std::string frame_id = "map";
 
   /// @throw ParameterError for a missing or bad parameter.
   static KinematicVehiclesParams read(const ParameterReader& params);
