@@ -8,7 +8,7 @@ maps/free_40x40.txt) while BUSY busy loops (`sh -c 'while :; do :; done'`, defau
   (its cells replanned among the others).
 
 After every run no process of it may remain (environment marker SWARM_COVERAGE_FAILURE_RUN). Prints one line per
-run (wall time, sim time, failures, missed heartbeats). ctest runs `--runs 1` (the --kill run does not pass yet); the 5-run evidence of
+run (wall time, sim time, failures, missed heartbeats). ctest does not run it yet (it does not pass reliably: see docs/benchmarks.md); the 5-run evidence of
 docs/benchmarks.md is `test/ros/false_failures_test.py --runs 5` (about 2 min per run on a loaded 2-core machine).
 Exit 0 when every run passed, 1 otherwise."""
 import argparse

@@ -31,6 +31,8 @@ FREE_MAP = os.path.join(ROOT, 'maps', 'free_40x40.txt')
 SMALL_MAP = os.path.join(ROOT, 'maps', 'omega2_6x6.txt')
 #: wall seconds every process of a run gets to exit once the run is over ("within a few seconds")
 EXIT_GRACE_S = 10.0
+#: wall seconds roslaunch and rosout get after a SIGINT with the master dead (roslaunch's SIGINT-to-SIGTERM is 15 s)
+ROSLAUNCH_GRACE_S = 30.0
 
 
 def run_members(key):
@@ -125,9 +127,13 @@ class RunLifecycleTest(unittest.TestCase):
             run.launch.send_signal(signal.SIGINT)  # roslaunch is still spawning nodes or loading nodelets
             time.sleep(0.5)
             run.kill_master()
-            left = run.wait_gone(EXIT_GRACE_S)
-            self.assertEqual(left, [], 'still running %.0f s after SIGINT + SIGKILL of the master:\n%s\n%s' %
+            left = run.wait_gone(EXIT_GRACE_S, keep=is_node)
+            self.assertEqual(left, [], 'nodes still running %.0f s after SIGINT + SIGKILL of the master:\n%s\n%s' %
                              (EXIT_GRACE_S, describe(left), run.log_text()))
+            # roslaunch itself and its rosout (not ours) follow: roslaunch escalates SIGINT to SIGTERM after 15 s
+            left = run.wait_gone(ROSLAUNCH_GRACE_S)
+            self.assertEqual(left, [], 'still running %.0f s after SIGINT + SIGKILL of the master:\n%s\n%s' %
+                             (ROSLAUNCH_GRACE_S, describe(left), run.log_text()))
         finally:
             run.cleanup()
 
