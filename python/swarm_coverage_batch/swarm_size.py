@@ -95,6 +95,18 @@ def physics_alone(sim_benchmark, map_path, vehicles, sim_time_s, physics_hz):
     return float(wall.group(1)), float(cpu.group(1)), text_command
 
 
+def row_scenario(settings, sim, mode, robots, latency_dir=None):
+    """One row's run in the scenario form of launch_run (the batch runner's): no fault, seed 0, the launch
+    files' timeout set to --sim-timeout, and the quads' latency logs in latency_dir (online, when given)."""
+    scenario = {"mode": mode, "map": settings["map"], "robots": robots, "min_visits": 1, "sim": sim,
+                "algorithm": settings["algorithm"], "planner": settings["planner"], "seed": 0,
+                "fault": {"name": "none"},
+                "launch_args": {"timeout" if mode == "online" else "run_timeout": settings["sim_timeout"]}}
+    if mode == "online" and latency_dir:
+        scenario["launch_args"]["latency_log_dir"] = latency_dir
+    return scenario
+
+
 def run_row(settings, sim, mode, robots):
     """Runs one row in settings["runs_dir"]/NAME (emptied first); returns its dict (COLUMNS)."""
     name = row_name(sim, mode, robots)
@@ -105,11 +117,7 @@ def run_row(settings, sim, mode, robots):
     os.makedirs(latency_dir)
     report_path = os.path.join(run_dir, "report.json")
     key = "bench-swarm-%s-%d-%d" % (name, os.getpid(), int(time.time()))
-    scenario = {"mode": mode, "map": settings["map"], "robots": robots, "min_visits": 1, "sim": sim,
-                "algorithm": settings["algorithm"], "planner": settings["planner"], "seed": 0,
-                "launch_args": {"timeout" if mode == "online" else "run_timeout": settings["sim_timeout"]}}
-    if mode == "online":
-        scenario["launch_args"]["latency_log_dir"] = latency_dir
+    scenario = row_scenario(settings, sim, mode, robots, latency_dir)
     before = (None, None, None)
     if sim == "bullet" and settings["physics"]:
         before = physics_alone(settings["sim_benchmark"], settings["map"], robots, PHYSICS_SIM_S, PHYSICS_HZ)

@@ -2,7 +2,7 @@
 """ctest scripts_cli_test: every script in scripts/ answers -h/--help with a usage text and exit 0, and refuses an
 unknown option (and a missing option value) with exit 2 and an "error: ..." naming it, all without side effects.
 
-The scripts run from a temporary copy of scripts/ (so their SWARM_COVERAGE_ROOT is the copy) with
+The scripts run from a temporary copy of scripts/ and python/ (so their SWARM_COVERAGE_ROOT is the copy) with
 SWARM_COVERAGE_BUILD inside the copy; after every run no file or folder of the copy may have appeared, gone or
 changed. usage: scripts_cli_test.py --build BUILD_DIR (the real build folder: `coverage` and `ros` need it)."""
 import argparse
@@ -35,6 +35,8 @@ class ScriptsCliTest(unittest.TestCase):
         cls.tmp = tempfile.mkdtemp(prefix="scripts_cli_test_")
         cls.root = os.path.join(cls.tmp, "root")
         shutil.copytree(os.path.join(SOURCE, "scripts"), os.path.join(cls.root, "scripts"), symlinks=True)
+        shutil.copytree(os.path.join(SOURCE, "python"), os.path.join(cls.root, "python"), symlinks=True,
+                        ignore=shutil.ignore_patterns("__pycache__"))
         cls.scripts = sorted(name for name in os.listdir(os.path.join(cls.root, "scripts")) if name not in NOT_SCRIPTS)
 
     @classmethod
@@ -111,6 +113,23 @@ class ScriptsCliTest(unittest.TestCase):
         self.expect_arg_error("bench-swarm", ["--sims", "kinematic,gazebo"], "--sims", "gazebo")
         self.expect_arg_error("bench-swarm", ["--map", os.path.join(self.tmp, "no_such_map.txt")], "no_such_map.txt")
         self.expect_arg_error("bench-swarm", ["--timeout", "0"], "--timeout")
+
+    def test_bench_swarm_dry_run_prints_one_launch_per_row(self):
+        # the rows' scenarios go through launch_run.launch_command, the batch runner's: a key it needs and the
+        # row lacks (its "fault") broke every row once
+        code, out, err = self.run_script("bench-swarm", ["--dry-run", "--robots", "6,20", "--map", os.path.join(SOURCE, "maps", "free_40x40.txt")],
+                                         build=BUILD)
+        self.assertEqual(code, 0, err)
+        lines = out.splitlines()
+        self.assertEqual(len(lines), 8, out)  # 2 sims x 2 modes x 2 swarm sizes
+        for sim in ("kinematic", "bullet"):
+            for launch in ("online.launch", "offline.launch"):
+                for robots in (6, 20):
+                    row = [line for line in lines if launch in line and " sim:=%s " % sim in line
+                           and " robots:=%d " % robots in line]
+                    self.assertEqual(len(row), 1, out)
+                    self.assertTrue(row[0].startswith("roslaunch -p "), row[0])
+                    self.assertNotIn("nodelets:=false", row[0])  # no fault: the default (nodelet) layout
 
     def test_experiments_online_refuses_the_options_it_sets(self):
         # its two runs set these themselves: forwarding them collided in the second run after the first had
