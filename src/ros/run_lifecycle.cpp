@@ -17,12 +17,27 @@ RunLifecycle::RunLifecycle(ros::NodeHandle node, const std::string& who, EndActi
   master_timer_ = node_.createWallTimer(ros::WallDuration(kMasterCheckPeriod), &RunLifecycle::onMasterCheck, this);
 }
 
+void RunLifecycle::onStarted(std::function<void()> callback) {
+  std::unique_lock<std::mutex> lock(started_mutex_);
+  if (!started_) {
+    on_started_ = std::move(callback);
+    return;
+  }
+  lock.unlock();
+  if (callback) callback();
+}
+
 void RunLifecycle::onRunState(const RunState& state) {
   if (state.state == RunState::STARTED || state.state == RunState::ENDED) {
-    if (!started_) {
-      started_ = true;
-      if (on_started_) on_started_();
+    std::function<void()> call;
+    {
+      std::lock_guard<std::mutex> lock(started_mutex_);
+      if (!started_) {
+        started_ = true;
+        call = std::move(on_started_);
+      }
     }
+    if (call) call();
   }
   if (state.state == RunState::ENDED) end("the run ended (" + state.ended_by + ")");
 }

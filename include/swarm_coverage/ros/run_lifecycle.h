@@ -7,8 +7,10 @@
 
 #include <ros/ros.h>
 
+#include <atomic>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -36,8 +38,10 @@ class RunLifecycle {
   /// True once the gatekeeper has published STARTED (or ENDED).
   bool started() const { return started_; }
   bool ended() const { return ended_; }
-  /// Called once when STARTED arrives (e.g. a clock starts advancing).
-  void onStarted(std::function<void()> callback) { on_started_ = std::move(callback); }
+  /// `callback` is called once, when STARTED arrives (e.g. a clock starts advancing), or at once, in this call, if
+  /// it has already arrived. In a nodelet manager the latched `run_state` can be delivered on a worker thread
+  /// while the node is still being built, before this call: a clock that missed it never started.
+  void onStarted(std::function<void()> callback);
 
  private:
   void onRunState(const RunState& state);
@@ -46,9 +50,10 @@ class RunLifecycle {
 
   std::string who_;
   EndAction on_end_;
+  std::mutex started_mutex_;  // guards on_started_ and the change of started_ against onStarted()
   std::function<void()> on_started_;
-  bool started_ = false;
-  bool ended_ = false;
+  std::atomic<bool> started_{false};
+  std::atomic<bool> ended_{false};
   int failed_checks_ = 0;
   ros::NodeHandle node_;
   ros::Subscriber state_sub_;

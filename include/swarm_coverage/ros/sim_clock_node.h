@@ -4,6 +4,7 @@
 
 #include <ros/ros.h>
 
+#include <atomic>
 #include <memory>
 #include <vector>
 
@@ -59,7 +60,7 @@ class SimClockNode {
   SimClockParams params_;
   double step_ = 0.0;  ///< [s] of sim time per message
   double now_ = 0.0;   ///< [s]
-  bool running_ = false;
+  std::atomic<bool> running_{false};  // set by the run_state callback, which may run on another thread
   std::unique_ptr<ClockLeash> leash_;
   ros::NodeHandle node_;
   ros::Publisher clock_pub_;
