@@ -418,6 +418,7 @@ CoveragePlanResult planCoverage(const NavigationGraph& graph, const std::vector<
       PartitionOptions partition;
       partition.time_limit_s = options.time_limit_s;
       partition.seed = options.seed;
+      partition.work_only = true;  // monotone in the budget (partition_planner.h)
       result.plan = planPartitioned(graph, starts, partition);
       break;
     }

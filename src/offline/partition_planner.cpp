@@ -5,6 +5,7 @@
 #include <cmath>
 #include <exception>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <numeric>
 #include <queue>
@@ -68,6 +69,8 @@ struct RegionSearch {
   double seconds = 0.0;        ///< wall-clock budget of the kicks [s]
   long kicks_per_vertex = -1;  ///< cap on kicks per region vertex (-1: the budget only)
   std::uint32_t seed = 1;      ///< seed of the kicks
+  bool share_seconds = true;   ///< a split region's pieces get equal shares of `seconds` (else each all of it,
+                               ///< so that only the overall deadline cuts a piece: PartitionOptions::work_only)
 };
 
 /// The lower bound of one robot's closed walk over `cells` vertices of a bipartite grid graph: every vertex
@@ -152,7 +155,7 @@ RegionTour planRegion(const NavigationGraph& graph, const std::vector<VertexId>&
     RegionTour result;
     for (int j = 0; j < parts; ++j) {
       RegionSearch piece_search = search;
-      piece_search.seconds = search.seconds / parts;
+      if (search.share_seconds) piece_search.seconds = search.seconds / parts;
       piece_search.seed = search.seed + static_cast<std::uint32_t>(j);
       RegionTour piece_previous;
       const bool has_previous = previous != nullptr && static_cast<int>(previous->piece_tours.size()) == parts;
@@ -394,12 +397,12 @@ class PartitionSearch {
     growEvenRegions();
     // Growth cannot shrink a region that sealed others in: move boundary cells towards the smaller neighbours.
     rebalanceRegions(graph_, starts_, std::vector<double>(robots_, 1.0), kRebalanceTolerance, &regions_,
-                     graph_.vertexCount(), phaseDeadline());
+                     graph_.vertexCount(), options_.work_only ? Deadline::never() : phaseDeadline());
     std::vector<int> everyone(static_cast<std::size_t>(robots_));
     std::iota(everyone.begin(), everyone.end(), 0);
     const Stopwatch first_tours;
     tours_.assign(static_cast<std::size_t>(robots_), RegionTour());
-    planFirstTours(regions_, everyone, &tours_);
+    planFirstTours(regions_, everyone, &tours_, /*uncut=*/options_.work_only);
     double round_s = first_tours.seconds();
     for (int round = 1; options_.rebalance_by_length && round <= kRebalanceRounds; ++round) {
       if (!options_.work_only && elapsed_.seconds() + round_s > kRebalanceBudgetShare * reference_s_) break;
@@ -459,14 +462,18 @@ class PartitionSearch {
   /// kicks per vertex (so that the result does not depend on the machine's speed unless the budget runs out
   /// first: each region gets an equal share of what is left), `threads_` regions at a time (each with its own
   /// matrix; the cache is not shared).
+  /// With `uncut`, the budget does not apply (work_only's first construction, see run()).
   void planFirstTours(const std::vector<std::vector<VertexId>>& regions, const std::vector<int>& which,
-                      std::vector<RegionTour>* tours) {
+                      std::vector<RegionTour>* tours, bool uncut = false) {
     const int count = static_cast<int>(which.size());
     parallelFor(count, threads_, [&](int k, int workers) {
       const int i = which[k];
+      if (!uncut && options_.work_only && deadline_.passed()) return;  // the step is dropped anyway
       const double left = std::max(0.0, deadline_.secondsLeft());
       RegionSearch search;
       search.seconds = options_.work_only ? left : std::min(left, left * workers / static_cast<double>(count - k));
+      if (uncut) search.seconds = std::numeric_limits<double>::infinity();
+      search.share_seconds = !options_.work_only;
       search.kicks_per_vertex = options_.kicks_per_vertex;
       search.seed = options_.seed + static_cast<std::uint32_t>(i);
       (*tours)[i] = planRegion(graph_, regions[i], starts_[i], search, nullptr);
@@ -484,6 +491,7 @@ class PartitionSearch {
     std::vector<std::vector<VertexId>> regions = regions_;
     rebalanceRegions(graph_, starts_, ratio, kRebalanceTolerance, &regions, graph_.vertexCount() / kLengthMovesDivisor,
                      phaseDeadline());
+    if (options_.work_only && deadline_.passed()) return false;  // cut short: dropped (see below)
     std::vector<int> changed;
     for (int i = 0; i < robots_; ++i) {
       if (regions[i] != regions_[i]) changed.push_back(i);
@@ -491,6 +499,8 @@ class PartitionSearch {
     if (changed.empty()) return false;
     std::vector<RegionTour> tours = tours_;
     planFirstTours(regions, changed, &tours);
+    // A step the budget cut short (work_only) is dropped: its regions and tours are not the uncut step's.
+    if (options_.work_only && deadline_.passed()) return false;
     if (longestOf(tours) >= longest()) return false;
     regions_ = std::move(regions);
     tours_ = std::move(tours);
@@ -511,6 +521,7 @@ class PartitionSearch {
       RegionSearch search;
       search.seconds = deadline_.secondsLeft();
       search.kicks_per_vertex = kSliceKicksPerVertex;
+      search.share_seconds = !options_.work_only;
       search.seed = options_.seed + static_cast<std::uint32_t>(i) + 7919u * ++slices_;
       RegionTour improved = planRegion(graph_, regions_[i], starts_[i], search, &tours_[i], &matrices_, keys_[i]);
       stalled = improved.length < tours_[i].length ? 0 : stalled + 1;

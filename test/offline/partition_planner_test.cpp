@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <set>
 
 #include "offline/plan_checker.h"
@@ -147,6 +148,61 @@ TEST(PlanPartitioned, SmallMapsDependOnlyOnTheSeedAndComeCloseToTheBound) {
   const int bound = closedWalkLowerBound(graph, starts, d).value;
   EXPECT_GE(bound, 100);
   EXPECT_LE(computePathMetrics(first.walks).max_length, 1.10 * bound);
+}
+
+/// A rooms x rooms grid of rooms of 5x5 cells with walls between them and a one-cell door in each wall, some
+/// doors closed (every `closed`-th door between two rows of rooms, but not in the first column: connected), so
+/// that regions and tours are irregular.
+GridMap roomsMap(int rooms, int closed) {
+  const int width = rooms * 6 - 1;
+  GridMap map(width, width);
+  int wall = 0;
+  for (int r = 0; r < width; ++r) {
+    for (int c = 0; c < width; ++c) {
+      const bool wall_row = r % 6 == 5;
+      const bool wall_col = c % 6 == 5;
+      if (!wall_row && !wall_col) continue;
+      const bool door = (wall_row && !wall_col && c % 6 == 2) || (wall_col && !wall_row && r % 6 == 2);
+      const bool may_close = wall_row && c / 6 > 0;  // each row of rooms and the first column stay connected
+      if (door && (!may_close || ++wall % closed != 0)) continue;
+      map.setBlocked(map.idOf(r, c), true);
+    }
+  }
+  return map;
+}
+
+TEST(PlanPartitioned, WorkOnlyIsMonotoneInItsCyclesAndReproducible) {
+  // With work_only (the CLI's partition), every phase is counted in work and the budget only ends the anytime
+  // cycles (here a cycle cap stands for it, the budget unbounded): a run allowed more cycles passes through the
+  // same states first and keeps only shorter ones, so its longest tour is never longer, and one cap gives one
+  // plan. Rooms with doors and dead ends, 2 and 4 spread starts.
+  int shortened = 0;
+  for (int closed : {2, 5}) {
+    const NavigationGraph graph(roomsMap(5, closed));
+    for (int robots : {2, 4}) {
+      const std::vector<VertexId> starts = farthestPointStarts(graph, robots);
+      PartitionOptions options;
+      options.time_limit_s = std::numeric_limits<double>::infinity();
+      options.work_only = true;
+      long previous = -1;
+      for (int cycles = 0; cycles <= 3; ++cycles) {
+        options.max_cycles = cycles;
+        const OfflinePlan plan = planPartitioned(graph, starts, options);
+        ASSERT_TRUE(isValidClosedCoverage(graph, starts, plan.walks)) << robots << " robots, cycles " << cycles;
+        const long longest = computePathMetrics(plan.walks).max_length;
+        if (previous >= 0) {
+          EXPECT_LE(longest, previous) << "closed " << closed << ", " << robots << " robots, cycles " << cycles;
+          shortened += longest < previous ? 1 : 0;
+        }
+        if (cycles == 1 || cycles == 3) {
+          EXPECT_EQ(planPartitioned(graph, starts, options).walks, plan.walks) << robots << " robots, cycles " << cycles;
+        }
+        previous = longest;
+      }
+    }
+  }
+  // Not vacuous: more cycles did shorten some plans.
+  EXPECT_GE(shortened, 3);
 }
 
 TEST(PlanPartitioned, ReportsUnreachableCells) {

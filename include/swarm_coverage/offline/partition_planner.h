@@ -42,8 +42,7 @@ struct PartitionOptions {
   bool rebalance_by_length = true;  ///< rebalance (up to 3 rounds) by the tours' measured lengths per cell
   int threads = 0;                  ///< threads planning the first tours (0: std::thread::hardware_concurrency())
   bool work_only = false;           ///< phases limited by work only (kicks, moves, rounds, stall counts), not by
-                                    ///< shares of the budget: the plan then depends only on the seed, and
-                                    ///< time_limit_s only cuts the run short (a cut run's plan is not that one)
+                                    ///< shares of the budget, and monotone in the budget (see planPartitioned)
   int max_cycles = -1;              ///< cap on the anytime cycles after the first phases (-1: none)
 };
 
@@ -67,6 +66,16 @@ struct PartitionOptions {
 /// farthest points; its tour is the closed tour of the start's sub-region followed, for each other sub-region, by the
 /// shortest walk from the start to its seed, its closed tour and the walk back. Vertices no start reaches are left out
 /// (status kStuck, `unvisited` counts them).
+///
+/// With `work_only` (the default planner's setting in planCoverage) the same phases run as one fixed sequence of
+/// steps whose work is counted (kicks, moves, rounds, stall counts), never timed, so that a larger budget never
+/// gives a longer plan: the first construction (growth, moves by size, first tours) runs whatever the budget and is
+/// never cut (a plan is always returned; it took 0.25-1.9 s on the 15k-48k-cell maps of docs/benchmarks.md, so a
+/// budget below that is exceeded); then the budget only aborts the step that is running. A cut continuation of the
+/// longest tour is kept when not longer (its kicks keep only what is not longer, so the cut state is never shorter
+/// than the uncut step's result); a cut round of moves by measured lengths is dropped. Each step keeps only a
+/// shorter longest tour, so a run that completes more steps is never longer, and with `max_cycles` below what the
+/// budget reaches the plan depends only on the seed.
 /// @throw std::invalid_argument if there are no starts or a start is not a vertex.
 OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<VertexId>& starts,
                             const PartitionOptions& options = PartitionOptions());
