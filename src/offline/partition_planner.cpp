@@ -53,6 +53,8 @@ constexpr double kMovesBudgetShare = 0.15;
 /// A round of boundary moves by measured lengths moves at most |V| / this many cells (a cap that, unlike the
 /// time limit, does not depend on the machine's speed).
 constexpr long kLengthMovesDivisor = 10;
+/// Halvings of that cap after dropped rounds in a row before it starts again at |V| / kLengthMovesDivisor.
+constexpr int kMaxMoveHalvings = 6;
 /// Region matrices kept for continuing tours (up to 32 MB each, kMaxRegionMatrixVertices^2 16-bit entries).
 constexpr std::size_t kCachedMatrices = 3;
 
@@ -489,8 +491,10 @@ class PartitionSearch {
       if (regions_[i].size() > 1) ratio[i] = std::max(1.0, static_cast<double>(tours_[i].length) / regions_[i].size());
     }
     std::vector<std::vector<VertexId>> regions = regions_;
-    rebalanceRegions(graph_, starts_, ratio, kRebalanceTolerance, &regions, graph_.vertexCount() / kLengthMovesDivisor,
-                     phaseDeadline());
+    // A dropped round is not repeated as it was: the next one may move half as many cells (fewer regions change,
+    // so fewer fresh first tours can come out longer), down to kMaxMoveHalvings halvings, then all again.
+    const long max_moves = std::max<long>(1, (graph_.vertexCount() / kLengthMovesDivisor) >> move_halvings_);
+    rebalanceRegions(graph_, starts_, ratio, kRebalanceTolerance, &regions, max_moves, phaseDeadline());
     if (options_.work_only && deadline_.passed()) return false;  // cut short: dropped (see below)
     std::vector<int> changed;
     for (int i = 0; i < robots_; ++i) {
@@ -501,7 +505,11 @@ class PartitionSearch {
     planFirstTours(regions, changed, &tours);
     // A step the budget cut short (work_only) is dropped: its regions and tours are not the uncut step's.
     if (options_.work_only && deadline_.passed()) return false;
-    if (longestOf(tours) >= longest()) return false;
+    if (longestOf(tours) >= longest()) {
+      move_halvings_ = (move_halvings_ + 1) % (kMaxMoveHalvings + 1);
+      return false;
+    }
+    move_halvings_ = 0;
     regions_ = std::move(regions);
     tours_ = std::move(tours);
     for (int i : changed) keys_[i] = robots_ * round + i;
@@ -571,6 +579,7 @@ class PartitionSearch {
   std::vector<int> keys_;  ///< cache key of each region's current cells
   const int bound_;        ///< the counting part of closedWalkLowerBound (cheap on large maps)
   std::uint32_t slices_ = 0;
+  int move_halvings_ = 0;  ///< halvings of the next round's move cap (rounds dropped in a row)
 };
 
 }  // namespace

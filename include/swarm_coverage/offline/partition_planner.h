@@ -56,7 +56,8 @@ struct PartitionOptions {
 /// equal share of what is left); `threads` regions at a time. With `rebalance_by_length`, the boundary moves run again
 /// with each region's load = its tour's length per cell x its cells (dead ends and ragged borders cost extra moves),
 /// the regions that changed get new first tours, and the new partition is kept only if its longest tour is shorter;
-/// up to 3 rounds, each only if the previous round's duration still fits before 95 % of the budget. Boundary moves
+/// up to 3 rounds, each only if the previous round's duration still fits before 95 % of the budget; a dropped round
+/// halves the next round's cap on moved cells (|V| / 10, down to |V| / 640, then |V| / 10 again). Boundary moves
 /// are applied in batches (one scan of the most loaded region per batch), each round of them for at most 15 % of
 /// the budget. The rest of the budget goes in slices (4
 /// kicks per vertex) to whichever tour is longest, continuing its search (the min-max objective: only the longest tour
