@@ -55,7 +55,12 @@ class Search {
   }
 
  private:
-  long d(VertexId a, VertexId b) const { return paths_.distance(a, b); }
+  /// Tour vertices are vertices of the matrix's graph (checked when the lengths are first summed), so the
+  /// unchecked inline lookup is enough; the virtual, out-of-line distance() took most of the search's time.
+  long d(VertexId a, VertexId b) const {
+    const NavigationGraph& graph = paths_.graph();
+    return paths_.denseDistance(graph.denseIndex(a), graph.denseIndex(b));
+  }
   long checked(VertexId a, VertexId b) const {
     const int value = paths_.distance(a, b);
     if (value < 0) throw std::invalid_argument("improveTours: two tour vertices are not connected");
