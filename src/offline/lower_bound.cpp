@@ -87,28 +87,34 @@ class MaxFlow {
   std::vector<int> next_edge_;
 };
 
-/// The starts (indexes into the distinct starts) of each vertex to cover, nearest first, with their distances.
-struct StartsByDistance {
-  std::vector<std::vector<std::pair<int, int>>> of;  ///< per vertex to cover: (distance, start index)
+/// The demands of the flow test of parts (f) and (h): per item, its starts nearest first, with their distances.
+struct ReachDemands {
+  struct Item {
+    std::vector<std::pair<int, int>> starts;  ///< (distance, start index), nearest first
+    long units;                               ///< 1 for a vertex, e(C) for a cut pair (h)
+    int margin;                               ///< 0 for a vertex; 1 for a cut pair: eligible within L / 2 - 1
+  };
+  std::vector<Item> items;
+  long needed = 0;  ///< the sum of the units
 };
 
-/// Part (f): true when every vertex that is no start can be given to a robot whose start lies within `limit`
-/// / 2 of it, each robot getting at most `limit` - 1 (robots sharing a start pooled). Vertices with the same
-/// set of eligible starts form one node of the flow network.
-bool reachFeasible(const StartsByDistance& near, const std::vector<long>& robots_at, long needed, int limit) {
+/// Parts (f), (h): true when every item's units can be given to robots whose start lies within `limit` / 2 -
+/// margin of it, each robot getting at most `limit` - 1 (robots sharing a start pooled). Items with the same set
+/// of eligible starts form one node of the flow network.
+bool reachFeasible(const ReachDemands& demands, const std::vector<long>& robots_at, int limit) {
   const int radius = limit / 2;
   const int k = static_cast<int>(robots_at.size());
-  std::map<std::vector<int>, long> groups;  // eligible starts (sorted) -> vertices
+  std::map<std::vector<int>, long> groups;  // eligible starts (sorted) -> units
   std::vector<int> eligible;
-  for (const auto& list : near.of) {
+  for (const auto& item : demands.items) {
     eligible.clear();
-    for (const auto& entry : list) {
-      if (entry.first > radius) break;
+    for (const auto& entry : item.starts) {
+      if (entry.first > radius - item.margin) break;
       eligible.push_back(entry.second);
     }
     if (eligible.empty()) return false;
     std::sort(eligible.begin(), eligible.end());
-    ++groups[eligible];
+    groups[eligible] += item.units;
   }
   const int source = 0;
   const int sink = 1;
@@ -122,13 +128,37 @@ bool reachFeasible(const StartsByDistance& near, const std::vector<long>& robots
     for (int j : group.first) flow.addEdge(node, first_start + j, group.second);
     ++node;
   }
-  return flow.run(source, sink) >= needed;
+  return flow.run(source, sink) >= demands.needed;
 }
 
-/// Part (f) of closedWalkLowerBound: the least even limit >= `from` that reachFeasible accepts (0 when nothing
-/// is to be covered), by galloping up from `from` and then bisection.
-int reachBound(const NavigationGraph& graph, const std::vector<VertexId>& starts, const std::vector<int>& nearest,
-               int from) {
+/// The least even limit >= `from` that reachFeasible accepts (0 when nothing is to be covered), by galloping up
+/// from `from` and then bisection. `most` [moves / 2]: a limit at which the test passes.
+int leastReachLimit(const ReachDemands& demands, const std::vector<long>& robots_at, long most, int from) {
+  if (demands.items.empty()) return 0;
+  // In units of 2 moves.
+  long low = std::max(1, from / 2);
+  long high = low;
+  for (long step = 1; !reachFeasible(demands, robots_at, static_cast<int>(2 * high)); step *= 2) {
+    if (high >= most) return 0;  // cannot happen: feasible at `most`
+    low = high + 1;
+    high = std::min(most, high + step);
+  }
+  while (low < high) {
+    const long middle = low + (high - low) / 2;
+    if (reachFeasible(demands, robots_at, static_cast<int>(2 * middle))) {
+      high = middle;
+    } else {
+      low = middle + 1;
+    }
+  }
+  return static_cast<int>(2 * low);
+}
+
+/// Parts (f) and (h) of closedWalkLowerBound: *reach is the least even limit >= `from` passing the test of (f),
+/// *with_revisits the least one >= max(*reach, `from_revisits`) passing the test of (h) (0 when nothing is to be
+/// covered).
+void reachBounds(const NavigationGraph& graph, const std::vector<VertexId>& starts, const std::vector<int>& nearest,
+                 const CutVertexRevisits& cuts, int from, int from_revisits, int* reach, int* with_revisits) {
   std::vector<VertexId> distinct = starts;
   std::sort(distinct.begin(), distinct.end());
   distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
@@ -137,36 +167,28 @@ int reachBound(const NavigationGraph& graph, const std::vector<VertexId>& starts
   for (VertexId s : starts) ++robots_at[std::lower_bound(distinct.begin(), distinct.end(), s) - distinct.begin()];
   std::vector<std::vector<int>> distance;
   for (VertexId s : distinct) distance.push_back(bfsDistances(graph, s));
-  StartsByDistance near;
-  for (VertexId v : graph.vertices()) {
-    if (nearest[v] < 0 || std::binary_search(distinct.begin(), distinct.end(), v)) continue;
+  auto nearestStarts = [&](VertexId v) {
     std::vector<std::pair<int, int>> list;
     for (int j = 0; j < k; ++j) {
       if (distance[j][v] >= 0) list.emplace_back(distance[j][v], j);
     }
     std::sort(list.begin(), list.end());
-    near.of.push_back(std::move(list));
+    return list;
+  };
+  ReachDemands demands;
+  for (VertexId v : graph.vertices()) {
+    if (nearest[v] < 0 || std::binary_search(distinct.begin(), distinct.end(), v)) continue;
+    demands.items.push_back({nearestStarts(v), 1, 0});
+    ++demands.needed;
   }
-  if (near.of.empty()) return 0;
-  const long needed = static_cast<long>(near.of.size());
-  // In units of 2 moves. Feasible at |V|: the radius covers each component, one robot's capacity every vertex.
-  const long most = std::max<long>(1, graph.vertexCount());
-  long low = std::max(1, from / 2);
-  long high = low;
-  for (long step = 1; !reachFeasible(near, robots_at, needed, static_cast<int>(2 * high)); step *= 2) {
-    if (high >= most) return 0;  // cannot happen: feasible at |V|
-    low = high + 1;
-    high = std::min(most, high + step);
+  // Feasible at 2 (|V| + R) moves: every radius covers each component, one robot's capacity every unit.
+  const long most = std::max<long>(1, graph.vertexCount() + cuts.total);
+  *reach = leastReachLimit(demands, robots_at, most, from);
+  for (const auto& cut : cuts.at) {
+    demands.items.push_back({nearestStarts(cut.first), cut.second, 1});
+    demands.needed += cut.second;
   }
-  while (low < high) {
-    const long middle = low + (high - low) / 2;
-    if (reachFeasible(near, robots_at, needed, static_cast<int>(2 * middle))) {
-      high = middle;
-    } else {
-      low = middle + 1;
-    }
-  }
-  return static_cast<int>(2 * low);
+  *with_revisits = leastReachLimit(demands, robots_at, most, std::max(*reach, from_revisits));
 }
 
 /// The bound from the nearest-start distance of every vertex (-1: unreachable).
@@ -188,16 +210,21 @@ CoverageLowerBound boundFrom(const NavigationGraph& graph, const std::vector<Ver
   bound.counting = evenCountingBound(others, robots);
   bound.pendant_bridges = others > 0 ? countPendantBridges(graph, starts) : 0;
   bound.dead_end = evenCountingBound(others + bound.pendant_bridges, robots);
+  const CutVertexRevisits cuts = others > 0 ? cutVertexRevisits(graph, starts) : CutVertexRevisits();
+  bound.cut_revisits = static_cast<int>(cuts.total);
+  bound.cut_vertex = evenCountingBound(others + cuts.total, robots);
   const long larger_colour = std::max(colour_count[0], colour_count[1]);
   bound.colour = static_cast<int>(2 * ((larger_colour + robots - 1) / robots));
   bound.distance = 2 * farthest;
   const int others_bound = std::max({bound.counting, bound.dead_end, bound.colour, bound.distance});
-  bound.reach = reachBound(graph, starts, nearest, others_bound);
-  bound.value = std::max(others_bound, bound.reach);
+  reachBounds(graph, starts, nearest, cuts, others_bound, std::max(others_bound, bound.cut_vertex), &bound.reach,
+              &bound.reach_revisits);
+  bound.previous = std::max(others_bound, bound.reach);
+  bound.value = std::max({bound.previous, bound.cut_vertex, bound.reach_revisits});
   bound.kind =
       "closed-walk: max(even ceil((|V|-k)/N) + 1, even ceil((|V|-k+|pendant bridges|)/N) + 1, "
-      "2 ceil(max(|B-S|,|W-S|)/N), 2 max_v min_i d(s_i, v), least even L with a flow of |V|-k to robots within L/2 "
-      "taking <= L-1 each)";
+      "even ceil((|V|-k+cut-vertex revisits)/N) + 1, 2 ceil(max(|B-S|,|W-S|)/N), 2 max_v min_i d(s_i, v), "
+      "least even L with a flow of |V|-k (+ cut-vertex revisits) to robots within L/2 taking <= L-1 each)";
   return bound;
 }
 
@@ -256,6 +283,71 @@ int countPendantBridges(const NavigationGraph& graph, const std::vector<VertexId
     }
   }
   return count;
+}
+
+CutVertexRevisits cutVertexRevisits(const NavigationGraph& graph, const std::vector<VertexId>& starts) {
+  checkStarts(graph, starts, "cutVertexRevisits");
+  const int cells = graph.cellCount();
+  std::vector<char> is_start(cells, 0);
+  for (VertexId s : starts) is_start[s] = 1;
+  std::vector<int> entered(cells, -1);  // depth-first entry time, -1: not seen
+  std::vector<int> low(cells, 0);
+  std::vector<int> starts_below(cells, 0);  // distinct starts in the depth-first subtree
+  std::vector<long> size(cells, 0);         // vertices in the depth-first subtree
+  std::vector<long> pending(cells, 0);      // sum of E over the outermost pairs inside the subtree
+  CutVertexRevisits result;
+  int clock = 0;
+  struct Frame {
+    VertexId v;
+    VertexId parent;
+    int next;  // index of the next neighbour to look at
+  };
+  for (VertexId root : starts) {
+    if (entered[root] >= 0) continue;
+    // One component, depth first from a start. A child c of p whose subtree has low[c] >= entered[p] is one
+    // component of G - p; it holds no start when starts_below[c] == 0 (the root's side holds the root).
+    std::vector<Frame> stack{{root, -1, 0}};
+    entered[root] = low[root] = clock++;
+    starts_below[root] = is_start[root];
+    size[root] = 1;
+    while (!stack.empty()) {
+      Frame& top = stack.back();
+      const VertexRange next = graph.neighbours(top.v);
+      if (top.next < next.size()) {
+        const VertexId w = next[top.next++];
+        if (w == top.parent) continue;  // a 4-connected grid has no parallel edges
+        if (entered[w] >= 0) {
+          low[top.v] = std::min(low[top.v], entered[w]);
+          continue;
+        }
+        entered[w] = low[w] = clock++;
+        starts_below[w] = is_start[w];
+        size[w] = 1;
+        stack.push_back({w, top.v, 0});
+        continue;
+      }
+      const Frame done = top;
+      stack.pop_back();
+      if (done.parent < 0) {
+        result.total += pending[done.v];
+        continue;
+      }
+      const VertexId p = done.parent;
+      const VertexId c = done.v;
+      low[p] = std::min(low[p], low[c]);
+      starts_below[p] += starts_below[c];
+      size[p] += size[c];
+      if (low[c] >= entered[p] && starts_below[c] == 0 && !is_start[p]) {
+        long revisits = 1 + pending[c];
+        if ((size[c] + revisits) % 2 != 0) ++revisits;  // T(C) = |C| + E(C) is even
+        result.at.emplace_back(p, static_cast<int>(revisits - pending[c]));
+        pending[p] += revisits;
+      } else {
+        pending[p] += pending[c];
+      }
+    }
+  }
+  return result;
 }
 
 CoverageLowerBound closedWalkLowerBound(const NavigationGraph& graph, const std::vector<VertexId>& starts,

@@ -114,7 +114,7 @@ int planCommand(const Arguments& args) {
                                        : std::numeric_limits<double>::quiet_NaN());
   addExtraField(&report, "time_limit_s", o.planner.time_limit_s);
   {
-    // Each part of the lower bound (lower_bound.h): the counting bound and the one tightened by dead ends.
+    // Each part of the lower bound (lower_bound.h (a)-(h)); `previous` is the bound without (g) and (h).
     JsonWriter w;
     w.beginObject();
     w.key("counting");
@@ -129,6 +129,14 @@ int planCommand(const Arguments& args) {
     w.value(result.lower_bound.distance);
     w.key("reach");
     w.value(result.lower_bound.reach);
+    w.key("cut_vertex");
+    w.value(result.lower_bound.cut_vertex);
+    w.key("cut_revisits");
+    w.value(result.lower_bound.cut_revisits);
+    w.key("reach_revisits");
+    w.value(result.lower_bound.reach_revisits);
+    w.key("previous");
+    w.value(result.lower_bound.previous);
     w.endObject();
     report.extra.emplace_back("lower_bound_parts", w.str());
   }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <string>
 #include <utility>
 #include <vector>
@@ -188,6 +189,119 @@ TEST(LowerBound, ReachBoundNeverExceedsTheBruteForceOptimum) {
   });
   EXPECT_GT(instances, 500);
   EXPECT_GT(raised, instances / 50);  // 43 of 1215 when written
+}
+
+TEST(LowerBound, CutVertexHandValues) {
+  // A start between two 2x2 rooms, each behind a one-cell door, one robot. Each room is a cut pair of its door
+  // with E = 2 (4 cells + 1 is odd, rounded up: 6 moves from the door), so R = 4 against 2 pendant bridges:
+  // (g) gives 10 + 4 + 1 -> 16, the optimum (8 moves per side), where (e) gives 10 + 2 + 1 -> 14.
+  const NavigationGraph rooms(gridFromRows({".......", "..###.."}));
+  const VertexId start = 3;
+  CoverageLowerBound b = boundOf(rooms, {start});
+  EXPECT_EQ(b.pendant_bridges, 2);
+  EXPECT_EQ(b.dead_end, 14);
+  EXPECT_EQ(b.cut_revisits, 4);
+  EXPECT_EQ(b.cut_vertex, 16);
+  EXPECT_EQ(b.previous, 14);
+  EXPECT_EQ(b.value, 16);
+  EXPECT_EQ(testing_support::exactMinMaxCoverage(rooms, {start}), 16);
+  const CutVertexRevisits cuts = cutVertexRevisits(rooms, {start});
+  EXPECT_EQ(cuts.total, 4);
+  // Four cut pairs, e = 1 each: each door with its room, and the room's corner next to the door (cells 1 and
+  // 5) with the room's other 3 cells (E = 1, 3 + 1 moves); the door's E is then 1 + 1 = 2.
+  ASSERT_EQ(cuts.at.size(), 4u);
+  for (const auto& cut : cuts.at) {
+    EXPECT_TRUE(cut.first == 1 || cut.first == 2 || cut.first == 4 || cut.first == 5) << cut.first;
+    EXPECT_EQ(cut.second, 1);
+  }
+  // Nested: a corridor of 4 cells from its end: the cut pairs of cells 1 and 2 (the start's does not count),
+  // E = 1 for cell 3 off cell 2, E = 2 for cells 2, 3 off cell 1 (a corridor of k cells off v costs 2k
+  // moves from v), R = 2 = |B|; (g) = 3 + 2 + 1 = 6, the optimum.
+  const NavigationGraph corridor(gridFromRows({"...."}));
+  b = boundOf(corridor, {0});
+  EXPECT_EQ(b.cut_revisits, 2);
+  EXPECT_EQ(b.cut_revisits, b.pendant_bridges);
+  EXPECT_EQ(b.cut_vertex, 6);
+  // Two robots at cells 0 and 3 of a corridor of 6 with a 2x2 room behind a door at its right end: (h) is at
+  // least (f) and (g), and not above the optimum.
+  const NavigationGraph room_corridor(gridFromRows({"........", "######.."}));
+  b = boundOf(room_corridor, {0, 3});
+  EXPECT_GE(b.reach_revisits, b.reach);
+  EXPECT_GE(b.reach_revisits, b.cut_vertex);
+  EXPECT_LE(b.value, testing_support::exactMinMaxCoverage(room_corridor, {0, 3}));
+  // The overload without a distance source gives the same parts.
+  const CoverageLowerBound by_bfs = closedWalkLowerBound(rooms, {start});
+  EXPECT_EQ(by_bfs.cut_revisits, 4);
+  EXPECT_EQ(by_bfs.value, 16);
+}
+
+/// Calls visit(graph, description) for every connected map with at least min_vertices free cells on each
+/// width x height grid of `sizes` (every pattern of blocked cells).
+template <typename Visit>
+void forEachConnectedMap(const std::vector<std::pair<int, int>>& sizes, int min_vertices, Visit visit) {
+  for (const auto& size : sizes) {
+    const int cells = size.first * size.second;
+    for (int mask = 0; mask < (1 << cells); ++mask) {
+      GridMap map(size.first, size.second);
+      for (int c = 0; c < cells; ++c) map.setBlocked(c, (mask >> c) & 1);
+      const NavigationGraph graph(map);
+      if (graph.vertexCount() < min_vertices || graph.components().count() != 1) continue;
+      visit(graph, "map mask " + std::to_string(mask) + " on " + std::to_string(size.first) + "x" +
+                       std::to_string(size.second));
+    }
+  }
+}
+
+// The cut-vertex parts (g) and (h) against brute force: every connected map of 2x5, 3x3 and 4x3 cells (the
+// 4x3 ones include 2x2 rooms behind one-cell doors and rings with corridors) with 3 or more free cells, 1, 2
+// and 3 robots, every placement of the starts (multisets: robots may share a start). The bound never exceeds
+// the optimum; (g) >= (e), (h) >= (f); the new bound is above the previous one on a counted share of the
+// instances, and equal to the optimum on more of them than before.
+TEST(LowerBound, CutVertexBoundNeverExceedsTheBruteForceOptimumAndIsTighterThanBefore) {
+  long instances = 0;
+  long raised = 0;           // value > previous
+  long raised_by_reach = 0;  // reach_revisits > max(previous, cut_vertex)
+  long tight_before = 0;     // previous == optimum
+  long tight_now = 0;        // value == optimum
+  forEachConnectedMap({{5, 2}, {3, 3}, {4, 3}}, 3, [&](const NavigationGraph& graph, const std::string& which) {
+    const std::vector<VertexId>& v = graph.vertices();
+    const int n = static_cast<int>(v.size());
+    std::vector<std::vector<int>> costs;
+    for (VertexId s : v) costs.push_back(testing_support::exactClosedWalkCosts(graph, s));
+    auto check = [&](const std::vector<int>& at, int optimum) {
+      std::vector<VertexId> starts;
+      for (int i : at) starts.push_back(v[i]);
+      const CoverageLowerBound b = closedWalkLowerBound(graph, starts);
+      std::string where = which + ", starts";
+      for (int i : at) where += " " + std::to_string(i);
+      ASSERT_LE(b.value, optimum) << where;
+      ASSERT_EQ(b.value % 2, 0) << where;
+      ASSERT_GE(b.cut_revisits, b.pendant_bridges) << where;
+      ASSERT_GE(b.cut_vertex, b.dead_end) << where;
+      ASSERT_GE(b.reach_revisits, b.reach) << where;
+      ASSERT_GE(b.value, b.previous) << where;
+      ++instances;
+      raised += b.value > b.previous ? 1 : 0;
+      raised_by_reach += b.reach_revisits > std::max(b.previous, b.cut_vertex) ? 1 : 0;
+      tight_before += b.previous == optimum ? 1 : 0;
+      tight_now += b.value == optimum ? 1 : 0;
+    };
+    for (int a = 0; a < n; ++a) {
+      check({a}, costs[a].back());
+      for (int b = a; b < n; ++b) {
+        const std::vector<int> pair = testing_support::exactCombineCosts(costs[a], costs[b]);
+        check({a, b}, pair.back());
+        for (int c = b; c < n; ++c) check({a, b, c}, testing_support::exactMinMaxOfFull(pair, costs[c]));
+      }
+    }
+  });
+  std::printf("[          ] %ld instances: raised on %ld (by the reach with revisits on %ld); optimum met on %ld "
+              "before, %ld now\n",
+              instances, raised, raised_by_reach, tight_before, tight_now);
+  EXPECT_GT(instances, 100000);
+  EXPECT_GT(raised, instances / 50);
+  EXPECT_GT(raised_by_reach, 0);
+  EXPECT_GT(tight_now, tight_before + instances / 100);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "swarm_coverage/core/navigation_graph.h"
@@ -12,13 +13,17 @@ namespace swarm_coverage {
 
 /// The parts of the lower bound and their maximum.
 struct CoverageLowerBound {
-  int value = 0;            ///< max(counting, dead_end, colour, distance) [moves]
+  int value = 0;            ///< max of every part below [moves]
+  int previous = 0;         ///< max(counting, dead_end, colour, distance, reach): the bound before (g), (h)
   int counting = 0;         ///< even ceil((|V| - k) / N) + 1, 0 when |V| = k
   int dead_end = 0;         ///< even ceil((|V| - k + |B|) / N) + 1 (B: pendant bridges, see (e)), 0 when |V| = k
   int pendant_bridges = 0;  ///< |B| of (e)
   int reach = 0;            ///< the least even L passing the flow test of (f), 0 when |V| = k
   int colour = 0;           ///< 2 ceil(max(|B - S|, |W - S|) / N): colour classes B, W without the starts S
   int distance = 0;         ///< 2 max_v min_i d(s_i, v)
+  int cut_vertex = 0;       ///< even ceil((|V| - k + R) / N) + 1 (R: cut-vertex revisits, see (g)), 0 when |V| = k
+  int cut_revisits = 0;     ///< R of (g): sum of E(C) over the outermost start-free cut components
+  int reach_revisits = 0;   ///< the least even L passing the flow test of (h), 0 when |V| = k
   std::string kind;         ///< a one-line statement of the bound (for the result JSON)
 };
 
@@ -61,6 +66,35 @@ struct CoverageLowerBound {
 ///     least the least even L with a maximum flow of |V| - k (found by bisection, Dinic's algorithm on vertices
 ///     grouped by their set of eligible starts). It combines (a) and (d) where the robots' reachable shares are
 ///     uneven (many robots, or starts crowded on one side of the map).
+/// (g) Cut vertices. Call (v, C) a cut pair when v is no start, C is a connected component of G - v and C holds no
+///     start (a dead-end corridor, a room behind a one-cell door, any region that only v joins to the rest).
+///     Every walk that enters C does so from v and, as its start lies outside, leaves C into v again: its visits
+///     to C come in C-excursions v c_1 ... c_m v (c_j in C). Let T(C) be the number of moves of all robots made
+///     in C-excursions. For the cut pairs (v', C') with v' in C (then C' is inside C) take the outermost ones;
+///     they are disjoint and no v' lies in another C' (a C' holding some v'' holds that pair's component too).
+///     Claim: T(C) >= |C| + E(C), with E(C) = 1 + sum over the outermost C' of E(C'), plus 1 when that makes
+///     |C| + E(C) odd. Proof by induction on |C|. The C-excursion moves contain, disjointly: (1) the moves of
+///     the C'-excursions, T(C') >= |C'| + E(C') for each outermost C' (disjoint: their moves arrive in
+///     C' u {v'}, and two excursions at one v' are different segments of walks); (2) for each vertex u of C
+///     outside every C', a first arrival at u of some robot (not in (1): a (1)-move into v' comes out of C',
+///     after v' was visited); (3) the last move of each C-excursion, into v (at least one; v is outside C and
+///     every C'). So T(C) >= |C| + 1 + sum E(C'). Every excursion is a closed walk, of even length by (b), so
+///     T(C) is even, which gives the rounding. (A corridor of k cells off v: E = k, 2k moves in all; a room of
+///     4 cells behind a one-cell door d: E = 3, i.e. 8 moves from the cell in front of d; part (e) counts 2.)
+///     Now count all moves: the outermost cut pairs' T(C) (disjoint as above), one first arrival at each
+///     non-start vertex outside them, and each moving robot's last move (into its start: neither of the others,
+///     since C and v hold no start). So sum_i l_i >= |V| - k + M + R with R = sum of the outermost E(C) and M
+///     robots moving, N (L - 1) >= sum over moving robots of (l_i - 1) >= |V| - k + R, and
+///     L >= ceil((|V| - k + R) / N) + 1, rounded up to even. Each bridge of (e) is one cut pair (a, C), and E(C)
+///     is at least the number of cut pairs inside C, so R >= |B| and (g) >= (e).
+/// (h) Reach with revisits. The induction of (g) also shows that the moves of the plan contain, all disjoint:
+///     one first arrival at each non-start vertex (by a robot that visits it) and, for every cut pair (v, C),
+///     e(C) = E(C) - sum E(C') further moves made in C-excursions (the moves left in T(C) after the first
+///     arrivals in C and the nested pairs' own e). No move is a last move, so each robot makes at most L - 1
+///     of them. A robot making a move in a C-excursion visits a cell c of C, and d(s_i, c) >= d(s_i, v) + 1,
+///     so d(s_i, v) <= L / 2 - 1. So the flow of (f) with, besides the vertices, e(C) units per cut pair that
+///     may go to robots within L / 2 - 1 of v must reach |V| - k + R; the least even L for which it does is a
+///     lower bound, and it is >= (f) (more demand) and >= (g) (the capacities alone).
 /// All hold for every feasible plan, so their maximum is a lower bound.
 /// Vertices not reachable from any start are ignored (they cannot be covered).
 /// @throw std::invalid_argument if there are no starts or a start is not a vertex.
@@ -71,6 +105,17 @@ CoverageLowerBound closedWalkLowerBound(const NavigationGraph& graph, const std:
 /// distance source needed).
 /// @throw std::invalid_argument if there are no starts or a start is not a vertex.
 CoverageLowerBound closedWalkLowerBound(const NavigationGraph& graph, const std::vector<VertexId>& starts);
+
+/// The cut pairs (v, C) of closedWalkLowerBound (g) and (h) in the part of a graph reachable from the starts.
+struct CutVertexRevisits {
+  long total = 0;  ///< R of (g): sum of E(C) over the outermost cut pairs
+  /// every cut pair: (v, e(C)), e(C) = E(C) - sum of E(C') over the outermost pairs nested in C (1 or 2)
+  std::vector<std::pair<VertexId, int>> at;
+};
+
+/// The cut pairs of closedWalkLowerBound (g), from one depth-first search (Tarjan's articulation points), O(|V|).
+/// @throw std::invalid_argument if there are no starts or a start is not a vertex.
+CutVertexRevisits cutVertexRevisits(const NavigationGraph& graph, const std::vector<VertexId>& starts);
 
 /// |B| of closedWalkLowerBound (e): the pendant bridges of the part of `graph` reachable from the starts.
 /// @throw std::invalid_argument if there are no starts or a start is not a vertex.
