@@ -295,6 +295,8 @@ CutVertexRevisits cutVertexRevisits(const NavigationGraph& graph, const std::vec
   std::vector<int> starts_below(cells, 0);  // distinct starts in the depth-first subtree
   std::vector<long> size(cells, 0);         // vertices in the depth-first subtree
   std::vector<long> pending(cells, 0);      // sum of E over the outermost pairs inside the subtree
+  std::vector<long> even_below(cells, 0);   // vertices of colour 0 ((row + col) even) in the subtree
+  auto colourOf = [&graph](VertexId v) { return (graph.map().rowOf(v) + graph.map().colOf(v)) % 2; };
   CutVertexRevisits result;
   int clock = 0;
   struct Frame {
@@ -310,6 +312,7 @@ CutVertexRevisits cutVertexRevisits(const NavigationGraph& graph, const std::vec
     entered[root] = low[root] = clock++;
     starts_below[root] = is_start[root];
     size[root] = 1;
+    even_below[root] = colourOf(root) == 0;
     while (!stack.empty()) {
       Frame& top = stack.back();
       const VertexRange next = graph.neighbours(top.v);
@@ -323,6 +326,7 @@ CutVertexRevisits cutVertexRevisits(const NavigationGraph& graph, const std::vec
         entered[w] = low[w] = clock++;
         starts_below[w] = is_start[w];
         size[w] = 1;
+        even_below[w] = colourOf(w) == 0;
         stack.push_back({w, top.v, 0});
         continue;
       }
@@ -337,9 +341,12 @@ CutVertexRevisits cutVertexRevisits(const NavigationGraph& graph, const std::vec
       low[p] = std::min(low[p], low[c]);
       starts_below[p] += starts_below[c];
       size[p] += size[c];
+      even_below[p] += even_below[c];
       if (low[c] >= entered[p] && starts_below[c] == 0 && !is_start[p]) {
         long revisits = 1 + pending[c];
         if ((size[c] + revisits) % 2 != 0) ++revisits;  // T(C) = |C| + E(C) is even
+        const long like_v = colourOf(p) == 0 ? even_below[c] : size[c] - even_below[c];
+        revisits = std::max(revisits, 2 * std::max(like_v + 1, size[c] - like_v) - size[c]);  // colours
         result.at.emplace_back(p, static_cast<int>(revisits - pending[c]));
         pending[p] += revisits;
       } else {

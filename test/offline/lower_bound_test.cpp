@@ -229,6 +229,27 @@ TEST(LowerBound, CutVertexHandValues) {
   EXPECT_GE(b.reach_revisits, b.reach);
   EXPECT_GE(b.reach_revisits, b.cut_vertex);
   EXPECT_LE(b.value, testing_support::exactMinMaxCoverage(room_corridor, {0, 3}));
+  // Colours: a 3x3 room behind a door cell v (cell 8) that has the colour of the room's corners, start in
+  // front of the door (cell 9). A closed excursion from v arrives at the 5 cells of v's colour and at v once
+  // more, half of its moves: T >= 2 (5 + 1) = 12 where |C| + 1 = 10, so E = 3, and (g) gives 10 + 3 + 1 = 14,
+  // the optimum; (e) and the colour part give 12.
+  const NavigationGraph room3(gridFromRows({"...##", ".....", "...##"}));
+  b = boundOf(room3, {9});
+  EXPECT_EQ(b.cut_revisits, 3);
+  EXPECT_EQ(b.dead_end, 12);
+  EXPECT_EQ(b.colour, 12);
+  EXPECT_EQ(b.previous, 12);
+  EXPECT_EQ(b.cut_vertex, 14);
+  EXPECT_EQ(testing_support::exactMinMaxCoverage(room3, {9}), 14);
+  // ... and never above the optimum from any start or pair of starts on that map.
+  for (VertexId s1 : room3.vertices()) {
+    EXPECT_LE(boundOf(room3, {s1}).value, testing_support::exactMinMaxCoverage(room3, {s1})) << s1;
+    for (VertexId s2 : room3.vertices()) {
+      if (s2 < s1) continue;
+      EXPECT_LE(boundOf(room3, {s1, s2}).value, testing_support::exactMinMaxCoverage(room3, {s1, s2}))
+          << s1 << " " << s2;
+    }
+  }
   // The overload without a distance source gives the same parts.
   const CoverageLowerBound by_bfs = closedWalkLowerBound(rooms, {start});
   EXPECT_EQ(by_bfs.cut_revisits, 4);

@@ -72,14 +72,19 @@ struct CoverageLowerBound {
 ///     to C come in C-excursions v c_1 ... c_m v (c_j in C). Let T(C) be the number of moves of all robots made
 ///     in C-excursions. For the cut pairs (v', C') with v' in C (then C' is inside C) take the outermost ones;
 ///     they are disjoint and no v' lies in another C' (a C' holding some v'' holds that pair's component too).
-///     Claim: T(C) >= |C| + E(C), with E(C) = 1 + sum over the outermost C' of E(C'), plus 1 when that makes
-///     |C| + E(C) odd. Proof by induction on |C|. The C-excursion moves contain, disjointly: (1) the moves of
+///     Claim: T(C) >= |C| + E(C), with E(C) the larger of 1 + sum over the outermost C' of E(C') (plus 1 when
+///     that makes |C| + E(C) odd) and 2 max(sigma + 1, tau) - |C| (colours, below). Proof by induction on |C|. The C-excursion moves contain, disjointly: (1) the moves of
 ///     the C'-excursions, T(C') >= |C'| + E(C') for each outermost C' (disjoint: their moves arrive in
 ///     C' u {v'}, and two excursions at one v' are different segments of walks); (2) for each vertex u of C
 ///     outside every C', a first arrival at u of some robot (not in (1): a (1)-move into v' comes out of C',
 ///     after v' was visited); (3) the last move of each C-excursion, into v (at least one; v is outside C and
 ///     every C'). So T(C) >= |C| + 1 + sum E(C'). Every excursion is a closed walk, of even length by (b), so
-///     T(C) is even, which gives the rounding. (A corridor of k cells off v: E = k, 2k moves in all; a room of
+///     T(C) is even, which gives the rounding. Colours: the ell arrivals of an excursion of length ell
+///     alternate in colour and the last is v, so ell / 2 - 1 of them are cells of C of v's colour and ell / 2
+///     cells of the other colour; each cell of C is arrived at, so T(C) / 2 - 1 >= sigma (the cells of C of
+///     v's colour) and T(C) / 2 >= tau (the others): T(C) >= 2 max(sigma + 1, tau). E(C) is the larger of the
+///     two, minus |C| for the second (a 3x3 room whose door cell v has the colour of its corners: sigma = 5,
+///     T >= 12 where |C| + 1 = 10). In both cases E(C) >= 1 + sum E(C'). (A corridor of k cells off v: E = k, 2k moves in all; a room of
 ///     4 cells behind a one-cell door d: E = 3, i.e. 8 moves from the cell in front of d; part (e) counts 2.)
 ///     Now count all moves: the outermost cut pairs' T(C) (disjoint as above), one first arrival at each
 ///     non-start vertex outside them, and each moving robot's last move (into its start: neither of the others,
@@ -109,7 +114,7 @@ CoverageLowerBound closedWalkLowerBound(const NavigationGraph& graph, const std:
 /// The cut pairs (v, C) of closedWalkLowerBound (g) and (h) in the part of a graph reachable from the starts.
 struct CutVertexRevisits {
   long total = 0;  ///< R of (g): sum of E(C) over the outermost cut pairs
-  /// every cut pair: (v, e(C)), e(C) = E(C) - sum of E(C') over the outermost pairs nested in C (1 or 2)
+  /// every cut pair: (v, e(C)), e(C) = E(C) - sum of E(C') over the outermost pairs nested in C (>= 1)
   std::vector<std::pair<VertexId, int>> at;
 };
 
