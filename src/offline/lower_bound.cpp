@@ -215,15 +215,19 @@ CoverageLowerBound boundFrom(const NavigationGraph& graph, const std::vector<Ver
   bound.cut_vertex = evenCountingBound(others + cuts.total, robots);
   const long larger_colour = std::max(colour_count[0], colour_count[1]);
   bound.colour = static_cast<int>(2 * ((larger_colour + robots - 1) / robots));
+  const long larger_with_revisits =
+      std::max(colour_count[0] + cuts.colour_extra[0], colour_count[1] + cuts.colour_extra[1]);
+  bound.cut_colour = static_cast<int>(2 * ((larger_with_revisits + robots - 1) / robots));
   bound.distance = 2 * farthest;
   const int others_bound = std::max({bound.counting, bound.dead_end, bound.colour, bound.distance});
   reachBounds(graph, starts, nearest, cuts, others_bound, std::max(others_bound, bound.cut_vertex), &bound.reach,
               &bound.reach_revisits);
   bound.previous = std::max(others_bound, bound.reach);
-  bound.value = std::max({bound.previous, bound.cut_vertex, bound.reach_revisits});
+  bound.value = std::max({bound.previous, bound.cut_vertex, bound.cut_colour, bound.reach_revisits});
   bound.kind =
       "closed-walk: max(even ceil((|V|-k)/N) + 1, even ceil((|V|-k+|pendant bridges|)/N) + 1, "
-      "even ceil((|V|-k+cut-vertex revisits)/N) + 1, 2 ceil(max(|B-S|,|W-S|)/N), 2 max_v min_i d(s_i, v), "
+      "even ceil((|V|-k+cut-vertex revisits)/N) + 1, 2 ceil(max(|B-S|,|W-S|)/N) (+ cut revisits per colour), "
+      "2 max_v min_i d(s_i, v), "
       "least even L with a flow of |V|-k (+ cut-vertex revisits) to robots within L/2 taking <= L-1 each)";
   return bound;
 }
@@ -296,6 +300,7 @@ CutVertexRevisits cutVertexRevisits(const NavigationGraph& graph, const std::vec
   std::vector<long> size(cells, 0);         // vertices in the depth-first subtree
   std::vector<long> pending(cells, 0);      // sum of E over the outermost pairs inside the subtree
   std::vector<long> even_below(cells, 0);   // vertices of colour 0 ((row + col) even) in the subtree
+  std::vector<long> pending_colour[2] = {std::vector<long>(cells, 0), std::vector<long>(cells, 0)};  // (i) sums
   auto colourOf = [&graph](VertexId v) { return (graph.map().rowOf(v) + graph.map().colOf(v)) % 2; };
   CutVertexRevisits result;
   int clock = 0;
@@ -334,6 +339,7 @@ CutVertexRevisits cutVertexRevisits(const NavigationGraph& graph, const std::vec
       stack.pop_back();
       if (done.parent < 0) {
         result.total += pending[done.v];
+        for (int colour = 0; colour < 2; ++colour) result.colour_extra[colour] += pending_colour[colour][done.v];
         continue;
       }
       const VertexId p = done.parent;
@@ -349,8 +355,12 @@ CutVertexRevisits cutVertexRevisits(const NavigationGraph& graph, const std::vec
         revisits = std::max(revisits, 2 * std::max(like_v + 1, size[c] - like_v) - size[c]);  // colours
         result.at.emplace_back(p, static_cast<int>(revisits - pending[c]));
         pending[p] += revisits;
+        const long half = (size[c] + revisits) / 2;  // arrivals of each colour in the excursions, at least
+        pending_colour[0][p] += half - even_below[c];
+        pending_colour[1][p] += half - (size[c] - even_below[c]);
       } else {
         pending[p] += pending[c];
+        for (int colour = 0; colour < 2; ++colour) pending_colour[colour][p] += pending_colour[colour][c];
       }
     }
   }

@@ -114,7 +114,7 @@ int planCommand(const Arguments& args) {
                                        : std::numeric_limits<double>::quiet_NaN());
   addExtraField(&report, "time_limit_s", o.planner.time_limit_s);
   {
-    // Each part of the lower bound (lower_bound.h (a)-(h)); `previous` is the bound without (g) and (h).
+    // Each part of the lower bound (lower_bound.h (a)-(i)); `previous` is the bound without (g)-(i).
     JsonWriter w;
     w.beginObject();
     w.key("counting");
@@ -133,6 +133,8 @@ int planCommand(const Arguments& args) {
     w.value(result.lower_bound.cut_vertex);
     w.key("cut_revisits");
     w.value(result.lower_bound.cut_revisits);
+    w.key("cut_colour");
+    w.value(result.lower_bound.cut_colour);
     w.key("reach_revisits");
     w.value(result.lower_bound.reach_revisits);
     w.key("previous");

@@ -240,6 +240,9 @@ TEST(LowerBound, CutVertexHandValues) {
   EXPECT_EQ(b.colour, 12);
   EXPECT_EQ(b.previous, 12);
   EXPECT_EQ(b.cut_vertex, 14);
+  // (i): 6 cells of v's colour besides the start, and the room's excursions arrive at 12 / 2 = 6 cells of that
+  // colour where it has 5: 2 (6 + 1) = 14 as well.
+  EXPECT_EQ(b.cut_colour, 14);
   EXPECT_EQ(testing_support::exactMinMaxCoverage(room3, {9}), 14);
   // ... and never above the optimum from any start or pair of starts on that map.
   for (VertexId s1 : room3.vertices()) {
@@ -282,6 +285,7 @@ TEST(LowerBound, CutVertexBoundNeverExceedsTheBruteForceOptimumAndIsTighterThanB
   long instances = 0;
   long raised = 0;           // value > previous
   long raised_by_reach = 0;  // reach_revisits > max(previous, cut_vertex)
+  long raised_by_colour = 0;  // cut_colour > max(previous, cut_vertex)
   long tight_before = 0;     // previous == optimum
   long tight_now = 0;        // value == optimum
   forEachConnectedMap({{5, 2}, {3, 3}, {4, 3}}, 3, [&](const NavigationGraph& graph, const std::string& which) {
@@ -301,9 +305,11 @@ TEST(LowerBound, CutVertexBoundNeverExceedsTheBruteForceOptimumAndIsTighterThanB
       ASSERT_GE(b.cut_vertex, b.dead_end) << where;
       ASSERT_GE(b.reach_revisits, b.reach) << where;
       ASSERT_GE(b.value, b.previous) << where;
+      ASSERT_GE(b.cut_colour, b.colour) << where;
       ++instances;
       raised += b.value > b.previous ? 1 : 0;
       raised_by_reach += b.reach_revisits > std::max(b.previous, b.cut_vertex) ? 1 : 0;
+      raised_by_colour += b.cut_colour > std::max(b.previous, b.cut_vertex) ? 1 : 0;
       tight_before += b.previous == optimum ? 1 : 0;
       tight_now += b.value == optimum ? 1 : 0;
     };
@@ -316,12 +322,13 @@ TEST(LowerBound, CutVertexBoundNeverExceedsTheBruteForceOptimumAndIsTighterThanB
       }
     }
   });
-  std::printf("[          ] %ld instances: raised on %ld (by the reach with revisits on %ld); optimum met on %ld "
-              "before, %ld now\n",
-              instances, raised, raised_by_reach, tight_before, tight_now);
+  std::printf("[          ] %ld instances: raised on %ld (by the reach with revisits on %ld, by the colours with "
+              "revisits on %ld); optimum met on %ld before, %ld now\n",
+              instances, raised, raised_by_reach, raised_by_colour, tight_before, tight_now);
   EXPECT_GT(instances, 100000);
   EXPECT_GT(raised, instances / 50);
   EXPECT_GT(raised_by_reach, 0);
+  EXPECT_GT(raised_by_colour, 0);
   EXPECT_GT(tight_now, tight_before + instances / 100);
 }
 

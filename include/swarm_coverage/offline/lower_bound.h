@@ -24,6 +24,7 @@ struct CoverageLowerBound {
   int cut_vertex = 0;       ///< even ceil((|V| - k + R) / N) + 1 (R: cut-vertex revisits, see (g)), 0 when |V| = k
   int cut_revisits = 0;     ///< R of (g): sum of E(C) over the outermost start-free cut components
   int reach_revisits = 0;   ///< the least even L passing the flow test of (h), 0 when |V| = k
+  int cut_colour = 0;       ///< 2 ceil(max_X (|X - S| + R_X) / N) of (i): (c) with the revisits of (g) per colour
   std::string kind;         ///< a one-line statement of the bound (for the result JSON)
 };
 
@@ -100,6 +101,13 @@ struct CoverageLowerBound {
 ///     so d(s_i, v) <= L / 2 - 1. So the flow of (f) with, besides the vertices, e(C) units per cut pair that
 ///     may go to robots within L / 2 - 1 of v must reach |V| - k + R; the least even L for which it does is a
 ///     lower bound, and it is >= (f) (more demand) and >= (g) (the capacities alone).
+/// (i) Colour with revisits. Count the arrivals of colour X (moves into a vertex of colour X): in a closed walk
+///     of length l they are l / 2 by (c), so N L / 2 >= the arrivals of colour X of all robots. These include,
+///     disjointly, a first arrival at each non-start vertex of colour X outside the outermost cut components of
+///     (g), and the arrivals of colour X in those components' excursions, T(C) / 2 >= (|C| + E(C)) / 2 of
+///     them (each excursion is closed). So N L / 2 >= |X - S| + R_X with R_X = sum over the outermost C of
+///     (|C| + E(C)) / 2 - |X n C| (>= 0, as E(C) >= 2 max(sigma + 1, tau) - |C|), and
+///     L >= 2 ceil((|X - S| + R_X) / N) for both colours X.
 /// All hold for every feasible plan, so their maximum is a lower bound.
 /// Vertices not reachable from any start are ignored (they cannot be covered).
 /// @throw std::invalid_argument if there are no starts or a start is not a vertex.
@@ -114,6 +122,7 @@ CoverageLowerBound closedWalkLowerBound(const NavigationGraph& graph, const std:
 /// The cut pairs (v, C) of closedWalkLowerBound (g) and (h) in the part of a graph reachable from the starts.
 struct CutVertexRevisits {
   long total = 0;  ///< R of (g): sum of E(C) over the outermost cut pairs
+  long colour_extra[2] = {0, 0};  ///< R_X of (i) for X = (row + col) mod 2
   /// every cut pair: (v, e(C)), e(C) = E(C) - sum of E(C') over the outermost pairs nested in C (>= 1)
   std::vector<std::pair<VertexId, int>> at;
 };
