@@ -184,9 +184,11 @@ void reachBounds(const NavigationGraph& graph, const std::vector<VertexId>& star
   // Feasible at 2 (|V| + R) moves: every radius covers each component, one robot's capacity every unit.
   const long most = std::max<long>(1, graph.vertexCount() + cuts.total);
   *reach = leastReachLimit(demands, robots_at, most, from);
-  for (const auto& cut : cuts.at) {
-    demands.items.push_back({nearestStarts(cut.first), cut.second, 1});
-    demands.needed += cut.second;
+  for (const auto* list : {&cuts.at, &cuts.at_starts}) {
+    for (const auto& cut : *list) {
+      demands.items.push_back({nearestStarts(cut.first), cut.second, 1});
+      demands.needed += cut.second;
+    }
   }
   *with_revisits = leastReachLimit(demands, robots_at, most, std::max(*reach, from_revisits));
 }
@@ -301,6 +303,9 @@ CutVertexRevisits cutVertexRevisits(const NavigationGraph& graph, const std::vec
   std::vector<long> pending(cells, 0);      // sum of E over the outermost pairs inside the subtree
   std::vector<long> even_below(cells, 0);   // vertices of colour 0 ((row + col) even) in the subtree
   std::vector<long> pending_colour[2] = {std::vector<long>(cells, 0), std::vector<long>(cells, 0)};  // (i) sums
+  std::vector<long> at_start(cells, 0);  // sum of e(C) over the start pairs of each start
+  std::vector<long> robots_at(cells, 0);
+  for (VertexId s : starts) ++robots_at[s];
   auto colourOf = [&graph](VertexId v) { return (graph.map().rowOf(v) + graph.map().colOf(v)) % 2; };
   CutVertexRevisits result;
   int clock = 0;
@@ -348,13 +353,18 @@ CutVertexRevisits cutVertexRevisits(const NavigationGraph& graph, const std::vec
       starts_below[p] += starts_below[c];
       size[p] += size[c];
       even_below[p] += even_below[c];
-      if (low[c] >= entered[p] && starts_below[c] == 0 && !is_start[p]) {
+      if (low[c] >= entered[p] && starts_below[c] == 0) {
         long revisits = 1 + pending[c];
         if ((size[c] + revisits) % 2 != 0) ++revisits;  // T(C) = |C| + E(C) is even
         const long like_v = colourOf(p) == 0 ? even_below[c] : size[c] - even_below[c];
         revisits = std::max(revisits, 2 * std::max(like_v + 1, size[c] - like_v) - size[c]);  // colours
-        result.at.emplace_back(p, static_cast<int>(revisits - pending[c]));
-        pending[p] += revisits;
+        if (is_start[p]) {  // a start pair: its own revisits are pooled per start, the nested ones stay outermost
+          at_start[p] += revisits - pending[c];
+          pending[p] += pending[c];
+        } else {
+          result.at.emplace_back(p, static_cast<int>(revisits - pending[c]));
+          pending[p] += revisits;
+        }
         const long half = (size[c] + revisits) / 2;  // arrivals of each colour in the excursions, at least
         pending_colour[0][p] += half - even_below[c];
         pending_colour[1][p] += half - (size[c] - even_below[c]);
@@ -363,6 +373,13 @@ CutVertexRevisits cutVertexRevisits(const NavigationGraph& graph, const std::vec
         for (int colour = 0; colour < 2; ++colour) pending_colour[colour][p] += pending_colour[colour][c];
       }
     }
+  }
+  for (VertexId s : starts) {
+    if (at_start[s] > robots_at[s]) {  // each robot at s makes at most one of them its last move
+      result.at_starts.emplace_back(s, static_cast<int>(at_start[s] - robots_at[s]));
+      result.total += at_start[s] - robots_at[s];
+    }
+    at_start[s] = 0;  // counted once per distinct start
   }
   return result;
 }

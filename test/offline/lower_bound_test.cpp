@@ -193,20 +193,23 @@ TEST(LowerBound, ReachBoundNeverExceedsTheBruteForceOptimum) {
 
 TEST(LowerBound, CutVertexHandValues) {
   // A start between two 2x2 rooms, each behind a one-cell door, one robot. Each room is a cut pair of its door
-  // with E = 2 (4 cells + 1 is odd, rounded up: 6 moves from the door), so R = 4 against 2 pendant bridges:
-  // (g) gives 10 + 4 + 1 -> 16, the optimum (8 moves per side), where (e) gives 10 + 2 + 1 -> 14.
+  // with E = 2 (4 cells + 1 is odd, rounded up: 6 moves from the door), so R = 4 against 2 pendant bridges;
+  // the start's two pairs (door and room, E = 3, e = 1 each) add 2 - 1 robot = 1 (g'): R = 5, and (g) gives
+  // 10 + 5 + 1 -> 16, the optimum (8 moves per side), where (e) gives 10 + 2 + 1 -> 14.
   const NavigationGraph rooms(gridFromRows({".......", "..###.."}));
   const VertexId start = 3;
   CoverageLowerBound b = boundOf(rooms, {start});
   EXPECT_EQ(b.pendant_bridges, 2);
   EXPECT_EQ(b.dead_end, 14);
-  EXPECT_EQ(b.cut_revisits, 4);
+  EXPECT_EQ(b.cut_revisits, 5);
   EXPECT_EQ(b.cut_vertex, 16);
   EXPECT_EQ(b.previous, 14);
   EXPECT_EQ(b.value, 16);
   EXPECT_EQ(testing_support::exactMinMaxCoverage(rooms, {start}), 16);
   const CutVertexRevisits cuts = cutVertexRevisits(rooms, {start});
-  EXPECT_EQ(cuts.total, 4);
+  EXPECT_EQ(cuts.total, 5);
+  ASSERT_EQ(cuts.at_starts.size(), 1u);
+  EXPECT_EQ(cuts.at_starts[0], std::make_pair(start, 1));
   // Four cut pairs, e = 1 each: each door with its room, and the room's corner next to the door (cells 1 and
   // 5) with the room's other 3 cells (E = 1, 3 + 1 moves); the door's E is then 1 + 1 = 2.
   ASSERT_EQ(cuts.at.size(), 4u);
@@ -253,9 +256,23 @@ TEST(LowerBound, CutVertexHandValues) {
           << s1 << " " << s2;
     }
   }
+  // Start pairs (g'): a plus of arms of 2 cells round the start, one robot: each arm is a start pair (E = 2,
+  // e = 1 beside its tip's pair, E = 1), so R = 4 + (4 - 1) = 7 and L >= 8 + 7 + 1 = 16, the optimum (four
+  // out-and-back trips of 4), where (e) gives 8 + 4 + 1 -> 14; with 2 robots there the start's share is
+  // 4 - 2 = 2: R = 6, L >= ceil(14 / 2) + 1 -> 8, the optimum.
+  const NavigationGraph plus(gridFromRows({"##.##", "##.##", ".....", "##.##", "##.##"}));
+  b = boundOf(plus, {12});
+  EXPECT_EQ(b.dead_end, 14);
+  EXPECT_EQ(b.cut_revisits, 7);
+  EXPECT_EQ(b.value, 16);
+  EXPECT_EQ(testing_support::exactMinMaxCoverage(plus, {12}), 16);
+  b = boundOf(plus, {12, 12});
+  EXPECT_EQ(b.cut_revisits, 6);
+  EXPECT_EQ(b.value, 8);
+  EXPECT_EQ(testing_support::exactMinMaxCoverage(plus, {12, 12}), 8);
   // The overload without a distance source gives the same parts.
   const CoverageLowerBound by_bfs = closedWalkLowerBound(rooms, {start});
-  EXPECT_EQ(by_bfs.cut_revisits, 4);
+  EXPECT_EQ(by_bfs.cut_revisits, 5);
   EXPECT_EQ(by_bfs.value, 16);
 }
 

@@ -93,18 +93,27 @@ struct CoverageLowerBound {
 ///     robots moving, N (L - 1) >= sum over moving robots of (l_i - 1) >= |V| - k + R, and
 ///     L >= ceil((|V| - k + R) / N) + 1, rounded up to even. Each bridge of (e) is one cut pair (a, C), and E(C)
 ///     is at least the number of cut pairs inside C, so R >= |B| and (g) >= (e).
+/// (g') Start pairs. The same holds for a start-free component C of G - s at a start s (its excursions are
+///     closed walks from s, and T(C) >= |C| + E(C) by the same induction), except that the last move of an
+///     excursion may be a robot's last move, counted in M above. The C-excursion moves at s that are no first
+///     arrival and lie in no nested pair's count number at least sum over the start pairs of s of
+///     e(C) = E(C) - sum E(C') (the outermost C' inside C, which are cut pairs of (g) and counted there); at
+///     most r_s of them (the robots starting at s) are last moves. So R may also include, for each start s,
+///     max(0, sum of its e(C) - r_s). (A plus of arms of 2 cells round a start, one robot: 4 arms of e = 1
+///     and 4 nested pairs of E = 1 give R = 4 + 3, L >= 8 + 7 + 1 = 16, the optimum; (e) gives 14.)
 /// (h) Reach with revisits. The induction of (g) also shows that the moves of the plan contain, all disjoint:
 ///     one first arrival at each non-start vertex (by a robot that visits it) and, for every cut pair (v, C),
 ///     e(C) = E(C) - sum E(C') further moves made in C-excursions (the moves left in T(C) after the first
-///     arrivals in C and the nested pairs' own e). No move is a last move, so each robot makes at most L - 1
-///     of them. A robot making a move in a C-excursion visits a cell c of C, and d(s_i, c) >= d(s_i, v) + 1,
+///     arrivals in C and the nested pairs' own e), and for each start s the max(0, sum e(C) - r_s) moves of
+///     (g') in the excursions of its start pairs (robots within L / 2 - 1 of s). No move is a last move, so
+///     each robot makes at most L - 1 of them. A robot making a move in a C-excursion visits a cell c of C, and d(s_i, c) >= d(s_i, v) + 1,
 ///     so d(s_i, v) <= L / 2 - 1. So the flow of (f) with, besides the vertices, e(C) units per cut pair that
 ///     may go to robots within L / 2 - 1 of v must reach |V| - k + R; the least even L for which it does is a
 ///     lower bound, and it is >= (f) (more demand) and >= (g) (the capacities alone).
 /// (i) Colour with revisits. Count the arrivals of colour X (moves into a vertex of colour X): in a closed walk
 ///     of length l they are l / 2 by (c), so N L / 2 >= the arrivals of colour X of all robots. These include,
 ///     disjointly, a first arrival at each non-start vertex of colour X outside the outermost cut components of
-///     (g), and the arrivals of colour X in those components' excursions, T(C) / 2 >= (|C| + E(C)) / 2 of
+///     (g) and (g') (a start pair counts here as a whole: last moves are arrivals too), and the arrivals of colour X in those components' excursions, T(C) / 2 >= (|C| + E(C)) / 2 of
 ///     them (each excursion is closed). So N L / 2 >= |X - S| + R_X with R_X = sum over the outermost C of
 ///     (|C| + E(C)) / 2 - |X n C| (>= 0, as E(C) >= 2 max(sigma + 1, tau) - |C|), and
 ///     L >= 2 ceil((|X - S| + R_X) / N) for both colours X.
@@ -125,6 +134,8 @@ struct CutVertexRevisits {
   long colour_extra[2] = {0, 0};  ///< R_X of (i) for X = (row + col) mod 2
   /// every cut pair: (v, e(C)), e(C) = E(C) - sum of E(C') over the outermost pairs nested in C (>= 1)
   std::vector<std::pair<VertexId, int>> at;
+  /// per start s with start pairs: (s, the sum of their e(C) minus the robots at s), when positive (g')
+  std::vector<std::pair<VertexId, int>> at_starts;
 };
 
 /// The cut pairs of closedWalkLowerBound (g), from one depth-first search (Tarjan's articulation points), O(|V|).
