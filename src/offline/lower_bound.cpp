@@ -184,6 +184,10 @@ void reachBounds(const NavigationGraph& graph, const std::vector<VertexId>& star
   // Feasible at 2 (|V| + R) moves: every radius covers each component, one robot's capacity every unit.
   const long most = std::max<long>(1, graph.vertexCount() + cuts.total);
   *reach = leastReachLimit(demands, robots_at, most, from);
+  if (cuts.at.empty() && cuts.at_starts.empty()) {  // the same test: (f) passes at every limit above *reach
+    *with_revisits = *reach == 0 ? 0 : std::max(*reach, from_revisits);
+    return;
+  }
   for (const auto* list : {&cuts.at, &cuts.at_starts}) {
     for (const auto& cut : *list) {
       demands.items.push_back({nearestStarts(cut.first), cut.second, 1});
