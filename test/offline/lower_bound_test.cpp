@@ -300,11 +300,11 @@ void forEachConnectedMap(const std::vector<std::pair<int, int>>& sizes, int min_
 // instances, and equal to the optimum on more of them than before.
 TEST(LowerBound, CutVertexBoundNeverExceedsTheBruteForceOptimumAndIsTighterThanBefore) {
   long instances = 0;
-  long raised = 0;           // value > previous
-  long raised_by_reach = 0;  // reach_revisits > max(previous, cut_vertex)
+  long raised = 0;            // value > previous
+  long raised_by_reach = 0;   // reach_revisits > max(previous, cut_vertex)
   long raised_by_colour = 0;  // cut_colour > max(previous, cut_vertex)
-  long tight_before = 0;     // previous == optimum
-  long tight_now = 0;        // value == optimum
+  long tight_before = 0;      // previous == optimum
+  long tight_now = 0;         // value == optimum
   forEachConnectedMap({{5, 2}, {3, 3}, {4, 3}}, 3, [&](const NavigationGraph& graph, const std::string& which) {
     const std::vector<VertexId>& v = graph.vertices();
     const int n = static_cast<int>(v.size());
@@ -339,9 +339,10 @@ TEST(LowerBound, CutVertexBoundNeverExceedsTheBruteForceOptimumAndIsTighterThanB
       }
     }
   });
-  std::printf("[          ] %ld instances: raised on %ld (by the reach with revisits on %ld, by the colours with "
-              "revisits on %ld); optimum met on %ld before, %ld now\n",
-              instances, raised, raised_by_reach, raised_by_colour, tight_before, tight_now);
+  std::printf(
+      "[          ] %ld instances: raised on %ld (by the reach with revisits on %ld, by the colours with "
+      "revisits on %ld); optimum met on %ld before, %ld now\n",
+      instances, raised, raised_by_reach, raised_by_colour, tight_before, tight_now);
   EXPECT_GT(instances, 100000);
   EXPECT_GT(raised, instances / 50);
   EXPECT_GT(raised_by_reach, 0);

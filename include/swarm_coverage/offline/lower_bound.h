@@ -74,20 +74,20 @@ struct CoverageLowerBound {
 ///     in C-excursions. For the cut pairs (v', C') with v' in C (then C' is inside C) take the outermost ones;
 ///     they are disjoint and no v' lies in another C' (a C' holding some v'' holds that pair's component too).
 ///     Claim: T(C) >= |C| + E(C), with E(C) the larger of 1 + sum over the outermost C' of E(C') (plus 1 when
-///     that makes |C| + E(C) odd) and 2 max(sigma + 1, tau) - |C| (colours, below). Proof by induction on |C|. The C-excursion moves contain, disjointly: (1) the moves of
-///     the C'-excursions, T(C') >= |C'| + E(C') for each outermost C' (disjoint: their moves arrive in
-///     C' u {v'}, and two excursions at one v' are different segments of walks); (2) for each vertex u of C
-///     outside every C', a first arrival at u of some robot (not in (1): a (1)-move into v' comes out of C',
-///     after v' was visited); (3) the last move of each C-excursion, into v (at least one; v is outside C and
-///     every C'). So T(C) >= |C| + 1 + sum E(C'). Every excursion is a closed walk, of even length by (b), so
-///     T(C) is even, which gives the rounding. Colours: the ell arrivals of an excursion of length ell
+///     that makes |C| + E(C) odd) and 2 max(sigma + 1, tau) - |C| (colours, below). Proof by induction on |C|. The
+///     C-excursion moves contain, disjointly: (1) the moves of the C'-excursions, T(C') >= |C'| + E(C') for each
+///     outermost C' (disjoint: their moves arrive in C' u {v'}, and two excursions at one v' are different segments of
+///     walks); (2) for each vertex u of C outside every C', a first arrival at u of some robot (not in (1): a (1)-move
+///     into v' comes out of C', after v' was visited); (3) the last move of each C-excursion, into v (at least one; v
+///     is outside C and every C'). So T(C) >= |C| + 1 + sum E(C'). Every excursion is a closed walk, of even length by
+///     (b), so T(C) is even, which gives the rounding. Colours: the ell arrivals of an excursion of length ell
 ///     alternate in colour and the last is v, so ell / 2 - 1 of them are cells of C of v's colour and ell / 2
 ///     cells of the other colour; each cell of C is arrived at, so T(C) / 2 - 1 >= sigma (the cells of C of
 ///     v's colour) and T(C) / 2 >= tau (the others): T(C) >= 2 max(sigma + 1, tau). E(C) is the larger of the
 ///     two, minus |C| for the second (a 3x3 room whose door cell v has the colour of its corners: sigma = 5,
-///     T >= 12 where |C| + 1 = 10). In both cases E(C) >= 1 + sum E(C'). (A corridor of k cells off v: E = k, 2k moves in all; a room of
-///     4 cells behind a one-cell door d: E = 3, i.e. 8 moves from the cell in front of d; part (e) counts 2.)
-///     Now count all moves: the outermost cut pairs' T(C) (disjoint as above), one first arrival at each
+///     T >= 12 where |C| + 1 = 10). In both cases E(C) >= 1 + sum E(C'). (A corridor of k cells off v: E = k, 2k moves
+///     in all; a room of 4 cells behind a one-cell door d: E = 3, i.e. 8 moves from the cell in front of d; part (e)
+///     counts 2.) Now count all moves: the outermost cut pairs' T(C) (disjoint as above), one first arrival at each
 ///     non-start vertex outside them, and each moving robot's last move (into its start: neither of the others,
 ///     since C and v hold no start). So sum_i l_i >= |V| - k + M + R with R = sum of the outermost E(C) and M
 ///     robots moving, N (L - 1) >= sum over moving robots of (l_i - 1) >= |V| - k + R, and
@@ -106,17 +106,19 @@ struct CoverageLowerBound {
 ///     e(C) = E(C) - sum E(C') further moves made in C-excursions (the moves left in T(C) after the first
 ///     arrivals in C and the nested pairs' own e), and for each start s the max(0, sum e(C) - r_s) moves of
 ///     (g') in the excursions of its start pairs (robots within L / 2 - 1 of s). No move is a last move, so
-///     each robot makes at most L - 1 of them. A robot making a move in a C-excursion visits a cell c of C, and d(s_i, c) >= d(s_i, v) + 1,
-///     so d(s_i, v) <= L / 2 - 1. So the flow of (f) with, besides the vertices, e(C) units per cut pair that
-///     may go to robots within L / 2 - 1 of v must reach |V| - k + R; the least even L for which it does is a
-///     lower bound, and it is >= (f) (more demand) and >= (g) (the capacities alone).
+///     each robot makes at most L - 1 of them. A robot making a move in a C-excursion visits a cell c of C,
+///     and d(s_i, c) >= d(s_i, v) + 1, so d(s_i, v) <= L / 2 - 1. So the flow of (f) with, besides the
+///     vertices, e(C) units per cut pair that may go to robots within L / 2 - 1 of v must reach |V| - k + R;
+///     the least even L for which it does is a lower bound, and it is >= (f) (more demand) and >= (g) (the
+///     capacities alone).
 /// (i) Colour with revisits. Count the arrivals of colour X (moves into a vertex of colour X): in a closed walk
 ///     of length l they are l / 2 by (c), so N L / 2 >= the arrivals of colour X of all robots. These include,
 ///     disjointly, a first arrival at each non-start vertex of colour X outside the outermost cut components of
-///     (g) and (g') (a start pair counts here as a whole: last moves are arrivals too), and the arrivals of colour X in those components' excursions, T(C) / 2 >= (|C| + E(C)) / 2 of
-///     them (each excursion is closed). So N L / 2 >= |X - S| + R_X with R_X = sum over the outermost C of
-///     (|C| + E(C)) / 2 - |X n C| (>= 0, as E(C) >= 2 max(sigma + 1, tau) - |C|), and
-///     L >= 2 ceil((|X - S| + R_X) / N) for both colours X.
+///     (g) and (g') (a start pair counts here as a whole: last moves are arrivals too), and the arrivals of
+///     colour X in those components' excursions, T(C) / 2 >= (|C| + E(C)) / 2 of them (each excursion is
+///     closed). So N L / 2 >= |X - S| + R_X with R_X = sum over the outermost C of (|C| + E(C)) / 2 - |X n C|
+///     (>= 0, as E(C) >= 2 max(sigma + 1, tau) - |C|), and L >= 2 ceil((|X - S| + R_X) / N) for both
+///     colours X.
 /// All hold for every feasible plan, so their maximum is a lower bound.
 /// Vertices not reachable from any start are ignored (they cannot be covered).
 /// @throw std::invalid_argument if there are no starts or a start is not a vertex.
@@ -130,7 +132,7 @@ CoverageLowerBound closedWalkLowerBound(const NavigationGraph& graph, const std:
 
 /// The cut pairs (v, C) of closedWalkLowerBound (g) and (h) in the part of a graph reachable from the starts.
 struct CutVertexRevisits {
-  long total = 0;  ///< R of (g): sum of E(C) over the outermost cut pairs
+  long total = 0;                 ///< R of (g): sum of E(C) over the outermost cut pairs
   long colour_extra[2] = {0, 0};  ///< R_X of (i) for X = (row + col) mod 2
   /// every cut pair: (v, e(C)), e(C) = E(C) - sum of E(C') over the outermost pairs nested in C (>= 1)
   std::vector<std::pair<VertexId, int>> at;
