@@ -93,14 +93,16 @@ struct CoverageLowerBound {
 ///     robots moving, N (L - 1) >= sum over moving robots of (l_i - 1) >= |V| - k + R, and
 ///     L >= ceil((|V| - k + R) / N) + 1, rounded up to even. Each bridge of (e) is one cut pair (a, C), and E(C)
 ///     is at least the number of cut pairs inside C, so R >= |B| and (g) >= (e).
-/// (g') Start pairs. The same holds for a start-free component C of G - s at a start s (its excursions are
-///     closed walks from s, and T(C) >= |C| + E(C) by the same induction), except that the last move of an
-///     excursion may be a robot's last move, counted in M above. The C-excursion moves at s that are no first
-///     arrival and lie in no nested pair's count number at least sum over the start pairs of s of
-///     e(C) = E(C) - sum E(C') (the outermost C' inside C, which are cut pairs of (g) and counted there); at
-///     most r_s of them (the robots starting at s) are last moves. So R may also include, for each start s,
-///     max(0, sum of its e(C) - r_s). (A plus of arms of 2 cells round a start, one robot: 4 arms of e = 1
-///     and 4 nested pairs of E = 1 give R = 4 + 3, L >= 8 + 7 + 1 = 16, the optimum; (e) gives 14.)
+/// (g') Start pairs. Let C_1 .. C_m be the start-free components of G - s at a start s. Their visits are
+///     excursions from s too, and T(C_j) >= |C_j| + E(C_j) by the same induction, but an excursion's last move
+///     may be a robot's last move, counted in M above; at most r_s of them are (the robots starting at s), and
+///     each is the end of an excursion. So the moves of those excursions that are no last move number at least
+///     sum_j (|C_j| + E(C_j)) - r_s, and, leaving out the excursion ends in (3) of the induction, at least
+///     sum_j (|C_j| + sum of E(C') over the outermost cut pairs C' in C_j). The second part is already in R
+///     (those C' are outermost cut pairs of (g)); the first adds max(0, sum_j e(C_j) - r_s) with
+///     e(C_j) = E(C_j) - sum E(C'), for each start s. (A plus of arms of 2 cells round a start, one robot:
+///     4 arms of e = 1 and 4 nested pairs of E = 1 give R = 4 + 3, L >= 8 + 7 + 1 = 16, the optimum; (e)
+///     gives 14.)
 /// (h) Reach with revisits. The induction of (g) also shows that the moves of the plan contain, all disjoint:
 ///     one first arrival at each non-start vertex (by a robot that visits it) and, for every cut pair (v, C),
 ///     e(C) = E(C) - sum E(C') further moves made in C-excursions (the moves left in T(C) after the first
