@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <string>
 #include <utility>
 #include <vector>
@@ -188,6 +189,165 @@ TEST(LowerBound, ReachBoundNeverExceedsTheBruteForceOptimum) {
   });
   EXPECT_GT(instances, 500);
   EXPECT_GT(raised, instances / 50);  // 43 of 1215 when written
+}
+
+TEST(LowerBound, CutVertexHandValues) {
+  // A start between two 2x2 rooms, each behind a one-cell door, one robot. Each room is a cut pair of its door
+  // with E = 2 (4 cells + 1 is odd, rounded up: 6 moves from the door), so R = 4 against 2 pendant bridges;
+  // the start's two pairs (door and room, E = 3, e = 1 each) add 2 - 1 robot = 1 (g'): R = 5, and (g) gives
+  // 10 + 5 + 1 -> 16, the optimum (8 moves per side), where (e) gives 10 + 2 + 1 -> 14.
+  const NavigationGraph rooms(gridFromRows({".......", "..###.."}));
+  const VertexId start = 3;
+  CoverageLowerBound b = boundOf(rooms, {start});
+  EXPECT_EQ(b.pendant_bridges, 2);
+  EXPECT_EQ(b.dead_end, 14);
+  EXPECT_EQ(b.cut_revisits, 5);
+  EXPECT_EQ(b.cut_vertex, 16);
+  EXPECT_EQ(b.previous, 14);
+  EXPECT_EQ(b.value, 16);
+  EXPECT_EQ(testing_support::exactMinMaxCoverage(rooms, {start}), 16);
+  const CutVertexRevisits cuts = cutVertexRevisits(rooms, {start});
+  EXPECT_EQ(cuts.total, 5);
+  ASSERT_EQ(cuts.at_starts.size(), 1u);
+  EXPECT_EQ(cuts.at_starts[0], std::make_pair(start, 1));
+  // Four cut pairs, e = 1 each: each door with its room, and the room's corner next to the door (cells 1 and
+  // 5) with the room's other 3 cells (E = 1, 3 + 1 moves); the door's E is then 1 + 1 = 2.
+  ASSERT_EQ(cuts.at.size(), 4u);
+  for (const auto& cut : cuts.at) {
+    EXPECT_TRUE(cut.first == 1 || cut.first == 2 || cut.first == 4 || cut.first == 5) << cut.first;
+    EXPECT_EQ(cut.second, 1);
+  }
+  // Nested: a corridor of 4 cells from its end: the cut pairs of cells 1 and 2 (the start's does not count),
+  // E = 1 for cell 3 off cell 2, E = 2 for cells 2, 3 off cell 1 (a corridor of k cells off v costs 2k
+  // moves from v), R = 2 = |B|; (g) = 3 + 2 + 1 = 6, the optimum.
+  const NavigationGraph corridor(gridFromRows({"...."}));
+  b = boundOf(corridor, {0});
+  EXPECT_EQ(b.cut_revisits, 2);
+  EXPECT_EQ(b.cut_revisits, b.pendant_bridges);
+  EXPECT_EQ(b.cut_vertex, 6);
+  // Two robots at cells 0 and 3 of a corridor of 6 with a 2x2 room behind a door at its right end: (h) is at
+  // least (f) and (g), and not above the optimum.
+  const NavigationGraph room_corridor(gridFromRows({"........", "######.."}));
+  b = boundOf(room_corridor, {0, 3});
+  EXPECT_GE(b.reach_revisits, b.reach);
+  EXPECT_GE(b.reach_revisits, b.cut_vertex);
+  EXPECT_LE(b.value, testing_support::exactMinMaxCoverage(room_corridor, {0, 3}));
+  // Colours: a 3x3 room behind a door cell v (cell 8) that has the colour of the room's corners, start in
+  // front of the door (cell 9). A closed excursion from v arrives at the 5 cells of v's colour and at v once
+  // more, half of its moves: T >= 2 (5 + 1) = 12 where |C| + 1 = 10, so E = 3, and (g) gives 10 + 3 + 1 = 14,
+  // the optimum; (e) and the colour part give 12.
+  const NavigationGraph room3(gridFromRows({"...##", ".....", "...##"}));
+  b = boundOf(room3, {9});
+  EXPECT_EQ(b.cut_revisits, 3);
+  EXPECT_EQ(b.dead_end, 12);
+  EXPECT_EQ(b.colour, 12);
+  EXPECT_EQ(b.previous, 12);
+  EXPECT_EQ(b.cut_vertex, 14);
+  // (i): 6 cells of v's colour besides the start, and the room's excursions arrive at 12 / 2 = 6 cells of that
+  // colour where it has 5: 2 (6 + 1) = 14 as well.
+  EXPECT_EQ(b.cut_colour, 14);
+  EXPECT_EQ(testing_support::exactMinMaxCoverage(room3, {9}), 14);
+  // ... and never above the optimum from any start or pair of starts on that map.
+  for (VertexId s1 : room3.vertices()) {
+    EXPECT_LE(boundOf(room3, {s1}).value, testing_support::exactMinMaxCoverage(room3, {s1})) << s1;
+    for (VertexId s2 : room3.vertices()) {
+      if (s2 < s1) continue;
+      EXPECT_LE(boundOf(room3, {s1, s2}).value, testing_support::exactMinMaxCoverage(room3, {s1, s2}))
+          << s1 << " " << s2;
+    }
+  }
+  // Start pairs (g'): a plus of arms of 2 cells round the start, one robot: each arm is a start pair (E = 2,
+  // e = 1 beside its tip's pair, E = 1), so R = 4 + (4 - 1) = 7 and L >= 8 + 7 + 1 = 16, the optimum (four
+  // out-and-back trips of 4), where (e) gives 8 + 4 + 1 -> 14; with 2 robots there the start's share is
+  // 4 - 2 = 2: R = 6, L >= ceil(14 / 2) + 1 -> 8, the optimum.
+  const NavigationGraph plus(gridFromRows({"##.##", "##.##", ".....", "##.##", "##.##"}));
+  b = boundOf(plus, {12});
+  EXPECT_EQ(b.dead_end, 14);
+  EXPECT_EQ(b.cut_revisits, 7);
+  EXPECT_EQ(b.value, 16);
+  EXPECT_EQ(testing_support::exactMinMaxCoverage(plus, {12}), 16);
+  b = boundOf(plus, {12, 12});
+  EXPECT_EQ(b.cut_revisits, 6);
+  EXPECT_EQ(b.value, 8);
+  EXPECT_EQ(testing_support::exactMinMaxCoverage(plus, {12, 12}), 8);
+  // The overload without a distance source gives the same parts.
+  const CoverageLowerBound by_bfs = closedWalkLowerBound(rooms, {start});
+  EXPECT_EQ(by_bfs.cut_revisits, 5);
+  EXPECT_EQ(by_bfs.value, 16);
+}
+
+/// Calls visit(graph, description) for every connected map with at least min_vertices free cells on each
+/// width x height grid of `sizes` (every pattern of blocked cells).
+template <typename Visit>
+void forEachConnectedMap(const std::vector<std::pair<int, int>>& sizes, int min_vertices, Visit visit) {
+  for (const auto& size : sizes) {
+    const int cells = size.first * size.second;
+    for (int mask = 0; mask < (1 << cells); ++mask) {
+      GridMap map(size.first, size.second);
+      for (int c = 0; c < cells; ++c) map.setBlocked(c, (mask >> c) & 1);
+      const NavigationGraph graph(map);
+      if (graph.vertexCount() < min_vertices || graph.components().count() != 1) continue;
+      visit(graph, "map mask " + std::to_string(mask) + " on " + std::to_string(size.first) + "x" +
+                       std::to_string(size.second));
+    }
+  }
+}
+
+// The cut-vertex parts (g) and (h) against brute force: every connected map of 2x5, 3x3 and 4x3 cells (the
+// 4x3 ones include 2x2 rooms behind one-cell doors and rings with corridors) with 3 or more free cells, 1, 2
+// and 3 robots, every placement of the starts (multisets: robots may share a start). The bound never exceeds
+// the optimum; (g) >= (e), (h) >= (f); the new bound is above the previous one on a counted share of the
+// instances, and equal to the optimum on more of them than before.
+TEST(LowerBound, CutVertexBoundNeverExceedsTheBruteForceOptimumAndIsTighterThanBefore) {
+  long instances = 0;
+  long raised = 0;            // value > previous
+  long raised_by_reach = 0;   // reach_revisits > max(previous, cut_vertex)
+  long raised_by_colour = 0;  // cut_colour > max(previous, cut_vertex)
+  long tight_before = 0;      // previous == optimum
+  long tight_now = 0;         // value == optimum
+  forEachConnectedMap({{5, 2}, {3, 3}, {4, 3}}, 3, [&](const NavigationGraph& graph, const std::string& which) {
+    const std::vector<VertexId>& v = graph.vertices();
+    const int n = static_cast<int>(v.size());
+    std::vector<std::vector<int>> costs;
+    for (VertexId s : v) costs.push_back(testing_support::exactClosedWalkCosts(graph, s));
+    auto check = [&](const std::vector<int>& at, int optimum) {
+      std::vector<VertexId> starts;
+      for (int i : at) starts.push_back(v[i]);
+      const CoverageLowerBound b = closedWalkLowerBound(graph, starts);
+      std::string where = which + ", starts";
+      for (int i : at) where += " " + std::to_string(i);
+      ASSERT_LE(b.value, optimum) << where;
+      ASSERT_EQ(b.value % 2, 0) << where;
+      ASSERT_GE(b.cut_revisits, b.pendant_bridges) << where;
+      ASSERT_GE(b.cut_vertex, b.dead_end) << where;
+      ASSERT_GE(b.reach_revisits, b.reach) << where;
+      ASSERT_GE(b.value, b.previous) << where;
+      ASSERT_GE(b.cut_colour, b.colour) << where;
+      ++instances;
+      raised += b.value > b.previous ? 1 : 0;
+      raised_by_reach += b.reach_revisits > std::max(b.previous, b.cut_vertex) ? 1 : 0;
+      raised_by_colour += b.cut_colour > std::max(b.previous, b.cut_vertex) ? 1 : 0;
+      tight_before += b.previous == optimum ? 1 : 0;
+      tight_now += b.value == optimum ? 1 : 0;
+    };
+    for (int a = 0; a < n; ++a) {
+      check({a}, costs[a].back());
+      for (int b = a; b < n; ++b) {
+        const std::vector<int> pair = testing_support::exactCombineCosts(costs[a], costs[b]);
+        check({a, b}, pair.back());
+        for (int c = b; c < n; ++c) check({a, b, c}, testing_support::exactMinMaxOfFull(pair, costs[c]));
+      }
+    }
+  });
+  std::printf(
+      "[          ] %ld instances: raised on %ld (by the reach with revisits on %ld, by the colours with "
+      "revisits on %ld); optimum met on %ld before, %ld now\n",
+      instances, raised, raised_by_reach, raised_by_colour, tight_before, tight_now);
+  EXPECT_GT(instances, 100000);
+  EXPECT_GT(raised, instances / 50);
+  EXPECT_GT(raised_by_reach, 0);
+  EXPECT_GT(raised_by_colour, 0);
+  EXPECT_GT(tight_now, tight_before + instances / 100);
 }
 
 }  // namespace

@@ -42,8 +42,7 @@ struct PartitionOptions {
   bool rebalance_by_length = true;  ///< rebalance (up to 3 rounds) by the tours' measured lengths per cell
   int threads = 0;                  ///< threads planning the first tours (0: std::thread::hardware_concurrency())
   bool work_only = false;           ///< phases limited by work only (kicks, moves, rounds, stall counts), not by
-                                    ///< shares of the budget: the plan then depends only on the seed, and
-                                    ///< time_limit_s only cuts the run short (a cut run's plan is not that one)
+                                    ///< shares of the budget, and monotone in the budget (see planPartitioned)
   int max_cycles = -1;              ///< cap on the anytime cycles after the first phases (-1: none)
 };
 
@@ -57,7 +56,8 @@ struct PartitionOptions {
 /// equal share of what is left); `threads` regions at a time. With `rebalance_by_length`, the boundary moves run again
 /// with each region's load = its tour's length per cell x its cells (dead ends and ragged borders cost extra moves),
 /// the regions that changed get new first tours, and the new partition is kept only if its longest tour is shorter;
-/// up to 3 rounds, each only if the previous round's duration still fits before 95 % of the budget. Boundary moves
+/// up to 3 rounds, each only if the previous round's duration still fits before 95 % of the budget; a dropped round
+/// halves the next round's cap on moved cells (|V| / 10, down to |V| / 640, then |V| / 10 again). Boundary moves
 /// are applied in batches (one scan of the most loaded region per batch), each round of them for at most 15 % of
 /// the budget. The rest of the budget goes in slices (4
 /// kicks per vertex) to whichever tour is longest, continuing its search (the min-max objective: only the longest tour
@@ -67,6 +67,16 @@ struct PartitionOptions {
 /// farthest points; its tour is the closed tour of the start's sub-region followed, for each other sub-region, by the
 /// shortest walk from the start to its seed, its closed tour and the walk back. Vertices no start reaches are left out
 /// (status kStuck, `unvisited` counts them).
+///
+/// With `work_only` (the default planner's setting in planCoverage) the same phases run as one fixed sequence of
+/// steps whose work is counted (kicks, moves, rounds, stall counts), never timed, so that a larger budget never
+/// gives a longer plan: the first construction (growth, moves by size, first tours) runs whatever the budget and is
+/// never cut (a plan is always returned; it took 0.25-1.9 s on the 15k-48k-cell maps of docs/benchmarks.md, so a
+/// budget below that is exceeded); then the budget only aborts the step that is running. A cut continuation of the
+/// longest tour is kept when not longer (its kicks keep only what is not longer, so the cut state is never shorter
+/// than the uncut step's result); a cut round of moves by measured lengths is dropped. Each step keeps only a
+/// shorter longest tour, so a run that completes more steps is never longer, and with `max_cycles` below what the
+/// budget reaches the plan depends only on the seed.
 /// @throw std::invalid_argument if there are no starts or a start is not a vertex.
 OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<VertexId>& starts,
                             const PartitionOptions& options = PartitionOptions());
