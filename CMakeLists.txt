@@ -64,8 +64,9 @@ catkin_python_setup()
 add_message_files(FILES CountUpdateStamped.msg QuadCtrlSignal.msg PathCompleted.msg)
 add_message_files(FILES FieldVehicleState.msg)
 add_message_files(FILES RunState.msg Heartbeat.msg)
+add_message_files(FILES SwarmPoses.msg SwarmTargets.msg)
 add_service_files(FILES FinishSim.srv MissionCommand.srv)
-generate_messages(DEPENDENCIES std_msgs)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
   INCLUDE_DIRS include

@@ -50,6 +50,7 @@
        times on updateLRTACount to DIR/quad_i_updates.csv (update latency, scripts/bench-swarm); empty: off"/>
   <arg name="nodelets" default="true" doc="true: every node a nodelet of one swarm_manager process; false: one process per node"/>
   <arg name="worker_threads" default="4" doc="nodelets:=true: the manager's callback threads (its ~num_worker_threads)"/>
+  <arg name="swarm_poses" default="true" doc="nodelets:=true and sim:=bullet: the robots take their poses from one swarm_poses message per step and answer with one swarm_targets message (false: quad_&lt;i&gt;/pose and quad_&lt;i&gt;/target per robot)"/>
 
   <!-- a bad robots, sim or algorithm value ends roslaunch here, before any node starts -->
   <include file="$(dirname)/include/check_args.launch">
@@ -141,6 +142,7 @@
       <param name="allow_unreachable" value="$(arg allow_unreachable)"/>
       <param name="start_held" value="$(arg start_held)"/>
       <param name="drop_probability" type="double" value="$(arg drop_probability)"/>
+      <param name="swarm_poses" value="$(eval arg('swarm_poses') and arg('sim') == 'bullet')"/>
     </group>
     <group if="$(eval arg('sim') == 'kinematic')" ns="kinematic_vehicles">
       <param name="robots" value="$(arg robots)"/>

@@ -56,9 +56,11 @@ def row_name(sim, mode, robots):
     return "%s-%s-%d" % (sim, mode, robots)
 
 
-def rerun_command(sim, mode, robots, map_arg, sim_timeout=600.0, algorithm="nc"):
+def rerun_command(sim, mode, robots, map_arg, sim_timeout=600.0, algorithm="nc", launch_args=None):
     """The bench-swarm command that measures this one row again."""
     extra = "" if map_arg is None else " --map %s" % map_arg
+    for name, value in sorted((launch_args or {}).items()):
+        extra += " --launch-arg %s:=%s" % (name, value)
     if float(sim_timeout) != 600.0:
         extra += " --sim-timeout %g" % float(sim_timeout)
     if mode == "online" and algorithm != "nc":
@@ -106,8 +108,9 @@ def run_row(settings, sim, mode, robots):
     report_path = os.path.join(run_dir, "report.json")
     key = "bench-swarm-%s-%d-%d" % (name, os.getpid(), int(time.time()))
     scenario = {"mode": mode, "map": settings["map"], "robots": robots, "min_visits": 1, "sim": sim,
-                "algorithm": settings["algorithm"], "planner": settings["planner"], "seed": 0,
+                "algorithm": settings["algorithm"], "planner": settings["planner"], "seed": 0, "fault": {},
                 "launch_args": {"timeout" if mode == "online" else "run_timeout": settings["sim_timeout"]}}
+    scenario["launch_args"].update(settings.get("launch_args", {}))
     if mode == "online":
         scenario["launch_args"]["latency_log_dir"] = latency_dir
     before = (None, None, None)
@@ -118,7 +121,7 @@ def run_row(settings, sim, mode, robots):
     row = {"sim": sim, "mode": mode, "robots": robots, "map": settings["map_arg"], "status": "error",
            "date_utc": datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M"), "load_avg_1m": os.getloadavg()[0],
            "cpu": cpu_model(), "rerun": rerun_command(sim, mode, robots, settings["map_option"], settings["sim_timeout"],
-                                    settings["algorithm"]),
+                                    settings["algorithm"], settings.get("launch_args")),
            "command": " ".join(command)}
     env = dict(settings["ros_env"])
     env.update({"ROS_MASTER_URI": "http://127.0.0.1:%d" % port, "ROS_HOSTNAME": "127.0.0.1",

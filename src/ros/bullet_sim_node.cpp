@@ -121,6 +121,9 @@ BulletSimNode::BulletSimNode(ros::NodeHandle node, ros::NodeHandle private_node)
         targetTopic(i), 10, [this, i](const geometry_msgs::PoseStamped::ConstPtr& target) { onTarget(i, *target); },
         ros::VoidConstPtr(), ros::TransportHints().tcpNoDelay()));
   }
+  swarm_poses_pub_ = node_.advertise<SwarmPoses>(kSwarmPosesTopic, 10);
+  swarm_targets_sub_ = node_.subscribe(kSwarmTargetsTopic, 10, &BulletSimNode::onSwarmTargets, this,
+                                       ros::TransportHints().tcpNoDelay());
   finish_srv_ = node_.advertiseService(kFinishSimService, &BulletSimNode::onFinish, this);
   lifecycle_ = std::make_unique<RunLifecycle>(node_, "bullet_sim");
   const std::string pacing = params_.rate_factor > 0.0
@@ -132,13 +135,38 @@ BulletSimNode::BulletSimNode(ros::NodeHandle node, ros::NodeHandle private_node)
 }
 
 void BulletSimNode::onTarget(int robot, const geometry_msgs::PoseStamped& target) {
-  const Eigen::Vector3d p = positionOf(target);
+  if (!applyTarget(robot, target.pose)) return;
+  lock_step_.targetReceived(robot, ros::WallTime::now().toSec());
+}
+
+bool BulletSimNode::applyTarget(int robot, const geometry_msgs::Pose& target) {
+  geometry_msgs::PoseStamped stamped;
+  stamped.pose = target;
+  const Eigen::Vector3d p = positionOf(stamped);
   if (!p.allFinite()) {
     ROS_WARN_THROTTLE(1.0, "bullet_sim: ignoring a non-finite target of robot %d", robot);
+    return false;
+  }
+  sim_->setTarget(robot, p, yawOf(stamped));
+  return true;
+}
+
+void BulletSimNode::onSwarmTargets(const SwarmTargets& targets) {
+  if (targets.robots.size() != targets.targets.size()) {
+    ROS_WARN_THROTTLE(1.0, "bullet_sim: ignoring a %s message with %zu robots and %zu targets", kSwarmTargetsTopic,
+                      targets.robots.size(), targets.targets.size());
     return;
   }
-  sim_->setTarget(robot, p, yawOf(target));
-  lock_step_.targetReceived(robot, ros::WallTime::now().toSec());
+  const double now = ros::WallTime::now().toSec();
+  for (std::size_t k = 0; k < targets.robots.size(); ++k) {
+    const int robot = targets.robots[k];
+    if (robot < 0 || robot >= params_.robots) {
+      ROS_WARN_THROTTLE(1.0, "bullet_sim: ignoring a target of robot %d on %s (robots 0..%d)", robot,
+                        kSwarmTargetsTopic, params_.robots - 1);
+      continue;
+    }
+    if (applyTarget(robot, targets.targets[k])) lock_step_.targetReceived(robot, now);
+  }
 }
 
 void BulletSimNode::waitForRun() {
@@ -157,13 +185,30 @@ void BulletSimNode::publishClockAndPoses() {
   rosgraph_msgs::Clock clock;
   clock.clock = stamp_;
   publishShared(clock_pub_, clock);
+  const bool swarm = swarm_poses_pub_.getNumSubscribers() > 0;
+  auto poses = boost::make_shared<SwarmPoses>();
+  if (swarm) {
+    poses->header.stamp = stamp_;
+    poses->header.frame_id = params_.frame_id;
+    poses->robots.reserve(static_cast<std::size_t>(params_.robots));
+    poses->poses.reserve(static_cast<std::size_t>(params_.robots));
+  }
   for (int i = 0; i < params_.robots; ++i) {
     const VehicleState s = sim_->state(i);
     if (s.crashed) continue;
-    publishShared(pose_pubs_[static_cast<std::size_t>(i)],
-                  toPoseStamped(s.position, s.orientation, params_.frame_id, stamp_));
+    const std::size_t k = static_cast<std::size_t>(i);
+    const bool single = pose_pubs_[k].getNumSubscribers() > 0;
+    if (single || swarm) {
+      geometry_msgs::PoseStamped pose = toPoseStamped(s.position, s.orientation, params_.frame_id, stamp_);
+      if (swarm) {
+        poses->robots.push_back(i);
+        poses->poses.push_back(pose.pose);
+      }
+      if (single) publishShared(pose_pubs_[k], std::move(pose));
+    }
     lock_step_.posePublished(i);
   }
+  if (swarm) swarm_poses_pub_.publish(poses);
 }
 
 void BulletSimNode::waitForTargets() {

@@ -74,6 +74,10 @@ OnlineQuadParams OnlineQuadParams::read(const ParameterReader& params, const std
 
 OnlineQuadNode::OnlineQuadNode(ros::NodeHandle node, ros::NodeHandle private_node, const std::string& algorithm,
                                const std::vector<std::string>& positional)
+    : OnlineQuadNode(std::move(node), std::move(private_node), algorithm, positional, PoseFeed::kOwnTopics) {}
+
+OnlineQuadNode::OnlineQuadNode(ros::NodeHandle node, ros::NodeHandle private_node, const std::string& algorithm,
+                               const std::vector<std::string>& positional, PoseFeed feed)
     : params_(OnlineQuadParams::read(ParameterReader(private_node), positional)), node_(std::move(node)) {
   // All robots count all starts: with only this robot's start (thesis positional use) the starts list is it.
   std::string starts_text = params_.starts_text;
@@ -123,9 +127,11 @@ OnlineQuadNode::OnlineQuadNode(ros::NodeHandle node, ros::NodeHandle private_nod
       node_.subscribe(kUpdateTopic, queue, &OnlineQuadNode::onUpdate, this, ros::TransportHints().tcpNoDelay());
   noteSubscriber(node_, kUpdateTopic);
   target_pub_ = node_.advertise<geometry_msgs::PoseStamped>(targetTopic(params_.robot_id), 10);
-  pose_sub_ = node_.subscribe(poseTopic(params_.robot_id), 10, &OnlineQuadNode::onPose, this,
-                              ros::TransportHints().tcpNoDelay());
-  noteSubscriber(node_, poseTopic(params_.robot_id));
+  if (feed == PoseFeed::kOwnTopics) {
+    pose_sub_ = node_.subscribe(poseTopic(params_.robot_id), 10, &OnlineQuadNode::onPose, this,
+                                ros::TransportHints().tcpNoDelay());
+    noteSubscriber(node_, poseTopic(params_.robot_id));
+  }
   held_ = params_.start_held;
   ctrl_sub_ = node_.subscribe(kCtrlSignalTopic, 10, &OnlineQuadNode::onCtrlSignal, this);
   if (params_.drop_probability > 0.0) {
@@ -153,7 +159,9 @@ bool OnlineQuadNode::networkReady() {
   return false;
 }
 
-void OnlineQuadNode::onPose(const geometry_msgs::PoseStamped& pose) {
+void OnlineQuadNode::onPose(const geometry_msgs::PoseStamped& pose) { publishShared(target_pub_, answerPose(pose)); }
+
+geometry_msgs::PoseStamped OnlineQuadNode::answerPose(const geometry_msgs::PoseStamped& pose) {
   const Eigen::Vector3d position = positionOf(pose);
   has_pose_ = true;
   if (!planner_->hasTarget()) planner_->setTargetVertex(start_, position);  // take off to the start
@@ -163,7 +171,7 @@ void OnlineQuadNode::onPose(const geometry_msgs::PoseStamped& pose) {
     else
       decideAt(planner_->targetVertex(), position);
   }
-  publishShared(target_pub_, toPoseStamped(commandedTarget(), params_.frame_id, ros::Time::now()));
+  return toPoseStamped(commandedTarget(), params_.frame_id, ros::Time::now());
 }
 
 void OnlineQuadNode::onCtrlSignal(const QuadCtrlSignal& signal) {

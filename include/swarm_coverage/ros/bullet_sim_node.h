@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "swarm_coverage/FinishSim.h"
+#include "swarm_coverage/SwarmPoses.h"
+#include "swarm_coverage/SwarmTargets.h"
 #include "swarm_coverage/ros/node_params.h"
 #include "swarm_coverage/ros/run_lifecycle.h"
 #include "swarm_coverage/sim/bullet_simulation.h"
@@ -79,7 +81,10 @@ struct BulletSimParams {
 
 /// Topics: publishes /clock (rosgraph_msgs/Clock; run the other nodes with /use_sim_time) and `quad_<i>/pose`
 /// (geometry_msgs/PoseStamped: position and attitude of vehicle i, stamped with the clock), subscribes
-/// `quad_<i>/target` (PoseStamped: the point vehicle i flies to, yaw from its orientation). Service
+/// `quad_<i>/target` (PoseStamped: the point vehicle i flies to, yaw from its orientation). Also, for the swarm
+/// host nodelet (issue 11, item 5): publishes `swarm_poses` (SwarmPoses: every pose of the step in one message)
+/// while it has a subscriber, and takes every entry of a `swarm_targets` message (SwarmTargets) as that robot's
+/// target, lock step included: one message each way per step instead of N. Service
 /// kFinishSimService (FinishSim): stop, render the pictures, return the statistics. A crashed vehicle is logged
 /// (ROS_ERROR), counted, and its pose is no longer published. At shutdown the pictures are rendered if no
 /// FinishSim call did it. Exits when the run ends (ENDED on run_state) or the master is gone (RunLifecycle).
@@ -100,6 +105,10 @@ class BulletSimNode {
 
  private:
   void onTarget(int robot, const geometry_msgs::PoseStamped& target);
+  /// Every entry as onTarget (an id out of range is logged and skipped).
+  void onSwarmTargets(const SwarmTargets& targets);
+  /// Sets robot's target and counts its answer; false for a non-finite target (ignored).
+  bool applyTarget(int robot, const geometry_msgs::Pose& target);
   bool onFinish(FinishSim::Request& request, FinishSim::Response& response);
   /// Publishes the clock and poses at the start time until the run starts (~wait_for_run).
   void waitForRun();
@@ -133,6 +142,8 @@ class BulletSimNode {
   ros::Publisher clock_pub_;
   std::vector<ros::Publisher> pose_pubs_;
   std::vector<ros::Subscriber> target_subs_;
+  ros::Publisher swarm_poses_pub_;
+  ros::Subscriber swarm_targets_sub_;
   ros::ServiceServer finish_srv_;
   std::unique_ptr<RunLifecycle> lifecycle_;
 };

@@ -112,6 +112,18 @@ class OnlineQuadNode {
   /// form uses the root namespace of the process); the parameters are read from `private_node`.
   OnlineQuadNode(ros::NodeHandle node, ros::NodeHandle private_node, const std::string& algorithm,
                  const std::vector<std::string>& positional);
+  /// Where the poses come from and the targets go.
+  enum class PoseFeed {
+    kOwnTopics,  ///< subscribes quad_<i>/pose and publishes each answer on quad_<i>/target (standalone, field)
+    kHost,       ///< a swarm host hands the poses to answerPose() and sends the answers itself (SwarmPoses);
+                 ///< quad_<i>/target is still advertised, and the vehicle's subscription to it still counts
+  };
+  OnlineQuadNode(ros::NodeHandle node, ros::NodeHandle private_node, const std::string& algorithm,
+                 const std::vector<std::string>& positional, PoseFeed feed);
+
+  /// One pose of this robot's vehicle: updates the planner and decides as a pose on quad_<i>/pose does, and
+  /// returns the target the robot answers with (what it publishes on quad_<i>/target with PoseFeed::kOwnTopics).
+  geometry_msgs::PoseStamped answerPose(const geometry_msgs::PoseStamped& pose);
 
   /// 0: the node only ends by ros::shutdown().
   int exitCode() const { return 0; }

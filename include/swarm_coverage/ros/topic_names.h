@@ -17,6 +17,10 @@ constexpr const char* kCountMapTopic = "count_map";
 inline std::string targetTopic(int robot) { return "quad_" + std::to_string(robot) + "/target"; }
 /// `quad_<i>/pose`: where vehicle i is.
 inline std::string poseTopic(int robot) { return "quad_" + std::to_string(robot) + "/pose"; }
+/// Every vehicle's pose of one simulator step (SwarmPoses, bullet_sim -> the swarm host OnlineQuads; issue 11).
+constexpr const char* kSwarmPosesTopic = "swarm_poses";
+/// Several robots' targets in one message (SwarmTargets, OnlineQuads -> bullet_sim; issue 11).
+constexpr const char* kSwarmTargetsTopic = "swarm_targets";
 /// `quad_<i>/dropped_updates`: how many updates of other robots robot i's node dropped (message-loss fault).
 inline std::string droppedUpdatesTopic(int robot) { return "quad_" + std::to_string(robot) + "/dropped_updates"; }
 /// `quad_<i>/trail`: robot i's walk so far (coverage monitor).

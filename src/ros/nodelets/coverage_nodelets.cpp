@@ -1,8 +1,11 @@
 // The nodelets of the coverage network (issue 11; node_nodelet.h): one per node executable, with the same
 // parameters, plus the swarm hosts OnlineQuads / OfflineQuads (every robot of a run in one nodelet) and
 // KinematicVehicles. Types and descriptions: nodelet_plugins.xml.
+#include <boost/make_shared.hpp>
 #include <pluginlib/class_list_macros.hpp>
 
+#include "swarm_coverage/SwarmPoses.h"
+#include "swarm_coverage/SwarmTargets.h"
 #include "swarm_coverage/ros/coverage_monitor_node.h"
 #include "swarm_coverage/ros/kernel_node.h"
 #include "swarm_coverage/ros/kinematic_vehicle_node.h"
@@ -11,6 +14,7 @@
 #include "swarm_coverage/ros/offline_quad_node.h"
 #include "swarm_coverage/ros/online_quad_node.h"
 #include "swarm_coverage/ros/sim_clock_node.h"
+#include "swarm_coverage/ros/topic_names.h"
 
 namespace swarm_coverage {
 
@@ -89,7 +93,10 @@ struct SwarmHostParams {
 
 /// Every online robot of a run in one nodelet (online.launch's nodelet layout): robots 0..~robots-1, each an
 /// OnlineQuadNode with the host's private parameters (those of a quad node: ~starts, ~min_visits, ~seed,
-/// ~control_mode, ...) and its own id and height as positional arguments, plus ~algorithm (nc | lrta | ec | pg).
+/// ~control_mode, ...) and its own id and height as positional arguments, plus ~algorithm (nc | lrta | ec | pg) and
+/// ~swarm_poses (false: each robot subscribes quad_<i>/pose and answers on quad_<i>/target; true, with bullet_sim:
+/// the host subscribes `swarm_poses` (SwarmPoses), hands each robot its pose and answers the whole step with one
+/// `swarm_targets` message (SwarmTargets): one callback and one message per step instead of N each, issue 11 item 5).
 /// All robots share the nodelet's single-threaded callback queue, so their callbacks never run at the same time.
 class OnlineQuadsNodelet : public nodelet::Nodelet {
  private:
@@ -98,15 +105,50 @@ class OnlineQuadsNodelet : public nodelet::Nodelet {
       const ParameterReader params(getPrivateNodeHandle());
       const SwarmHostParams host = SwarmHostParams::read(params);
       const std::string algorithm = params.requiredString("algorithm");
+      const bool swarm_poses = params.optionalBool("swarm_poses", false);
+      const auto feed = swarm_poses ? OnlineQuadNode::PoseFeed::kHost : OnlineQuadNode::PoseFeed::kOwnTopics;
       for (int i = 0; i < host.robots; ++i)
         quads_.push_back(std::make_unique<OnlineQuadNode>(
             getNodeHandle(), getPrivateNodeHandle(), algorithm,
-            std::vector<std::string>{std::to_string(i), host.map_file, exactText(host.height(i))}));
-      NODELET_INFO("%s: %d %s robots", getName().c_str(), host.robots, algorithm.c_str());
+            std::vector<std::string>{std::to_string(i), host.map_file, exactText(host.height(i))}, feed));
+      if (swarm_poses) {
+        ros::NodeHandle node = getNodeHandle();
+        targets_pub_ = node.advertise<SwarmTargets>(kSwarmTargetsTopic, 10);
+        poses_sub_ = node.subscribe(kSwarmPosesTopic, 10, &OnlineQuadsNodelet::onSwarmPoses, this,
+                                    ros::TransportHints().tcpNoDelay());
+      }
+      NODELET_INFO("%s: %d %s robots%s", getName().c_str(), host.robots, algorithm.c_str(),
+                   swarm_poses ? ", poses and targets batched (swarm_poses, swarm_targets)" : "");
     });
   }
 
+  /// Each robot's pose to that robot; every answer into one SwarmTargets message.
+  void onSwarmPoses(const SwarmPoses& poses) {
+    if (poses.robots.size() != poses.poses.size()) {
+      NODELET_WARN_THROTTLE(1.0, "%s: ignoring a %s message with %zu robots and %zu poses", getName().c_str(),
+                            kSwarmPosesTopic, poses.robots.size(), poses.poses.size());
+      return;
+    }
+    auto targets = boost::make_shared<SwarmTargets>();
+    targets->robots.reserve(poses.robots.size());
+    targets->targets.reserve(poses.robots.size());
+    geometry_msgs::PoseStamped pose;
+    pose.header = poses.header;
+    for (std::size_t k = 0; k < poses.robots.size(); ++k) {
+      const int robot = poses.robots[k];
+      if (robot < 0 || robot >= static_cast<int>(quads_.size())) continue;  // not one of this host's robots
+      pose.pose = poses.poses[k];
+      const geometry_msgs::PoseStamped target = quads_[static_cast<std::size_t>(robot)]->answerPose(pose);
+      if (targets->robots.empty()) targets->header = target.header;
+      targets->robots.push_back(robot);
+      targets->targets.push_back(target.pose);
+    }
+    if (!targets->robots.empty()) targets_pub_.publish(targets);
+  }
+
   std::vector<std::unique_ptr<OnlineQuadNode>> quads_;
+  ros::Publisher targets_pub_;
+  ros::Subscriber poses_sub_;
 };
 
 /// Every offline robot of a run in one nodelet (offline.launch's nodelet layout): robots 0..~robots-1, each an
