@@ -50,7 +50,8 @@
        times on updateLRTACount to DIR/quad_i_updates.csv (update latency, scripts/bench-swarm); empty: off"/>
   <arg name="nodelets" default="true" doc="true: every node a nodelet of one swarm_manager process; false: one process per node"/>
   <arg name="worker_threads" default="4" doc="nodelets:=true: the manager's callback threads (its ~num_worker_threads)"/>
-  <arg name="swarm_poses" default="true" doc="nodelets:=true and sim:=bullet: the robots take their poses from one swarm_poses message per step and answer with one swarm_targets message (false: quad_&lt;i&gt;/pose and quad_&lt;i&gt;/target per robot)"/>
+  <arg name="swarm_poses" default="true" doc="nodelets:=true and sim:=bullet: the robots and the monitor take their poses from one swarm_poses message per step, and the robots answer with one swarm_targets message (false: quad_&lt;i&gt;/pose and quad_&lt;i&gt;/target per robot)"/>
+  <arg name="monitor_swarm_poses" default="$(arg swarm_poses)" doc="the monitor's part of swarm_poses alone (to measure the two levers one at a time)"/>
 
   <!-- a bad robots, sim or algorithm value ends roslaunch here, before any node starts -->
   <include file="$(dirname)/include/check_args.launch">
@@ -104,6 +105,7 @@
     <param name="startup_timeout" value="$(arg startup_timeout)"/>
     <param name="allow_unreachable" value="$(arg allow_unreachable)"/>
     <param name="sim_service" type="str" value="$(eval 'finish_sim' if arg('sim') == 'bullet' else '')"/>
+    <param name="swarm_poses" value="$(eval arg('monitor_swarm_poses') and arg('sim') == 'bullet' and arg('nodelets'))"/>
   </group>
 
   <include if="$(arg console)" file="$(dirname)/include/ground_station.launch">

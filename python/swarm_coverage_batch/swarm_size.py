@@ -23,7 +23,10 @@ a wall-clock timeout that ends them all), measured from outside:
 - Bullet rows: the physics alone (sim_benchmark, same map, vehicles, physics rate and 1 m cells) just before and
   just after the run, and `ros_cost_ratio` = ROS real-time factor (bullet_sim's: sim time / wall time spent
   stepping) / physics real-time factor (mean of the two); `cpu_cost_ratio` compares sim seconds per CPU second
-  (the whole run's CPU, startup included, against sim_benchmark's own), which a loaded machine disturbs less.
+  (the whole run's CPU, startup included, against sim_benchmark's own), which a loaded machine disturbs less;
+  `stepping_cpu_s` is the run's CPU time from `ready_s` (the swarm's first move) to the end, i.e. without the
+  startup (loading N robots and their maps), and `stepping_cpu_cost_ratio` the CPU ratio with that (the sim time
+  before the first move, a few seconds of take-off, is still counted on the ROS side).
 """
 import csv
 import datetime
@@ -48,6 +51,7 @@ COLUMNS = ["sim", "mode", "robots", "map", "status", "complete", "ended_by", "pr
            "latency_max_ms", "latency_updates", "latency_partial", "peak_rss_mb", "peak_pss_mb", "peak_processes", "false_failures", "failures_in_log",
            "left_at_end", "left_after_5s", "killed", "left_after_cleanup", "cpu_s", "cpu_by_program", "physics_rtf", "ros_cost_ratio",
            "physics_rtf_before", "physics_rtf_after", "cpu_rtf", "physics_cpu_rtf", "cpu_cost_ratio",
+           "stepping_cpu_s", "stepping_cpu_cost_ratio",
            "physics_command",
            "collisions", "max_length", "exit_code", "started_at", "date_utc", "load_avg_1m", "cpu", "rerun", "command", "error"]
 
@@ -141,6 +145,7 @@ def run_row(settings, sim, mode, robots):
                                   cwd=run_dir, start_new_session=True)
         watched = watch_counting(launch, run, settings["wall_timeout"], settings["memory_mb"] * 1048576)
     row["wall_time_s"] = round(time.monotonic() - started, 2)
+    cpu_trace = watched.pop("cpu_trace")
     row.update(watched)
     row.update(cleanup(run, launch))
     created = [created_at for (_, created_at), belongs in run.known.items() if belongs]
@@ -166,6 +171,9 @@ def run_row(settings, sim, mode, robots):
             row["latency_partial"] = summary["partial"]
             if summary["first_publish_ns"] is not None:
                 row["ready_s"] = round(summary["first_publish_ns"] / 1e9 - started_wall, 2)
+    if row.get("ready_s") is not None and row.get("cpu_s"):
+        at_ready = [cpu for wall, cpu in cpu_trace if wall <= started_wall + float(row["ready_s"])]
+        row["stepping_cpu_s"] = round(float(row["cpu_s"]) - (at_ready[-1] if at_ready else 0.0), 2)
     if sim == "bullet" and settings["physics"]:
         after = physics_alone(settings["sim_benchmark"], settings["map"], robots, PHYSICS_SIM_S, PHYSICS_HZ)
         row.update(physics_columns(before, after, row))
@@ -189,6 +197,9 @@ def physics_columns(before, after, row):
     if row.get("cpu_s") and row.get("sim_time_s"):
         columns["cpu_rtf"] = round(float(row["sim_time_s"]) / float(row["cpu_s"]), 2)
         columns["cpu_cost_ratio"] = round(columns["cpu_rtf"] / physics_cpu, 3)
+    if row.get("stepping_cpu_s") and row.get("sim_time_s"):
+        stepping_rtf = float(row["sim_time_s"]) / float(row["stepping_cpu_s"])
+        columns["stepping_cpu_cost_ratio"] = round(stepping_rtf / physics_cpu, 3)
     return columns
 
 
@@ -201,6 +212,7 @@ def watch_counting(launch, run, timeout_s, memory_bytes):
     peak_pss = 0
     polls = 0
     cpu = {}  # pid -> its last seen CPU time [s]
+    cpu_trace = []  # (wall time [s], summed CPU time of the run's processes [s]) per poll
     programs = {}  # pid -> program name
     last_pss = 0
     status = "finished"
@@ -220,6 +232,7 @@ def watch_counting(launch, run, timeout_s, memory_bytes):
                     pss += process.memory_full_info().pss
             except launch_run.psutil.Error:
                 continue
+        cpu_trace.append((time.time(), sum(cpu.values())))
         if polls % PSS_EVERY == 0:
             last_pss = pss
         polls += 1
@@ -241,7 +254,8 @@ def watch_counting(launch, run, timeout_s, memory_bytes):
         launch.wait()
     return {"status": status, "exit_code": launch.returncode, "peak_rss_mb": round(peak_rss / 1048576.0, 1),
             "peak_pss_mb": round(peak_pss / 1048576.0, 1), "peak_processes": peak_count,
-            "cpu_s": round(sum(cpu.values()), 1), "cpu_by_program": cpu_by_program(cpu, programs)}
+            "cpu_s": round(sum(cpu.values()), 1), "cpu_by_program": cpu_by_program(cpu, programs),
+            "cpu_trace": cpu_trace}
 
 
 def program_name(process):

@@ -29,6 +29,7 @@ CoverageMonitorParams CoverageMonitorParams::read(const ParameterReader& params)
   p.arrival_tolerance = params.optionalDouble("arrival_tolerance", p.arrival_tolerance);
   p.arrival_timeout = params.optionalDouble("arrival_timeout", p.arrival_timeout);
   p.publish_rate = params.optionalDouble("publish_rate", p.publish_rate);
+  p.swarm_poses = params.optionalBool("swarm_poses", p.swarm_poses);
   p.sim_kind = params.optionalString("sim_kind", p.sim_kind);
   p.frame_id = params.optionalString("frame_id", p.frame_id);
   p.allow_unreachable = params.optionalBool("allow_unreachable", p.allow_unreachable);
@@ -60,13 +61,17 @@ CoverageMonitorNode::CoverageMonitorNode(ros::NodeHandle node, ros::NodeHandle p
   count_map_pub_ = node_.advertise<nav_msgs::OccupancyGrid>(kCountMapTopic, 1, latch);
   for (int i = 0; i < params_.robots; ++i) {
     trail_pubs_.push_back(node_.advertise<nav_msgs::Path>(trailTopic(i), 1, latch));
-    pose_subs_.push_back(node_.subscribe<geometry_msgs::PoseStamped>(
-        poseTopic(i), 10, [this, i](const geometry_msgs::PoseStamped::ConstPtr& pose) { onPose(i, *pose); }));
-    noteSubscriber(node_, poseTopic(i));
+    if (!params_.swarm_poses) {
+      pose_subs_.push_back(node_.subscribe<geometry_msgs::PoseStamped>(
+          poseTopic(i), 10, [this, i](const geometry_msgs::PoseStamped::ConstPtr& pose) { onPose(i, *pose); }));
+      noteSubscriber(node_, poseTopic(i));
+    }
     vehicle_state_subs_.push_back(node_.subscribe<FieldVehicleState>(
         "quad_" + std::to_string(i) + "/state", 10,
         [this, i](const FieldVehicleState::ConstPtr& state) { onVehicleState(i, *state); }));
   }
+  if (params_.swarm_poses)
+    pose_subs_.push_back(node_.subscribe(kSwarmPosesTopic, 10, &CoverageMonitorNode::onSwarmPoses, this));
   lost_.assign(static_cast<std::size_t>(params_.robots), false);
   dropped_updates_.assign(static_cast<std::size_t>(params_.robots), -1);
   for (int i = 0; i < params_.robots; ++i)
@@ -130,6 +135,17 @@ void CoverageMonitorNode::onPose(int robot, const geometry_msgs::PoseStamped& po
   const Eigen::Vector3d position = positionOf(pose);
   flown_[static_cast<std::size_t>(robot)].add(position.x(), position.y(), position.z());
   if (tracker_->complete()) checkDone();
+}
+
+void CoverageMonitorNode::onSwarmPoses(const SwarmPoses& poses) {
+  if (poses.robots.size() != poses.poses.size()) return;
+  geometry_msgs::PoseStamped pose;
+  pose.header = poses.header;
+  for (std::size_t k = 0; k < poses.robots.size(); ++k) {
+    if (poses.robots[k] < 0 || poses.robots[k] >= params_.robots) continue;
+    pose.pose = poses.poses[k];
+    onPose(poses.robots[k], pose);
+  }
 }
 
 void CoverageMonitorNode::onVehicleState(int robot, const FieldVehicleState& state) {

@@ -111,6 +111,7 @@ class ScriptsCliTest(unittest.TestCase):
         self.expect_arg_error("bench-swarm", ["--sims", "kinematic,gazebo"], "--sims", "gazebo")
         self.expect_arg_error("bench-swarm", ["--map", os.path.join(self.tmp, "no_such_map.txt")], "no_such_map.txt")
         self.expect_arg_error("bench-swarm", ["--timeout", "0"], "--timeout")
+        self.expect_arg_error("bench-swarm", ["--launch-arg", "swarm_poses"], "--launch-arg", "NAME:=VALUE")
 
     def test_experiments_online_refuses_the_options_it_sets(self):
         # its two runs set these themselves: forwarding them collided in the second run after the first had

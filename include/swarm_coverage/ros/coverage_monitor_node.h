@@ -13,6 +13,7 @@
 #include "swarm_coverage/CountUpdateStamped.h"
 #include "swarm_coverage/FieldVehicleState.h"
 #include "swarm_coverage/MissionCommand.h"
+#include "swarm_coverage/SwarmPoses.h"
 #include "swarm_coverage/core/coverage_report.h"
 #include "swarm_coverage/core/metrics.h"
 #include "swarm_coverage/online/coverage_tracker.h"
@@ -34,7 +35,9 @@ constexpr int kExitReportFailed = 1;
 /// as "sim"."kind", default "kinematic"), ~frame_id ("map"), ~allow_unreachable (false), ~sim_service (empty;
 /// else the FinishSim service of the simulator, e.g. bullet_sim's "finish_sim": at the end the monitor calls it
 /// (waiting up to 5 s wall for it) and writes the simulator's "sim" figures and its "images" list),
-/// ~startup_timeout [s wall] (120: how long the startup gate waits for every robot, see below).
+/// ~startup_timeout [s wall] (120: how long the startup gate waits for every robot, see below); ~swarm_poses (false:
+/// the poses come on every `quad_<i>/pose`; true: from `swarm_poses` (SwarmPoses, bullet_sim's one message per step,
+/// issue 11 item 5) instead).
 struct CoverageMonitorParams {
   std::string map_file;
   int robots = 1;
@@ -51,6 +54,7 @@ struct CoverageMonitorParams {
   bool allow_unreachable = false;
   std::string sim_service;
   double startup_timeout = 120.0;
+  bool swarm_poses = false;
 
   /// @throw ParameterError for a missing or bad parameter.
   static CoverageMonitorParams read(const ParameterReader& params);
@@ -102,6 +106,8 @@ class CoverageMonitorNode {
  private:
   void onUpdate(const CountUpdateStamped& message);
   void onPose(int robot, const geometry_msgs::PoseStamped& pose);
+  /// onPose for every entry (an id out of range is skipped).
+  void onSwarmPoses(const SwarmPoses& poses);
   void onTimer(const ros::TimerEvent& event);
   /// Field runs (issue 12): a vehicle the field bridge reports out of the plan (lost, failed) is not waited for.
   void onVehicleState(int robot, const FieldVehicleState& state);
