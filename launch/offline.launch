@@ -48,6 +48,7 @@
   <arg name="start_held" default="false" doc="kernelNode plans, then waits for the console's start"/>
   <arg name="nodelets" default="true" doc="true: every node a nodelet of one swarm_manager process; false: one process per node"/>
   <arg name="worker_threads" default="4" doc="nodelets:=true: the manager's callback threads (its ~num_worker_threads)"/>
+  <arg name="swarm_poses" default="true" doc="nodelets:=true and sim:=bullet: the robots take their poses from one swarm_poses message per step and answer with one swarm_targets message (false: quad_&lt;i&gt;/pose and quad_&lt;i&gt;/target per robot; kernelNode takes the per-robot poses either way)"/>
 
   <!-- a bad robots, sim or algorithm value ends roslaunch here, before any node starts -->
   <include file="$(dirname)/include/check_args.launch">
@@ -132,6 +133,7 @@
       <param name="z" value="$(arg z)"/>
       <param name="z_step" value="$(arg z_step)"/>
       <param name="control_mode" value="$(arg control_mode)"/>
+      <param name="swarm_poses" value="$(eval arg('swarm_poses') and arg('sim') == 'bullet')"/>
     </group>
     <group if="$(eval arg('sim') == 'kinematic')" ns="kinematic_vehicles">
       <param name="robots" value="$(arg robots)"/>

@@ -35,6 +35,10 @@ OfflineQuadParams OfflineQuadParams::read(const ParameterReader& params, const s
 
 OfflineQuadNode::OfflineQuadNode(ros::NodeHandle node, ros::NodeHandle private_node,
                                  const std::vector<std::string>& positional)
+    : OfflineQuadNode(std::move(node), std::move(private_node), positional, PoseFeed::kOwnTopics) {}
+
+OfflineQuadNode::OfflineQuadNode(ros::NodeHandle node, ros::NodeHandle private_node,
+                                 const std::vector<std::string>& positional, PoseFeed feed)
     : params_(OfflineQuadParams::read(ParameterReader(private_node), positional)),
       graph_(loadMapParameter(params_.map_file)),
       node_(std::move(node)) {
@@ -49,9 +53,11 @@ OfflineQuadNode::OfflineQuadNode(ros::NodeHandle node, ros::NodeHandle private_n
   command_sub_ =
       node_.subscribe(kCtrlSignalTopic, queue, &OfflineQuadNode::onCommand, this, ros::TransportHints().tcpNoDelay());
   noteSubscriber(node_, kCtrlSignalTopic);
-  pose_sub_ = node_.subscribe(poseTopic(params_.robot_id), 10, &OfflineQuadNode::onPose, this,
-                              ros::TransportHints().tcpNoDelay());
-  noteSubscriber(node_, poseTopic(params_.robot_id));
+  if (feed == PoseFeed::kOwnTopics) {
+    pose_sub_ = node_.subscribe(poseTopic(params_.robot_id), 10, &OfflineQuadNode::onPose, this,
+                                ros::TransportHints().tcpNoDelay());
+    noteSubscriber(node_, poseTopic(params_.robot_id));
+  }
   lifecycle_ = std::make_unique<RunLifecycle>(node_, "quadOffline " + std::to_string(params_.robot_id));
   heartbeat_ = std::make_unique<RobotHeartbeat>(
       node_, params_.robot_id, params_.heartbeat_period,
@@ -136,10 +142,15 @@ void OfflineQuadNode::estimateSpeed(const Eigen::Vector3d& position, const ros::
 }
 
 void OfflineQuadNode::onPose(const geometry_msgs::PoseStamped& pose) {
+  geometry_msgs::PoseStamped target;
+  if (answerPose(pose, &target)) publishShared(target_pub_, std::move(target));
+}
+
+bool OfflineQuadNode::answerPose(const geometry_msgs::PoseStamped& pose, geometry_msgs::PoseStamped* answer) {
   const Eigen::Vector3d position = positionOf(pose);
   has_pose_ = true;
   estimateSpeed(position, pose.header.stamp);
-  if (!commanded_) return;  // on the ground until the first command (thesis ch. 4)
+  if (!commanded_) return false;  // on the ground until the first command (thesis ch. 4)
   if (hold_request_) {
     planner_->setTarget(position, position);
     hold_request_ = false;
@@ -171,7 +182,8 @@ void OfflineQuadNode::onPose(const geometry_msgs::PoseStamped& pose) {
   }
   Eigen::Vector3d target = planner_->command();
   if (landing_ && !flying_) target.z() = 0.0;
-  publishShared(target_pub_, toPoseStamped(target, params_.frame_id, ros::Time::now()));
+  *answer = toPoseStamped(target, params_.frame_id, ros::Time::now());
+  return true;
 }
 
 void OfflineQuadNode::onMissionCommand(const QuadCtrlSignal& signal) {

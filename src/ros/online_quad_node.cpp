@@ -159,9 +159,12 @@ bool OnlineQuadNode::networkReady() {
   return false;
 }
 
-void OnlineQuadNode::onPose(const geometry_msgs::PoseStamped& pose) { publishShared(target_pub_, answerPose(pose)); }
+void OnlineQuadNode::onPose(const geometry_msgs::PoseStamped& pose) {
+  geometry_msgs::PoseStamped target;
+  if (answerPose(pose, &target)) publishShared(target_pub_, std::move(target));
+}
 
-geometry_msgs::PoseStamped OnlineQuadNode::answerPose(const geometry_msgs::PoseStamped& pose) {
+bool OnlineQuadNode::answerPose(const geometry_msgs::PoseStamped& pose, geometry_msgs::PoseStamped* target) {
   const Eigen::Vector3d position = positionOf(pose);
   has_pose_ = true;
   if (!planner_->hasTarget()) planner_->setTargetVertex(start_, position);  // take off to the start
@@ -171,7 +174,8 @@ geometry_msgs::PoseStamped OnlineQuadNode::answerPose(const geometry_msgs::PoseS
     else
       decideAt(planner_->targetVertex(), position);
   }
-  return toPoseStamped(commandedTarget(), params_.frame_id, ros::Time::now());
+  *target = toPoseStamped(commandedTarget(), params_.frame_id, ros::Time::now());
+  return true;
 }
 
 void OnlineQuadNode::onCtrlSignal(const QuadCtrlSignal& signal) {

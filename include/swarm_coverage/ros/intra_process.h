@@ -13,6 +13,14 @@
 
 namespace swarm_coverage {
 
+/// Where a robot node's vehicle poses come from and its targets go (issue 11, item 5).
+enum class PoseFeed {
+  kOwnTopics,  ///< it subscribes quad_<i>/pose and publishes each answer on quad_<i>/target (standalone, field)
+  kHost,       ///< a swarm host nodelet hands it the poses of `swarm_poses` (answerPose) and sends the answers
+               ///< itself on `swarm_targets`; quad_<i>/target is still advertised, and the vehicle's subscription
+               ///< to it still counts for the robot's readiness
+};
+
 /// Publishes `message` through a boost::shared_ptr (the zero-copy path). The message must not be changed after
 /// publishing, so it is taken by value.
 template <class Message>

@@ -14,6 +14,7 @@
 #include "swarm_coverage/PathCompleted.h"
 #include "swarm_coverage/QuadCtrlSignal.h"
 #include "swarm_coverage/core/navigation_graph.h"
+#include "swarm_coverage/ros/intra_process.h"
 #include "swarm_coverage/ros/node_params.h"
 #include "swarm_coverage/ros/run_lifecycle.h"
 #include "swarm_coverage/sim/waypoint_planner.h"
@@ -76,6 +77,14 @@ class OfflineQuadNode {
   /// `node` is the handle of the node's topics, timers and services (a nodelet's getNodeHandle(); the one-arg
   /// form uses the root namespace of the process); the parameters are read from `private_node`.
   OfflineQuadNode(ros::NodeHandle node, ros::NodeHandle private_node, const std::vector<std::string>& positional);
+  /// `feed`: where the poses come from and the targets go (intra_process.h).
+  OfflineQuadNode(ros::NodeHandle node, ros::NodeHandle private_node, const std::vector<std::string>& positional,
+                  PoseFeed feed);
+
+  /// One pose of this robot's vehicle, handled as a pose on quad_<i>/pose is. Returns true and sets `target` to
+  /// the robot's answer (what it publishes on quad_<i>/target with PoseFeed::kOwnTopics), or false while it has
+  /// no command yet (an offline robot is silent until kernelNode's START).
+  bool answerPose(const geometry_msgs::PoseStamped& pose, geometry_msgs::PoseStamped* target);
 
   /// 0: the node only ends by ros::shutdown().
   int exitCode() const { return 0; }

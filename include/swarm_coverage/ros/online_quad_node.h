@@ -15,6 +15,7 @@
 #include "swarm_coverage/QuadCtrlSignal.h"
 #include "swarm_coverage/core/seeded_random.h"
 #include "swarm_coverage/online/online_algorithm.h"
+#include "swarm_coverage/ros/intra_process.h"
 #include "swarm_coverage/ros/node_params.h"
 #include "swarm_coverage/ros/update_latency_log.h"
 #include "swarm_coverage/ros/run_lifecycle.h"
@@ -112,18 +113,14 @@ class OnlineQuadNode {
   /// form uses the root namespace of the process); the parameters are read from `private_node`.
   OnlineQuadNode(ros::NodeHandle node, ros::NodeHandle private_node, const std::string& algorithm,
                  const std::vector<std::string>& positional);
-  /// Where the poses come from and the targets go.
-  enum class PoseFeed {
-    kOwnTopics,  ///< subscribes quad_<i>/pose and publishes each answer on quad_<i>/target (standalone, field)
-    kHost,       ///< a swarm host hands the poses to answerPose() and sends the answers itself (SwarmPoses);
-                 ///< quad_<i>/target is still advertised, and the vehicle's subscription to it still counts
-  };
+  /// `feed`: where the poses come from and the targets go (intra_process.h).
   OnlineQuadNode(ros::NodeHandle node, ros::NodeHandle private_node, const std::string& algorithm,
                  const std::vector<std::string>& positional, PoseFeed feed);
 
   /// One pose of this robot's vehicle: updates the planner and decides as a pose on quad_<i>/pose does, and
-  /// returns the target the robot answers with (what it publishes on quad_<i>/target with PoseFeed::kOwnTopics).
-  geometry_msgs::PoseStamped answerPose(const geometry_msgs::PoseStamped& pose);
+  /// sets `target` to the robot's answer (what it publishes on quad_<i>/target with PoseFeed::kOwnTopics).
+  /// Returns true (an online robot answers every pose).
+  bool answerPose(const geometry_msgs::PoseStamped& pose, geometry_msgs::PoseStamped* target);
 
   /// 0: the node only ends by ros::shutdown().
   int exitCode() const { return 0; }

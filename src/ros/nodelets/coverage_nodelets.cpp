@@ -91,6 +91,35 @@ struct SwarmHostParams {
   double height(int robot) const { return z + robot * z_step; }
 };
 
+/// A swarm host's answer to one SwarmPoses message (~swarm_poses): each robot of `quads` (robot i at index i) gets
+/// its pose through answerPose(), and every answer it gives goes into one SwarmTargets message on `targets_pub`
+/// (none when no robot answered). Entries of other ids are skipped; a malformed message is logged and ignored.
+template <class Quad>
+void answerSwarmPoses(const std::string& host, const SwarmPoses& poses, const std::vector<std::unique_ptr<Quad>>& quads,
+                      const ros::Publisher& targets_pub) {
+  if (poses.robots.size() != poses.poses.size()) {
+    ROS_WARN_THROTTLE(1.0, "%s: ignoring a %s message with %zu robots and %zu poses", host.c_str(), kSwarmPosesTopic,
+                      poses.robots.size(), poses.poses.size());
+    return;
+  }
+  auto targets = boost::make_shared<SwarmTargets>();
+  targets->robots.reserve(poses.robots.size());
+  targets->targets.reserve(poses.robots.size());
+  geometry_msgs::PoseStamped pose;
+  pose.header = poses.header;
+  geometry_msgs::PoseStamped target;
+  for (std::size_t k = 0; k < poses.robots.size(); ++k) {
+    const int robot = poses.robots[k];
+    if (robot < 0 || robot >= static_cast<int>(quads.size())) continue;  // not one of this host's robots
+    pose.pose = poses.poses[k];
+    if (!quads[static_cast<std::size_t>(robot)]->answerPose(pose, &target)) continue;
+    if (targets->robots.empty()) targets->header = target.header;
+    targets->robots.push_back(robot);
+    targets->targets.push_back(target.pose);
+  }
+  if (!targets->robots.empty()) targets_pub.publish(targets);
+}
+
 /// Every online robot of a run in one nodelet (online.launch's nodelet layout): robots 0..~robots-1, each an
 /// OnlineQuadNode with the host's private parameters (those of a quad node: ~starts, ~min_visits, ~seed,
 /// ~control_mode, ...) and its own id and height as positional arguments, plus ~algorithm (nc | lrta | ec | pg) and
@@ -106,7 +135,7 @@ class OnlineQuadsNodelet : public nodelet::Nodelet {
       const SwarmHostParams host = SwarmHostParams::read(params);
       const std::string algorithm = params.requiredString("algorithm");
       const bool swarm_poses = params.optionalBool("swarm_poses", false);
-      const auto feed = swarm_poses ? OnlineQuadNode::PoseFeed::kHost : OnlineQuadNode::PoseFeed::kOwnTopics;
+      const auto feed = swarm_poses ? PoseFeed::kHost : PoseFeed::kOwnTopics;
       for (int i = 0; i < host.robots; ++i)
         quads_.push_back(std::make_unique<OnlineQuadNode>(
             getNodeHandle(), getPrivateNodeHandle(), algorithm,
@@ -122,29 +151,7 @@ class OnlineQuadsNodelet : public nodelet::Nodelet {
     });
   }
 
-  /// Each robot's pose to that robot; every answer into one SwarmTargets message.
-  void onSwarmPoses(const SwarmPoses& poses) {
-    if (poses.robots.size() != poses.poses.size()) {
-      NODELET_WARN_THROTTLE(1.0, "%s: ignoring a %s message with %zu robots and %zu poses", getName().c_str(),
-                            kSwarmPosesTopic, poses.robots.size(), poses.poses.size());
-      return;
-    }
-    auto targets = boost::make_shared<SwarmTargets>();
-    targets->robots.reserve(poses.robots.size());
-    targets->targets.reserve(poses.robots.size());
-    geometry_msgs::PoseStamped pose;
-    pose.header = poses.header;
-    for (std::size_t k = 0; k < poses.robots.size(); ++k) {
-      const int robot = poses.robots[k];
-      if (robot < 0 || robot >= static_cast<int>(quads_.size())) continue;  // not one of this host's robots
-      pose.pose = poses.poses[k];
-      const geometry_msgs::PoseStamped target = quads_[static_cast<std::size_t>(robot)]->answerPose(pose);
-      if (targets->robots.empty()) targets->header = target.header;
-      targets->robots.push_back(robot);
-      targets->targets.push_back(target.pose);
-    }
-    if (!targets->robots.empty()) targets_pub_.publish(targets);
-  }
+  void onSwarmPoses(const SwarmPoses& poses) { answerSwarmPoses(getName(), poses, quads_, targets_pub_); }
 
   std::vector<std::unique_ptr<OnlineQuadNode>> quads_;
   ros::Publisher targets_pub_;
@@ -152,21 +159,37 @@ class OnlineQuadsNodelet : public nodelet::Nodelet {
 };
 
 /// Every offline robot of a run in one nodelet (offline.launch's nodelet layout): robots 0..~robots-1, each an
-/// OfflineQuadNode with the host's private parameters (~map, ~control_mode, ...) and its id and height.
+/// OfflineQuadNode with the host's private parameters (~map, ~control_mode, ...) and its id and height, plus
+/// ~swarm_poses (as OnlineQuads': true, with bullet_sim, the poses come from `swarm_poses` and the answers go out in
+/// one `swarm_targets` message; a robot without a command yet stays silent, as on its own topic).
 class OfflineQuadsNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     constructNodeletNode(getName(), [this] {
-      const SwarmHostParams host = SwarmHostParams::read(ParameterReader(getPrivateNodeHandle()));
+      const ParameterReader params(getPrivateNodeHandle());
+      const SwarmHostParams host = SwarmHostParams::read(params);
+      const bool swarm_poses = params.optionalBool("swarm_poses", false);
+      const auto feed = swarm_poses ? PoseFeed::kHost : PoseFeed::kOwnTopics;
       for (int i = 0; i < host.robots; ++i)
-        quads_.push_back(
-            std::make_unique<OfflineQuadNode>(getNodeHandle(), getPrivateNodeHandle(),
-                                              std::vector<std::string>{std::to_string(i), exactText(host.height(i))}));
-      NODELET_INFO("%s: %d offline robots", getName().c_str(), host.robots);
+        quads_.push_back(std::make_unique<OfflineQuadNode>(
+            getNodeHandle(), getPrivateNodeHandle(),
+            std::vector<std::string>{std::to_string(i), exactText(host.height(i))}, feed));
+      if (swarm_poses) {
+        ros::NodeHandle node = getNodeHandle();
+        targets_pub_ = node.advertise<SwarmTargets>(kSwarmTargetsTopic, 10);
+        poses_sub_ = node.subscribe(kSwarmPosesTopic, 10, &OfflineQuadsNodelet::onSwarmPoses, this,
+                                    ros::TransportHints().tcpNoDelay());
+      }
+      NODELET_INFO("%s: %d offline robots%s", getName().c_str(), host.robots,
+                   swarm_poses ? ", poses and targets batched (swarm_poses, swarm_targets)" : "");
     });
   }
 
+  void onSwarmPoses(const SwarmPoses& poses) { answerSwarmPoses(getName(), poses, quads_, targets_pub_); }
+
   std::vector<std::unique_ptr<OfflineQuadNode>> quads_;
+  ros::Publisher targets_pub_;
+  ros::Subscriber poses_sub_;
 };
 
 }  // namespace swarm_coverage
