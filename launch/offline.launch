@@ -48,7 +48,7 @@
   <arg name="start_held" default="false" doc="kernelNode plans, then waits for the console's start"/>
   <arg name="nodelets" default="true" doc="true: every node a nodelet of one swarm_manager process; false: one process per node"/>
   <arg name="worker_threads" default="4" doc="nodelets:=true: the manager's callback threads (its ~num_worker_threads)"/>
-  <arg name="swarm_poses" default="true" doc="nodelets:=true and sim:=bullet: the robots take their poses from one swarm_poses message per step and answer with one swarm_targets message (false: quad_&lt;i&gt;/pose and quad_&lt;i&gt;/target per robot; kernelNode takes the per-robot poses either way)"/>
+  <arg name="swarm_poses" default="false" doc="nodelets:=true and sim:=bullet: the robots take their poses from one swarm_poses message per step and answer with one swarm_targets message (false: quad_&lt;i&gt;/pose and quad_&lt;i&gt;/target per robot; kernelNode takes the per-robot poses either way)"/>
 
   <!-- a bad robots, sim or algorithm value ends roslaunch here, before any node starts -->
   <include file="$(dirname)/include/check_args.launch">
