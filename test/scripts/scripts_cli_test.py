@@ -113,6 +113,7 @@ class ScriptsCliTest(unittest.TestCase):
         self.expect_arg_error("bench-swarm", ["--sims", "kinematic,gazebo"], "--sims", "gazebo")
         self.expect_arg_error("bench-swarm", ["--map", os.path.join(self.tmp, "no_such_map.txt")], "no_such_map.txt")
         self.expect_arg_error("bench-swarm", ["--timeout", "0"], "--timeout")
+        self.expect_arg_error("bench-swarm", ["--launch-arg", "swarm_poses"], "--launch-arg", "NAME:=VALUE")
 
     def test_bench_swarm_dry_run_prints_one_launch_per_row(self):
         # the rows' scenarios go through launch_run.launch_command, the batch runner's: a key it needs and the
