@@ -419,6 +419,9 @@ CoveragePlanResult planCoverage(const NavigationGraph& graph, const std::vector<
       partition.time_limit_s = options.time_limit_s;
       partition.seed = options.seed;
       partition.work_only = true;  // monotone in the budget (partition_planner.h)
+      partition.max_cycles = options.max_steps < 0
+                                 ? -1
+                                 : static_cast<int>(std::min<long>(options.max_steps, std::numeric_limits<int>::max()));
       result.plan = planPartitioned(graph, starts, partition);
       break;
     }

@@ -22,13 +22,20 @@ namespace tools {
 
 namespace {
 
-constexpr double kPlanTimeLimit = 5.0;    // [s], PlannerOptions' default
-constexpr double kRobotsTimeLimit = 1.0;  // [s] per plan of the sweep
+constexpr double kPlanTimeLimit = 5.0;       // [s], PlannerOptions' default
+constexpr double kRobotsTimeLimit = 1.0;     // [s] per plan of the sweep
+constexpr long kMaxPlanSteps = 1000000000L;  // --max-steps' largest value (far beyond any budget)
 
 /// The options of `coverage plan`, in --help order.
 std::vector<CommandOption> planOptions() {
   return planningOptions(StartOptions::kPerRobot, kPlanTimeLimit,
                          {{"--robots", "N", "number of robots (1.." + std::to_string(kMaxRobots) + ")"},
+                          {"--max-steps", "K",
+                           "cap on the steps of improved's anytime search, or on partition's anytime\n"
+                           "cycles (0.." +
+                               std::to_string(kMaxPlanSteps) +
+                               ", default: none); with a --time-limit long enough for K\n"
+                               "steps the plan depends only on --seed and K, on any machine"},
                           {"--out", "PLAN.json", "output file (written only on success)"}});
 }
 
@@ -45,7 +52,8 @@ std::vector<CommandOption> robotsOptions() {
 
 std::string planUsage() {
   return "usage: coverage plan --map MAP --robots N [--start V | --starts V1,V2,.. | --spread-starts]\n"
-         "                     [--algorithm NAME] [--time-limit S] [--seed S] [--allow-unreachable] --out PLAN.json\n"
+         "                     [--algorithm NAME] [--time-limit S] [--max-steps K] [--seed S] [--allow-unreachable]\n"
+         "                     --out PLAN.json\n"
          "\n"
          "Plans closed coverage walks (each robot returns to its start; thesis ch. 4, min-max VRP) and writes\n"
          "the result JSON with max_length, a proven lower_bound, gap = max_length / lower_bound and the\n"
@@ -66,6 +74,10 @@ int planCommand(const Arguments& args) {
     requireOperands(parsed, 0, 0, "operands (everything is an option)");
     robots = parseRobotCount(parsed, "--robots");
     o = parsePlanningOptions(parsed, robots, kPlanTimeLimit);
+    if (parsed.has("--max-steps")) {
+      o.planner.max_steps =
+          static_cast<long>(parseInteger("--max-steps", parsed.value("--max-steps"), 0, kMaxPlanSteps));
+    }
     if (!parsed.has("--out")) throw UsageError("--out is required");
     out_path = parsed.value("--out");
   };
@@ -113,6 +125,7 @@ int planCommand(const Arguments& args) {
                 report.lower_bound > 0 ? static_cast<double>(report.metrics.max_length) / report.lower_bound
                                        : std::numeric_limits<double>::quiet_NaN());
   addExtraField(&report, "time_limit_s", o.planner.time_limit_s);
+  addExtraField(&report, "max_steps", static_cast<long long>(o.planner.max_steps));  // -1: no cap
   {
     // Each part of the lower bound (lower_bound.h (a)-(i)); `previous` is the bound without (g)-(i).
     JsonWriter w;

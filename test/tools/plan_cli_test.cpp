@@ -100,8 +100,7 @@ TEST(PlanCli, WritesClosedCoveringWalksWithBoundAndGap) {
   // 2x2 block and into its dead end and back).
   EXPECT_EQ(numberOf(json, "lower_bound"), 8.0);
   EXPECT_NEAR(numberOf(json, "gap"), max_length / 8.0, 1e-9);
-  EXPECT_NE(json.find("\"lower_bound_parts\":{\"counting\":6,\"dead_end\":8,\"pendant_bridges\":4,"),
-            std::string::npos)
+  EXPECT_NE(json.find("\"lower_bound_parts\":{\"counting\":6,\"dead_end\":8,\"pendant_bridges\":4,"), std::string::npos)
       << json;
   EXPECT_NE(json.find("\"algorithm\":\"improved\""), std::string::npos);
   EXPECT_NE(json.find("\"complete\":true"), std::string::npos);
@@ -152,6 +151,30 @@ TEST(PlanCli, UnreachableCellsNeedTheFlag) {
   EXPECT_EQ(pathsOf(json), std::vector<Path>({{0, 1, 0}}));
 }
 
+TEST(PlanCli, MaxStepsGivesTheSameWalksWhateverTheTimeLimit) {
+  // Rooms behind doors: the planner does not meet its bound at once, so its steps matter.
+  const std::string map = writePlanMap(
+      "steps.txt", {"......#.......", "......#.......", "..............", "......#.......", "###.####.##.##",
+                    "......#.......", "......#.......", "..............", "......#......."});
+  for (const std::string name : {"improved", "partition"}) {
+    std::vector<std::vector<Path>> walks;
+    for (const char* time_limit : {"60", "600"}) {
+      const std::string out = planTmpDir() + "/steps_" + name + "_" + time_limit + ".json";
+      const PlanRun run = runPlan("--map '" + map + "' --robots 3 --spread-starts --algorithm " + name +
+                                  " --max-steps 4 --seed 3 --time-limit " + time_limit + " --out '" + out + "'");
+      ASSERT_EQ(run.exit_code, 0) << name << ": " << run.err;
+      const std::string json = readPlanFile(out);
+      EXPECT_EQ(numberOf(json, "max_steps"), 4.0) << json;
+      walks.push_back(pathsOf(json));
+      ASSERT_EQ(walks.back().size(), 3u) << name;
+    }
+    EXPECT_EQ(walks[0], walks[1]) << name << ": the same --seed and --max-steps give the same walks";
+  }
+  const std::string out = planTmpDir() + "/steps_none.json";
+  ASSERT_EQ(runPlan("--map '" + map + "' --robots 2 --time-limit 0.1 --out '" + out + "'").exit_code, 0);
+  EXPECT_EQ(numberOf(readPlanFile(out), "max_steps"), -1.0) << "no cap without --max-steps";
+}
+
 TEST(PlanCli, BadInputExitsTwoAndWritesNothing) {
   const std::string map = writePlanMap("bad.txt", {"..", "#."});
   const std::string out = planTmpDir() + "/bad_plan.json";
@@ -165,6 +188,8 @@ TEST(PlanCli, BadInputExitsTwoAndWritesNothing) {
       {"--map '" + planTmpDir() + "/missing.txt' --robots 1 --out '" + out + "'", "missing.txt"},
       {"--map '" + map + "' --robots 1 --start 0 --starts 0 --out '" + out + "'", "not both"},
       {"--map '" + map + "' --robots 1 --time-limit -1 --out '" + out + "'", "--time-limit"},
+      {"--map '" + map + "' --robots 1 --max-steps -1 --out '" + out + "'", "--max-steps '-1'"},
+      {"--map '" + map + "' --robots 1 --max-steps many --out '" + out + "'", "--max-steps 'many'"},
   };
   for (const auto& c : cases) {
     const PlanRun run = runPlan(c.first);
@@ -255,7 +280,7 @@ TEST(PlanningCli, HelpListsEveryOption) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> commands = {
       {"plan",
        {"--map", "--robots", "--start ", "--starts", "--spread-starts", "--algorithm", "--time-limit", "--seed",
-        "--allow-unreachable", "--out"}},
+        "--allow-unreachable", "--max-steps", "--out"}},
       {"robots",
        {"--map", "--max-robots", "--start ", "--algorithm", "--time-limit", "--seed", "--weights",
         "--allow-unreachable"}},

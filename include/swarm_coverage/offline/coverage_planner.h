@@ -48,8 +48,9 @@ struct PlannerOptions {
                               ///< `improved` a larger budget never gives a longer plan (same seed), whatever the
                               ///< load: only its outer loop is timed (coverage_planner.cpp, planImproved)
   std::uint32_t seed = 1;     ///< seed of the local search's perturbation
-  long max_steps = -1;        ///< `improved` only: cap on the steps of its anytime sequence (-1: none); with a
-                              ///< cap the budget does not reach, the plan depends only on the seed and the cap
+  long max_steps = -1;        ///< cap on the steps of `improved`'s anytime sequence, or on `partition`'s anytime
+                              ///< cycles (PartitionOptions::max_cycles) (-1: none); with a cap the budget does
+                              ///< not reach, the plan depends only on the seed and the cap
 };
 
 /// A plan with its lower bound.
