@@ -102,6 +102,13 @@ std::vector<Path> splitGiantTour(const NavigationGraph& graph, const std::vector
   return best;
 }
 
+/// Re-solved transfers (local_search.h, transferFromLongest) after each search step with several robots, when the
+/// longest tour has at most kMaxTransferTour entries (each trial re-solves a tour of about that size):
+/// kTransferTrialsPerEntry re-solves per entry of the longest tour, each with kTransferKicksPerEntry kicks per entry.
+constexpr std::size_t kMaxTransferTour = 250;
+constexpr long kTransferTrialsPerEntry = 8;
+constexpr long kTransferKicksPerEntry = 3;
+
 /// Kicks per tour vertex of polishTours.
 constexpr long kPolishKicksPerVertex = 5;
 
@@ -193,9 +200,10 @@ class StepBudget {
 /// e = 0, 1, ...: each candidate in turn, best first, is one step: for distinct starts re-split first (resplitTours:
 /// concatenate its tours and cut the cycle optimally, which shifts work along the chain of neighbouring tours),
 /// then polished tour by tour (polishTours) and searched by improveTours (seed = options.seed + 1009 e + c,
-/// kFirstEpochRounds << e perturbation rounds). Ends when the budget or the step cap ends, the longest tour meets
-/// `bound`, or after kStallEpochs epochs without a shorter plan once it is within kNearBound of the bound or an
-/// epoch's rounds reach kSaturationRoundsPerVertex x |V|.
+/// kFirstEpochRounds << e perturbation rounds), then, with several robots, given re-solved transfers from its longest
+/// tour (transferFromLongest, work-capped; the deadline only stops it between trials). Ends when the budget or the step
+/// cap ends, the longest tour meets `bound`, or after kStallEpochs epochs without a shorter plan once it is within
+/// kNearBound of the bound or an epoch's rounds reach kSaturationRoundsPerVertex x |V|.
 OfflinePlan planImproved(const NavigationGraph& graph, const std::vector<VertexId>& starts, const AllPairsPaths& paths,
                          const PlannerOptions& options, int bound) {
   StepBudget budget(Deadline::after(options.time_limit_s), options.max_steps);
@@ -265,6 +273,7 @@ OfflinePlan planImproved(const NavigationGraph& graph, const std::vector<VertexI
   };
   if (!reachable) constructOthers();
   bool constructed = !reachable;
+  const bool several = starts.size() > 1;
   int stalled = 0;
   bool stop = false;
   for (int epoch = 0; complete && !boundMet() && !stop; ++epoch) {
@@ -288,6 +297,14 @@ OfflinePlan planImproved(const NavigationGraph& graph, const std::vector<VertexI
       if (!budget.cut()) {
         search.time_limit_s = std::max(0.0, deadline.secondsLeft());  // only cuts the search short
         improveTours(&candidates[c], paths, search);
+      }
+      if (several && !budget.cut()) {
+        std::size_t longest = 0;
+        for (const Path& tour : candidates[c]) longest = std::max(longest, tour.size());
+        if (longest <= kMaxTransferTour) {
+          transferFromLongest(&candidates[c], paths, kTransferTrialsPerEntry * static_cast<long>(longest), deadline,
+                              kTransferKicksPerEntry);
+        }
       }
       consider(candidates[c]);  // on the uncut step's path, and that path keeps its best
       if (budget.cut()) {

@@ -309,7 +309,113 @@ class Search {
   long moves_ = 0;
 };
 
+/// Length of a closed tour by the matrix's unchecked dense lookup (its vertices are the matrix graph's).
+long denseTourLength(const Path& tour, const AllPairsPaths& paths) {
+  const NavigationGraph& graph = paths.graph();
+  long length = 0;
+  for (std::size_t k = 1; k < tour.size(); ++k) {
+    length += paths.denseDistance(graph.denseIndex(tour[k - 1]), graph.denseIndex(tour[k]));
+  }
+  return length;
+}
+
+/// `tour` with `v` inserted where it adds the least length (between two consecutive entries).
+Path withCheapestInsertion(const Path& tour, VertexId v, const AllPairsPaths& paths) {
+  std::size_t best_at = 1;
+  long best_cost = -1;
+  for (std::size_t k = 1; k < tour.size(); ++k) {
+    const long cost =
+        paths.distance(tour[k - 1], v) + paths.distance(v, tour[k]) - paths.distance(tour[k - 1], tour[k]);
+    if (best_cost < 0 || cost < best_cost) {
+      best_cost = cost;
+      best_at = k;
+    }
+  }
+  Path result = tour;
+  result.insert(result.begin() + static_cast<std::ptrdiff_t>(best_at), v);
+  return result;
+}
+
 }  // namespace
+
+int transferFromLongest(std::vector<Path>* tours, const AllPairsPaths& paths, long max_trials, const Deadline& deadline,
+                        long kicks_per_entry) {
+  std::vector<Path>& t = *tours;
+  if (t.size() < 2) return 0;
+  const NavigationGraph& graph = paths.graph();
+  std::vector<long> lengths;
+  std::vector<int> owner(static_cast<std::size_t>(graph.cellCount()), -1);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i].size() < 2 || t[i].front() != t[i].back()) {
+      throw std::invalid_argument("transferFromLongest: a tour is not closed");
+    }
+    lengths.push_back(denseTourLength(t[i], paths));
+    for (VertexId v : t[i]) owner[v] = static_cast<int>(i);
+  }
+  // Descent, then kicks capped by count (the budget set beyond reach): deterministic and never cut.
+  auto resolve = [&](Path* tour) {
+    if (tour->size() < 4) return;
+    TourSearchOptions options;
+    options.time_limit_s = kicks_per_entry > 0 ? 1e9 : 0.0;
+    options.max_kicks = kicks_per_entry * static_cast<long>(tour->size());
+    improveSingleTour(tour, paths, options);
+  };
+  long trials = 0;
+  int applied = 0;
+  bool moved = true;
+  while (moved && trials < max_trials && !deadline.passed()) {
+    moved = false;
+    const std::size_t i = static_cast<std::size_t>(std::max_element(lengths.begin(), lengths.end()) - lengths.begin());
+    const VertexId start = t[i].front();
+    // Entry k alone, then entries k and k + 1 together when they are grid neighbours (a domino: on a grid, a closed
+    // walk often gets 2 moves shorter only when two cells leave it).
+    for (std::size_t k = 1; k + 1 < t[i].size() && !moved && trials < max_trials && !deadline.passed(); ++k) {
+      for (std::size_t count = 1; count <= 2 && !moved && trials < max_trials && !deadline.passed(); ++count) {
+        if (k + count >= t[i].size()) break;
+        const VertexId v = t[i][k];
+        const VertexId w = t[i][k + count - 1];
+        if (v == start || w == start || (count == 2 && paths.distance(v, w) != 1)) continue;
+        std::vector<int> targets;  // the other tours next to the moved cells, in neighbour order
+        for (VertexId cell : {v, w}) {
+          for (VertexId u : graph.neighbours(cell)) {
+            const int j = owner[u];
+            if (j >= 0 && j != static_cast<int>(i) && std::find(targets.begin(), targets.end(), j) == targets.end()) {
+              targets.push_back(j);
+            }
+          }
+        }
+        if (targets.empty()) continue;
+        ++trials;
+        Path shorter = t[i];
+        shorter.erase(shorter.begin() + static_cast<std::ptrdiff_t>(k),
+                      shorter.begin() + static_cast<std::ptrdiff_t>(k + count));
+        resolve(&shorter);
+        const long shorter_length = denseTourLength(shorter, paths);
+        if (shorter_length >= lengths[i]) continue;  // the longest tour must get shorter
+        for (int j : targets) {
+          ++trials;
+          Path longer = withCheapestInsertion(t[j], v, paths);
+          if (count == 2) longer = withCheapestInsertion(longer, w, paths);
+          resolve(&longer);
+          const long longer_length = denseTourLength(longer, paths);
+          if (pairImproves(shorter_length, longer_length, lengths[i], lengths[j])) {
+            t[i] = std::move(shorter);
+            t[j] = std::move(longer);
+            lengths[i] = shorter_length;
+            lengths[j] = longer_length;
+            owner[v] = j;
+            owner[w] = j;
+            ++applied;
+            moved = true;
+            break;
+          }
+          if (trials >= max_trials || deadline.passed()) break;
+        }
+      }
+    }
+  }
+  return applied;
+}
 
 LocalSearchStats improveTours(std::vector<Path>* tours, const AllPairsPaths& paths, const LocalSearchOptions& options) {
   if (tours == nullptr) throw std::invalid_argument("improveTours: no tours");

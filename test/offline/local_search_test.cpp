@@ -104,6 +104,57 @@ TEST(LocalSearch, ReachesTheBoundOnAnEvenFreeGrid) {
   EXPECT_LT(early.rounds, 300);
 }
 
+TEST(TransferFromLongest, MovesBoundaryCellsUntilTheLongestCannotShrink) {
+  // A 1x8 corridor with starts at both ends; robot 0 was given cells 1..6: 12 vs 0. The scan goes along the longest
+  // tour: cell 6 alone (10, 2), then the domino 4, 5 (6, 6), the optimum; a third transfer would make robot 1 longest.
+  const NavigationGraph graph(gridFromRows({"........"}));
+  const AllPairsPaths d(graph);
+  std::vector<Path> tours = {{0, 1, 2, 3, 4, 5, 6, 0}, {7, 7}};
+  EXPECT_EQ(transferFromLongest(&tours, d, 100, Deadline::after(60.0)), 2);
+  EXPECT_EQ(tourLength(tours[0], d), 6);
+  EXPECT_EQ(tourLength(tours[1], d), 6);
+  EXPECT_EQ(tours[0].front(), 0);
+  EXPECT_EQ(tours[1].front(), 7);
+  // A cap of 0 trials changes nothing.
+  std::vector<Path> untouched = {{0, 1, 2, 3, 4, 5, 6, 0}, {7, 7}};
+  EXPECT_EQ(transferFromLongest(&untouched, d, 0, Deadline::after(60.0)), 0);
+  EXPECT_EQ(untouched, std::vector<Path>({{0, 1, 2, 3, 4, 5, 6, 0}, {7, 7}}));
+}
+
+TEST(TransferFromLongest, KeepsCoverageNeverLengthensAndIsReproducible) {
+  const std::vector<GridMap> maps = {
+      gridFromRows({".....#..", ".##.....", "..#.###.", "........", "###.#...", "....#.#."}),
+      gridFromRows({"..........", ".########.", "..........", "########..", ".........."}),
+      GridMap(7, 6),
+  };
+  int shortened = 0;
+  for (const GridMap& map : maps) {
+    const NavigationGraph graph(map);
+    const AllPairsPaths d(graph);
+    const std::vector<VertexId> vertices = graph.vertices();
+    const std::vector<VertexId> starts = {vertices.front(), vertices.back(), vertices[vertices.size() / 2]};
+    const OfflinePlan greedy = planGreedyFloydWarshallFast(graph, starts, d);
+    long previous_max = longest(greedy.tours, d);
+    std::vector<Path> last;
+    for (long cap : {0L, 2L, 8L, 40L, 400L}) {
+      std::vector<Path> tours = greedy.tours;
+      transferFromLongest(&tours, d, cap, Deadline::after(60.0), 3);
+      std::vector<Path> again = greedy.tours;
+      transferFromLongest(&again, d, cap, Deadline::after(60.0), 3);
+      EXPECT_EQ(tours, again) << "cap " << cap;
+      std::vector<Path> walks;
+      for (const Path& t : tours) walks.push_back(expandTour(t, d));
+      EXPECT_TRUE(isValidClosedCoverage(graph, starts, walks)) << "cap " << cap;
+      const long now = longest(tours, d);
+      EXPECT_LE(now, previous_max) << "a larger cap is never longer (cap " << cap << ")";
+      previous_max = now;
+      last = tours;
+    }
+    if (longest(last, d) < longest(greedy.tours, d)) ++shortened;
+  }
+  EXPECT_GE(shortened, 2);
+}
+
 TEST(LocalSearch, RejectsOpenTours) {
   const NavigationGraph graph(gridFromRows({"..."}));
   const AllPairsPaths d(graph);

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "swarm_coverage/core/deadline.h"
 #include "swarm_coverage/core/metrics.h"
 #include "swarm_coverage/offline/shortest_path_source.h"
 
@@ -47,5 +48,19 @@ struct LocalSearchStats {
 /// @throw std::invalid_argument if a tour is empty or not closed, or two of its vertices are not connected.
 LocalSearchStats improveTours(std::vector<Path>* tours, const AllPairsPaths& paths,
                               const LocalSearchOptions& options = LocalSearchOptions());
+
+/// Re-solved transfers from the longest tour (issue 15): one cell v of the longest tour (not its start), or two
+/// consecutive entries v, w of it that are grid neighbours, next to a vertex of another tour j, move to j (each at
+/// j's cheapest insertion position), and both changed tours are re-solved by improveSingleTour (its descent, then
+/// `kicks_per_entry` kicks per tour entry, capped by count, so deterministic); the transfer is kept when the sorted
+/// tour lengths get leximax-shorter, and the scan starts again from the new longest tour. Unlike the relocate of
+/// improveTours, which prices a move by its insertion and removal costs only, this measures the re-solved lengths:
+/// on a grid a closed walk often gets shorter only when two cells leave it, or when it takes another shape.
+/// At most `max_trials` re-solves (a work cap: the result depends only on the tours and the caps); `deadline` is
+/// checked between trials only, so a cut run is a prefix of the uncut one, and each transfer only shortens.
+/// Returns the number of transfers applied.
+/// @throw std::invalid_argument if a tour is not closed.
+int transferFromLongest(std::vector<Path>* tours, const AllPairsPaths& paths, long max_trials, const Deadline& deadline,
+                        long kicks_per_entry = 0);
 
 }  // namespace swarm_coverage
