@@ -105,7 +105,7 @@ std::vector<Path> splitGiantTour(const NavigationGraph& graph, const std::vector
 /// Re-solved transfers (local_search.h, transferFromLongest) after each search step with several robots, when the
 /// longest tour has at most kMaxTransferTour entries (each trial re-solves a tour of about that size):
 /// kTransferTrialsPerEntry re-solves per entry of the longest tour, each with kTransferKicksPerEntry kicks per entry.
-constexpr std::size_t kMaxTransferTour = 250;
+constexpr std::size_t kMaxTransferTour = 600;
 constexpr long kTransferTrialsPerEntry = 8;
 constexpr long kTransferKicksPerEntry = 3;
 
