@@ -46,10 +46,10 @@ void FailureDetector::heard(int i, std::uint32_t seq, double sent_s, double now_
   }
   ++r.stats.heard;
   if (r.heard_any && seq > r.last_seq + 1) r.stats.missed += static_cast<long>(seq - r.last_seq - 1);
+  const double stamp = sent_s > 0.0 ? std::min(sent_s, now_s) : now_s;
+  r.heard_sent_s = r.heard_any ? std::max(r.heard_sent_s, stamp) : stamp;
   r.heard_any = true;
   r.last_seq = seq;
-  if (!r.watched) return;
-  const double stamp = sent_s > 0.0 ? std::min(sent_s, now_s) : now_s;
   r.last_sent_s = std::max(r.last_sent_s, stamp);
   r.listened_at_heard = listened_;
 }
@@ -62,7 +62,7 @@ std::vector<int> FailureDetector::check(double now_s, double wall_s) {
   last_check_wall_ = std::max(last_check_wall_, wall_s);
   for (int i = 0; i < robotCount(); ++i) {
     Robot& r = robots_[static_cast<std::size_t>(i)];
-    if (!r.watched) continue;
+    if (!r.watched || !r.judged) continue;
     if (now_s - r.last_sent_s > params_.timeout_s && listened_ - r.listened_at_heard > params_.min_wall_silence_s) {
       r.watched = false;
       failed.push_back(i);
@@ -74,6 +74,15 @@ std::vector<int> FailureDetector::check(double now_s, double wall_s) {
 void FailureDetector::remove(int i) { robot(i).watched = false; }
 
 bool FailureDetector::watched(int i) const { return robot(i).watched; }
+
+void FailureDetector::setJudged(int i, bool judged) { robot(i).judged = judged; }
+
+bool FailureDetector::judged(int i) const { return robot(i).judged; }
+
+bool FailureDetector::heardWithin(int i, double now_s, double within_s) const {
+  const Robot& r = robot(i);
+  return r.heard_any && now_s - r.heard_sent_s <= within_s;
+}
 
 double FailureDetector::silence(int i, double now_s) const { return started_ ? now_s - robot(i).last_sent_s : 0.0; }
 

@@ -157,7 +157,6 @@ void KernelNode::sendCommand(int i) {
 void KernelNode::onHeartbeat(const Heartbeat& heartbeat) {
   if (done_) return;
   links_[static_cast<std::size_t>(heartbeat.robot)].plan_in_hand = heartbeat.plan_id;
-  links_[static_cast<std::size_t>(heartbeat.robot)].last_heartbeat = ros::Time::now();
   detector_->heard(heartbeat.robot, heartbeat.seq, heartbeat.header.stamp.toSec(), ros::Time::now().toSec(),
                    ros::WallTime::now().toSec());
 }
@@ -231,8 +230,9 @@ void KernelNode::onTimer(const ros::WallTimerEvent& /*event*/) {
     started_wall_ = ros::WallTime::now();
     ROS_INFO("kernelNode: START to %d robots", params_.robots);
   }
+  // a robot done with its plan is not judged, but stays watched: a replan that gives it work judges it again
+  for (int i = 0; i < params_.robots; ++i) detector_->setJudged(i, mission_->alive(i) && !mission_->done(i));
   for (int i : detector_->check(now.toSec(), ros::WallTime::now().toSec())) {
-    if (!mission_->alive(i) || mission_->done(i)) continue;
     std::ostringstream why;
     why << "no heartbeat on " << heartbeatTopic(i) << ": the newest was sent " << detector_->silence(i, now.toSec())
         << " s ago (timeout " << params_.timeout << " s)";
@@ -443,8 +443,7 @@ bool KernelNode::missionAbortDone() const {
     const RobotLink& link = links_[static_cast<std::size_t>(i)];
     // A robot out of the mission (failed, or left out by the ground station) that still sends heartbeats obeys the
     // return / land too: the run, whose end stops every node (run_state ENDED), waits for it as well.
-    const bool still_heard = !link.last_heartbeat.isZero() &&
-                             (ros::Time::now() - link.last_heartbeat).toSec() <= params_.timeout;
+    const bool still_heard = detector_->heardWithin(i, ros::Time::now().toSec(), params_.timeout);
     if (!mission_->alive(i) && !still_heard) continue;
     if (!link.has_pose) return false;
     if (abort_command_ == "land") {

@@ -11,8 +11,9 @@ constexpr double kPollPeriod = 0.1;
 
 }  // namespace
 
-RunLifecycle::RunLifecycle(ros::NodeHandle node, const std::string& who, EndAction on_end)
-    : who_(who), on_end_(std::move(on_end)), node_(node) {
+RunLifecycle::RunLifecycle(ros::NodeHandle node, const std::string& who, EndAction on_end,
+                           std::function<void()> on_started)
+    : who_(who), on_end_(std::move(on_end)), on_started_(std::move(on_started)), node_(node) {
   state_sub_ = node_.subscribe(kRunStateTopic, 10, &RunLifecycle::onRunState, this);
   master_timer_ = node_.createWallTimer(ros::WallDuration(kMasterCheckPeriod), &RunLifecycle::onMasterCheck, this);
 }
@@ -123,6 +124,10 @@ void RobotHeartbeat::onPoll(const ros::WallTimerEvent& /*event*/) {
     if (!is_up_()) return;
     up_ = true;
     beat_timer_ = node_.createTimer(ros::Duration(period_s_), [this](const ros::TimerEvent&) { beat(); });
+    // a quarter of the period: a beat is due at most period_s * 1.25 of wall time after the last one
+    wall_beat_timer_ = node_.createWallTimer(ros::WallDuration(period_s_ / 4.0), [this](const ros::WallTimerEvent&) {
+      if ((ros::WallTime::now() - last_beat_wall_).toSec() >= period_s_) beat();
+    });
     beat();
   }
   if (ready_ || !is_ready_()) return;
@@ -143,6 +148,7 @@ void RobotHeartbeat::beat() {
   message.seq = ++seq_;
   message.ready = ready_;
   message.plan_id = plan_id_ ? plan_id_() : 0u;
+  last_beat_wall_ = ros::WallTime::now();
   pub_.publish(message);
 }
 

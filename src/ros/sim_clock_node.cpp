@@ -34,20 +34,20 @@ SimClockNode::SimClockNode(ros::NodeHandle node, ros::NodeHandle private_node)
       now_(params_.start_time),
       node_(std::move(node)) {
   clock_pub_ = node_.advertise<rosgraph_msgs::Clock>("/clock", 10);
-  if (params_.robots > 0) {
-    leash_ = std::make_unique<ClockLeash>(params_.robots, params_.max_lead, params_.drop_after);
-    for (int i = 0; i < params_.robots; ++i)
-      heartbeat_subs_.push_back(node_.subscribe(heartbeatTopic(i), 100, &SimClockNode::onHeartbeat, this));
-  }
-  lifecycle_ = std::make_unique<RunLifecycle>(node_, "sim_clock");
+  if (params_.robots > 0) leash_ = std::make_unique<ClockLeash>(params_.robots, params_.max_lead, params_.drop_after);
   running_ = !params_.wait_for_run;
   if (running_ && leash_) leash_->start(now_, ros::WallTime::now().toSec());
-  lifecycle_->onStarted([this] {
+  // the start callback may run on a nodelet worker thread before this constructor returns: everything it touches
+  // exists already, and the heartbeats (which touch the leash too) are subscribed after it, on the same queue
+  lifecycle_ = std::make_unique<RunLifecycle>(node_, "sim_clock", RunLifecycle::EndAction(), [this] {
     if (running_) return;
     running_ = true;
     if (leash_) leash_->start(now_, ros::WallTime::now().toSec());
     ROS_INFO("sim_clock: the run started; the clock runs from %.2f s", now_);
   });
+  if (leash_)
+    for (int i = 0; i < params_.robots; ++i)
+      heartbeat_subs_.push_back(node_.subscribe(heartbeatTopic(i), 100, &SimClockNode::onHeartbeat, this));
   publish();
   timer_ = node_.createWallTimer(ros::WallDuration(1.0 / params_.publish_rate), &SimClockNode::onTick, this);
   ROS_INFO("sim_clock: %.1fx real time, %.3f s steps, %s, %s", params_.rate_factor, step_,

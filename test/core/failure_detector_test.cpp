@@ -110,6 +110,42 @@ TEST(FailureDetector, ARemovedRobotIsNeverReported) {
   EXPECT_EQ(failed, std::vector<int>({0}));
 }
 
+TEST(FailureDetector, ARobotNotJudgedWhileDoneIsJudgedAgainWhenItGetsWork) {
+  // robots 0 and 1 finish their plans at t = 10 and are not judged; robot 1 dies at t = 12 (robot 0 keeps beating);
+  // at t = 40 a replan gives both work again: robot 1 is failed at the next check, robot 0 never
+  FailureDetector detector(2, fiveSecondsOneWall());
+  detector.start(0.0, 0.0);
+  std::vector<int> failed;
+  std::uint32_t seq0 = 0, seq1 = 0;
+  for (int k = 1; k <= 60; ++k) {
+    const double now = k, wall = 0.05 * k;
+    detector.heard(0, ++seq0, now, now, wall);
+    if (now <= 12.0) detector.heard(1, ++seq1, now, now, wall);
+    const bool has_work = now <= 10.0 || now >= 40.0;
+    detector.setJudged(0, has_work);
+    detector.setJudged(1, has_work);
+    for (int r : detector.check(now, wall)) failed.push_back(r);
+    if (now < 40.0) EXPECT_TRUE(failed.empty()) << "at t = " << now;
+    EXPECT_TRUE(detector.watched(0));
+  }
+  EXPECT_EQ(failed, std::vector<int>({1}));
+  EXPECT_FALSE(detector.watched(1));
+  EXPECT_TRUE(detector.judged(0));
+}
+
+TEST(FailureDetector, KeepsTheStampsOfEveryRobotWatchedOrNot) {
+  FailureDetector detector(2, fiveSecondsOneWall());
+  EXPECT_FALSE(detector.heardWithin(0, 0.0, 5.0));  // none came yet
+  detector.start(0.0, 0.0);
+  EXPECT_FALSE(detector.heardWithin(0, 0.0, 5.0));  // the start is no heartbeat
+  detector.remove(1);
+  detector.heard(1, 1, 20.0, 20.5, 1.0);  // a removed robot that still beats
+  EXPECT_TRUE(detector.heardWithin(1, 24.0, 5.0));
+  EXPECT_FALSE(detector.heardWithin(1, 25.5, 5.0));
+  EXPECT_TRUE(detector.check(30.0, 1.5).empty());  // robot 1 removed; robot 0 only 0.25 s of listening
+  EXPECT_FALSE(detector.watched(1));
+}
+
 TEST(FailureDetector, RejectsBadArguments) {
   EXPECT_THROW(FailureDetector(0, FailureDetectorParams()), std::invalid_argument);
   FailureDetectorParams zero;

@@ -3,17 +3,22 @@
 maps/free_40x40.txt) while BUSY busy loops (`sh -c 'while :; do :; done'`, default 2) load the machine.
 
 - RUNS clean runs (default 1): each must complete with "failures": [] (no live robot declared failed);
-- with --kill, one more run in which robot KILL_ROBOT's quadOffline is SIGKILLed a few seconds after kernelNode's
-  START: it must be the one failure reported ("failures" names exactly it), and the coverage must still complete
-  (its cells replanned among the others).
+- with --kill, one more run in which robot KILL_ROBOT dies as soon as kernelNode's START line is in roslaunch's
+  log (its quadOffline SIGKILLed; with --nodelets the host's `~kill_robot` fault, launch/README.md): it must be the
+  one failure reported ("failures" names exactly it), and the coverage must still complete (its cells replanned);
+- with --stall (process layout), one more run in which robot KILL_ROBOT's quadOffline is stopped (SIGSTOP) for
+  STALL_S wall seconds at START and then continued: the other robots, which wait for the held clock meanwhile, are
+  alive, so no other robot may be failed, nor dropped by sim_clock's leash (its "no longer waits" warnings).
 
+The nodes log line-buffered (ROSCONSOLE_STDOUT_LINE_BUFFERED), so the START line is seen when it is written.
 After every run no process of it may remain (environment marker SWARM_COVERAGE_FAILURE_RUN). Prints one line per
-run (wall time, sim time, failures, missed heartbeats). ctest does not run it yet (it does not pass reliably: see docs/benchmarks.md); the 5-run evidence of
-docs/benchmarks.md is `test/ros/false_failures_test.py --runs 5` (about 2 min per run on a loaded 2-core machine).
+run (wall time, sim time, failures, sim_clock's drops, missed heartbeats). ctest runs `--kill --stall` and
+`--kill --nodelets` (CMakeLists.txt); the 5-run evidence of docs/benchmarks.md is `--runs 5 --kill`.
 Exit 0 when every run passed, 1 otherwise."""
 import argparse
 import json
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -43,17 +48,30 @@ def kill_all(processes):
             pass
 
 
-def run_once(args, kill_robot):
-    """One offline.launch run; returns (ok, summary line)."""
+def clock_drops(log_path):
+    """The robots sim_clock stopped waiting for (its "no longer waits" warnings, which reach roslaunch's log)."""
+    with open(log_path, errors='replace') as f:
+        return [int(m.group(1)) for m in re.finditer(r'sim_clock: robot (\d+) has sent no heartbeat', f.read())]
+
+
+def run_once(args, kill_robot, stall_robot=-1):
+    """One offline.launch run; returns (ok, summary line). kill_robot >= 0: that robot is killed at START and must
+    be the one failure. stall_robot >= 0: that robot's process is stopped (SIGSTOP) for --stall-s wall seconds at
+    START and then continued; no other robot may be failed or dropped by sim_clock (the robots waiting for the held
+    clock are alive)."""
     key = uuid.uuid4().hex
     home = tempfile.mkdtemp(prefix='false_failures_')
     report = os.path.join(home, 'report.json')
     env = dict(os.environ)
+    # line-buffered rosconsole: kernelNode's START line reaches roslaunch's log at once, not when the node exits
+    # and flushes its block-buffered stdout (which is why the kill came after the run had ended, before)
     env.update({MARKER: key, 'ROS_HOME': home, 'ROS_LOG_DIR': os.path.join(home, 'log'),
+                'ROSCONSOLE_STDOUT_LINE_BUFFERED': '1',
                 'ROS_MASTER_URI': 'http://localhost:%d' % free_port(), 'PATH': '/usr/bin:' + env['PATH']})
     command = ('source %s && exec roslaunch swarm_coverage offline.launch robots:=%d sim:=kinematic map:=%s '
-               'report:=%s startup_timeout:=%d nodelets:=false' % (os.path.join(args.build, 'devel', 'setup.bash'),
-                                                                   args.robots, args.map, report, args.startup_timeout))
+               'report:=%s startup_timeout:=%d nodelets:=%s' % (os.path.join(args.build, 'devel', 'setup.bash'),
+                                                                args.robots, args.map, report, args.startup_timeout,
+                                                                'true' if args.nodelets else 'false'))
     if kill_robot >= 0:
         # a slower clock (sim s per wall s), so that the robot is surely still on its tour when it is killed
         command += ' rate_factor:=4'
@@ -62,7 +80,8 @@ def run_once(args, kill_robot):
     problems = []
     with open(log_path, 'w') as log:
         launch = subprocess.Popen(['bash', '-c', command], env=env, stdout=log, stderr=subprocess.STDOUT)
-        killed = kill_robot < 0
+        killed = kill_robot < 0 and stall_robot < 0
+        start_seen_s = None
         deadline = begin + args.run_timeout
         while launch.poll() is None and time.time() < deadline:
             time.sleep(0.2)
@@ -70,13 +89,34 @@ def run_once(args, kill_robot):
                 with open(log_path) as f:
                     started = 'kernelNode: START to' in f.read()
                 if started:
+                    start_seen_s = time.time() - begin
                     time.sleep(args.kill_after)
-                    name = '__name:=quad_%d_offline' % kill_robot
-                    victims = [p for p in members(key) if name in command_line(p)]
-                    kill_all(victims)
                     killed = True
-                    if len(victims) != 1:
-                        problems.append('found %d processes named quad_%d_offline' % (len(victims), kill_robot))
+                    if stall_robot >= 0:
+                        name = '__name:=quad_%d_offline' % stall_robot
+                        victims = [p for p in members(key) if name in command_line(p)]
+                        for p in victims:
+                            p.send_signal(signal.SIGSTOP)
+                        time.sleep(args.stall_s)
+                        for p in victims:
+                            p.send_signal(signal.SIGCONT)
+                        if len(victims) != 1:
+                            problems.append('found %d processes named quad_%d_offline' % (len(victims), stall_robot))
+                    elif args.nodelets:
+                        # one process for every robot: the host nodelet's fault injection (launch/README.md)
+                        publish = subprocess.run(
+                            ['bash', '-c', 'source %s && exec rostopic pub -1 /offline_quads/kill_robot '
+                             'std_msgs/Int32 "data: %d"' % (os.path.join(args.build, 'devel', 'setup.bash'),
+                                                           kill_robot)],
+                            env=env, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT, timeout=60)
+                        if publish.returncode != 0:
+                            problems.append('rostopic pub kill_robot failed (%d)' % publish.returncode)
+                    else:
+                        name = '__name:=quad_%d_offline' % kill_robot
+                        victims = [p for p in members(key) if name in command_line(p)]
+                        kill_all(victims)
+                        if len(victims) != 1:
+                            problems.append('found %d processes named quad_%d_offline' % (len(victims), kill_robot))
         if launch.poll() is None:
             problems.append('roslaunch still running after %.0f s' % args.run_timeout)
             launch.send_signal(signal.SIGINT)
@@ -90,7 +130,11 @@ def run_once(args, kill_robot):
     if left:
         problems.append('%d processes of the run left after it ended' % len(left))
         kill_all(left)
-    summary = {'wall_s': round(wall, 1), 'killed': kill_robot}
+    summary = {'wall_s': round(wall, 1), 'killed': kill_robot, 'stalled': stall_robot, 'clock_drops': clock_drops(log_path)}
+    if kill_robot >= 0:
+        summary['killed_at_s'] = None if start_seen_s is None else round(start_seen_s + args.kill_after, 1)
+        with open(log_path) as f:
+            summary['victim_log'] = [line.strip() for line in f if 'robot %d ' % kill_robot in line][:8]
     if not os.path.exists(report):
         problems.append('no report')
     else:
@@ -102,14 +146,22 @@ def run_once(args, kill_robot):
                         'reasons': [x.get('reason') for x in r.get('failures', [])],
                         'missed_heartbeats': r.get('missed_heartbeats'), 'replans': r.get('replans')})
         expected = [] if kill_robot < 0 else [kill_robot]
-        if failed != expected:
+        if stall_robot >= 0:
+            # the stalled robot itself may be failed (it was silent longer than sim_clock's drop_after), no other
+            if [x for x in failed if x != stall_robot] or [x for x in summary['clock_drops'] if x != stall_robot]:
+                problems.append('failures %s, clock drops %s: only robot %d may be' % (failed, summary['clock_drops'],
+                                                                                   stall_robot))
+        elif failed != expected:
             problems.append('failures %s, expected %s' % (failed, expected))
         if not r['coverage']['complete']:
             problems.append('coverage incomplete (ended_by %s)' % r.get('ended_by'))
     if problems:
         with open(log_path) as f:
             summary['log_tail'] = f.read()[-2500:]
-    shutil.rmtree(home, ignore_errors=True)
+    if args.keep:
+        summary['kept'] = home
+    else:
+        shutil.rmtree(home, ignore_errors=True)
     return not problems, json.dumps(summary) + ('' if not problems else '\nPROBLEMS: ' + '; '.join(problems))
 
 
@@ -122,10 +174,18 @@ def main():
     parser.add_argument('--kill', action='store_true', help='one more run with a robot killed')
     parser.add_argument('--kill-robot', type=int, default=7)
     parser.add_argument('--kill-after', type=float, default=0.0, help='wall seconds after START is logged')
+    parser.add_argument('--stall', action='store_true',
+                        help='one more run with robot KILL_ROBOT stopped for STALL_S wall seconds (process layout)')
+    parser.add_argument('--stall-s', type=float, default=7.0, help='wall seconds of the stall')
+    parser.add_argument('--keep', action='store_true', help="keep every run's folder (logs, report)")
+    parser.add_argument('--nodelets', action='store_true',
+                        help='the nodelet layout (one swarm_manager process; the kill through ~kill_robot)')
     parser.add_argument('--busy', type=int, default=2, help='busy loops loading the machine')
-    parser.add_argument('--run-timeout', type=float, default=400.0, help='wall seconds per run')
-    parser.add_argument('--startup-timeout', type=int, default=300, help="kernelNode's ~startup_timeout")
+    parser.add_argument('--run-timeout', type=float, default=200.0, help='wall seconds per run')
+    parser.add_argument('--startup-timeout', type=int, default=150, help="kernelNode's ~startup_timeout")
     args = parser.parse_args()
+    if args.stall and args.nodelets:
+        parser.error('--stall stops one robot process: it needs the process layout (no --nodelets)')
     args.build = os.path.abspath(args.build)
     busy_key = uuid.uuid4().hex
     busy_env = dict(os.environ)
@@ -133,19 +193,20 @@ def main():
     busy = [subprocess.Popen(['sh', '-c', 'while :; do :; done'], env=busy_env) for _ in range(args.busy)]
     ok_all = True
     try:
-        plan = [-1] * args.runs + ([args.kill_robot] if args.kill else [])
-        for k, victim in enumerate(plan):
-            ok, line = run_once(args, victim)
+        plan = ([('clean', -1)] * args.runs + ([('kill', args.kill_robot)] if args.kill else []) +
+                ([('stall', args.kill_robot)] if args.stall else []))
+        for k, (kind, victim) in enumerate(plan):
+            ok, line = run_once(args, victim if kind == 'kill' else -1, victim if kind == 'stall' else -1)
             ok_all = ok_all and ok
-            print('run %d/%d (%s): %s %s' % (k + 1, len(plan), 'kill robot %d' % victim if victim >= 0 else 'clean',
+            print('run %d/%d (%s): %s %s' % (k + 1, len(plan), kind if victim < 0 else '%s robot %d' % (kind, victim),
                                              'ok' if ok else 'FAILED', line))
             sys.stdout.flush()
     finally:
         for b in busy:
             b.kill()
         kill_all(members(busy_key))
-    print('false_failures_test: %s (%d robots, %d busy loops)' % ('passed' if ok_all else 'FAILED', args.robots,
-                                                                   args.busy))
+    print('false_failures_test: %s (%d robots, %d busy loops, %s layout)' % (
+        'passed' if ok_all else 'FAILED', args.robots, args.busy, 'nodelet' if args.nodelets else 'process'))
     return 0 if ok_all else 1
 
 

@@ -49,17 +49,27 @@ class FailureDetector {
   /// A heartbeat of `robot`: sequence number `seq` (a robot process counts 1, 2, ...), sent at `sent_s` [its ROS
   /// time; <= 0: unknown, taken as `now_s`], received at `now_s` [the detector's ROS time] and `wall_s`. A stamp
   /// ahead of `now_s` counts as `now_s`. A seq not above the last one is stale and ignored, unless it is 1 (the
-  /// robot's node restarted). Heartbeats of a failed or removed robot are counted but change nothing.
+  /// robot's node restarted). Heartbeats of a failed or removed robot are recorded too (heardWithin()), but it stays
+  /// failed.
   /// @throw std::out_of_range for a robot outside 0..robots-1.
   void heard(int robot, std::uint32_t seq, double sent_s, double now_s, double wall_s);
 
   /// Judges every robot still watched at `now_s` [ROS time], `wall_s`; returns those newly failed, in id order.
   std::vector<int> check(double now_s, double wall_s);
 
-  /// Stops watching `robot` (failed for another reason, left out, done): it is never returned by check().
+  /// Stops watching `robot` (failed for another reason, left out): it is never returned by check() again. Its
+  /// heartbeats are still recorded (heardWithin()).
   void remove(int robot);
   /// True while `robot` is watched (started or not, not failed, not removed).
   bool watched(int robot) const;
+  /// Whether check() judges the watched `robot` now (default true). A robot with nothing to do (done with its
+  /// plan) is not judged but stays watched: once it is judged again (a replan gave it work), its silence counts from
+  /// its newest heartbeat, so one that died meanwhile is declared failed at the next check().
+  void setJudged(int robot, bool judged);
+  bool judged(int robot) const;
+  /// True when a heartbeat of `robot` was sent at most `within_s` [s of ROS time] before `now_s`, watched or not
+  /// (false if none came yet).
+  bool heardWithin(int robot, double now_s, double within_s) const;
   /// ROS-time silence of `robot` at `now_s` [s]: now_s minus its newest send stamp (0 before start()).
   double silence(int robot, double now_s) const;
   /// Listening wall time since `robot` was last heard [s].
@@ -73,9 +83,11 @@ class FailureDetector {
  private:
   struct Robot {
     bool watched = true;
+    bool judged = true;
     bool heard_any = false;
     std::uint32_t last_seq = 0;
-    double last_sent_s = 0.0;        ///< newest send stamp [ROS time]
+    double last_sent_s = 0.0;        ///< newest send stamp [ROS time] (start() counts as one)
+    double heard_sent_s = 0.0;       ///< newest send stamp of a heartbeat really received [ROS time]
     double listened_at_heard = 0.0;  ///< listened_ when last heard [s]
     HeartbeatStatistics stats;
   };

@@ -139,7 +139,6 @@ class KernelNode {
     /// last pose [m] (the end of a return / land)
     double x = 0.0, y = 0.0;
     bool has_pose = false;
-    ros::Time last_heartbeat;  ///< [ROS time] when its newest heartbeat arrived (zero: none yet)
     TrajectoryLength flown;  ///< metres flown, from every pose (the report's robots[i].distance_m)
   };
 

@@ -31,13 +31,16 @@ class RunLifecycle {
   using EndAction = std::function<void(const std::string& why)>;
 
   /// @param who the node's name for the log ("robot 3", "sim_clock")
-  RunLifecycle(ros::NodeHandle node, const std::string& who, EndAction on_end = EndAction());
+  /// @param on_started called once when STARTED (or ENDED) arrives, e.g. a clock starts advancing. It is given
+  /// here, before the subscription exists, because in a nodelet manager the latched STARTED of a run that started
+  /// before this node was loaded is delivered on a worker thread at once, while the loading thread is still in the
+  /// node's constructor (a callback set after construction was missed: the 50-robot nodelet run's clock stood still).
+  RunLifecycle(ros::NodeHandle node, const std::string& who, EndAction on_end = EndAction(),
+               std::function<void()> on_started = {});
 
   /// True once the gatekeeper has published STARTED (or ENDED).
   bool started() const { return started_; }
   bool ended() const { return ended_; }
-  /// Called once when STARTED arrives (e.g. a clock starts advancing).
-  void onStarted(std::function<void()> callback) { on_started_ = std::move(callback); }
 
  private:
   void onRunState(const RunState& state);
@@ -93,7 +96,9 @@ class RunGatekeeper {
 /// A robot's side (online quads, quadOffline): polls every 0.1 s of wall time. Once `is_up` is true it sends its
 /// first Heartbeat on `quad_<i>/heartbeat` (latched) with `ready` false and then one every `period_s` of ROS time,
 /// from a ROS-time timer: under /use_sim_time a robot that gets no CPU sends nothing, and sim_clock waits for it
-/// (ClockLeash). Once `is_ready` is true too, it sends one with `ready` true at once (the gatekeeper's
+/// (ClockLeash). It also beats when `period_s` of WALL time passed since its last heartbeat: while the clock is
+/// held (by a slower robot, or before the run starts) no ROS-time timer fires, and without these beats every
+/// waiting robot would look dead to sim_clock's wall-time drop rule (the cause of false failures, issue 11 item 4). Once `is_ready` is true too, it sends one with `ready` true at once (the gatekeeper's
 /// announcement), and `ready` stays true. Every heartbeat carries `plan_id()` (offline: the plan in hand).
 class RobotHeartbeat {
  public:
@@ -119,10 +124,12 @@ class RobotHeartbeat {
   bool up_ = false;
   bool ready_ = false;
   std::uint32_t seq_ = 0;
+  ros::WallTime last_beat_wall_;  ///< when the last heartbeat was sent
   ros::NodeHandle node_;
   ros::Publisher pub_;
   ros::WallTimer poll_timer_;
   ros::Timer beat_timer_;
+  ros::WallTimer wall_beat_timer_;  ///< beats while the ROS clock stands still
 };
 
 }  // namespace swarm_coverage

@@ -2,6 +2,7 @@
 // parameters, plus the swarm hosts OnlineQuads / OfflineQuads (every robot of a run in one nodelet) and
 // KinematicVehicles. Types and descriptions: nodelet_plugins.xml.
 #include <pluginlib/class_list_macros.hpp>
+#include <std_msgs/Int32.h>
 
 #include "swarm_coverage/ros/coverage_monitor_node.h"
 #include "swarm_coverage/ros/kernel_node.h"
@@ -87,10 +88,30 @@ struct SwarmHostParams {
   double height(int robot) const { return z + robot * z_step; }
 };
 
+/// Fault injection of the swarm hosts (issue 11): a message i on `~kill_robot` (std_msgs/Int32) makes robot i die
+/// as a crashed process would: its node object is destroyed at once, so its publications, subscriptions and timers
+/// end and it sends nothing more (no report, no goodbye). Its vehicle flies on (as a killed quad process leaves its
+/// vehicle process). Robots outside 0..robots-1 or already killed are named in a warning and ignored.
+template <typename Quad>
+ros::Subscriber subscribeRobotKiller(ros::NodeHandle private_node, const std::string& host,
+                                     std::vector<std::unique_ptr<Quad>>* quads) {
+  return private_node.subscribe<std_msgs::Int32>(
+      "kill_robot", 10, [host, quads](const std_msgs::Int32::ConstPtr& message) {
+        const int robot = message->data;
+        if (robot < 0 || robot >= static_cast<int>(quads->size()) || !(*quads)[static_cast<std::size_t>(robot)]) {
+          ROS_WARN("%s: kill_robot %d: no such live robot (0..%zu)", host.c_str(), robot, quads->size() - 1);
+          return;
+        }
+        ROS_WARN("%s: kill_robot: robot %d dies now (fault injection)", host.c_str(), robot);
+        (*quads)[static_cast<std::size_t>(robot)].reset();
+      });
+}
+
 /// Every online robot of a run in one nodelet (online.launch's nodelet layout): robots 0..~robots-1, each an
 /// OnlineQuadNode with the host's private parameters (those of a quad node: ~starts, ~min_visits, ~seed,
 /// ~control_mode, ...) and its own id and height as positional arguments, plus ~algorithm (nc | lrta | ec | pg).
-/// All robots share the nodelet's single-threaded callback queue, so their callbacks never run at the same time.
+/// All robots share the nodelet's single-threaded callback queue, so their callbacks never run at the same time
+/// (which also makes `~kill_robot`, subscribeRobotKiller, safe: no callback of the robot runs while it dies).
 class OnlineQuadsNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
@@ -102,15 +123,18 @@ class OnlineQuadsNodelet : public nodelet::Nodelet {
         quads_.push_back(std::make_unique<OnlineQuadNode>(
             getNodeHandle(), getPrivateNodeHandle(), algorithm,
             std::vector<std::string>{std::to_string(i), host.map_file, exactText(host.height(i))}));
+      kill_sub_ = subscribeRobotKiller(getPrivateNodeHandle(), getName(), &quads_);
       NODELET_INFO("%s: %d %s robots", getName().c_str(), host.robots, algorithm.c_str());
     });
   }
 
   std::vector<std::unique_ptr<OnlineQuadNode>> quads_;
+  ros::Subscriber kill_sub_;
 };
 
 /// Every offline robot of a run in one nodelet (offline.launch's nodelet layout): robots 0..~robots-1, each an
-/// OfflineQuadNode with the host's private parameters (~map, ~control_mode, ...) and its id and height.
+/// OfflineQuadNode with the host's private parameters (~map, ~control_mode, ...) and its id and height; `~kill_robot`
+/// as in subscribeRobotKiller.
 class OfflineQuadsNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
@@ -120,11 +144,13 @@ class OfflineQuadsNodelet : public nodelet::Nodelet {
         quads_.push_back(
             std::make_unique<OfflineQuadNode>(getNodeHandle(), getPrivateNodeHandle(),
                                               std::vector<std::string>{std::to_string(i), exactText(host.height(i))}));
+      kill_sub_ = subscribeRobotKiller(getPrivateNodeHandle(), getName(), &quads_);
       NODELET_INFO("%s: %d offline robots", getName().c_str(), host.robots);
     });
   }
 
   std::vector<std::unique_ptr<OfflineQuadNode>> quads_;
+  ros::Subscriber kill_sub_;
 };
 
 }  // namespace swarm_coverage
