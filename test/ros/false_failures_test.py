@@ -3,7 +3,8 @@
 maps/free_40x40.txt) while BUSY busy loops (`sh -c 'while :; do :; done'`, default 2) load the machine.
 
 - RUNS clean runs (default 1): each must complete with "failures": [] (no live robot declared failed);
-- with --kill, one more run in which robot KILL_ROBOT dies as soon as kernelNode's START line is in roslaunch's
+- with --kill, one more run in which robot KILL_ROBOT (default: the one with the longest first plan, which surely
+  still has work) dies as soon as kernelNode's START line is in roslaunch's
   log (its quadOffline SIGKILLed; with --nodelets the host's `~kill_robot` fault, launch/README.md): it must be the
   one failure reported ("failures" names exactly it), and the coverage must still complete (its cells replanned);
 - with --stall (process layout), one more run in which robot KILL_ROBOT's quadOffline is stopped (SIGSTOP) for
@@ -12,7 +13,7 @@ maps/free_40x40.txt) while BUSY busy loops (`sh -c 'while :; do :; done'`, defau
 
 The nodes log line-buffered (ROSCONSOLE_STDOUT_LINE_BUFFERED), so the START line is seen when it is written.
 After every run no process of it may remain (environment marker SWARM_COVERAGE_FAILURE_RUN). Prints one line per
-run (wall time, sim time, failures, sim_clock's drops, missed heartbeats). ctest runs `--kill --stall` and
+run (wall time, sim time, failures, sim_clock's drops, missed heartbeats). ctest runs `--kill` and
 `--kill --nodelets` (CMakeLists.txt); the 5-run evidence of docs/benchmarks.md is `--runs 5 --kill`.
 Exit 0 when every run passed, 1 otherwise."""
 import argparse
@@ -54,11 +55,39 @@ def clock_drops(log_path):
         return [int(m.group(1)) for m in re.finditer(r'sim_clock: robot (\d+) has sent no heartbeat', f.read())]
 
 
-def run_once(args, kill_robot, stall_robot=-1):
-    """One offline.launch run; returns (ok, summary line). kill_robot >= 0: that robot is killed at START and must
-    be the one failure. stall_robot >= 0: that robot's process is stopped (SIGSTOP) for --stall-s wall seconds at
-    START and then continued; no other robot may be failed or dropped by sim_clock (the robots waiting for the held
-    clock are alive)."""
+def first_plans(home, log_path):
+    """{robot: vertices of its first plan} from the quads' "START plan 1, K vertices" lines (the nodelet layout's in
+    roslaunch's log, the process layout's in each quadOffline's own stdout log)."""
+    files = [log_path]
+    for folder, _, names in os.walk(os.path.join(home, 'log')):
+        files += [os.path.join(folder, n) for n in names if n.startswith('quad_') and n.endswith('stdout.log')]
+    plans = {}
+    for path in files:
+        with open(path, errors='replace') as f:
+            for m in re.finditer(r'quadOffline (\d+): START plan 1, (\d+) vertices', f.read()):
+                plans[int(m.group(1))] = int(m.group(2))
+    return plans
+
+
+def choose_victim(args, home, log_path):
+    """--kill-robot, or (-1) the robot with the longest first plan once every robot has logged it (at most 20 s
+    wall): the victim must still have work when it dies, or it is rightly not failed (a robot done is not judged;
+    the planner gives some of 50 robots only a few cells)."""
+    if args.kill_robot >= 0:
+        return args.kill_robot
+    deadline = time.time() + 20.0
+    plans = first_plans(home, log_path)
+    while len(plans) < args.robots and time.time() < deadline:
+        time.sleep(0.2)
+        plans = first_plans(home, log_path)
+    return max(sorted(plans), key=lambda robot: plans[robot]) if plans else 0
+
+
+def run_once(args, kind):
+    """One offline.launch run of `kind` (clean, kill or stall); returns (ok, summary line). kill: the victim
+    (choose_victim) dies at START and must be the one failure. stall: the victim's process is stopped (SIGSTOP) for
+    --stall-s wall seconds at START and then continued; no other robot may be failed or dropped by sim_clock (the
+    robots waiting for the held clock meanwhile are alive)."""
     key = uuid.uuid4().hex
     home = tempfile.mkdtemp(prefix='false_failures_')
     report = os.path.join(home, 'report.json')
@@ -68,55 +97,57 @@ def run_once(args, kill_robot, stall_robot=-1):
     env.update({MARKER: key, 'ROS_HOME': home, 'ROS_LOG_DIR': os.path.join(home, 'log'),
                 'ROSCONSOLE_STDOUT_LINE_BUFFERED': '1',
                 'ROS_MASTER_URI': 'http://localhost:%d' % free_port(), 'PATH': '/usr/bin:' + env['PATH']})
+    setup = os.path.join(args.build, 'devel', 'setup.bash')
     command = ('source %s && exec roslaunch swarm_coverage offline.launch robots:=%d sim:=kinematic map:=%s '
-               'report:=%s startup_timeout:=%d nodelets:=%s' % (os.path.join(args.build, 'devel', 'setup.bash'),
-                                                                args.robots, args.map, report, args.startup_timeout,
+               'report:=%s startup_timeout:=%d nodelets:=%s' % (setup, args.robots, args.map, report,
+                                                                args.startup_timeout,
                                                                 'true' if args.nodelets else 'false'))
-    if kill_robot >= 0:
-        # a slower clock (sim s per wall s), so that the robot is surely still on its tour when it is killed
+    if kind == 'kill':
+        # a slower clock (sim s per wall s), so that the victim is surely still on its tour when it dies
         command += ' rate_factor:=4'
     log_path = os.path.join(home, 'roslaunch.log')
     begin = time.time()
     problems = []
+    victim = -1
     with open(log_path, 'w') as log:
         launch = subprocess.Popen(['bash', '-c', command], env=env, stdout=log, stderr=subprocess.STDOUT)
-        killed = kill_robot < 0 and stall_robot < 0
+        acted = kind == 'clean'
         start_seen_s = None
         deadline = begin + args.run_timeout
         while launch.poll() is None and time.time() < deadline:
             time.sleep(0.2)
-            if not killed:
-                with open(log_path) as f:
-                    started = 'kernelNode: START to' in f.read()
-                if started:
-                    start_seen_s = time.time() - begin
-                    time.sleep(args.kill_after)
-                    killed = True
-                    if stall_robot >= 0:
-                        name = '__name:=quad_%d_offline' % stall_robot
-                        victims = [p for p in members(key) if name in command_line(p)]
-                        for p in victims:
-                            p.send_signal(signal.SIGSTOP)
-                        time.sleep(args.stall_s)
-                        for p in victims:
-                            p.send_signal(signal.SIGCONT)
-                        if len(victims) != 1:
-                            problems.append('found %d processes named quad_%d_offline' % (len(victims), stall_robot))
-                    elif args.nodelets:
-                        # one process for every robot: the host nodelet's fault injection (launch/README.md)
-                        publish = subprocess.run(
-                            ['bash', '-c', 'source %s && exec rostopic pub -1 /offline_quads/kill_robot '
-                             'std_msgs/Int32 "data: %d"' % (os.path.join(args.build, 'devel', 'setup.bash'),
-                                                           kill_robot)],
-                            env=env, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT, timeout=60)
-                        if publish.returncode != 0:
-                            problems.append('rostopic pub kill_robot failed (%d)' % publish.returncode)
-                    else:
-                        name = '__name:=quad_%d_offline' % kill_robot
-                        victims = [p for p in members(key) if name in command_line(p)]
-                        kill_all(victims)
-                        if len(victims) != 1:
-                            problems.append('found %d processes named quad_%d_offline' % (len(victims), kill_robot))
+            if acted:
+                continue
+            with open(log_path) as f:
+                if 'kernelNode: START to' not in f.read():
+                    continue
+            start_seen_s = time.time() - begin
+            acted = True
+            victim = choose_victim(args, home, log_path)
+            time.sleep(args.kill_after)
+            name = '__name:=quad_%d_offline' % victim
+            if kind == 'stall':
+                victims = [p for p in members(key) if name in command_line(p)]
+                for p in victims:
+                    p.send_signal(signal.SIGSTOP)
+                time.sleep(args.stall_s)
+                for p in victims:
+                    p.send_signal(signal.SIGCONT)
+                if len(victims) != 1:
+                    problems.append('found %d processes named quad_%d_offline' % (len(victims), victim))
+            elif args.nodelets:
+                # one process for every robot: the host nodelet's fault injection (launch/README.md)
+                publish = subprocess.run(
+                    ['bash', '-c', 'source %s && exec rostopic pub -1 /offline_quads/kill_robot std_msgs/Int32 '
+                     '"data: %d"' % (setup, victim)],
+                    env=env, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT, timeout=60)
+                if publish.returncode != 0:
+                    problems.append('rostopic pub kill_robot failed (%d)' % publish.returncode)
+            else:
+                victims = [p for p in members(key) if name in command_line(p)]
+                kill_all(victims)
+                if len(victims) != 1:
+                    problems.append('found %d processes named quad_%d_offline' % (len(victims), victim))
         if launch.poll() is None:
             problems.append('roslaunch still running after %.0f s' % args.run_timeout)
             launch.send_signal(signal.SIGINT)
@@ -130,11 +161,13 @@ def run_once(args, kill_robot, stall_robot=-1):
     if left:
         problems.append('%d processes of the run left after it ended' % len(left))
         kill_all(left)
-    summary = {'wall_s': round(wall, 1), 'killed': kill_robot, 'stalled': stall_robot, 'clock_drops': clock_drops(log_path)}
-    if kill_robot >= 0:
-        summary['killed_at_s'] = None if start_seen_s is None else round(start_seen_s + args.kill_after, 1)
+    summary = {'wall_s': round(wall, 1), 'kind': kind, 'victim': victim, 'clock_drops': clock_drops(log_path)}
+    if kind != 'clean':
+        summary['acted_at_s'] = None if start_seen_s is None else round(start_seen_s, 1)
+        summary['victim_first_plan'] = first_plans(home, log_path).get(victim)
         with open(log_path) as f:
-            summary['victim_log'] = [line.strip() for line in f if 'robot %d ' % kill_robot in line][:8]
+            summary['victim_log'] = [re.sub(r'\x1b\[[0-9;]*m', '', line.strip()) for line in f
+                                     if 'robot %d ' % victim in line][:6]
     if not os.path.exists(report):
         problems.append('no report')
     else:
@@ -145,14 +178,13 @@ def run_once(args, kill_robot, stall_robot=-1):
                         'sim_time_s': r.get('sim', {}).get('sim_time_s'), 'failures': failed,
                         'reasons': [x.get('reason') for x in r.get('failures', [])],
                         'missed_heartbeats': r.get('missed_heartbeats'), 'replans': r.get('replans')})
-        expected = [] if kill_robot < 0 else [kill_robot]
-        if stall_robot >= 0:
+        if kind == 'stall':
             # the stalled robot itself may be failed (it was silent longer than sim_clock's drop_after), no other
-            if [x for x in failed if x != stall_robot] or [x for x in summary['clock_drops'] if x != stall_robot]:
+            if [x for x in failed if x != victim] or [x for x in summary['clock_drops'] if x != victim]:
                 problems.append('failures %s, clock drops %s: only robot %d may be' % (failed, summary['clock_drops'],
-                                                                                   stall_robot))
-        elif failed != expected:
-            problems.append('failures %s, expected %s' % (failed, expected))
+                                                                                   victim))
+        elif failed != ([] if kind == 'clean' else [victim]):
+            problems.append('failures %s, expected %s' % (failed, [] if kind == 'clean' else [victim]))
         if not r['coverage']['complete']:
             problems.append('coverage incomplete (ended_by %s)' % r.get('ended_by'))
     if problems:
@@ -172,7 +204,8 @@ def main():
     parser.add_argument('--robots', type=int, default=50)
     parser.add_argument('--runs', type=int, default=1, help='clean runs (0 false failures expected)')
     parser.add_argument('--kill', action='store_true', help='one more run with a robot killed')
-    parser.add_argument('--kill-robot', type=int, default=7)
+    parser.add_argument('--kill-robot', type=int, default=-1,
+                        help='the robot killed or stalled (default -1: the one with the longest first plan)')
     parser.add_argument('--kill-after', type=float, default=0.0, help='wall seconds after START is logged')
     parser.add_argument('--stall', action='store_true',
                         help='one more run with robot KILL_ROBOT stopped for STALL_S wall seconds (process layout)')
@@ -193,13 +226,11 @@ def main():
     busy = [subprocess.Popen(['sh', '-c', 'while :; do :; done'], env=busy_env) for _ in range(args.busy)]
     ok_all = True
     try:
-        plan = ([('clean', -1)] * args.runs + ([('kill', args.kill_robot)] if args.kill else []) +
-                ([('stall', args.kill_robot)] if args.stall else []))
-        for k, (kind, victim) in enumerate(plan):
-            ok, line = run_once(args, victim if kind == 'kill' else -1, victim if kind == 'stall' else -1)
+        plan = ['clean'] * args.runs + (['kill'] if args.kill else []) + (['stall'] if args.stall else [])
+        for k, kind in enumerate(plan):
+            ok, line = run_once(args, kind)
             ok_all = ok_all and ok
-            print('run %d/%d (%s): %s %s' % (k + 1, len(plan), kind if victim < 0 else '%s robot %d' % (kind, victim),
-                                             'ok' if ok else 'FAILED', line))
+            print('run %d/%d (%s): %s %s' % (k + 1, len(plan), kind, 'ok' if ok else 'FAILED', line))
             sys.stdout.flush()
     finally:
         for b in busy:
