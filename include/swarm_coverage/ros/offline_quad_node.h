@@ -49,7 +49,8 @@ struct OfflineQuadParams {
 /// Topics: subscribes `quadCtrlSignal` (QuadCtrlSignal) and `quad_<i>/pose`; publishes `quad_<i>/target` (once
 /// per pose received, while it has a command), `pathCompleted` and `quad_<i>/heartbeat` (Heartbeat, latched: the
 /// first one once kernelNode's commands and the vehicle are connected and the first pose arrived, the startup gate's
-/// announcement; then one every ~heartbeat_period of ROS time: what kernelNode's failure detection judges). It
+/// announcement; then one every ~heartbeat_period of ROS time, and of wall time while the clock stands, RobotHeartbeat:
+/// what kernelNode's failure detection judges). It
 /// exits when the run ends (ENDED on `run_state`) or the master is gone (RunLifecycle).
 ///
 /// Behaviour: it publishes nothing and the vehicle stays on the ground until the first START (or REPLAN) for its

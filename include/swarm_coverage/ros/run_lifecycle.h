@@ -98,8 +98,9 @@ class RunGatekeeper {
 /// from a ROS-time timer: under /use_sim_time a robot that gets no CPU sends nothing, and sim_clock waits for it
 /// (ClockLeash). It also beats when `period_s` of WALL time passed since its last heartbeat: while the clock is
 /// held (by a slower robot, or before the run starts) no ROS-time timer fires, and without these beats every
-/// waiting robot would look dead to sim_clock's wall-time drop rule (the cause of false failures, issue 11 item 4). Once `is_ready` is true too, it sends one with `ready` true at once (the gatekeeper's
-/// announcement), and `ready` stays true. Every heartbeat carries `plan_id()` (offline: the plan in hand).
+/// waiting robot would look dead to sim_clock's wall-time drop rule (live robots taken for failed, issue 11 item 4).
+/// Once `is_ready` is true too, it sends one with `ready` true at once (the gatekeeper's announcement), and `ready`
+/// stays true. Every heartbeat carries `plan_id()` (offline: the plan in hand).
 class RobotHeartbeat {
  public:
   /// @param period_s [s of ROS time] (> 0)
