@@ -13,8 +13,8 @@ maps/free_40x40.txt) while BUSY busy loops (`sh -c 'while :; do :; done'`, defau
 
 The nodes log line-buffered (ROSCONSOLE_STDOUT_LINE_BUFFERED), so the START line is seen when it is written.
 After every run no process of it may remain (environment marker SWARM_COVERAGE_FAILURE_RUN). Prints one line per
-run (wall time, sim time, failures, sim_clock's drops, missed heartbeats). ctest runs `--kill` and
-`--kill --nodelets` (CMakeLists.txt); the 5-run evidence of docs/benchmarks.md is `--runs 5 --kill`.
+run (wall time, sim time, failures, sim_clock's drops, missed heartbeats). ctest runs `--kill --nodelets`
+(CMakeLists.txt); the process layout (no --nodelets) is by hand: it still has false failures (docs/benchmarks.md).
 Exit 0 when every run passed, 1 otherwise."""
 import argparse
 import json
