@@ -132,8 +132,10 @@ KernelNode::KernelNode(ros::NodeHandle node, ros::NodeHandle private_node, const
   detection.timeout_s = params_.timeout;
   detection.min_wall_silence_s = params_.min_wall_silence;
   detector_ = std::make_unique<FailureDetector>(params_.robots, detection);
+  ros::NodeHandle heartbeat_node(node_);
+  heartbeat_node.setCallbackQueue(&heartbeat_queue_);
   gatekeeper_ = std::make_unique<RunGatekeeper>(
-      node_, params_.robots, params_.startup_timeout, [this](StartupGate::State state) { onGate(state); },
+      heartbeat_node, params_.robots, params_.startup_timeout, [this](StartupGate::State state) { onGate(state); },
       [this](const Heartbeat& heartbeat) { onHeartbeat(heartbeat); });
   publishState();
   ROS_INFO("kernelNode: %s planned %d robots on %s (%d free cells) in %.2f s: max length %d, lower bound %d",
@@ -211,6 +213,8 @@ void KernelNode::onCompleted(const PathCompleted& report) {
 }
 
 void KernelNode::onTimer(const ros::WallTimerEvent& /*event*/) {
+  if (done_) return;
+  heartbeat_queue_.callAvailable(ros::WallDuration(0.0));  // the heartbeats that came, whatever waits before them
   if (done_) return;
   const ros::Time now = ros::Time::now();
   if (now.isZero()) return;  // no /clock yet

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <geometry_msgs/PoseStamped.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 
 #include <cstdint>
@@ -180,6 +181,11 @@ class KernelNode {
   std::string abort_command_;     ///< "return" / "land" once commanded
   ros::Time abort_at_;
 
+  /// The heartbeats (and the startup gate's poll) have their own queue, which onTimer drains first, on this node's
+  /// own thread: behind 50 robots' poses the main queue can lag seconds of wall time (100 s of sim time at 20x),
+  /// and a heartbeat waiting there is no silence of its robot (issue 11 item 4: live robots near the end of long
+  /// tours were taken for failed in the process layout). Declared before the gatekeeper, which subscribes on it.
+  ros::CallbackQueue heartbeat_queue_;
   ros::NodeHandle node_;
   ros::Publisher command_pub_;
   ros::Publisher coverage_pub_;
