@@ -233,10 +233,15 @@ if(CATKIN_ENABLE_TESTING)
   # the end of the run; no false failures of 50 robots under two busy loops (5-run evidence: docs/benchmarks.md).
   add_test(NAME run_lifecycle_test COMMAND ${CATKIN_ENV} /usr/bin/python3 ${PROJECT_SOURCE_DIR}/test/ros/run_lifecycle_test.py
            --build ${CMAKE_CURRENT_BINARY_DIR})
-  # test/ros/false_failures_test.py (50 robots under two busy loops, issue 11 item 4) is run by hand, not by ctest:
-  # it does not pass reliably yet (a false failure seen on a quiet machine, the killed robot not reported).
-  # RUN_SERIAL: its 20-robot runs would starve the wall-clock limits of tests beside it.
+  # No false failures at scale (issue 11 item 4): 50 robots under two busy loops, a clean run and a robot killed at
+  # START (the one failure), in the nodelet layout (the kill through ~kill_robot). The process layout's run
+  # (`false_failures_test.py --kill` without --nodelets) is by hand only: it still has false failures of the robots
+  # with the longest tours near their end (docs/benchmarks.md, "Failure detection under load").
+  add_test(NAME false_failures_nodelets_test COMMAND ${CATKIN_ENV} /usr/bin/python3
+           ${PROJECT_SOURCE_DIR}/test/ros/false_failures_test.py --build ${CMAKE_CURRENT_BINARY_DIR} --kill --nodelets)
+  # RUN_SERIAL: their 20- and 50-robot runs would starve the wall-clock limits of tests beside them.
   set_tests_properties(run_lifecycle_test PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+  set_tests_properties(false_failures_nodelets_test PROPERTIES TIMEOUT 400 RUN_SERIAL TRUE)
 
   # rostests (test/ros/*.test): launch the nodes under their own master; the checkers are python scripts there.
   find_package(rostest REQUIRED)

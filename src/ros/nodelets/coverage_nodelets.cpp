@@ -3,6 +3,7 @@
 // KinematicVehicles. Types and descriptions: nodelet_plugins.xml.
 #include <boost/make_shared.hpp>
 #include <pluginlib/class_list_macros.hpp>
+#include <std_msgs/Int32.h>
 
 #include "swarm_coverage/SwarmPoses.h"
 #include "swarm_coverage/SwarmTargets.h"
@@ -111,6 +112,7 @@ void answerSwarmPoses(const std::string& host, const SwarmPoses& poses, const st
   for (std::size_t k = 0; k < poses.robots.size(); ++k) {
     const int robot = poses.robots[k];
     if (robot < 0 || robot >= static_cast<int>(quads.size())) continue;  // not one of this host's robots
+    if (!quads[static_cast<std::size_t>(robot)]) continue;                 // killed (~kill_robot)
     pose.pose = poses.poses[k];
     if (!quads[static_cast<std::size_t>(robot)]->answerPose(pose, &target)) continue;
     if (targets->robots.empty()) targets->header = target.header;
@@ -120,13 +122,33 @@ void answerSwarmPoses(const std::string& host, const SwarmPoses& poses, const st
   if (!targets->robots.empty()) targets_pub.publish(targets);
 }
 
+/// Fault injection of the swarm hosts (issue 11): a message i on `~kill_robot` (std_msgs/Int32) makes robot i die
+/// as a crashed process would: its node object is destroyed at once, so its publications, subscriptions and timers
+/// end and it sends nothing more (no report, no goodbye). Its vehicle flies on (as a killed quad process leaves its
+/// vehicle process). Robots outside 0..robots-1 or already killed are named in a warning and ignored.
+template <typename Quad>
+ros::Subscriber subscribeRobotKiller(ros::NodeHandle private_node, const std::string& host,
+                                     std::vector<std::unique_ptr<Quad>>* quads) {
+  return private_node.subscribe<std_msgs::Int32>(
+      "kill_robot", 10, [host, quads](const std_msgs::Int32::ConstPtr& message) {
+        const int robot = message->data;
+        if (robot < 0 || robot >= static_cast<int>(quads->size()) || !(*quads)[static_cast<std::size_t>(robot)]) {
+          ROS_WARN("%s: kill_robot %d: no such live robot (0..%zu)", host.c_str(), robot, quads->size() - 1);
+          return;
+        }
+        ROS_WARN("%s: kill_robot: robot %d dies now (fault injection)", host.c_str(), robot);
+        (*quads)[static_cast<std::size_t>(robot)].reset();
+      });
+}
+
 /// Every online robot of a run in one nodelet (online.launch's nodelet layout): robots 0..~robots-1, each an
 /// OnlineQuadNode with the host's private parameters (those of a quad node: ~starts, ~min_visits, ~seed,
 /// ~control_mode, ...) and its own id and height as positional arguments, plus ~algorithm (nc | lrta | ec | pg) and
 /// ~swarm_poses (false: each robot subscribes quad_<i>/pose and answers on quad_<i>/target; true, with bullet_sim:
 /// the host subscribes `swarm_poses` (SwarmPoses), hands each robot its pose and answers the whole step with one
 /// `swarm_targets` message (SwarmTargets): one callback and one message per step instead of N each, issue 11 item 5).
-/// All robots share the nodelet's single-threaded callback queue, so their callbacks never run at the same time.
+/// All robots share the nodelet's single-threaded callback queue, so their callbacks never run at the same time
+/// (which also makes `~kill_robot`, subscribeRobotKiller, safe: no callback of the robot runs while it dies).
 class OnlineQuadsNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
@@ -146,6 +168,7 @@ class OnlineQuadsNodelet : public nodelet::Nodelet {
         poses_sub_ = node.subscribe(kSwarmPosesTopic, 10, &OnlineQuadsNodelet::onSwarmPoses, this,
                                     ros::TransportHints().tcpNoDelay());
       }
+      kill_sub_ = subscribeRobotKiller(getPrivateNodeHandle(), getName(), &quads_);
       NODELET_INFO("%s: %d %s robots%s", getName().c_str(), host.robots, algorithm.c_str(),
                    swarm_poses ? ", poses and targets batched (swarm_poses, swarm_targets)" : "");
     });
@@ -156,12 +179,14 @@ class OnlineQuadsNodelet : public nodelet::Nodelet {
   std::vector<std::unique_ptr<OnlineQuadNode>> quads_;
   ros::Publisher targets_pub_;
   ros::Subscriber poses_sub_;
+  ros::Subscriber kill_sub_;
 };
 
 /// Every offline robot of a run in one nodelet (offline.launch's nodelet layout): robots 0..~robots-1, each an
 /// OfflineQuadNode with the host's private parameters (~map, ~control_mode, ...) and its id and height, plus
 /// ~swarm_poses (as OnlineQuads': true, with bullet_sim, the poses come from `swarm_poses` and the answers go out in
-/// one `swarm_targets` message; a robot without a command yet stays silent, as on its own topic).
+/// one `swarm_targets` message; a robot without a command yet stays silent, as on its own topic); `~kill_robot` as
+/// in subscribeRobotKiller.
 class OfflineQuadsNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
@@ -180,6 +205,7 @@ class OfflineQuadsNodelet : public nodelet::Nodelet {
         poses_sub_ = node.subscribe(kSwarmPosesTopic, 10, &OfflineQuadsNodelet::onSwarmPoses, this,
                                     ros::TransportHints().tcpNoDelay());
       }
+      kill_sub_ = subscribeRobotKiller(getPrivateNodeHandle(), getName(), &quads_);
       NODELET_INFO("%s: %d offline robots%s", getName().c_str(), host.robots,
                    swarm_poses ? ", poses and targets batched (swarm_poses, swarm_targets)" : "");
     });
@@ -190,6 +216,7 @@ class OfflineQuadsNodelet : public nodelet::Nodelet {
   std::vector<std::unique_ptr<OfflineQuadNode>> quads_;
   ros::Publisher targets_pub_;
   ros::Subscriber poses_sub_;
+  ros::Subscriber kill_sub_;
 };
 
 }  // namespace swarm_coverage
