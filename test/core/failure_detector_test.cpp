@@ -125,7 +125,9 @@ TEST(FailureDetector, ARobotNotJudgedWhileDoneIsJudgedAgainWhenItGetsWork) {
     detector.setJudged(0, has_work);
     detector.setJudged(1, has_work);
     for (int r : detector.check(now, wall)) failed.push_back(r);
-    if (now < 40.0) EXPECT_TRUE(failed.empty()) << "at t = " << now;
+    if (now < 40.0) {
+      EXPECT_TRUE(failed.empty()) << "at t = " << now;
+    }
     EXPECT_TRUE(detector.watched(0));
   }
   EXPECT_EQ(failed, std::vector<int>({1}));
