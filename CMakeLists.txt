@@ -235,8 +235,8 @@ if(CATKIN_ENABLE_TESTING)
            --build ${CMAKE_CURRENT_BINARY_DIR})
   # No false failures at scale (issue 11 item 4): 50 robots under two busy loops, a clean run and a robot killed at
   # START (the one failure), in the nodelet layout (the kill through ~kill_robot). The process layout's run
-  # (`false_failures_test.py --kill` without --nodelets) is by hand only: it still has false failures of the robots
-  # with the longest tours near their end (docs/benchmarks.md, "Failure detection under load").
+  # (`false_failures_test.py --kill` without --nodelets) is by hand only: it passes under two busy loops, but under
+  # four one run in two still had false failures (docs/benchmarks.md, "Failure detection under load").
   add_test(NAME false_failures_nodelets_test COMMAND ${CATKIN_ENV} /usr/bin/python3
            ${PROJECT_SOURCE_DIR}/test/ros/false_failures_test.py --build ${CMAKE_CURRENT_BINARY_DIR} --kill --nodelets)
   # RUN_SERIAL: their 20- and 50-robot runs would starve the wall-clock limits of tests beside them.
