@@ -238,6 +238,56 @@ CoverageLowerBound boundFrom(const NavigationGraph& graph, const std::vector<Ver
   return bound;
 }
 
+/// Iterative depth-first search of every component that holds a start, each from its first start in `starts`, with
+/// Tarjan's low links: `entered[v]` is v's entry time (-1: never reached) and `low[v]` the least entry time reachable
+/// from v's subtree by one back edge. Calls `enter(v)` when v is reached, `finishChild(c, p)` when the subtree of c,
+/// a child of p, is done (low[c] is then final and low[p] already lowered by it), and `finishRoot(r)` when the
+/// component of root r is done. A 4-connected grid has no parallel edges, so the parent is the one edge not to
+/// take back.
+template <class Enter, class FinishChild, class FinishRoot>
+void depthFirstWithLowLinks(const NavigationGraph& graph, const std::vector<VertexId>& starts,
+                            std::vector<int>* entered, std::vector<int>* low, Enter enter, FinishChild finishChild,
+                            FinishRoot finishRoot) {
+  struct Frame {
+    VertexId v;
+    VertexId parent;
+    int next;  // index of the next neighbour to look at
+  };
+  std::vector<int>& in = *entered;
+  std::vector<int>& lo = *low;
+  int clock = 0;
+  for (VertexId root : starts) {
+    if (in[root] >= 0) continue;
+    std::vector<Frame> stack{{root, -1, 0}};
+    in[root] = lo[root] = clock++;
+    enter(root);
+    while (!stack.empty()) {
+      Frame& top = stack.back();
+      const VertexRange next = graph.neighbours(top.v);
+      if (top.next < next.size()) {
+        const VertexId w = next[top.next++];
+        if (w == top.parent) continue;
+        if (in[w] >= 0) {
+          lo[top.v] = std::min(lo[top.v], in[w]);
+          continue;
+        }
+        in[w] = lo[w] = clock++;
+        enter(w);
+        stack.push_back({w, top.v, 0});
+        continue;
+      }
+      const Frame done = top;
+      stack.pop_back();
+      if (done.parent < 0) {
+        finishRoot(done.v);
+        continue;
+      }
+      lo[done.parent] = std::min(lo[done.parent], lo[done.v]);
+      finishChild(done.v, done.parent);
+    }
+  }
+}
+
 }  // namespace
 
 int countPendantBridges(const NavigationGraph& graph, const std::vector<VertexId>& starts) {
@@ -245,53 +295,19 @@ int countPendantBridges(const NavigationGraph& graph, const std::vector<VertexId
   const int cells = graph.cellCount();
   std::vector<char> is_start(cells, 0);
   for (VertexId s : starts) is_start[s] = 1;
-  std::vector<int> entered(cells, -1);  // depth-first entry time, -1: not seen
+  std::vector<int> entered(cells, -1);
   std::vector<int> low(cells, 0);
   std::vector<int> starts_below(cells, 0);  // distinct starts in the depth-first subtree
   int count = 0;
-  int clock = 0;
-  struct Frame {
-    VertexId v;
-    VertexId parent;
-    int next;  // index of the next neighbour to look at
-  };
-  for (VertexId root : starts) {
-    if (entered[root] >= 0) continue;
-    // One component: iterative Tarjan bridge search; a tree edge (p, c) is a bridge when low[c] > entered[p].
-    std::vector<std::pair<VertexId, VertexId>> tree_edges;  // (parent, child), in finishing order
-    std::vector<Frame> stack{{root, -1, 0}};
-    entered[root] = low[root] = clock++;
-    starts_below[root] = is_start[root];
-    while (!stack.empty()) {
-      Frame& top = stack.back();
-      const VertexRange next = graph.neighbours(top.v);
-      if (top.next < next.size()) {
-        const VertexId w = next[top.next++];
-        if (w == top.parent) continue;  // a 4-connected grid has no parallel edges
-        if (entered[w] >= 0) {
-          low[top.v] = std::min(low[top.v], entered[w]);
-          continue;
-        }
-        entered[w] = low[w] = clock++;
-        starts_below[w] = is_start[w];
-        stack.push_back({w, top.v, 0});
-        continue;
-      }
-      const Frame done = top;
-      stack.pop_back();
-      if (done.parent >= 0) {
-        low[done.parent] = std::min(low[done.parent], low[done.v]);
-        starts_below[done.parent] += starts_below[done.v];
-        tree_edges.emplace_back(done.parent, done.v);
-      }
-    }
-    // The root is a start, so a bridge's start-free side, if any, is always the child's subtree.
-    for (const auto& edge : tree_edges) {
-      const VertexId p = edge.first;
-      const VertexId c = edge.second;
-      if (low[c] > entered[p] && starts_below[c] == 0 && !is_start[p]) ++count;
-    }
-  }
+  // A tree edge (p, c) is a bridge when low[c] > entered[p]. The root is a start, so a bridge's start-free side, if
+  // any, is always the child's subtree.
+  depthFirstWithLowLinks(
+      graph, starts, &entered, &low, [&](VertexId v) { starts_below[v] = is_start[v]; },
+      [&](VertexId c, VertexId p) {
+        starts_below[p] += starts_below[c];
+        if (low[c] > entered[p] && starts_below[c] == 0 && !is_start[p]) ++count;
+      },
+      [](VertexId) {});
   return count;
 }
 
@@ -300,7 +316,7 @@ CutVertexRevisits cutVertexRevisits(const NavigationGraph& graph, const std::vec
   const int cells = graph.cellCount();
   std::vector<char> is_start(cells, 0);
   for (VertexId s : starts) is_start[s] = 1;
-  std::vector<int> entered(cells, -1);  // depth-first entry time, -1: not seen
+  std::vector<int> entered(cells, -1);
   std::vector<int> low(cells, 0);
   std::vector<int> starts_below(cells, 0);  // distinct starts in the depth-first subtree
   std::vector<long> size(cells, 0);         // vertices in the depth-first subtree
@@ -312,72 +328,43 @@ CutVertexRevisits cutVertexRevisits(const NavigationGraph& graph, const std::vec
   for (VertexId s : starts) ++robots_at[s];
   auto colourOf = [&graph](VertexId v) { return (graph.map().rowOf(v) + graph.map().colOf(v)) % 2; };
   CutVertexRevisits result;
-  int clock = 0;
-  struct Frame {
-    VertexId v;
-    VertexId parent;
-    int next;  // index of the next neighbour to look at
-  };
-  for (VertexId root : starts) {
-    if (entered[root] >= 0) continue;
-    // One component, depth first from a start. A child c of p whose subtree has low[c] >= entered[p] is one
-    // component of G - p; it holds no start when starts_below[c] == 0 (the root's side holds the root).
-    std::vector<Frame> stack{{root, -1, 0}};
-    entered[root] = low[root] = clock++;
-    starts_below[root] = is_start[root];
-    size[root] = 1;
-    even_below[root] = colourOf(root) == 0;
-    while (!stack.empty()) {
-      Frame& top = stack.back();
-      const VertexRange next = graph.neighbours(top.v);
-      if (top.next < next.size()) {
-        const VertexId w = next[top.next++];
-        if (w == top.parent) continue;  // a 4-connected grid has no parallel edges
-        if (entered[w] >= 0) {
-          low[top.v] = std::min(low[top.v], entered[w]);
-          continue;
-        }
-        entered[w] = low[w] = clock++;
-        starts_below[w] = is_start[w];
-        size[w] = 1;
-        even_below[w] = colourOf(w) == 0;
-        stack.push_back({w, top.v, 0});
-        continue;
-      }
-      const Frame done = top;
-      stack.pop_back();
-      if (done.parent < 0) {
-        result.total += pending[done.v];
-        for (int colour = 0; colour < 2; ++colour) result.colour_extra[colour] += pending_colour[colour][done.v];
-        continue;
-      }
-      const VertexId p = done.parent;
-      const VertexId c = done.v;
-      low[p] = std::min(low[p], low[c]);
-      starts_below[p] += starts_below[c];
-      size[p] += size[c];
-      even_below[p] += even_below[c];
-      if (low[c] >= entered[p] && starts_below[c] == 0) {
-        long revisits = 1 + pending[c];
-        if ((size[c] + revisits) % 2 != 0) ++revisits;  // T(C) = |C| + E(C) is even
-        const long like_v = colourOf(p) == 0 ? even_below[c] : size[c] - even_below[c];
-        revisits = std::max(revisits, 2 * std::max(like_v + 1, size[c] - like_v) - size[c]);  // colours
-        if (is_start[p]) {  // a start pair: its own revisits are pooled per start, the nested ones stay outermost
-          at_start[p] += revisits - pending[c];
-          pending[p] += pending[c];
+  // A child c of p whose subtree has low[c] >= entered[p] is one component of G - p; it holds no start when
+  // starts_below[c] == 0 (the root's side holds the root).
+  depthFirstWithLowLinks(
+      graph, starts, &entered, &low,
+      [&](VertexId v) {
+        starts_below[v] = is_start[v];
+        size[v] = 1;
+        even_below[v] = colourOf(v) == 0;
+      },
+      [&](VertexId c, VertexId p) {
+        starts_below[p] += starts_below[c];
+        size[p] += size[c];
+        even_below[p] += even_below[c];
+        if (low[c] >= entered[p] && starts_below[c] == 0) {
+          long revisits = 1 + pending[c];
+          if ((size[c] + revisits) % 2 != 0) ++revisits;  // T(C) = |C| + E(C) is even
+          const long like_v = colourOf(p) == 0 ? even_below[c] : size[c] - even_below[c];
+          revisits = std::max(revisits, 2 * std::max(like_v + 1, size[c] - like_v) - size[c]);  // colours
+          if (is_start[p]) {  // a start pair: its own revisits are pooled per start, the nested ones stay outermost
+            at_start[p] += revisits - pending[c];
+            pending[p] += pending[c];
+          } else {
+            result.at.emplace_back(p, static_cast<int>(revisits - pending[c]));
+            pending[p] += revisits;
+          }
+          const long half = (size[c] + revisits) / 2;  // arrivals of each colour in the excursions, at least
+          pending_colour[0][p] += half - even_below[c];
+          pending_colour[1][p] += half - (size[c] - even_below[c]);
         } else {
-          result.at.emplace_back(p, static_cast<int>(revisits - pending[c]));
-          pending[p] += revisits;
+          pending[p] += pending[c];
+          for (int colour = 0; colour < 2; ++colour) pending_colour[colour][p] += pending_colour[colour][c];
         }
-        const long half = (size[c] + revisits) / 2;  // arrivals of each colour in the excursions, at least
-        pending_colour[0][p] += half - even_below[c];
-        pending_colour[1][p] += half - (size[c] - even_below[c]);
-      } else {
-        pending[p] += pending[c];
-        for (int colour = 0; colour < 2; ++colour) pending_colour[colour][p] += pending_colour[colour][c];
-      }
-    }
-  }
+      },
+      [&](VertexId root) {
+        result.total += pending[root];
+        for (int colour = 0; colour < 2; ++colour) result.colour_extra[colour] += pending_colour[colour][root];
+      });
   for (VertexId s : starts) {
     if (at_start[s] > robots_at[s]) {  // each robot at s makes at most one of them its last move
       result.at_starts.emplace_back(s, static_cast<int>(at_start[s] - robots_at[s]));
