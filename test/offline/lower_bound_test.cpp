@@ -123,11 +123,11 @@ TEST(LowerBound, DeadEndsHandValues) {
   EXPECT_EQ(by_bfs.distance, boundOf(room, {0}).distance);
 }
 
-/// Calls visit(graph, description) for every connected map of 2x5 and 3x3 cells (every pattern of blocked cells)
-/// with at least min_vertices free cells: the small maps the bound parts are checked on against brute force.
+/// Calls visit(graph, description) for every connected map with at least min_vertices free cells on each
+/// width x height grid of `sizes` (every pattern of blocked cells).
 template <typename Visit>
-void forEachSmallConnectedMap(int min_vertices, Visit visit) {
-  for (const auto& size : std::vector<std::pair<int, int>>{{5, 2}, {3, 3}}) {
+void forEachConnectedMap(const std::vector<std::pair<int, int>>& sizes, int min_vertices, Visit visit) {
+  for (const auto& size : sizes) {
     const int cells = size.first * size.second;
     for (int mask = 0; mask < (1 << cells); ++mask) {
       GridMap map(size.first, size.second);
@@ -138,6 +138,12 @@ void forEachSmallConnectedMap(int min_vertices, Visit visit) {
                        std::to_string(size.second));
     }
   }
+}
+
+/// The small maps the bound parts are checked on against brute force: every connected map of 2x5 and 3x3 cells.
+template <typename Visit>
+void forEachSmallConnectedMap(int min_vertices, Visit visit) {
+  forEachConnectedMap({{5, 2}, {3, 3}}, min_vertices, visit);
 }
 
 // The dead-end part against brute force on every connected map of 2x5 and 3x3 cells (trees, rooms with
@@ -274,23 +280,6 @@ TEST(LowerBound, CutVertexHandValues) {
   const CoverageLowerBound by_bfs = closedWalkLowerBound(rooms, {start});
   EXPECT_EQ(by_bfs.cut_revisits, 5);
   EXPECT_EQ(by_bfs.value, 16);
-}
-
-/// Calls visit(graph, description) for every connected map with at least min_vertices free cells on each
-/// width x height grid of `sizes` (every pattern of blocked cells).
-template <typename Visit>
-void forEachConnectedMap(const std::vector<std::pair<int, int>>& sizes, int min_vertices, Visit visit) {
-  for (const auto& size : sizes) {
-    const int cells = size.first * size.second;
-    for (int mask = 0; mask < (1 << cells); ++mask) {
-      GridMap map(size.first, size.second);
-      for (int c = 0; c < cells; ++c) map.setBlocked(c, (mask >> c) & 1);
-      const NavigationGraph graph(map);
-      if (graph.vertexCount() < min_vertices || graph.components().count() != 1) continue;
-      visit(graph, "map mask " + std::to_string(mask) + " on " + std::to_string(size.first) + "x" +
-                       std::to_string(size.second));
-    }
-  }
 }
 
 // The cut-vertex parts (g) and (h) against brute force: every connected map of 2x5, 3x3 and 4x3 cells (the
