@@ -288,24 +288,34 @@ void depthFirstWithLowLinks(const NavigationGraph& graph, const std::vector<Vert
   }
 }
 
+/// The arrays every low-link search from the starts keeps per vertex.
+struct StartSearchState {
+  StartSearchState(const NavigationGraph& graph, const std::vector<VertexId>& starts)
+      : is_start(graph.cellCount(), 0),
+        entered(graph.cellCount(), -1),
+        low(graph.cellCount(), 0),
+        starts_below(graph.cellCount(), 0) {
+    for (VertexId s : starts) is_start[s] = 1;
+  }
+  std::vector<char> is_start;
+  std::vector<int> entered;       ///< depthFirstWithLowLinks' entry times
+  std::vector<int> low;           ///< ... and low links
+  std::vector<int> starts_below;  ///< distinct starts in the depth-first subtree
+};
+
 }  // namespace
 
 int countPendantBridges(const NavigationGraph& graph, const std::vector<VertexId>& starts) {
   checkStarts(graph, starts, "countPendantBridges");
-  const int cells = graph.cellCount();
-  std::vector<char> is_start(cells, 0);
-  for (VertexId s : starts) is_start[s] = 1;
-  std::vector<int> entered(cells, -1);
-  std::vector<int> low(cells, 0);
-  std::vector<int> starts_below(cells, 0);  // distinct starts in the depth-first subtree
+  StartSearchState t(graph, starts);
   int count = 0;
   // A tree edge (p, c) is a bridge when low[c] > entered[p]. The root is a start, so a bridge's start-free side, if
   // any, is always the child's subtree.
   depthFirstWithLowLinks(
-      graph, starts, &entered, &low, [&](VertexId v) { starts_below[v] = is_start[v]; },
+      graph, starts, &t.entered, &t.low, [&](VertexId v) { t.starts_below[v] = t.is_start[v]; },
       [&](VertexId c, VertexId p) {
-        starts_below[p] += starts_below[c];
-        if (low[c] > entered[p] && starts_below[c] == 0 && !is_start[p]) ++count;
+        t.starts_below[p] += t.starts_below[c];
+        if (t.low[c] > t.entered[p] && t.starts_below[c] == 0 && !t.is_start[p]) ++count;
       },
       [](VertexId) {});
   return count;
@@ -313,12 +323,12 @@ int countPendantBridges(const NavigationGraph& graph, const std::vector<VertexId
 
 CutVertexRevisits cutVertexRevisits(const NavigationGraph& graph, const std::vector<VertexId>& starts) {
   checkStarts(graph, starts, "cutVertexRevisits");
+  StartSearchState state(graph, starts);
+  const std::vector<char>& is_start = state.is_start;
+  const std::vector<int>& entered = state.entered;
+  const std::vector<int>& low = state.low;
+  std::vector<int>& starts_below = state.starts_below;
   const int cells = graph.cellCount();
-  std::vector<char> is_start(cells, 0);
-  for (VertexId s : starts) is_start[s] = 1;
-  std::vector<int> entered(cells, -1);
-  std::vector<int> low(cells, 0);
-  std::vector<int> starts_below(cells, 0);  // distinct starts in the depth-first subtree
   std::vector<long> size(cells, 0);         // vertices in the depth-first subtree
   std::vector<long> pending(cells, 0);      // sum of E over the outermost pairs inside the subtree
   std::vector<long> even_below(cells, 0);   // vertices of colour 0 ((row + col) even) in the subtree
@@ -331,7 +341,7 @@ CutVertexRevisits cutVertexRevisits(const NavigationGraph& graph, const std::vec
   // A child c of p whose subtree has low[c] >= entered[p] is one component of G - p; it holds no start when
   // starts_below[c] == 0 (the root's side holds the root).
   depthFirstWithLowLinks(
-      graph, starts, &entered, &low,
+      graph, starts, &state.entered, &state.low,
       [&](VertexId v) {
         starts_below[v] = is_start[v];
         size[v] = 1;
