@@ -1,5 +1,10 @@
 #include "swarm_coverage/ros/run_lifecycle.h"
 
+#include <signal.h>
+#include <unistd.h>
+
+#include <csignal>
+
 #include "swarm_coverage/ros/topic_names.h"
 
 namespace swarm_coverage {
@@ -9,7 +14,23 @@ namespace {
 /// [s wall] between two polls of a robot's readiness or of the startup gate.
 constexpr double kPollPeriod = 0.1;
 
+extern "C" void onInterrupt(int /*signal*/) {
+  static volatile std::sig_atomic_t armed = 0;
+  if (!armed) {
+    armed = 1;
+    alarm(kInterruptDeadlineS);  // async-signal-safe; SIGALRM's default action ends the process
+  }
+  ros::requestShutdown();  // what roscpp's own SIGINT handler does
+}
+
 }  // namespace
+
+void installInterruptDeadline() {
+  struct sigaction action {};
+  action.sa_handler = onInterrupt;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+}
 
 RunLifecycle::RunLifecycle(ros::NodeHandle node, const std::string& who, EndAction on_end,
                            std::function<void()> on_started)

@@ -14,6 +14,7 @@
 #include "swarm_coverage/core/coverage_problem.h"
 #include "swarm_coverage/core/grid_map.h"
 #include "swarm_coverage/core/navigation_graph.h"
+#include "swarm_coverage/ros/run_lifecycle.h"
 #include "swarm_coverage/sim/waypoint_planner.h"
 
 namespace swarm_coverage {
@@ -95,6 +96,7 @@ std::vector<std::string> positionalArguments(int argc, char** argv);
 template <class Node, class... Args>
 int runNode(Args&&... args) {
   ros::NodeHandle private_node("~");
+  installInterruptDeadline();  // after the first NodeHandle: ros::start() installs roscpp's own handler
   std::unique_ptr<Node> node;
   try {
     node = std::make_unique<Node>(private_node, std::forward<Args>(args)...);

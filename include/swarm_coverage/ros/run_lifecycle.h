@@ -24,6 +24,16 @@ constexpr double kMasterCheckPeriod = 1.0;
 /// Failed master checks in a row after which a node ends (about 2 s after the master died).
 constexpr int kMasterChecksToFail = 2;
 
+/// Wall seconds a node may take to exit after its first SIGINT before SIGALRM ends it.
+constexpr unsigned kInterruptDeadlineS = 5;
+
+/// Replaces roscpp's SIGINT handler (call after the first NodeHandle, whose ros::start() installs roscpp's own): SIGINT still requests the shutdown, and it also arms an
+/// alarm, so that a node that has not exited kInterruptDeadlineS seconds later is ended by SIGALRM. roscpp acts on a
+/// requested shutdown only in a spinner: a node interrupted in its constructor, while it retries registering with
+/// a master that is gone, would otherwise never exit (roslaunch interrupted during startup, then the master
+/// killed: run_lifecycle_test saw one such quad node left).
+void installInterruptDeadline();
+
 /// Every node's view of the run: subscribes `run_state` (latched) and checks the master every kMasterCheckPeriod
 /// wall seconds. Calls `on_end(why)` once, when the gatekeeper publishes ENDED or after kMasterChecksToFail failed
 /// master checks; the default action is ros::shutdown() (the node's spin returns and it exits).
