@@ -24,6 +24,7 @@
   <arg name="autopilot" default="px4" doc="what the emulators answer as: px4 (offboard) | ardupilot (Copter, GUIDED)"/>
   <arg name="link_timeout" default="3.0" doc="a vehicle whose heartbeat is silent this long is lost [s]"/>
   <arg name="end_wait" default="5.0" doc="how long field_bridge waits for the end actions' COMMAND_ACKs [s]"/>
+  <arg name="command_attempts" default="5" doc="how often field_bridge sends a command without its COMMAND_ACK"/>
   <arg name="loss" default="0" doc="emulated link: probability a datagram is lost (each direction)"/>
   <arg name="duplicate" default="0" doc="emulated link: probability a datagram is sent twice"/>
   <arg name="reorder" default="0" doc="emulated link: probability a datagram is held behind the next one"/>
@@ -66,6 +67,7 @@
     <param name="udp_base_port" value="$(arg udp_base_port)"/>
     <param name="link_timeout" value="$(arg link_timeout)"/>
     <param name="end_wait" value="$(arg end_wait)"/>
+    <param name="command_attempts" value="$(arg command_attempts)"/>
     <param name="autopilot" value="$(arg autopilot)"/>
     <param name="coverage_report" value="$(arg coverage_report)"/>
     <param name="report" value="$(arg report)"/>

@@ -78,6 +78,7 @@ class VehicleSession(object):
         self.end_result = None
         self._refusal = None        # (command name, MAV_RESULT name, first sent, deadline) of a refused command
         self._mode_left_at = None   # when a flying vehicle was first seen out of OFFBOARD / GUIDED
+        self._flying_since = None   # when the vehicle reached its flight height (phase flying)
 
     # --- inputs ---
     def set_target(self, point_map_enu, yaw_enu=0.0):
@@ -245,11 +246,15 @@ class VehicleSession(object):
                 self._stream(now, self._hold_local, self._target_yaw)
             if t.position_ned and abs(t.position_ned[2] - self._hold_local[2]) < self.timing.climb_tolerance:
                 self.phase = 'flying'
+                self._flying_since = now
                 self._event(now, 'at flight height')
             return
         if self.phase == 'flying':
-            # the vehicle left the mode the bridge flies it in: its own failsafe or a pilot took over
-            if t.mode != self.FLYING_MODE[self.config.autopilot]:
+            # the vehicle left the mode the bridge flies it in: its own failsafe or a pilot took over. Judged only on
+            # heartbeats that came after the climb: through a lossy link the newest one can still be from before
+            # OFFBOARD, and a stale mode is no change of mode (field_offline_lossy saw one taken out of the plan)
+            fresh = t.last_heartbeat is not None and t.last_heartbeat >= self._flying_since
+            if fresh and t.mode != self.FLYING_MODE[self.config.autopilot]:
                 if self._mode_left_at is None:
                     self._mode_left_at = now
                 elif now - self._mode_left_at >= self.timing.mode_grace:
@@ -257,7 +262,7 @@ class VehicleSession(object):
                     self.error = 'left %s: mode %s' % (self.FLYING_MODE[self.config.autopilot], t.mode)
                     self._event(now, self.error)
                     return
-            else:
+            elif t.mode == self.FLYING_MODE[self.config.autopilot]:
                 self._mode_left_at = None
             self._stream(now, self._setpoint(), self._target_yaw)
 
