@@ -20,6 +20,7 @@
 #include "swarm_coverage/core/floyd_warshall.h"
 #include "swarm_coverage/offline/shortest_path_source.h"
 #include "swarm_coverage/offline/tour_search.h"
+#include "swarm_coverage/offline/walk_splice.h"
 
 namespace swarm_coverage {
 namespace {
@@ -147,14 +148,14 @@ RegionTour planRegion(const NavigationGraph& graph, const std::vector<VertexId>&
                       const RegionSearch& search, const RegionTour* previous, RegionMatrixCache* cache = nullptr,
                       int key = -1) {
   if (static_cast<int>(region.size()) > kMaxRegionMatrixVertices) {
-    // Too large for one matrix: split into sub-regions seeded at the start and at farthest points, and chain
-    // their closed tours through the start.
+    // Too large for one matrix: split into sub-regions seeded at the start and at farthest points, plan their
+    // closed tours, and splice them into the start's one where they run side by side (walk_splice.h).
     const NavigationGraph sub = inducedGraph(graph, region);
     const int parts = (sub.vertexCount() + kMaxRegionMatrixVertices - 1) / kMaxRegionMatrixVertices + 1;
-    const std::vector<VertexId> seeds = farthestPointStarts(sub, parts, start);
+    const std::vector<VertexId> seeds = farthestPointStarts(sub, parts, start);  // seeds[0] == start
     const std::vector<std::vector<VertexId>> pieces = growBalancedRegions(sub, seeds, std::vector<double>(parts, 1.0));
-    const ShortestPathTree from_start = bfsTree(sub, start);
     RegionTour result;
+    std::vector<Path> piece_walks;
     for (int j = 0; j < parts; ++j) {
       RegionSearch piece_search = search;
       if (search.share_seconds) piece_search.seconds = search.seconds / parts;
@@ -162,22 +163,17 @@ RegionTour planRegion(const NavigationGraph& graph, const std::vector<VertexId>&
       RegionTour piece_previous;
       const bool has_previous = previous != nullptr && static_cast<int>(previous->piece_tours.size()) == parts;
       if (has_previous) piece_previous.tour = previous->piece_tours[j];
-      const RegionTour piece =
-          planRegion(sub, pieces[j], seeds[j], piece_search, has_previous ? &piece_previous : nullptr);
-      result.piece_tours.push_back(piece.tour);
-      const Path there = from_start.pathTo(seeds[j]);  // start .. seed
-      Path walk = there;
-      walk.insert(walk.end(), piece.walk.begin() + 1, piece.walk.end());
-      walk.insert(walk.end(), there.rbegin() + 1, there.rend());  // seed .. start
-      if (result.walk.empty()) {
-        result.walk = walk;
-        result.tour = piece.tour;
-      } else {
-        result.walk.insert(result.walk.end(), walk.begin() + 1, walk.end());
-        result.tour.insert(result.tour.end(), piece.tour.begin(), piece.tour.end());
-        result.tour.push_back(start);
-      }
+      RegionTour piece = planRegion(sub, pieces[j], seeds[j], piece_search, has_previous ? &piece_previous : nullptr);
+      result.piece_tours.push_back(std::move(piece.tour));
+      piece_walks.push_back(std::move(piece.walk));
     }
+    result.walk = piece_walks[0];
+    // The pieces partition the connected region and each walk covers its piece, so every piece not yet joined
+    // has a cell beside a joined one: the join cannot fail.
+    if (joinClosedWalks(sub, std::vector<Path>(piece_walks.begin() + 1, piece_walks.end()), &result.walk) < 0) {
+      throw std::logic_error("planPartitioned: the pieces of a split region do not touch");
+    }
+    result.tour = result.walk;
     result.length = pathLength(result.walk);
     return result;
   }

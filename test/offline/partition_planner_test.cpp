@@ -116,18 +116,22 @@ TEST(PlanPartitioned, MovesCellsIntoARegionSealedInByGrowth) {
 }
 
 TEST(PlanPartitioned, SplitsARegionTooLargeForOneMatrix) {
-  // One robot on 4900 free cells > kMaxRegionMatrixVertices: the region is planned in pieces chained
-  // through the start; still one valid closed walk covering everything.
+  // One robot on 4900 free cells > kMaxRegionMatrixVertices: the region is planned in pieces whose closed
+  // walks are spliced where they run side by side; one valid closed walk covering everything, with no more
+  // than a few moves beyond the pieces' own (the star join through the start cost 2 x the way to each seed).
   const NavigationGraph graph(GridMap(70, 70));
   ASSERT_GT(graph.vertexCount(), kMaxRegionMatrixVertices);
   PartitionOptions options;
   options.time_limit_s = 0.1;
   options.balance_iterations = 1;
+  options.work_only = true;  // the first tours' kicks counted, not timed: the same walk on any machine
+  options.max_cycles = 0;
   const OfflinePlan plan = planPartitioned(graph, {35 * 70 + 35}, options);
   EXPECT_EQ(plan.status, PlanStatus::kComplete);
   EXPECT_TRUE(isValidClosedCoverage(graph, {35 * 70 + 35}, plan.walks));
   EXPECT_GE(pathLength(plan.walks[0]), 4900);
-  EXPECT_LT(pathLength(plan.walks[0]), 2 * 4900);  // better than a depth-first tree walk
+  // Within 5 % of the 4900 cells; a star join would add twice the way to two seeds near the corners (> 240).
+  EXPECT_LE(pathLength(plan.walks[0]), 4900 * 105 / 100);
   EXPECT_EQ(farthestPointStarts(graph, 2, 35 * 70 + 35)[0], 35 * 70 + 35);
   EXPECT_THROW(farthestPointStarts(NavigationGraph(gridFromRows({".#"})), 1, 1), std::invalid_argument);
 }

@@ -64,8 +64,8 @@ struct PartitionOptions {
 /// counts), until the budget ends, the longest tour meets its region's bound (|R_i| rounded up to even) or 4 slices in
 /// a row did not shorten their tour; a small map's plan thus depends only on the seed unless the budget ends first. A
 /// region larger than kMaxRegionMatrixVertices is split the same way into sub-regions seeded at its start and at
-/// farthest points; its tour is the closed tour of the start's sub-region followed, for each other sub-region, by the
-/// shortest walk from the start to its seed, its closed tour and the walk back. Vertices no start reaches are left out
+/// farthest points; the sub-regions' closed tours are spliced into the start's one where two of them run side by
+/// side (joinClosedWalks, walk_splice.h: no extra move, or 2 where they only touch). Vertices no start reaches are left out
 /// (status kStuck, `unvisited` counts them).
 ///
 /// With `work_only` (the default planner's setting in planCoverage) the same phases run as one fixed sequence of
