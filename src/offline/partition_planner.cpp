@@ -56,6 +56,11 @@ constexpr double kMovesBudgetShare = 0.15;
 constexpr long kLengthMovesDivisor = 10;
 /// Halvings of that cap after dropped rounds in a row before it starts again at |V| / kLengthMovesDivisor.
 constexpr int kMaxMoveHalvings = 6;
+/// A region's tour may pass through up to this many layers of cells around it (regionWithMargin) ...
+constexpr int kMarginLayers = 16;
+/// ... and through at most min(|R|, this) of them: a larger matrix makes every later re-plan slower, and at 600
+/// the 5 s runs on the 256x256 city maps with 20 robots got fewer re-plans done and came out longer.
+constexpr std::size_t kMarginCells = 300;
 /// Region matrices kept for continuing tours (up to 32 MB each, kMaxRegionMatrixVertices^2 16-bit entries).
 constexpr std::size_t kCachedMatrices = 3;
 
@@ -87,12 +92,16 @@ NavigationGraph inducedGraph(const NavigationGraph& graph, const std::vector<Ver
   return NavigationGraph(map);
 }
 
-/// A region's induced subgraph with its all-pairs matrix (AllPairsPaths keeps a reference: never moved).
+/// A region's subgraph (the region and its margin, regionWithMargin) with its all-pairs matrix (AllPairsPaths
+/// keeps a reference: never moved), and which of its cells are the region's own.
 struct RegionMatrix {
   RegionMatrix(const NavigationGraph& graph, const std::vector<VertexId>& region)
-      : sub(inducedGraph(graph, region)), paths(sub) {}
+      : sub(inducedGraph(graph, regionWithMargin(graph, region, kMarginLayers, kMarginCells))), paths(sub), own(graph.cellCount(), 0) {
+    for (VertexId v : region) own[v] = 1;
+  }
   NavigationGraph sub;
   AllPairsPaths paths;
+  std::vector<char> own;  ///< per cell id: 1 for the region's cells
 };
 
 /// The matrices of the most recently planned regions (by region index), so that continuing a tour in a later
@@ -120,7 +129,8 @@ class RegionMatrixCache {
 
 /// Preorder of a depth-first search from `start` (neighbours in increasing id order), closed at the start: the
 /// first tour of a region (shorter than 2 |R|, as each step back up the search tree becomes a shortcut).
-Path depthFirstTour(const NavigationGraph& graph, VertexId start) {
+/// Only cells with own[v] != 0 are entered (the region within its margin).
+Path depthFirstTour(const NavigationGraph& graph, VertexId start, const std::vector<char>& own) {
   std::vector<char> seen(graph.cellCount(), 0);
   std::vector<std::pair<VertexId, int>> stack{{start, 0}};
   Path tour{start};
@@ -133,7 +143,7 @@ Path depthFirstTour(const NavigationGraph& graph, VertexId start) {
       continue;
     }
     const VertexId w = next[top.second++];
-    if (seen[w]) continue;
+    if (seen[w] || !own[w]) continue;
     seen[w] = 1;
     tour.push_back(w);
     stack.emplace_back(w, 0);
@@ -186,10 +196,10 @@ RegionTour planRegion(const NavigationGraph& graph, const std::vector<VertexId>&
     matrix = own.get();
   }
   RegionTour result;
-  result.tour = previous != nullptr ? previous->tour : depthFirstTour(matrix->sub, start);
+  result.tour = previous != nullptr ? previous->tour : depthFirstTour(matrix->sub, start, matrix->own);
   TourSearchOptions options;
   options.time_limit_s = search.seconds;
-  options.max_kicks = search.kicks_per_vertex < 0 ? -1 : search.kicks_per_vertex * matrix->sub.vertexCount();
+  options.max_kicks = search.kicks_per_vertex < 0 ? -1 : search.kicks_per_vertex * static_cast<long>(region.size());
   options.seed = search.seed;
   improveSingleTour(&result.tour, matrix->paths, options);
   result.walk = expandTour(result.tour, matrix->paths);
@@ -660,6 +670,29 @@ OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<Vert
   checkStarts(graph, starts, "planPartitioned");
   PartitionSearch search(graph, starts, options);
   return search.run();
+}
+
+std::vector<VertexId> regionWithMargin(const NavigationGraph& graph, const std::vector<VertexId>& region,
+                                       int max_layers, std::size_t max_margin) {
+  const std::size_t limit =
+      std::min<std::size_t>(kMaxRegionMatrixVertices, region.size() + std::min(region.size(), max_margin));
+  std::vector<char> seen(graph.cellCount(), 0);
+  std::vector<VertexId> cells = region;
+  for (VertexId v : region) seen[v] = 1;
+  std::size_t layer_begin = 0;
+  for (int layer = 0; layer < max_layers && cells.size() < limit; ++layer) {
+    const std::size_t layer_end = cells.size();
+    for (std::size_t k = layer_begin; k < layer_end && cells.size() < limit; ++k) {
+      for (VertexId w : graph.neighbours(cells[k])) {
+        if (seen[w] || cells.size() >= limit) continue;
+        seen[w] = 1;
+        cells.push_back(w);
+      }
+    }
+    if (cells.size() == layer_end) break;  // nothing more around the region
+    layer_begin = layer_end;
+  }
+  return cells;
 }
 
 }  // namespace swarm_coverage

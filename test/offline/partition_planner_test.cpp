@@ -115,6 +115,18 @@ TEST(PlanPartitioned, MovesCellsIntoARegionSealedInByGrowth) {
   EXPECT_LT(computePathMetrics(by_length.walks).max_length, computePathMetrics(plan.walks).max_length);
 }
 
+TEST(RegionWithMargin, AddsLayersAroundTheRegionUpToItsLimits) {
+  const NavigationGraph graph(gridFromRows({"....", "....", "...#"}));
+  const std::vector<VertexId> top_row{0, 1, 2, 3};
+  EXPECT_EQ(regionWithMargin(graph, top_row, 1, 100), std::vector<VertexId>({0, 1, 2, 3, 4, 5, 6, 7}));
+  EXPECT_EQ(regionWithMargin(graph, top_row, 5, 100), std::vector<VertexId>({0, 1, 2, 3, 4, 5, 6, 7}));  // |R| beyond
+  const std::vector<VertexId> two_rows{0, 1, 2, 3, 4, 5, 6, 7};
+  EXPECT_EQ(regionWithMargin(graph, two_rows, 5, 100), std::vector<VertexId>({0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10}));
+  EXPECT_EQ(regionWithMargin(graph, top_row, 5, 2), std::vector<VertexId>({0, 1, 2, 3, 4, 5}));  // 2 beyond
+  EXPECT_EQ(regionWithMargin(graph, {0}, 5, 100), std::vector<VertexId>({0, 1}));
+  EXPECT_EQ(regionWithMargin(graph, top_row, 0, 100), top_row);
+}
+
 TEST(PlanPartitioned, SplitsARegionTooLargeForOneMatrix) {
   // One robot on 4900 free cells > kMaxRegionMatrixVertices: the region is planned in pieces whose closed
   // walks are spliced where they run side by side; one valid closed walk covering everything, with no more

@@ -3,6 +3,7 @@
 /// balanced connected regions grown from the starts, one closed tour per region (an extension of thesis ch. 4).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -29,6 +30,14 @@ std::vector<std::vector<VertexId>> growBalancedRegions(const NavigationGraph& gr
 /// With `first` >= 0 the sampling starts there instead (then only vertices reachable from `first` count).
 /// @throw std::invalid_argument also if `first` >= 0 is not a vertex.
 std::vector<VertexId> farthestPointStarts(const NavigationGraph& graph, int count, VertexId first = -1);
+
+/// The cells a region's tour may pass through: the region itself (in the given order), then the cells around it,
+/// breadth-first out of the region layer by layer, up to `max_layers` layers and min(|region|, `max_margin`)
+/// cells beyond the region (a partial last layer in BFS order), never more than kMaxRegionMatrixVertices in
+/// all. The tour still visits only its own cells; through the margin a region holding three streets round a
+/// block closes its loop along the fourth instead of walking back, and a ragged border costs fewer moves.
+std::vector<VertexId> regionWithMargin(const NavigationGraph& graph, const std::vector<VertexId>& region,
+                                       int max_layers, std::size_t max_margin);
 
 /// Largest region planned with one dense distance matrix (2 bytes per pair: 32 MB).
 constexpr int kMaxRegionMatrixVertices = 4000;
