@@ -64,7 +64,7 @@ constexpr std::size_t kMarginCells = 300;
 /// Region matrices kept for continuing tours (up to 32 MB each, kMaxRegionMatrixVertices^2 16-bit entries).
 constexpr std::size_t kCachedMatrices = 3;
 
-/// One region's closed tour on the subgraph induced by the region.
+/// One region's closed tour on the subgraph induced by the region and its margin (regionWithMargin).
 struct RegionTour {
   Path tour;
   Path walk;
@@ -96,7 +96,9 @@ NavigationGraph inducedGraph(const NavigationGraph& graph, const std::vector<Ver
 /// keeps a reference: never moved), and which of its cells are the region's own.
 struct RegionMatrix {
   RegionMatrix(const NavigationGraph& graph, const std::vector<VertexId>& region)
-      : sub(inducedGraph(graph, regionWithMargin(graph, region, kMarginLayers, kMarginCells))), paths(sub), own(graph.cellCount(), 0) {
+      : sub(inducedGraph(graph, regionWithMargin(graph, region, kMarginLayers, kMarginCells))),
+        paths(sub),
+        own(graph.cellCount(), 0) {
     for (VertexId v : region) own[v] = 1;
   }
   NavigationGraph sub;

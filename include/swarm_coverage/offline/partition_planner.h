@@ -58,8 +58,9 @@ struct PartitionOptions {
 /// Partition-first planner: grows regions (growBalancedRegions), regrowing `balance_iterations` times with
 /// the weights corrected towards equal sizes and keeping the most even partition; then moves boundary cells
 /// from the largest regions to smaller neighbours while both stay connected (regions sealed in by others
-/// cannot be fixed by growth alone). Each region's tour is planned on the subgraph induced by the region, with
-/// the BFS distances of the region only (O(sum |R_i|^2) memory instead of |V|^2): a depth-first preorder tour
+/// cannot be fixed by growth alone). Each region's tour is planned on the subgraph induced by the region and its
+/// margin (regionWithMargin: up to 300 cells around it that its walk may cross), with the BFS distances of that
+/// subgraph only (O(sum |R_i|^2) memory instead of |V|^2): a depth-first preorder tour of the region's own cells
 /// improved by improveSingleTour (tour_search.h) with `kicks_per_vertex` x |R_i| kicks, so that these first
 /// tours do not depend on the machine's speed unless the budget runs out first (each region may use an
 /// equal share of what is left); `threads` regions at a time. With `rebalance_by_length`, the boundary moves run again
@@ -74,8 +75,8 @@ struct PartitionOptions {
 /// a row did not shorten their tour; a small map's plan thus depends only on the seed unless the budget ends first. A
 /// region larger than kMaxRegionMatrixVertices is split the same way into sub-regions seeded at its start and at
 /// farthest points; the sub-regions' closed tours are spliced into the start's one where two of them run side by
-/// side (joinClosedWalks, walk_splice.h: no extra move, or 2 where they only touch). Vertices no start reaches are left out
-/// (status kStuck, `unvisited` counts them).
+/// side (joinClosedWalks, walk_splice.h: no extra move, or 2 where they only touch). Vertices no start reaches are
+/// left out (status kStuck, `unvisited` counts them).
 ///
 /// With `work_only` (the default planner's setting in planCoverage) the same phases run as one fixed sequence of
 /// steps whose work is counted (kicks, moves, rounds, stall counts), never timed, so that a larger budget never
