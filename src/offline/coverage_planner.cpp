@@ -413,6 +413,15 @@ CoveragePlanResult planCoverage(const NavigationGraph& graph, const std::vector<
       break;
   }
   result.distances_s = since(start);
+  bool bound_known = false;
+  if (algorithm == PlannerAlgorithm::kPartition) {
+    // The partition planner's stop rule compares with the real bound (its search goes on above 1.05 of it).
+    start = Clock::now();
+    paths.reset(new OraclePaths(graph));
+    result.lower_bound = closedWalkLowerBound(graph, starts, *paths);
+    result.lower_bound_s = since(start);
+    bound_known = true;
+  }
   start = Clock::now();
   switch (algorithm) {
     case PlannerAlgorithm::kGreedyNearestNeighbour:
@@ -436,6 +445,7 @@ CoveragePlanResult planCoverage(const NavigationGraph& graph, const std::vector<
       partition.time_limit_s = options.time_limit_s;
       partition.seed = options.seed;
       partition.work_only = true;  // monotone in the budget (partition_planner.h)
+      partition.lower_bound = result.lower_bound.value;
       partition.max_cycles = options.max_steps < 0
                                  ? -1
                                  : static_cast<int>(std::min<long>(options.max_steps, std::numeric_limits<int>::max()));
@@ -444,6 +454,7 @@ CoveragePlanResult planCoverage(const NavigationGraph& graph, const std::vector<
     }
   }
   result.planner_s = since(start);
+  if (bound_known) return result;
   start = Clock::now();
   if (!paths) {
     if (graph.vertexCount() <= kMaxAllPairsVertices && algorithm != PlannerAlgorithm::kPartition) {

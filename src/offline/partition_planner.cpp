@@ -34,12 +34,26 @@ constexpr long kSliceKicksPerVertex = 4;
 /// Continuations in a row that may leave their tour as long as it was before the longest tour is left for
 /// another partition.
 constexpr int kMaxStalledSlices = 4;
-/// Cycles (continuations until stalled + one partition by measured lengths) in a row without a shorter longest
-/// tour after which the search stops: kMaxFruitlessCycles once within kNearBound of the bound, kMaxIdleCycles
-/// in any case (counts, not times, so that a small map's plan depends only on the seed).
+/// Cycles (continuations until stalled, ejection chains, one partition by measured lengths) in a row without a
+/// shorter longest tour after which the search stops once within kNearBound of the bound. Above it the search
+/// goes on until the budget ends (or the cycle cap), escalating; only a run with neither a budget nor a cycle cap
+/// stops after kMaxIdleCycles such cycles, so that it ends. Counts, not times: a small map's plan depends only on
+/// the seed.
 constexpr int kMaxFruitlessCycles = 3;
 constexpr int kMaxIdleCycles = 12;
 constexpr double kNearBound = 1.05;
+/// Escalation levels of the fruitless cycles: level e continues with kSliceKicksPerVertex x 2^e kicks per vertex
+/// and tries more ejection chains; after the last level it starts again at 0 (with new seeds).
+constexpr int kMaxEscalation = 3;
+/// Ejection chains: regions on the path from a source to a target in the region adjacency graph [hops, at most].
+constexpr int kMaxChainHops = 6;
+/// Targets tried per source and escalation level (level e: kChainTargets + e), and sources per round.
+constexpr int kChainTargets = 2;
+constexpr int kChainSources = 3;
+/// Kicks per region vertex of a re-solved tour of a chain.
+constexpr long kChainKicksPerVertex = 3;
+/// Attempts (re-solved chains) of one round of chains per robot, at most.
+constexpr int kChainAttemptsPerRobot = 4;
 /// The phase limits below are shares of min(budget, this) [s], so that a larger budget than this repeats the
 /// same first phases and only adds later ones (never a longer plan, on the same machine).
 constexpr double kReferenceBudgetSeconds = 5.0;
@@ -110,6 +124,12 @@ class RegionMatrixCache {
     if (entries_.size() >= capacity_ && !entries_.empty()) entries_.erase(entries_.begin());
     entries_.emplace_back(key, std::unique_ptr<RegionMatrix>(new RegionMatrix(graph, region)));
     return *entries_.back().second;
+  }
+
+  /// Keeps a matrix built elsewhere under `key` (most recent).
+  void put(int key, std::unique_ptr<RegionMatrix> matrix) {
+    if (entries_.size() >= capacity_ && !entries_.empty()) entries_.erase(entries_.begin());
+    entries_.emplace_back(key, std::move(matrix));
   }
 
  private:
@@ -391,7 +411,7 @@ class PartitionSearch {
         threads_(options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency())),
         matrices_(kCachedMatrices),
         keys_(starts.size()),
-        bound_(countingBound(graph, starts)) {
+        bound_(options.lower_bound > 0 ? options.lower_bound : countingBound(graph, starts)) {
     std::iota(keys_.begin(), keys_.end(), 0);
   }
 
@@ -413,19 +433,43 @@ class PartitionSearch {
       round_s = this_round.seconds();
       if (!kept) break;
     }
-    // Anytime: continue the longest tour until it stalls, then try another partition by the measured
-    // lengths; until the budget ends, the longest tour meets its region's bound, or kMaxFruitlessCycles
-    // cycles in a row changed nothing while the plan is within kNearBound of the bound (kMaxIdleCycles
-    // whatever the gap). Each step only keeps what is shorter.
+    first_longest_ = longest();
+    // Anytime: continue the longest tour until it stalls, then ejection chains from the longest tours, then
+    // another partition by the measured lengths; until the budget ends, the plan meets the bound or a tour its
+    // region's bound, or kMaxFruitlessCycles cycles in a row changed nothing while the plan is within kNearBound
+    // of the bound. Above that, a fruitless cycle escalates the next one (more kicks, more chains; other seeds
+    // each cycle). Each step only keeps what is shorter.
     int fruitless = 0;
-    for (int cycle = 0; !deadline_.passed() && (options_.max_cycles < 0 || cycle < options_.max_cycles); ++cycle) {
+    int level = 0;
+    const bool unbounded = options_.max_cycles < 0 && deadline_.secondsLeft() == std::numeric_limits<double>::infinity();
+    int cycle = 0;
+    for (; !deadline_.passed() && (options_.max_cycles < 0 || cycle < options_.max_cycles); ++cycle) {
       const long before = longest();
-      const bool at_bound = continueLongest();
-      if (at_bound) break;
+      const bool at_bound = continueLongest(level);
+      if (at_bound) {
+        ++cycle;
+        break;
+      }
+      if (!deadline_.passed()) chainsFromLongest(level, cycle);
       if (options_.rebalance_by_length && !deadline_.passed()) rebalanceByLength(kRebalanceRounds + 1 + cycle);
       fruitless = longest() < before ? 0 : fruitless + 1;
+      level = fruitless == 0 ? 0 : (level + 1) % (kMaxEscalation + 1);
+      if (longest() <= bound_) {
+        ++cycle;
+        break;
+      }
       const bool near = longest() <= kNearBound * bound_;
-      if ((near && fruitless >= kMaxFruitlessCycles) || fruitless >= kMaxIdleCycles) break;
+      if ((near && fruitless >= kMaxFruitlessCycles) || (unbounded && fruitless >= kMaxIdleCycles)) {
+        ++cycle;
+        break;
+      }
+    }
+    if (options_.stats != nullptr) {
+      options_.stats->cycles = cycle;
+      options_.stats->bound = bound_;
+      options_.stats->first_longest = first_longest_;
+      options_.stats->chains_tried = chains_tried_;
+      options_.stats->chains_kept = chains_kept_;
     }
     return assemble();
   }
@@ -516,10 +560,10 @@ class PartitionSearch {
     return true;
   }
 
-  /// Slices of kSliceKicksPerVertex kicks per vertex on whichever tour is longest (the min-max objective),
-  /// continuing from it, until kMaxStalledSlices slices in a row did not shorten their tour or the budget
-  /// ends; true when the longest tour meets its region's bound (|R_i| rounded up to even).
-  bool continueLongest() {
+  /// Slices of kSliceKicksPerVertex x 2^level kicks per vertex on whichever tour is longest (the min-max
+  /// objective), continuing from it, until kMaxStalledSlices slices in a row did not shorten their tour or the
+  /// budget ends; true when the longest tour meets its region's bound (|R_i| rounded up to even).
+  bool continueLongest(int level) {
     for (int stalled = 0; stalled < kMaxStalledSlices && !deadline_.passed();) {
       int i = 0;
       for (int r = 1; r < robots_; ++r) {
@@ -528,7 +572,7 @@ class PartitionSearch {
       if (tours_[i].length <= singleRobotBound(regions_[i].size())) return true;
       RegionSearch search;
       search.seconds = deadline_.secondsLeft();
-      search.kicks_per_vertex = kSliceKicksPerVertex;
+      search.kicks_per_vertex = kSliceKicksPerVertex << level;
       search.share_seconds = !options_.work_only;
       search.seed = options_.seed + static_cast<std::uint32_t>(i) + 7919u * ++slices_;
       RegionTour improved = planRegion(graph_, regions_[i], starts_[i], search, &tours_[i], &matrices_, keys_[i]);
@@ -536,6 +580,268 @@ class PartitionSearch {
       if (improved.length <= tours_[i].length) tours_[i] = std::move(improved);
     }
     return false;
+  }
+
+  /// Rounds of ejection chains (partition_planner.h): from the longest tours (up to kChainSources of them, longest
+  /// first) cells pass along a path of neighbouring regions to a shorter one; the regions on the path get
+  /// re-solved tours (their old tours with the cells that left dropped and those that came inserted, then
+  /// kChainKicksPerVertex kicks per vertex) and the chain is kept when the sorted lengths get leximax-shorter.
+  /// After a kept chain the round starts again from the new longest tour; at most kChainAttemptsPerRobot x N
+  /// attempts. Regions above kMaxRegionMatrixVertices take no part. A chain the budget cut short is dropped.
+  void chainsFromLongest(int level, int cycle) {
+    const int attempts_cap = kChainAttemptsPerRobot * robots_;
+    int attempts = 0;
+    bool kept = true;
+    while (kept && attempts < attempts_cap && !deadline_.passed()) {
+      kept = false;
+      std::vector<int> order(static_cast<std::size_t>(robots_));
+      std::iota(order.begin(), order.end(), 0);
+      std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return tours_[a].length > tours_[b].length; });
+      const RegionGraph regions = regionGraph();
+      for (int k = 0; k < std::min(kChainSources, robots_) && !kept && attempts < attempts_cap; ++k) {
+        const int source = order[k];
+        if (static_cast<int>(regions_[source].size()) > kMaxRegionMatrixVertices) continue;
+        for (const std::vector<int>& path : chainPaths(regions, source, kChainTargets + level)) {
+          const long gap = tours_[source].length - tours_[path.back()].length;
+          const double per_cell =
+              static_cast<double>(tours_[source].length) / std::max<std::size_t>(1, regions_[source].size());
+          const long cells = std::max<long>(1, std::lround(gap / (2.0 * per_cell)));
+          for (int halving = 0; halving <= 1 + level && !kept && attempts < attempts_cap; ++halving) {
+            const long moved = cells >> halving;
+            if (moved < 1 || (halving > 0 && moved == (cells >> (halving - 1)))) break;
+            ++attempts;
+            kept = tryChain(regions, path, moved, options_.seed + 104729u * static_cast<std::uint32_t>(cycle + 1) +
+                                                       static_cast<std::uint32_t>(attempts));
+            if (deadline_.passed()) return;
+          }
+          if (kept || attempts >= attempts_cap) break;
+        }
+      }
+    }
+  }
+
+  /// Each cell's region (a shared start: the smallest robot index) and the regions' neighbours.
+  struct RegionGraph {
+    std::vector<int> owner;
+    std::vector<std::vector<int>> neighbours;  ///< increasing index
+  };
+
+  RegionGraph regionGraph() const {
+    RegionGraph result;
+    result.owner.assign(graph_.cellCount(), -1);
+    for (int i = robots_ - 1; i >= 0; --i) {
+      for (VertexId v : regions_[i]) result.owner[v] = i;
+    }
+    result.neighbours.assign(robots_, std::vector<int>());
+    for (VertexId v : graph_.vertices()) {
+      const int a = result.owner[v];
+      if (a < 0) continue;
+      for (VertexId w : graph_.neighbours(v)) {
+        const int b = result.owner[w];
+        if (b >= 0 && b != a) result.neighbours[a].push_back(b);
+      }
+    }
+    for (std::vector<int>& n : result.neighbours) {
+      std::sort(n.begin(), n.end());
+      n.erase(std::unique(n.begin(), n.end()), n.end());
+    }
+    return result;
+  }
+
+  /// Paths source .. target in the region graph (breadth-first, neighbours by increasing tour length) to the
+  /// `count` nearest regions whose tour is shorter than the source's by more than 2 moves (fewest hops first, then
+  /// shortest tour), at most kMaxChainHops hops, through regions small enough for one matrix.
+  std::vector<std::vector<int>> chainPaths(const RegionGraph& regions, int source, int count) const {
+    std::vector<int> parent(static_cast<std::size_t>(robots_), -2);
+    std::vector<int> hops(static_cast<std::size_t>(robots_), 0);
+    std::vector<int> queue{source};
+    parent[source] = -1;
+    std::vector<std::pair<std::pair<int, long>, int>> targets;
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const int a = queue[head];
+      if (a != source && tours_[a].length + 2 < tours_[source].length &&
+          static_cast<int>(regions_[a].size()) < kMaxRegionMatrixVertices) {
+        targets.push_back({{hops[a], tours_[a].length}, a});
+      }
+      if (hops[a] >= kMaxChainHops) continue;
+      std::vector<int> next = regions.neighbours[a];
+      std::stable_sort(next.begin(), next.end(), [&](int x, int y) { return tours_[x].length < tours_[y].length; });
+      for (int b : next) {
+        if (parent[b] != -2 || static_cast<int>(regions_[b].size()) > kMaxRegionMatrixVertices) continue;
+        parent[b] = a;
+        hops[b] = hops[a] + 1;
+        queue.push_back(b);
+      }
+    }
+    std::stable_sort(targets.begin(), targets.end(),
+                     [](const std::pair<std::pair<int, long>, int>& x, const std::pair<std::pair<int, long>, int>& y) {
+                       return x.first < y.first;
+                     });
+    std::vector<std::vector<int>> paths;
+    for (std::size_t t = 0; t < targets.size() && static_cast<int>(paths.size()) < count; ++t) {
+      std::vector<int> path;
+      for (int a = targets[t].second; a >= 0; a = parent[a]) path.push_back(a);
+      std::reverse(path.begin(), path.end());
+      paths.push_back(std::move(path));
+    }
+    return paths;
+  }
+
+  /// Moves `cells` cells along `path` (each region gives the cells nearest to the next one, breadth-first from
+  /// their common border, plus whatever that cuts off from its start), re-solves the tours of the path's regions
+  /// and keeps the result when leximax-shorter (true).
+  bool tryChain(const RegionGraph& regions, const std::vector<int>& path, long cells, std::uint32_t seed) {
+    std::vector<int> owner = regions.owner;
+    std::vector<char> is_start(graph_.cellCount(), 0);
+    for (VertexId s : starts_) is_start[s] = 1;
+    std::vector<int> mark(graph_.cellCount(), -1);  // BFS marks, by step
+    for (std::size_t j = 0; j + 1 < path.size(); ++j) {
+      const int a = path[j];
+      const int b = path[j + 1];
+      // Breadth-first from a's cells next to b, within a, never through a start.
+      std::vector<VertexId> order;
+      for (VertexId v : regions_[a]) {
+        if (owner[v] != a || is_start[v]) continue;
+        for (VertexId w : graph_.neighbours(v)) {
+          if (owner[w] == b) {
+            order.push_back(v);
+            mark[v] = static_cast<int>(j);
+            break;
+          }
+        }
+      }
+      for (std::size_t head = 0; head < order.size() && static_cast<long>(order.size()) < cells; ++head) {
+        for (VertexId w : graph_.neighbours(order[head])) {
+          if (owner[w] == a && !is_start[w] && mark[w] != static_cast<int>(j)) {
+            mark[w] = static_cast<int>(j);
+            order.push_back(w);
+          }
+        }
+      }
+      if (order.empty()) return false;
+      if (static_cast<long>(order.size()) > cells) order.resize(static_cast<std::size_t>(cells));
+      for (VertexId v : order) owner[v] = b;
+      // Whatever a's start no longer reaches goes to b as well (it touches the moved cells).
+      std::vector<char> reached(graph_.cellCount(), 0);
+      std::vector<VertexId> stack{starts_[a]};
+      reached[starts_[a]] = 1;
+      long kept_cells = 0;
+      while (!stack.empty()) {
+        const VertexId v = stack.back();
+        stack.pop_back();
+        ++kept_cells;
+        for (VertexId w : graph_.neighbours(v)) {
+          if (owner[w] == a && !reached[w]) {
+            reached[w] = 1;
+            stack.push_back(w);
+          }
+        }
+      }
+      long moved = static_cast<long>(order.size());
+      for (VertexId v : regions_[a]) {
+        if (owner[v] == a && !reached[v] && v != starts_[a]) {
+          owner[v] = b;
+          ++moved;
+        }
+      }
+      // cells a got from the previous step are in `owner` but not in regions_[a]: check them too
+      if (j > 0) {
+        for (VertexId v : regions_[path[j - 1]]) {
+          if (owner[v] == a && !reached[v]) {
+            owner[v] = b;
+            ++moved;
+          }
+        }
+      }
+      if (moved > 2 * cells + 2 || kept_cells < 2) return false;
+    }
+    // The path's new regions (a shared start stays in every region that had it).
+    std::vector<std::vector<VertexId>> changed(path.size());
+    std::vector<int> slot(static_cast<std::size_t>(robots_), -1);
+    for (std::size_t j = 0; j < path.size(); ++j) slot[path[j]] = static_cast<int>(j);
+    for (int a : path) {
+      for (VertexId v : regions_[a]) {
+        if (owner[v] >= 0 && slot[owner[v]] >= 0) changed[slot[owner[v]]].push_back(v);
+      }
+    }
+    for (std::size_t j = 0; j < path.size(); ++j) {
+      changed[j].push_back(starts_[path[j]]);
+      std::sort(changed[j].begin(), changed[j].end());
+      changed[j].erase(std::unique(changed[j].begin(), changed[j].end()), changed[j].end());
+      if (static_cast<int>(changed[j].size()) > kMaxRegionMatrixVertices) return false;
+    }
+    // Re-solve every tour of the path.
+    std::vector<RegionTour> tours(path.size());
+    std::vector<std::unique_ptr<RegionMatrix>> matrices(path.size());
+    ++chains_tried_;
+    parallelFor(static_cast<int>(path.size()), threads_, [&](int j, int) {
+      if (deadline_.passed()) return;
+      matrices[j].reset(new RegionMatrix(graph_, changed[j]));
+      tours[j] = resolvedTour(*matrices[j], tours_[path[j]].tour, starts_[path[j]], seed + static_cast<std::uint32_t>(j));
+    });
+    if (deadline_.passed()) return false;  // cut short: dropped
+    std::vector<long> before;
+    std::vector<long> after;
+    for (int i = 0; i < robots_; ++i) {
+      before.push_back(tours_[i].length);
+      after.push_back(slot[i] >= 0 ? tours[slot[i]].length : tours_[i].length);
+    }
+    std::sort(before.rbegin(), before.rend());
+    std::sort(after.rbegin(), after.rend());
+    if (!(after < before)) return false;
+    for (std::size_t j = 0; j < path.size(); ++j) {
+      const int i = path[j];
+      regions_[i] = std::move(changed[j]);
+      tours_[i] = std::move(tours[j]);
+      keys_[i] = next_key_++;
+      matrices_.put(keys_[i], std::move(matrices[j]));
+    }
+    ++chains_kept_;
+    return true;
+  }
+
+  /// A region's tour after a chain: `previous` without the vertices that left, the new ones inserted at their
+  /// cheapest place, then improveSingleTour with kChainKicksPerVertex kicks per vertex.
+  RegionTour resolvedTour(const RegionMatrix& matrix, const Path& previous, VertexId start, std::uint32_t seed) const {
+    const NavigationGraph& sub = matrix.sub;
+    std::vector<char> in_tour(graph_.cellCount(), 0);
+    Path tour{start};
+    in_tour[start] = 1;
+    for (VertexId v : previous) {
+      if (sub.isVertex(v) && !in_tour[v]) {
+        in_tour[v] = 1;
+        tour.push_back(v);
+      }
+    }
+    tour.push_back(start);
+    for (VertexId v : sub.vertices()) {
+      if (in_tour[v]) continue;
+      in_tour[v] = 1;
+      const int dv = sub.denseIndex(v);
+      std::size_t best = 1;
+      long best_cost = std::numeric_limits<long>::max();
+      for (std::size_t k = 1; k < tour.size(); ++k) {
+        const int du = sub.denseIndex(tour[k - 1]);
+        const int dw = sub.denseIndex(tour[k]);
+        const long cost = static_cast<long>(matrix.paths.denseDistance(du, dv)) + matrix.paths.denseDistance(dv, dw) -
+                          matrix.paths.denseDistance(du, dw);
+        if (cost < best_cost) {
+          best_cost = cost;
+          best = k;
+        }
+      }
+      tour.insert(tour.begin() + static_cast<std::ptrdiff_t>(best), v);
+    }
+    TourSearchOptions options;
+    options.time_limit_s = std::max(0.0, deadline_.secondsLeft());
+    options.max_kicks = kChainKicksPerVertex * sub.vertexCount();
+    options.seed = seed;
+    RegionTour result;
+    result.tour = std::move(tour);
+    improveSingleTour(&result.tour, matrix.paths, options);
+    result.walk = expandTour(result.tour, matrix.paths);
+    result.length = pathLength(result.walk);
+    return result;
   }
 
   /// The deadline of one round of boundary moves: a share of the reference budget, or the run's own deadline when
@@ -577,8 +883,12 @@ class PartitionSearch {
   std::vector<RegionTour> tours_;
   RegionMatrixCache matrices_;
   std::vector<int> keys_;  ///< cache key of each region's current cells
-  const int bound_;        ///< the counting part of closedWalkLowerBound (cheap on large maps)
+  const int bound_;        ///< options_.lower_bound, else the counting part of closedWalkLowerBound
   std::uint32_t slices_ = 0;
+  long first_longest_ = 0;
+  int chains_tried_ = 0;
+  int chains_kept_ = 0;
+  int next_key_ = 1 << 30;  ///< cache keys of regions changed by chains
   int move_halvings_ = 0;  ///< halvings of the next round's move cap (rounds dropped in a row)
 };
 

@@ -98,6 +98,7 @@ TEST(PlanPartitioned, MovesCellsIntoARegionSealedInByGrowth) {
   EXPECT_GE(grown[0].size(), 25u);
   PartitionOptions options;
   options.time_limit_s = 2.0;  // ends long before: the moves must not be cut by a loaded machine
+  options.max_cycles = 0;      // the first phases only (the anytime cycles' chains would move cells too)
   options.rebalance_by_length = false;
   const OfflinePlan plan = planPartitioned(graph, starts, options);
   EXPECT_EQ(plan.status, PlanStatus::kComplete);
@@ -133,14 +134,15 @@ TEST(PlanPartitioned, SplitsARegionTooLargeForOneMatrix) {
 }
 
 TEST(PlanPartitioned, SmallMapsDependOnlyOnTheSeedAndComeCloseToTheBound) {
-  // A free 20x20 room with 4 spread starts: the search ends long before the generous budget (the longest tour
-  // reaches its region's bound or stops improving), so two runs with one seed give the same walks; the longest
-  // walk is within 10 % of the proven bound (400 cells / 4 robots: at least 100 moves each).
+  // A free 20x20 room with 4 spread starts: the search ends long before the generous budget (at the cycle cap,
+  // or earlier near the bound), so two runs with one seed give the same walks; the longest walk is within 10 %
+  // of the proven bound (400 cells / 4 robots: at least 100 moves each).
   const NavigationGraph graph(GridMap(20, 20));
   const AllPairsPaths d(graph);
   const std::vector<VertexId> starts = farthestPointStarts(graph, 4);
   PartitionOptions options;
   options.time_limit_s = 30.0;
+  options.max_cycles = 6;
   const OfflinePlan first = planPartitioned(graph, starts, options);
   const OfflinePlan second = planPartitioned(graph, starts, options);
   EXPECT_TRUE(isValidClosedCoverage(graph, starts, first.walks));

@@ -33,6 +33,15 @@ std::vector<VertexId> farthestPointStarts(const NavigationGraph& graph, int coun
 /// Largest region planned with one dense distance matrix (2 bytes per pair: 32 MB).
 constexpr int kMaxRegionMatrixVertices = 4000;
 
+/// What planPartitioned did (filled when PartitionOptions::stats is given: tests and benchmarks).
+struct PartitionStats {
+  int cycles = 0;          ///< anytime cycles completed
+  int bound = 0;           ///< the lower bound the stop rule compared with [moves]
+  long first_longest = 0;  ///< longest tour after the first construction [moves]
+  int chains_tried = 0;    ///< ejection chains whose tours were re-solved
+  int chains_kept = 0;     ///< of them, kept (the plan got leximax-shorter)
+};
+
 /// Options of planPartitioned.
 struct PartitionOptions {
   double time_limit_s = 30.0;       ///< overall budget [s] (regions, tours and their local search)
@@ -44,6 +53,9 @@ struct PartitionOptions {
   bool work_only = false;           ///< phases limited by work only (kicks, moves, rounds, stall counts), not by
                                     ///< shares of the budget, and monotone in the budget (see planPartitioned)
   int max_cycles = -1;              ///< cap on the anytime cycles after the first phases (-1: none)
+  int lower_bound = 0;              ///< the plan's lower bound for the stop rule [moves] (e.g. closedWalkLowerBound's
+                                    ///< value; 0: the counting bound, computed here)
+  PartitionStats* stats = nullptr;  ///< filled at the end when given
 };
 
 /// Partition-first planner: grows regions (growBalancedRegions), regrowing `balance_iterations` times with
