@@ -173,38 +173,100 @@ GridMap roomsMap(int rooms, int closed) {
   return map;
 }
 
+/// Open areas of `side` x `side` cells in a grid of `areas` x `areas`, each joined to its right and lower
+/// neighbour by a passage of `width` cells in the middle of the wall between them (the passages maps of
+/// scripts/structured_maps.py in small).
+GridMap passagesMap(int areas, int side, int width) {
+  const int size = areas * (side + 1) - 1;
+  GridMap map(size, size);
+  for (int r = 0; r < size; ++r) {
+    for (int c = 0; c < size; ++c) {
+      const bool wall_row = r % (side + 1) == side;
+      const bool wall_col = c % (side + 1) == side;
+      if (!wall_row && !wall_col) continue;
+      const int along = wall_row ? c % (side + 1) : r % (side + 1);
+      const bool passage = !(wall_row && wall_col) && along >= (side - width) / 2 && along < (side - width) / 2 + width;
+      if (!passage) map.setBlocked(map.idOf(r, c), true);
+    }
+  }
+  return map;
+}
+
 TEST(PlanPartitioned, WorkOnlyIsMonotoneInItsCyclesAndReproducible) {
   // With work_only (the CLI's partition), every phase is counted in work and the budget only ends the anytime
   // cycles (here a cycle cap stands for it, the budget unbounded): a run allowed more cycles passes through the
-  // same states first and keeps only shorter ones, so its longest tour is never longer, and one cap gives one
-  // plan. Rooms with doors and dead ends, 2 and 4 spread starts.
+  // same states first and keeps only leximax-shorter ones (continuations, ejection chains, partitions by
+  // measured lengths), so its longest tour is never longer, and one cap gives one plan. Rooms with doors and dead
+  // ends, and open areas joined by narrow passages; 2, 4 and 9 spread starts.
   int shortened = 0;
-  for (int closed : {2, 5}) {
-    const NavigationGraph graph(roomsMap(5, closed));
-    for (int robots : {2, 4}) {
+  int chains_kept = 0;
+  const std::vector<GridMap> maps = {roomsMap(5, 2), roomsMap(5, 5), passagesMap(4, 7, 2)};
+  for (std::size_t m = 0; m < maps.size(); ++m) {
+    const NavigationGraph graph(maps[m]);
+    for (int robots : {2, 4, 9}) {
+      if (robots == 9 && m < 2) continue;  // (time)
       const std::vector<VertexId> starts = farthestPointStarts(graph, robots);
       PartitionOptions options;
       options.time_limit_s = std::numeric_limits<double>::infinity();
       options.work_only = true;
       long previous = -1;
-      for (int cycles = 0; cycles <= 3; ++cycles) {
+      for (int cycles = 0; cycles <= 4; ++cycles) {
+        PartitionStats stats;
+        options.stats = &stats;
         options.max_cycles = cycles;
         const OfflinePlan plan = planPartitioned(graph, starts, options);
         ASSERT_TRUE(isValidClosedCoverage(graph, starts, plan.walks)) << robots << " robots, cycles " << cycles;
         const long longest = computePathMetrics(plan.walks).max_length;
         if (previous >= 0) {
-          EXPECT_LE(longest, previous) << "closed " << closed << ", " << robots << " robots, cycles " << cycles;
+          EXPECT_LE(longest, previous) << "map " << m << ", " << robots << " robots, cycles " << cycles;
           shortened += longest < previous ? 1 : 0;
         }
-        if (cycles == 1 || cycles == 3) {
+        if (cycles == 1 || cycles == 4) {
           EXPECT_EQ(planPartitioned(graph, starts, options).walks, plan.walks) << robots << " robots, cycles " << cycles;
         }
+        if (cycles == 4) chains_kept += stats.chains_kept;
         previous = longest;
       }
     }
   }
-  // Not vacuous: more cycles did shorten some plans.
+  // Not vacuous: more cycles did shorten some plans, and some chains were kept.
   EXPECT_GE(shortened, 3);
+  EXPECT_GE(chains_kept, 1);
+}
+
+TEST(PlanPartitioned, GoesOnWhileAboveTheNearBoundAndStopsNearIt) {
+  // Far above the bound the anytime cycles do not stop for want of progress: with a bound far below any plan
+  // (2 moves, still a valid lower bound) every allowed cycle runs. Given the plan's own longest tour as the
+  // bound, the plan is within 1.05 of it and the search stops after a few fruitless cycles.
+  const NavigationGraph graph(passagesMap(4, 7, 2));
+  const std::vector<VertexId> starts = farthestPointStarts(graph, 6);
+  PartitionOptions options;
+  options.time_limit_s = std::numeric_limits<double>::infinity();
+  options.work_only = true;
+  options.max_cycles = 30;
+  options.lower_bound = 2;
+  PartitionStats far;
+  options.stats = &far;
+  const OfflinePlan plan = planPartitioned(graph, starts, options);
+  ASSERT_TRUE(isValidClosedCoverage(graph, starts, plan.walks));
+  EXPECT_EQ(far.cycles, 30);
+  EXPECT_EQ(far.bound, 2);
+  const long longest = computePathMetrics(plan.walks).max_length;
+  EXPECT_LE(longest, far.first_longest);
+  options.lower_bound = static_cast<int>(longest) - 2;  // the plan ends within 1.05 of it
+  ASSERT_LE(longest, 1.05 * options.lower_bound);
+  PartitionStats near;
+  options.stats = &near;
+  planPartitioned(graph, starts, options);
+  EXPECT_LT(near.cycles, far.cycles);
+  EXPECT_GE(near.cycles, 3);
+  // The default bound is the counting bound: even ceil((|V| - k) / N) + 1.
+  options.lower_bound = 0;
+  options.max_cycles = 0;
+  PartitionStats counting;
+  options.stats = &counting;
+  planPartitioned(graph, starts, options);
+  EXPECT_EQ(counting.bound, closedWalkLowerBound(graph, starts, AllPairsPaths(graph)).counting);
 }
 
 TEST(PlanPartitioned, ReportsUnreachableCells) {
