@@ -47,7 +47,7 @@ constexpr double kNearBound = 1.05;
 constexpr int kMaxEscalation = 3;
 /// Ejection chains: regions on the path from a source to a target in the region adjacency graph [hops, at most].
 constexpr int kMaxChainHops = 6;
-/// Targets tried per source and escalation level (level e: kChainTargets + e), and sources per round.
+/// Targets tried per source and sources per round, at escalation level e: kChainTargets + e and kChainSources + e.
 constexpr int kChainTargets = 2;
 constexpr int kChainSources = 3;
 /// Kicks per region vertex of a re-solved tour of a chain.
@@ -582,8 +582,8 @@ class PartitionSearch {
     return false;
   }
 
-  /// Rounds of ejection chains (partition_planner.h): from the longest tours (up to kChainSources of them, longest
-  /// first) cells pass along a path of neighbouring regions to a shorter one; the regions on the path get
+  /// Rounds of ejection chains (partition_planner.h): from the longest tours (up to kChainSources + level of them,
+  /// longest first) cells pass along a path of neighbouring regions to a shorter one; the regions on the path get
   /// re-solved tours (their old tours with the cells that left dropped and those that came inserted, then
   /// kChainKicksPerVertex kicks per vertex) and the chain is kept when the sorted lengths get leximax-shorter.
   /// After a kept chain the round starts again from the new longest tour; at most kChainAttemptsPerRobot x N
@@ -598,7 +598,7 @@ class PartitionSearch {
       std::iota(order.begin(), order.end(), 0);
       std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return tours_[a].length > tours_[b].length; });
       const RegionGraph regions = regionGraph();
-      for (int k = 0; k < std::min(kChainSources, robots_) && !kept && attempts < attempts_cap; ++k) {
+      for (int k = 0; k < std::min(kChainSources + level, robots_) && !kept && attempts < attempts_cap; ++k) {
         const int source = order[k];
         if (static_cast<int>(regions_[source].size()) > kMaxRegionMatrixVertices) continue;
         for (const std::vector<int>& path : chainPaths(regions, source, kChainTargets + level)) {

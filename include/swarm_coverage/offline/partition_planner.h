@@ -71,10 +71,20 @@ struct PartitionOptions {
 /// up to 3 rounds, each only if the previous round's duration still fits before 95 % of the budget; a dropped round
 /// halves the next round's cap on moved cells (|V| / 10, down to |V| / 640, then |V| / 10 again). Boundary moves
 /// are applied in batches (one scan of the most loaded region per batch), each round of them for at most 15 % of
-/// the budget. The rest of the budget goes in slices (4
-/// kicks per vertex) to whichever tour is longest, continuing its search (the min-max objective: only the longest tour
-/// counts), until the budget ends, the longest tour meets its region's bound (|R_i| rounded up to even) or 4 slices in
-/// a row did not shorten their tour; a small map's plan thus depends only on the seed unless the budget ends first. A
+/// the budget. The rest of the budget goes in anytime cycles. A cycle (1) continues whichever tour is longest in
+/// slices of 4 x 2^e kicks per vertex (the min-max objective: only the longest tour counts) until 4 slices in a row did
+/// not shorten it; (2) runs ejection chains: from the longest tours, cells pass along a path of neighbouring regions
+/// (region adjacency graph, breadth-first, at most 6 hops) to a region with a shorter tour, each region giving the
+/// cells nearest to the next one, so that the intermediate regions keep their size while the work moves to the short
+/// end; the tours of the path's regions are re-solved (the old tour without the cells that left, the new ones at their
+/// cheapest insertion, then 3 kicks per vertex) and the chain is kept when the sorted tour lengths get
+/// leximax-shorter (this passes work across the narrow passages that two-region boundary moves cannot); (3) one
+/// round of boundary moves by measured lengths. A cycle that does not shorten the longest tour escalates the next
+/// one (level e = 0..3, then 0 again, with new seeds: more kicks, more chain targets). The cycles stop when the
+/// budget ends, the plan meets its lower bound (`lower_bound`, else the counting bound) or the longest tour its
+/// region's bound (|R_i| rounded up to even), or, once within 1.05 of the lower bound, after 3 cycles in a row that
+/// did not shorten the longest tour; far from the bound they go on while the budget lasts (with neither a budget nor
+/// a cycle cap, they stop after 12 such cycles). A
 /// region larger than kMaxRegionMatrixVertices is split the same way into sub-regions seeded at its start and at
 /// farthest points; its tour is the closed tour of the start's sub-region followed, for each other sub-region, by the
 /// shortest walk from the start to its seed, its closed tour and the walk back. Vertices no start reaches are left out
@@ -86,9 +96,10 @@ struct PartitionOptions {
 /// never cut (a plan is always returned; it took 0.25-1.9 s on the 15k-48k-cell maps of docs/benchmarks.md, so a
 /// budget below that is exceeded); then the budget only aborts the step that is running. A cut continuation of the
 /// longest tour is kept when not longer (its kicks keep only what is not longer, so the cut state is never shorter
-/// than the uncut step's result); a cut round of moves by measured lengths is dropped. Each step keeps only a
-/// shorter longest tour, so a run that completes more steps is never longer, and with `max_cycles` below what the
-/// budget reaches the plan depends only on the seed.
+/// than the uncut step's result); a cut round of moves by measured lengths, and a cut chain, is dropped. Each step
+/// keeps only a plan that is not longer (a shorter longest tour, or for a chain leximax-shorter sorted lengths), so
+/// a run that completes more steps is never longer, and with `max_cycles` below what the budget reaches the plan
+/// depends only on the seed.
 /// @throw std::invalid_argument if there are no starts or a start is not a vertex.
 OfflinePlan planPartitioned(const NavigationGraph& graph, const std::vector<VertexId>& starts,
                             const PartitionOptions& options = PartitionOptions());
