@@ -527,8 +527,9 @@ class PartitionSearch {
   }
 
   /// One round of boundary moves with each region's load = its tour's length per cell x its cells (dead ends
-  /// and ragged borders cost extra moves), new first tours for the regions that changed; the new partition is
-  /// kept (true) only if its longest tour is shorter.
+  /// and ragged borders cost extra moves), new tours for the regions that changed (in the anytime cycles re-solved
+  /// from their old tours where one matrix holds them); the new partition is kept (true) only if its longest tour
+  /// is shorter.
   bool rebalanceByLength(int round) {
     std::vector<double> ratio(robots_, 1.0);
     for (int i = 0; i < robots_; ++i) {
@@ -546,7 +547,23 @@ class PartitionSearch {
     }
     if (changed.empty()) return false;
     std::vector<RegionTour> tours = tours_;
-    planFirstTours(regions, changed, &tours);
+    // In the anytime cycles, regions small enough for one matrix, before and after, continue from their old tours
+    // (as after a chain); the others, and every region in the first rounds, get new first tours.
+    std::vector<int> fresh;
+    std::vector<int> warm;
+    for (int i : changed) {
+      const bool small = round > kRebalanceRounds && static_cast<int>(regions[i].size()) <= kMaxRegionMatrixVertices &&
+                         static_cast<int>(regions_[i].size()) <= kMaxRegionMatrixVertices;
+      (small ? warm : fresh).push_back(i);
+    }
+    planFirstTours(regions, fresh, &tours);
+    parallelFor(static_cast<int>(warm.size()), threads_, [&](int k, int) {
+      const int i = warm[k];
+      if (options_.work_only && deadline_.passed()) return;
+      const RegionMatrix matrix(graph_, regions[i]);
+      tours[i] = resolvedTour(matrix, tours_[i].tour, starts_[i],
+                              options_.seed + static_cast<std::uint32_t>(i) + 7u * static_cast<std::uint32_t>(round));
+    });
     // A step the budget cut short (work_only) is dropped: its regions and tours are not the uncut step's.
     if (options_.work_only && deadline_.passed()) return false;
     if (longestOf(tours) >= longest()) {

@@ -79,7 +79,8 @@ struct PartitionOptions {
 /// end; the tours of the path's regions are re-solved (the old tour without the cells that left, the new ones at their
 /// cheapest insertion, then 3 kicks per vertex) and the chain is kept when the sorted tour lengths get
 /// leximax-shorter (this passes work across the narrow passages that two-region boundary moves cannot); (3) one
-/// round of boundary moves by measured lengths. A cycle that does not shorten the longest tour escalates the next
+/// round of boundary moves by measured lengths, whose changed regions' tours are re-solved from their old ones
+/// like a chain's (regions up to kMaxRegionMatrixVertices cells). A cycle that does not shorten the longest tour escalates the next
 /// one (level e = 0..3, then 0 again, with new seeds: more kicks, more chain targets). The cycles stop when the
 /// budget ends, the plan meets its lower bound (`lower_bound`, else the counting bound) or the longest tour its
 /// region's bound (|R_i| rounded up to even), or, once within 1.05 of the lower bound, after 3 cycles in a row that
