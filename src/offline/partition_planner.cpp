@@ -604,7 +604,8 @@ class PartitionSearch {
   /// re-solved tours (their old tours with the cells that left dropped and those that came inserted, then
   /// kChainKicksPerVertex kicks per vertex) and the chain is kept when the sorted lengths get leximax-shorter.
   /// After a kept chain the round starts again from the new longest tour; at most kChainAttemptsPerRobot x N
-  /// attempts. Regions above kMaxRegionMatrixVertices take no part. A chain the budget cut short is dropped.
+  /// attempts; a chain whose cells cannot be moved breadth-first is tried again with simple points (tryChain).
+  /// Regions above kMaxRegionMatrixVertices take no part. A chain the budget cut short is dropped.
   void chainsFromLongest(int level, int cycle) {
     const int attempts_cap = kChainAttemptsPerRobot * robots_;
     int attempts = 0;
@@ -627,8 +628,11 @@ class PartitionSearch {
             const long moved = cells >> halving;
             if (moved < 1 || (halving > 0 && moved == (cells >> (halving - 1)))) break;
             ++attempts;
-            kept = tryChain(regions, path, moved, options_.seed + 104729u * static_cast<std::uint32_t>(cycle + 1) +
-                                                       static_cast<std::uint32_t>(attempts));
+            const std::uint32_t seed =
+                options_.seed + 104729u * static_cast<std::uint32_t>(cycle + 1) + static_cast<std::uint32_t>(attempts);
+            int status = tryChain(regions, path, moved, /*simple=*/false, seed);
+            if (status < 0) status = tryChain(regions, path, moved, /*simple=*/true, seed);
+            kept = status > 0;
             if (deadline_.passed()) return;
           }
           if (kept || attempts >= attempts_cap) break;
@@ -705,9 +709,12 @@ class PartitionSearch {
   }
 
   /// Moves `cells` cells along `path` (each region gives the cells nearest to the next one, breadth-first from
-  /// their common border, plus whatever that cuts off from its start), re-solves the tours of the path's regions
-  /// and keeps the result when leximax-shorter (true).
-  bool tryChain(const RegionGraph& regions, const std::vector<int>& path, long cells, std::uint32_t seed) {
+  /// their common border, plus whatever that cuts off from its start, at most 2 x cells + 2), re-solves the tours of
+  /// the path's regions and keeps the result when leximax-shorter. With `simple`, each region gives its cells one at a time, each a simple point of the region as it is by then
+  /// and next to the receiver, so that nothing is cut off. Returns 1 when kept, 0 when re-solved and dropped, -1
+  /// when the cells could not be moved.
+  int tryChain(const RegionGraph& regions, const std::vector<int>& path, long cells, bool simple,
+               std::uint32_t seed) {
     std::vector<int> owner = regions.owner;
     std::vector<char> is_start(graph_.cellCount(), 0);
     for (VertexId s : starts_) is_start[s] = 1;
@@ -727,17 +734,38 @@ class PartitionSearch {
           }
         }
       }
-      for (std::size_t head = 0; head < order.size() && static_cast<long>(order.size()) < cells; ++head) {
-        for (VertexId w : graph_.neighbours(order[head])) {
-          if (owner[w] == a && !is_start[w] && mark[w] != static_cast<int>(j)) {
-            mark[w] = static_cast<int>(j);
-            order.push_back(w);
+      long taken = 0;
+      if (simple) {
+        auto inside_a = [&](VertexId u) { return owner[u] == a || u == starts_[a]; };
+        for (std::size_t head = 0; head < order.size() && taken < cells; ++head) {
+          const VertexId v = order[head];
+          if (owner[v] != a || !isSimplePoint(graph_.map(), v, inside_a)) continue;
+          bool touches_b = false;
+          for (VertexId w : graph_.neighbours(v)) touches_b = touches_b || owner[w] == b;
+          if (!touches_b) continue;
+          owner[v] = b;
+          ++taken;
+          for (VertexId w : graph_.neighbours(v)) {
+            if (owner[w] == a && !is_start[w] && mark[w] != static_cast<int>(j)) {
+              mark[w] = static_cast<int>(j);
+              order.push_back(w);
+            }
           }
         }
+      } else {
+        for (std::size_t head = 0; head < order.size() && static_cast<long>(order.size()) < cells; ++head) {
+          for (VertexId w : graph_.neighbours(order[head])) {
+            if (owner[w] == a && !is_start[w] && mark[w] != static_cast<int>(j)) {
+              mark[w] = static_cast<int>(j);
+              order.push_back(w);
+            }
+          }
+        }
+        if (static_cast<long>(order.size()) > cells) order.resize(static_cast<std::size_t>(cells));
+        for (VertexId v : order) owner[v] = b;
+        taken = static_cast<long>(order.size());
       }
-      if (order.empty()) return false;
-      if (static_cast<long>(order.size()) > cells) order.resize(static_cast<std::size_t>(cells));
-      for (VertexId v : order) owner[v] = b;
+      if (taken == 0) return -1;
       // Whatever a's start no longer reaches goes to b as well (it touches the moved cells).
       std::vector<char> reached(graph_.cellCount(), 0);
       std::vector<VertexId> stack{starts_[a]};
@@ -754,7 +782,7 @@ class PartitionSearch {
           }
         }
       }
-      long moved = static_cast<long>(order.size());
+      long moved = taken;
       for (VertexId v : regions_[a]) {
         if (owner[v] == a && !reached[v] && v != starts_[a]) {
           owner[v] = b;
@@ -770,7 +798,7 @@ class PartitionSearch {
           }
         }
       }
-      if (moved > 2 * cells + 2 || kept_cells < 2) return false;
+      if (moved > 2 * cells + 2 || kept_cells < 2) return -1;
     }
     // The path's new regions (a shared start stays in every region that had it).
     std::vector<std::vector<VertexId>> changed(path.size());
@@ -785,7 +813,7 @@ class PartitionSearch {
       changed[j].push_back(starts_[path[j]]);
       std::sort(changed[j].begin(), changed[j].end());
       changed[j].erase(std::unique(changed[j].begin(), changed[j].end()), changed[j].end());
-      if (static_cast<int>(changed[j].size()) > kMaxRegionMatrixVertices) return false;
+      if (static_cast<int>(changed[j].size()) > kMaxRegionMatrixVertices) return -1;
     }
     // Re-solve every tour of the path.
     std::vector<RegionTour> tours(path.size());
@@ -796,7 +824,7 @@ class PartitionSearch {
       matrices[j].reset(new RegionMatrix(graph_, changed[j]));
       tours[j] = resolvedTour(*matrices[j], tours_[path[j]].tour, starts_[path[j]], seed + static_cast<std::uint32_t>(j));
     });
-    if (deadline_.passed()) return false;  // cut short: dropped
+    if (deadline_.passed()) return 0;  // cut short: dropped
     std::vector<long> before;
     std::vector<long> after;
     for (int i = 0; i < robots_; ++i) {
@@ -805,7 +833,7 @@ class PartitionSearch {
     }
     std::sort(before.rbegin(), before.rend());
     std::sort(after.rbegin(), after.rend());
-    if (!(after < before)) return false;
+    if (!(after < before)) return 0;
     for (std::size_t j = 0; j < path.size(); ++j) {
       const int i = path[j];
       regions_[i] = std::move(changed[j]);
@@ -814,7 +842,7 @@ class PartitionSearch {
       matrices_.put(keys_[i], std::move(matrices[j]));
     }
     ++chains_kept_;
-    return true;
+    return 1;
   }
 
   /// A region's tour after a chain: `previous` without the vertices that left, the new ones inserted at their

@@ -75,7 +75,7 @@ struct PartitionOptions {
 /// slices of 4 x 2^e kicks per vertex (the min-max objective: only the longest tour counts) until 4 slices in a row did
 /// not shorten it; (2) runs ejection chains: from the longest tours, cells pass along a path of neighbouring regions
 /// (region adjacency graph, breadth-first, at most 6 hops) to a region with a shorter tour, each region giving the
-/// cells nearest to the next one, so that the intermediate regions keep their size while the work moves to the short
+/// cells nearest to the next one (where that cuts off too much of it, one simple point at a time instead), so that the intermediate regions keep their size while the work moves to the short
 /// end; the tours of the path's regions are re-solved (the old tour without the cells that left, the new ones at their
 /// cheapest insertion, then 3 kicks per vertex) and the chain is kept when the sorted tour lengths get
 /// leximax-shorter (this passes work across the narrow passages that two-region boundary moves cannot); (3) one
