@@ -641,10 +641,11 @@ class PartitionSearch {
     }
   }
 
-  /// Each cell's region (a shared start: the smallest robot index) and the regions' neighbours.
+  /// Each cell's region (a shared start: the smallest robot index) and the regions each one can give cells to.
   struct RegionGraph {
     std::vector<int> owner;
-    std::vector<std::vector<int>> neighbours;  ///< increasing index
+    std::vector<std::vector<int>> neighbours;  ///< regions next to a cell of the region that is no start (so that
+                                               ///< the region can give it to them), increasing index
   };
 
   RegionGraph regionGraph() const {
@@ -654,9 +655,11 @@ class PartitionSearch {
       for (VertexId v : regions_[i]) result.owner[v] = i;
     }
     result.neighbours.assign(robots_, std::vector<int>());
+    std::vector<char> is_start(graph_.cellCount(), 0);
+    for (VertexId s : starts_) is_start[s] = 1;
     for (VertexId v : graph_.vertices()) {
       const int a = result.owner[v];
-      if (a < 0) continue;
+      if (a < 0 || is_start[v]) continue;
       for (VertexId w : graph_.neighbours(v)) {
         const int b = result.owner[w];
         if (b >= 0 && b != a) result.neighbours[a].push_back(b);
