@@ -435,8 +435,8 @@ class PartitionSearch {
     }
     first_longest_ = longest();
     // Anytime: continue the longest tour until it stalls, then ejection chains from the longest tours, then
-    // another partition by the measured lengths; until the budget ends, the plan meets the bound or a tour its
-    // region's bound, or kMaxFruitlessCycles cycles in a row changed nothing while the plan is within kNearBound
+    // another partition by the measured lengths; until the budget ends, the plan meets the bound (one robot: its
+    // tour its region's bound), or kMaxFruitlessCycles cycles in a row changed nothing while the plan is within kNearBound
     // of the bound. Above that, a fruitless cycle escalates the next one (more kicks, more chains; other seeds
     // each cycle). Each step only keeps what is shorter.
     int fruitless = 0;
@@ -445,8 +445,10 @@ class PartitionSearch {
     int cycle = 0;
     for (; !deadline_.passed() && (options_.max_cycles < 0 || cycle < options_.max_cycles); ++cycle) {
       const long before = longest();
+      // A longest tour at its region's bound cannot get shorter by kicks, but its region can by chains (with one
+      // robot nothing else is left to try).
       const bool at_bound = continueLongest(level);
-      if (at_bound) {
+      if (at_bound && robots_ == 1) {
         ++cycle;
         break;
       }

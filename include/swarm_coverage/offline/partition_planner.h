@@ -82,8 +82,8 @@ struct PartitionOptions {
 /// round of boundary moves by measured lengths, whose changed regions' tours are re-solved from their old ones
 /// like a chain's (regions up to kMaxRegionMatrixVertices cells). A cycle that does not shorten the longest tour escalates the next
 /// one (level e = 0..3, then 0 again, with new seeds: more kicks, more chain targets). The cycles stop when the
-/// budget ends, the plan meets its lower bound (`lower_bound`, else the counting bound) or the longest tour its
-/// region's bound (|R_i| rounded up to even), or, once within 1.05 of the lower bound, after 3 cycles in a row that
+/// budget ends, the plan meets its lower bound (`lower_bound`, else the counting bound; with one robot, when its
+/// tour meets its region's bound, |R| rounded up to even), or, once within 1.05 of the lower bound, after 3 cycles in a row that
 /// did not shorten the longest tour; far from the bound they go on while the budget lasts (with neither a budget nor
 /// a cycle cap, they stop after 12 such cycles). A
 /// region larger than kMaxRegionMatrixVertices is split the same way into sub-regions seeded at its start and at
