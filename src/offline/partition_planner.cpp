@@ -866,13 +866,16 @@ class PartitionSearch {
     Path tour{start};
     in_tour[start] = 1;
     for (VertexId v : previous) {
-      if (sub.isVertex(v) && !in_tour[v]) {
+      if (matrix.own[v] && !in_tour[v]) {  // the region's own cells only, not its margin
         in_tour[v] = 1;
         tour.push_back(v);
       }
     }
     tour.push_back(start);
+    long own_cells = 0;
     for (VertexId v : sub.vertices()) {
+      if (!matrix.own[v]) continue;
+      ++own_cells;
       if (in_tour[v]) continue;
       in_tour[v] = 1;
       const int dv = sub.denseIndex(v);
@@ -892,7 +895,7 @@ class PartitionSearch {
     }
     TourSearchOptions options;
     options.time_limit_s = std::max(0.0, deadline_.secondsLeft());
-    options.max_kicks = kChainKicksPerVertex * sub.vertexCount();
+    options.max_kicks = kChainKicksPerVertex * own_cells;
     options.seed = seed;
     RegionTour result;
     result.tour = std::move(tour);

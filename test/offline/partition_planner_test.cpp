@@ -232,6 +232,14 @@ TEST(PlanPartitioned, WorkOnlyIsMonotoneInItsCyclesAndReproducible) {
         options.max_cycles = cycles;
         const OfflinePlan plan = planPartitioned(graph, starts, options);
         ASSERT_TRUE(isValidClosedCoverage(graph, starts, plan.walks)) << robots << " robots, cycles " << cycles;
+        // Each region's tour lists its own cells only (the walks may cross the neighbours' margins).
+        std::vector<int> listed(graph.cellCount(), 0);
+        for (const Path& tour : plan.tours) {
+          for (VertexId v : std::set<VertexId>(tour.begin(), tour.end())) ++listed[v];
+        }
+        for (VertexId v : graph.vertices()) {
+          EXPECT_EQ(listed[v], 1) << "vertex " << v << ", " << robots << " robots, cycles " << cycles;
+        }
         const long longest = computePathMetrics(plan.walks).max_length;
         if (previous >= 0) {
           EXPECT_LE(longest, previous) << "map " << m << ", " << robots << " robots, cycles " << cycles;
