@@ -108,6 +108,10 @@ std::vector<Path> splitGiantTour(const NavigationGraph& graph, const std::vector
 constexpr std::size_t kMaxTransferTour = 600;
 constexpr long kTransferTrialsPerEntry = 8;
 constexpr long kTransferKicksPerEntry = 3;
+/// After the transfers, chains of re-splits from the longest tour (local_search.h, resplitChainsFromLongest): at most
+/// kChainDepth splits per chain, kChainTrialsPerEntry re-solves per entry of the longest tour.
+constexpr long kChainTrialsPerEntry = 8;
+constexpr int kChainDepth = 3;
 
 /// Kicks per tour vertex of polishTours.
 constexpr long kPolishKicksPerVertex = 5;
@@ -201,7 +205,8 @@ class StepBudget {
 /// concatenate its tours and cut the cycle optimally, which shifts work along the chain of neighbouring tours),
 /// then polished tour by tour (polishTours) and searched by improveTours (seed = options.seed + 1009 e + c,
 /// kFirstEpochRounds << e perturbation rounds), then, with several robots, given re-solved transfers from its longest
-/// tour (transferFromLongest, work-capped; the deadline only stops it between trials). Ends when the budget or the step
+/// tour (transferFromLongest, work-capped; the deadline only stops it between trials) and chains of re-splits from it
+/// (resplitChainsFromLongest, the same way). Ends when the budget or the step
 /// cap ends, the longest tour meets `bound`, or after kStallEpochs epochs without a shorter plan once it is within
 /// kNearBound of the bound or an epoch's rounds reach kSaturationRoundsPerVertex x |V|.
 OfflinePlan planImproved(const NavigationGraph& graph, const std::vector<VertexId>& starts, const AllPairsPaths& paths,
@@ -304,6 +309,10 @@ OfflinePlan planImproved(const NavigationGraph& graph, const std::vector<VertexI
         if (longest <= kMaxTransferTour) {
           transferFromLongest(&candidates[c], paths, kTransferTrialsPerEntry * static_cast<long>(longest), deadline,
                               kTransferKicksPerEntry);
+          if (!deadline.passed()) {
+            resplitChainsFromLongest(&candidates[c], paths, kChainTrialsPerEntry * static_cast<long>(longest), deadline,
+                                     kTransferKicksPerEntry, kChainDepth);
+          }
         }
       }
       consider(candidates[c]);  // on the uncut step's path, and that path keeps its best

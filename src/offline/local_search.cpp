@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -415,6 +416,206 @@ int transferFromLongest(std::vector<Path>* tours, const AllPairsPaths& paths, lo
     }
   }
   return applied;
+}
+
+namespace {
+
+/// The chains of resplitChainsFromLongest (local_search.h).
+class ChainResplit {
+ public:
+  ChainResplit(std::vector<Path>* tours, const AllPairsPaths& paths, long max_trials, const Deadline& deadline,
+               long kicks_per_entry, int max_depth)
+      : t_(*tours),
+        paths_(paths),
+        graph_(paths.graph()),
+        max_trials_(max_trials),
+        deadline_(deadline),
+        kicks_per_entry_(kicks_per_entry),
+        max_depth_(max_depth),
+        mark_(static_cast<std::size_t>(graph_.cellCount()), 0),
+        owner_(static_cast<std::size_t>(graph_.cellCount()), -1) {
+    for (const Path& tour : t_) {
+      if (tour.size() < 2 || tour.front() != tour.back()) {
+        throw std::invalid_argument("resplitChainsFromLongest: a tour is not closed");
+      }
+      lengths_.push_back(denseTourLength(tour, paths_));
+    }
+  }
+
+  int run() {
+    int applied = 0;
+    while (t_.size() >= 2 && !exhausted()) {
+      std::fill(owner_.begin(), owner_.end(), -1);
+      for (std::size_t r = 0; r < t_.size(); ++r) {
+        for (VertexId v : t_[r]) owner_[v] = static_cast<int>(r);
+      }
+      const int i = static_cast<int>(std::max_element(lengths_.begin(), lengths_.end()) - lengths_.begin());
+      limit_ = lengths_[i];
+      std::vector<int> chain{i};
+      std::vector<std::pair<int, Path>> changes;
+      if (!unload(i, t_[i], &chain, max_depth_, &changes)) break;
+      for (auto& change : changes) {
+        lengths_[change.first] = denseTourLength(change.second, paths_);
+        t_[change.first] = std::move(change.second);
+      }
+      ++applied;
+    }
+    return applied;
+  }
+
+ private:
+  bool exhausted() const { return trials_ >= max_trials_ || deadline_.passed(); }
+
+  /// Descent, then kicks capped by count (the budget set beyond reach): deterministic and never cut.
+  long resolve(Path* tour) {
+    ++trials_;
+    if (tour->size() >= 4) {
+      TourSearchOptions options;
+      options.time_limit_s = kicks_per_entry_ > 0 ? 1e9 : 0.0;
+      options.max_kicks = kicks_per_entry_ * static_cast<long>(tour->size());
+      improveSingleTour(tour, paths_, options);
+    }
+    return denseTourLength(*tour, paths_);
+  }
+
+  /// The closed tour from `start` through `cells`: the entries of `order` that are in `cells`, in their order, then
+  /// the rest of `cells` where they add least, in the order given.
+  Path tourThrough(VertexId start, const Path& order, const std::vector<VertexId>& cells) {
+    for (VertexId v : cells) mark_[v] = 1;
+    Path tour{start};
+    for (VertexId v : order) {
+      if (v != start && mark_[v] == 1) {
+        tour.push_back(v);
+        mark_[v] = 2;  // kept once
+      }
+    }
+    tour.push_back(start);
+    for (VertexId v : cells) {
+      if (mark_[v] == 1) tour = withCheapestInsertion(tour, v, paths_);
+      mark_[v] = 0;
+    }
+    return tour;
+  }
+
+  /// Brings tour a (now `tour_a`) below limit_ by a split with a neighbouring tour off the chain, that tour in turn
+  /// unloaded further along when the split leaves it at or above limit_ (at most `depth` splits). On success the new
+  /// tours are appended to `changes`.
+  bool unload(int a, const Path& tour_a, std::vector<int>* chain, int depth,
+              std::vector<std::pair<int, Path>>* changes) {
+    const VertexId sa = tour_a.front();
+    std::vector<int> partners;  // the tours next to tour a and off the chain, shortest first
+    for (VertexId v : tour_a) {
+      for (VertexId u : graph_.neighbours(v)) {
+        const int j = owner_[u];
+        if (j >= 0 && t_[j].front() != sa && std::find(chain->begin(), chain->end(), j) == chain->end() &&
+            std::find(partners.begin(), partners.end(), j) == partners.end()) {
+          partners.push_back(j);
+        }
+      }
+    }
+    std::stable_sort(partners.begin(), partners.end(), [&](int x, int y) { return lengths_[x] < lengths_[y]; });
+    for (int j : partners) {
+      const VertexId sj = t_[j].front();
+      std::vector<VertexId> movable;  // tour a's cells but the two starts, each once
+      for (VertexId v : tour_a) {
+        if (v != sa && v != sj && mark_[v] == 0) {
+          mark_[v] = 1;
+          movable.push_back(v);
+        }
+      }
+      // Two rankings of the movable cells, the first `delta` of which go to j: peeled from the boundary with j (grid
+      // steps inside tour a from a cell next to j; the unreached last), and by d(s_j, v) - d(s_a, v) (a bisector);
+      // ties farther from s_a first. The first delta that brings tour a below the limit is that ranking's split.
+      std::vector<long> level(movable.size(), std::numeric_limits<long>::max());
+      {
+        std::vector<VertexId> frontier;
+        std::vector<long> depth_of(static_cast<std::size_t>(graph_.cellCount()), -1);
+        for (VertexId v : movable) {
+          for (VertexId u : graph_.neighbours(v)) {
+            if (owner_[u] == j && depth_of[v] < 0) {
+              depth_of[v] = 0;
+              frontier.push_back(v);
+            }
+          }
+        }
+        for (std::size_t q = 0; q < frontier.size(); ++q) {
+          for (VertexId u : graph_.neighbours(frontier[q])) {
+            if (mark_[u] == 1 && depth_of[u] < 0) {
+              depth_of[u] = depth_of[frontier[q]] + 1;
+              frontier.push_back(u);
+            }
+          }
+        }
+        for (std::size_t k = 0; k < movable.size(); ++k) {
+          if (depth_of[movable[k]] >= 0) level[k] = depth_of[movable[k]];
+        }
+      }
+      for (VertexId v : movable) mark_[v] = 0;
+      for (int ranking = 0; ranking < 2; ++ranking) {
+        std::vector<std::pair<std::pair<long, long>, VertexId>> ranked;
+        for (std::size_t k = 0; k < movable.size(); ++k) {
+          const VertexId v = movable[k];
+          const long to_a = paths_.distance(sa, v);
+          ranked.push_back({{ranking == 0 ? level[k] : paths_.distance(sj, v) - to_a, -to_a}, v});
+        }
+        std::sort(ranked.begin(), ranked.end());
+        std::vector<VertexId> sorted;
+        for (const auto& entry : ranked) sorted.push_back(entry.second);
+        const std::size_t own = sorted.size();
+        for (std::size_t delta = 1; delta <= own; delta = delta < 4 ? delta + 1 : delta + delta / 2) {
+          if (exhausted()) return false;
+          if (delta > 4 && 2 * delta > own) break;
+          const auto cut = sorted.begin() + static_cast<std::ptrdiff_t>(delta);
+          std::vector<VertexId> kept(cut, sorted.end());
+          Path new_a = tourThrough(sa, tour_a, kept);
+          if (resolve(&new_a) >= limit_) continue;
+          if (exhausted()) return false;
+          std::vector<VertexId> given(sorted.begin(), cut);
+          for (VertexId v : t_[j]) {
+            if (v != sj) given.push_back(v);
+          }
+          Path new_j = tourThrough(sj, t_[j], given);
+          const long length_j = resolve(&new_j);
+          if (length_j < limit_) {
+            changes->emplace_back(a, std::move(new_a));
+            changes->emplace_back(j, std::move(new_j));
+            return true;
+          }
+          if (depth > 1) {
+            chain->push_back(j);
+            changes->emplace_back(a, new_a);
+            if (unload(j, new_j, chain, depth - 1, changes)) return true;
+            changes->pop_back();
+            chain->pop_back();
+          }
+          break;
+        }
+      }
+    }
+    return false;
+  }
+
+  std::vector<Path>& t_;
+  const AllPairsPaths& paths_;
+  const NavigationGraph& graph_;
+  const long max_trials_;
+  const Deadline& deadline_;
+  const long kicks_per_entry_;
+  const int max_depth_;
+  std::vector<char> mark_;
+  std::vector<int> owner_;
+  std::vector<long> lengths_;
+  long limit_ = 0;
+  long trials_ = 0;
+};
+
+}  // namespace
+
+int resplitChainsFromLongest(std::vector<Path>* tours, const AllPairsPaths& paths, long max_trials,
+                             const Deadline& deadline, long kicks_per_entry, int max_depth) {
+  if (tours == nullptr) throw std::invalid_argument("resplitChainsFromLongest: no tours");
+  ChainResplit chains(tours, paths, max_trials, deadline, kicks_per_entry, std::max(1, max_depth));
+  return chains.run();
 }
 
 LocalSearchStats improveTours(std::vector<Path>* tours, const AllPairsPaths& paths, const LocalSearchOptions& options) {

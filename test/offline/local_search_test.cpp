@@ -155,6 +155,87 @@ TEST(TransferFromLongest, KeepsCoverageNeverLengthensAndIsReproducible) {
   EXPECT_GE(shortened, 2);
 }
 
+TEST(ResplitChainsFromLongest, MovesABlockOfCellsAtOnce) {
+  // Two rooms of 2x3 cells joined by a door (column 3); robot 0 starts at the left room's corner and was given both
+  // rooms, robot 1 (at the right room's far corner) only its start: 16 vs 0. Blocks of robot 0's cells move to robot 1
+  // until each robot has its own room and robot 0 the door: 8 and 6, the optimum (closed walks on a grid are even,
+  // and two walks of 6 cover at most 12 of the 13 cells).
+  const NavigationGraph graph(gridFromRows({"...#...", "......."}));
+  const AllPairsPaths d(graph);
+  const VertexId s0 = 0;
+  const VertexId s1 = 6;
+  std::vector<Path> tours = {{s0, 1, 2, 9, 10, 11, 4, 5, 12, 13, 8, 7, s0}, {s1, s1}};
+  ASSERT_EQ(tourLength(tours[0], d), 16);
+  EXPECT_GE(resplitChainsFromLongest(&tours, d, 200, Deadline::after(60.0), 3), 1);
+  EXPECT_EQ(tourLength(tours[0], d), 8);
+  EXPECT_EQ(tourLength(tours[1], d), 6);
+  EXPECT_EQ(tours[0].front(), s0);
+  EXPECT_EQ(tours[1].front(), s1);
+  std::vector<Path> walks;
+  for (const Path& t : tours) walks.push_back(expandTour(t, d));
+  EXPECT_TRUE(isValidClosedCoverage(graph, {s0, s1}, walks));
+  // A cap of 0 trials changes nothing.
+  std::vector<Path> untouched = {{s0, 1, 2, 9, 10, 11, 4, 5, 12, 13, 8, 7, s0}, {s1, s1}};
+  EXPECT_EQ(resplitChainsFromLongest(&untouched, d, 0, Deadline::after(60.0)), 0);
+  EXPECT_EQ(tourLength(untouched[0], d), 16);
+}
+
+TEST(ResplitChainsFromLongest, PassesWorkAlongAChainOfTours) {
+  // A 1x15 corridor, starts at 0, 7 and 14; robot 0 has cells 1..6 and robot 1 cells 8..13 (12 and 12), robot 2 none.
+  // Robot 0 can only give cells to robot 1, which then gets longer than 12 (cell 6: 10 and 14), so neither a
+  // transfer nor a chain of one split shortens the plan; with two splits robot 1 passes its far end on to robot 2,
+  // and the chains go on to the optimum 0..4, 5..9, 10..14: 8, 8, 8.
+  const NavigationGraph graph(gridFromRows({"..............."}));
+  const AllPairsPaths d(graph);
+  const std::vector<Path> given = {{0, 1, 2, 3, 4, 5, 6, 0}, {7, 8, 9, 10, 11, 12, 13, 7}, {14, 14}};
+  std::vector<Path> transferred = given;
+  EXPECT_EQ(transferFromLongest(&transferred, d, 200, Deadline::after(60.0), 3), 0);
+  std::vector<Path> one_split = given;
+  EXPECT_EQ(resplitChainsFromLongest(&one_split, d, 200, Deadline::after(60.0), 3, 1), 0);
+  EXPECT_EQ(longest(one_split, d), 12);
+  std::vector<Path> chained = given;
+  EXPECT_GE(resplitChainsFromLongest(&chained, d, 200, Deadline::after(60.0), 3, 2), 1);
+  for (const Path& t : chained) EXPECT_EQ(tourLength(t, d), 8);
+  std::vector<Path> walks;
+  for (const Path& t : chained) walks.push_back(expandTour(t, d));
+  EXPECT_TRUE(isValidClosedCoverage(graph, {0, 7, 14}, walks));
+}
+
+TEST(ResplitChainsFromLongest, KeepsCoverageNeverLengthensAndIsReproducible) {
+  const std::vector<GridMap> maps = {
+      gridFromRows({".....#..", ".##.....", "..#.###.", "........", "###.#...", "....#.#."}),
+      gridFromRows({"..........", ".########.", "..........", "########..", ".........."}),
+      gridFromRows({"...#...#...", "...........", "...#...#...", "##.###.##.#", "...#...#...", "...........",
+                    "...#...#..."}),
+  };
+  int shortened = 0;
+  for (const GridMap& map : maps) {
+    const NavigationGraph graph(map);
+    const AllPairsPaths d(graph);
+    const std::vector<VertexId> vertices = graph.vertices();
+    const std::vector<VertexId> starts = {vertices.front(), vertices.back(), vertices[vertices.size() / 2]};
+    const OfflinePlan greedy = planGreedyFloydWarshallFast(graph, starts, d);
+    long previous_max = longest(greedy.tours, d);
+    std::vector<Path> last;
+    for (long cap : {0L, 2L, 8L, 40L, 400L}) {
+      std::vector<Path> tours = greedy.tours;
+      resplitChainsFromLongest(&tours, d, cap, Deadline::after(60.0), 3);
+      std::vector<Path> again = greedy.tours;
+      resplitChainsFromLongest(&again, d, cap, Deadline::after(60.0), 3);
+      EXPECT_EQ(tours, again) << "cap " << cap;
+      std::vector<Path> walks;
+      for (const Path& t : tours) walks.push_back(expandTour(t, d));
+      EXPECT_TRUE(isValidClosedCoverage(graph, starts, walks)) << "cap " << cap;
+      const long now = longest(tours, d);
+      EXPECT_LE(now, previous_max) << "a larger cap is never longer (cap " << cap << ")";
+      previous_max = now;
+      last = tours;
+    }
+    if (longest(last, d) < longest(greedy.tours, d)) ++shortened;
+  }
+  EXPECT_GE(shortened, 2);
+}
+
 TEST(LocalSearch, RejectsOpenTours) {
   const NavigationGraph graph(gridFromRows({"..."}));
   const AllPairsPaths d(graph);

@@ -63,4 +63,20 @@ LocalSearchStats improveTours(std::vector<Path>* tours, const AllPairsPaths& pat
 int transferFromLongest(std::vector<Path>* tours, const AllPairsPaths& paths, long max_trials, const Deadline& deadline,
                         long kicks_per_entry = 0);
 
+/// Re-split chains from the longest tour (issue 15), an ejection chain over neighbouring tours. Tour a, the longest,
+/// of length L, gives a block of its cells (not its start) to a tour j next to it (a cell of j is a grid neighbour of
+/// a cell of a): the first delta = 1, 2, 3, 4, 6, 9, 13, ... (at most half of a's cells past 4) of its cells, ranked
+/// by grid steps inside a from the boundary with j (peeled), or by d(s_j, v) - d(s_a, v) (a bisector), ties farther
+/// from s_a first. Both tours keep the order of their old cells, the new ones inserted where they add least, and are
+/// re-solved like transferFromLongest's. Per ranking, the first delta that brings a below L is taken; when j is then
+/// at or above L, j is unloaded the same way into a tour next to it and off the chain (at most `max_depth` splits;
+/// partners shortest first). A chain is applied when every tour on it ends below L (so the sorted lengths get
+/// leximax-shorter), and the scan starts again from the new longest tour. It passes work along a path of regions
+/// where no single two-tour move shortens the longest tour. At most `max_trials` re-solves (a work cap: the result
+/// depends only on the tours and the caps); `deadline` is checked between trials only, so a cut run is a prefix of
+/// the uncut one. Returns the chains applied.
+/// @throw std::invalid_argument if a tour is not closed.
+int resplitChainsFromLongest(std::vector<Path>* tours, const AllPairsPaths& paths, long max_trials,
+                             const Deadline& deadline, long kicks_per_entry = 0, int max_depth = 1);
+
 }  // namespace swarm_coverage
