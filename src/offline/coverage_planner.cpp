@@ -109,9 +109,12 @@ constexpr std::size_t kMaxTransferTour = 600;
 constexpr long kTransferTrialsPerEntry = 8;
 constexpr long kTransferKicksPerEntry = 3;
 /// After the transfers, chains of re-splits from the longest tour (local_search.h, resplitChainsFromLongest): at most
-/// kChainDepth splits per chain, kChainTrialsPerEntry re-solves per entry of the longest tour.
+/// kChainDepth splits per chain, kChainTrialsPerEntry re-solves per entry of the longest tour, each re-solve a descent
+/// only (3 kicks per entry made the chains of the first step about 16 times slower on passages_96 with 20 robots,
+/// and gave the same plans on 11 instances at 5 fixed steps).
 constexpr long kChainTrialsPerEntry = 8;
 constexpr int kChainDepth = 3;
+constexpr long kChainKicksPerEntry = 0;
 
 /// Kicks per tour vertex of polishTours.
 constexpr long kPolishKicksPerVertex = 5;
@@ -311,7 +314,7 @@ OfflinePlan planImproved(const NavigationGraph& graph, const std::vector<VertexI
                               kTransferKicksPerEntry);
           if (!deadline.passed()) {
             resplitChainsFromLongest(&candidates[c], paths, kChainTrialsPerEntry * static_cast<long>(longest), deadline,
-                                     kTransferKicksPerEntry, kChainDepth);
+                                     kChainKicksPerEntry, kChainDepth);
           }
         }
       }
