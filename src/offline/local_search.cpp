@@ -449,11 +449,15 @@ class ChainResplit {
       for (std::size_t r = 0; r < t_.size(); ++r) {
         for (VertexId v : t_[r]) owner_[v] = static_cast<int>(r);
       }
-      const int i = static_cast<int>(std::max_element(lengths_.begin(), lengths_.end()) - lengths_.begin());
-      limit_ = lengths_[i];
-      std::vector<int> chain{i};
+      // Each of the longest tours in turn (ties: shortening any one of them makes the plan leximax-shorter).
+      limit_ = *std::max_element(lengths_.begin(), lengths_.end());
       std::vector<std::pair<int, Path>> changes;
-      if (!unload(i, t_[i], &chain, max_depth_, &changes)) break;
+      for (std::size_t i = 0; i < t_.size() && changes.empty() && !exhausted(); ++i) {
+        if (lengths_[i] != limit_) continue;
+        std::vector<int> chain{static_cast<int>(i)};
+        if (!unload(static_cast<int>(i), t_[i], &chain, max_depth_, &changes)) changes.clear();
+      }
+      if (changes.empty()) break;
       for (auto& change : changes) {
         lengths_[change.first] = denseTourLength(change.second, paths_);
         t_[change.first] = std::move(change.second);

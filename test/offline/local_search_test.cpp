@@ -181,13 +181,13 @@ TEST(ResplitChainsFromLongest, MovesABlockOfCellsAtOnce) {
 }
 
 TEST(ResplitChainsFromLongest, PassesWorkAlongAChainOfTours) {
-  // A 1x15 corridor, starts at 0, 7 and 14; robot 0 has cells 1..6 and robot 1 cells 8..13 (12 and 12), robot 2 none.
-  // Robot 0 can only give cells to robot 1, which then gets longer than 12 (cell 6: 10 and 14), so neither a
+  // A 1x15 corridor, starts at 0, 7 and 14; robot 0 has cells 1..6, robot 1 cells 8..12 and robot 2 cell 13 (12, 10
+  // and 2). Robot 0 can only give cells to robot 1, which then gets as long (cell 6: 10 and 12), so neither a
   // transfer nor a chain of one split shortens the plan; with two splits robot 1 passes its far end on to robot 2,
   // and the chains go on to the optimum 0..4, 5..9, 10..14: 8, 8, 8.
   const NavigationGraph graph(gridFromRows({"..............."}));
   const AllPairsPaths d(graph);
-  const std::vector<Path> given = {{0, 1, 2, 3, 4, 5, 6, 0}, {7, 8, 9, 10, 11, 12, 13, 7}, {14, 14}};
+  const std::vector<Path> given = {{0, 1, 2, 3, 4, 5, 6, 0}, {7, 8, 9, 10, 11, 12, 7}, {14, 13, 14}};
   std::vector<Path> transferred = given;
   EXPECT_EQ(transferFromLongest(&transferred, d, 200, Deadline::after(60.0), 3), 0);
   std::vector<Path> one_split = given;

@@ -71,7 +71,8 @@ int transferFromLongest(std::vector<Path>* tours, const AllPairsPaths& paths, lo
 /// re-solved like transferFromLongest's. Per ranking, the first delta that brings a below L is taken; when j is then
 /// at or above L, j is unloaded the same way into a tour next to it and off the chain (at most `max_depth` splits;
 /// partners shortest first). A chain is applied when every tour on it ends below L (so the sorted lengths get
-/// leximax-shorter), and the scan starts again from the new longest tour. It passes work along a path of regions
+/// leximax-shorter), and the scan starts again from the new longest tour; when no chain starts from one longest tour,
+/// the next one of the same length is tried. It passes work along a path of regions
 /// where no single two-tour move shortens the longest tour. At most `max_trials` re-solves (a work cap: the result
 /// depends only on the tours and the caps); `deadline` is checked between trials only, so a cut run is a prefix of
 /// the uncut one. Returns the chains applied.
