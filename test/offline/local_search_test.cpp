@@ -205,8 +205,8 @@ TEST(ResplitChainsFromLongest, KeepsCoverageNeverLengthensAndIsReproducible) {
   const std::vector<GridMap> maps = {
       gridFromRows({".....#..", ".##.....", "..#.###.", "........", "###.#...", "....#.#."}),
       gridFromRows({"..........", ".########.", "..........", "########..", ".........."}),
-      gridFromRows({"...#...#...", "...........", "...#...#...", "##.###.##.#", "...#...#...", "...........",
-                    "...#...#..."}),
+      gridFromRows(
+          {"...#...#...", "...........", "...#...#...", "##.###.##.#", "...#...#...", "...........", "...#...#..."}),
   };
   int shortened = 0;
   for (const GridMap& map : maps) {
