@@ -118,6 +118,9 @@ constexpr long kChainKicksPerEntry = 0;
 
 /// Kicks per tour vertex of polishTours.
 constexpr long kPolishKicksPerVertex = 5;
+/// Anytime cycles of the cycled partition candidate (a step of its own; session 6 at 5 s, one run each: room-32-32-4
+/// with 50 robots 24 -> 22, random-32-32-20 with 20 50 -> 48, never longer on 15 instances; 6 cycles gave no more).
+constexpr int kPartitionCandidateCycles = 2;
 
 /// Shortens each tour on its own with the candidate-list search of tour_search.h (fast on long tours, where the
 /// all-pairs moves of local_search.h are slow), kPolishKicksPerVertex kicks per vertex, until `deadline`.
@@ -202,8 +205,10 @@ class StepBudget {
 /// limits, then re-split; built whatever the budget and never cut, so that a plan is always returned); then, as
 /// steps of their own, for distinct or shared starts the giant-tour split (route first, cluster second,
 /// tour_split.h; its tour search kGiantTourKicksPerVertex kicks per vertex) and greedy-fw-fast (thesis §4.5, made
-/// incremental). With several robots and every vertex reachable these two come after the first search step (of
-/// the partition-first plan); otherwise the greedy is built first, whatever the budget. Then epochs
+/// incremental), and for several robots the partition planner with kPartitionCandidateCycles of its anytime cycles
+/// (ejection chains and boundary moves between regions, work-capped). With several robots and every vertex
+/// reachable these come after the first search step (of the partition-first plan); otherwise the greedy is built
+/// first, whatever the budget. Then epochs
 /// e = 0, 1, ...: each candidate in turn, best first, is one step: for distinct starts re-split first (resplitTours:
 /// concatenate its tours and cut the cycle optimally, which shifts work along the chain of neighbouring tours),
 /// then polished tour by tour (polishTours) and searched by improveTours (seed = options.seed + 1009 e + c,
@@ -278,6 +283,22 @@ OfflinePlan planImproved(const NavigationGraph& graph, const std::vector<VertexI
       if (!pieces.empty() && !budget.cut()) addCandidate(std::move(pieces));  // a cut giant tour is dropped
     }
     if (reachable && !boundMet() && budget.startStep()) greedyCandidate();
+    if (reachable && starts.size() > 1 && !boundMet() && budget.startStep()) {
+      // The partition planner's own search (ejection chains, boundary moves by measured lengths) for a few cycles:
+      // its regions move whole groups of cells between tours, which the moves of local_search.h do not.
+      PartitionOptions partition;
+      partition.time_limit_s = std::max(0.0, deadline.secondsLeft());
+      partition.work_only = true;
+      partition.max_cycles = kPartitionCandidateCycles;
+      partition.seed = options.seed;
+      partition.threads = 1;
+      partition.lower_bound = bound;
+      OfflinePlan cycled = planPartitioned(graph, starts, partition);
+      if (!budget.cut()) {  // a cut one is dropped
+        addCandidate(std::move(cycled.tours));
+        resplit(&candidates.back());
+      }
+    }
   };
   if (!reachable) constructOthers();
   bool constructed = !reachable;
