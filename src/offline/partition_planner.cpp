@@ -133,8 +133,7 @@ class RegionMatrixCache {
         return *entries_.back().second;
       }
     }
-    if (entries_.size() >= capacity_ && !entries_.empty()) entries_.erase(entries_.begin());
-    entries_.emplace_back(key, std::unique_ptr<RegionMatrix>(new RegionMatrix(graph, region)));
+    put(key, std::unique_ptr<RegionMatrix>(new RegionMatrix(graph, region)));
     return *entries_.back().second;
   }
 
@@ -419,8 +418,10 @@ class PartitionSearch {
         threads_(options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency())),
         matrices_(kCachedMatrices),
         keys_(starts.size()),
+        is_start_(graph.cellCount(), 0),
         bound_(options.lower_bound > 0 ? options.lower_bound : countingBound(graph, starts)) {
     std::iota(keys_.begin(), keys_.end(), 0);
+    for (VertexId s : starts) is_start_[s] = 1;
   }
 
   OfflinePlan run() {
@@ -444,38 +445,31 @@ class PartitionSearch {
     first_longest_ = longest();
     // Anytime: continue the longest tour until it stalls, then ejection chains from the longest tours, then
     // another partition by the measured lengths; until the budget ends, the plan meets the bound (one robot: its
-    // tour its region's bound), or kMaxFruitlessCycles cycles in a row changed nothing while the plan is within kNearBound
-    // of the bound. Above that, a fruitless cycle escalates the next one (more kicks, more chains; other seeds
-    // each cycle). Each step only keeps what is shorter.
+    // tour its region's bound), or kMaxFruitlessCycles cycles in a row changed nothing while the plan is within
+    // kNearBound of the bound. Above that, a fruitless cycle escalates the next one (more kicks, more chains; other
+    // seeds each cycle). Each step only keeps what is shorter.
     int fruitless = 0;
     int level = 0;
-    const bool unbounded = options_.max_cycles < 0 && deadline_.secondsLeft() == std::numeric_limits<double>::infinity();
-    int cycle = 0;
-    for (; !deadline_.passed() && (options_.max_cycles < 0 || cycle < options_.max_cycles); ++cycle) {
+    const bool unbounded =
+        options_.max_cycles < 0 && deadline_.secondsLeft() == std::numeric_limits<double>::infinity();
+    int cycles = 0;  // started, so completed: a cut step ends early but its cycle still counts
+    for (int cycle = 0; !deadline_.passed() && (options_.max_cycles < 0 || cycle < options_.max_cycles); ++cycle) {
+      cycles = cycle + 1;
       const long before = longest();
       // A longest tour at its region's bound cannot get shorter by kicks, but its region can by chains (with one
       // robot nothing else is left to try).
       const bool at_bound = continueLongest(level);
-      if (at_bound && robots_ == 1) {
-        ++cycle;
-        break;
-      }
+      if (at_bound && robots_ == 1) break;
       if (!deadline_.passed()) chainsFromLongest(level, cycle);
       if (options_.rebalance_by_length && !deadline_.passed()) rebalanceByLength(kRebalanceRounds + 1 + cycle);
       fruitless = longest() < before ? 0 : fruitless + 1;
       level = fruitless == 0 ? 0 : (level + 1) % (kMaxEscalation + 1);
-      if (longest() <= bound_) {
-        ++cycle;
-        break;
-      }
+      if (longest() <= bound_) break;
       const bool near = longest() <= kNearBound * bound_;
-      if ((near && fruitless >= kMaxFruitlessCycles) || (unbounded && fruitless >= kMaxIdleCycles)) {
-        ++cycle;
-        break;
-      }
+      if ((near && fruitless >= kMaxFruitlessCycles) || (unbounded && fruitless >= kMaxIdleCycles)) break;
     }
     if (options_.stats != nullptr) {
-      options_.stats->cycles = cycle;
+      options_.stats->cycles = cycles;
       options_.stats->bound = bound_;
       options_.stats->first_longest = first_longest_;
       options_.stats->chains_tried = chains_tried_;
@@ -665,11 +659,9 @@ class PartitionSearch {
       for (VertexId v : regions_[i]) result.owner[v] = i;
     }
     result.neighbours.assign(robots_, std::vector<int>());
-    std::vector<char> is_start(graph_.cellCount(), 0);
-    for (VertexId s : starts_) is_start[s] = 1;
     for (VertexId v : graph_.vertices()) {
       const int a = result.owner[v];
-      if (a < 0 || is_start[v]) continue;
+      if (a < 0 || is_start_[v]) continue;
       for (VertexId w : graph_.neighbours(v)) {
         const int b = result.owner[w];
         if (b >= 0 && b != a) result.neighbours[a].push_back(b);
@@ -723,14 +715,11 @@ class PartitionSearch {
 
   /// Moves `cells` cells along `path` (each region gives the cells nearest to the next one, breadth-first from
   /// their common border, plus whatever that cuts off from its start, at most 2 x cells + 2), re-solves the tours of
-  /// the path's regions and keeps the result when leximax-shorter. With `simple`, each region gives its cells one at a time, each a simple point of the region as it is by then
-  /// and next to the receiver, so that nothing is cut off. Returns 1 when kept, 0 when re-solved and dropped, -1
-  /// when the cells could not be moved.
-  int tryChain(const RegionGraph& regions, const std::vector<int>& path, long cells, bool simple,
-               std::uint32_t seed) {
+  /// the path's regions and keeps the result when leximax-shorter. With `simple`, each region gives its cells one at a
+  /// time, each a simple point of the region as it is by then and next to the receiver, so that nothing is cut off.
+  /// Returns 1 when kept, 0 when re-solved and dropped, -1 when the cells could not be moved.
+  int tryChain(const RegionGraph& regions, const std::vector<int>& path, long cells, bool simple, std::uint32_t seed) {
     std::vector<int> owner = regions.owner;
-    std::vector<char> is_start(graph_.cellCount(), 0);
-    for (VertexId s : starts_) is_start[s] = 1;
     std::vector<int> mark(graph_.cellCount(), -1);  // BFS marks, by step
     for (std::size_t j = 0; j + 1 < path.size(); ++j) {
       const int a = path[j];
@@ -738,7 +727,7 @@ class PartitionSearch {
       // Breadth-first from a's cells next to b, within a, never through a start.
       std::vector<VertexId> order;
       for (VertexId v : regions_[a]) {
-        if (owner[v] != a || is_start[v]) continue;
+        if (owner[v] != a || is_start_[v]) continue;
         for (VertexId w : graph_.neighbours(v)) {
           if (owner[w] == b) {
             order.push_back(v);
@@ -759,7 +748,7 @@ class PartitionSearch {
           owner[v] = b;
           ++taken;
           for (VertexId w : graph_.neighbours(v)) {
-            if (owner[w] == a && !is_start[w] && mark[w] != static_cast<int>(j)) {
+            if (owner[w] == a && !is_start_[w] && mark[w] != static_cast<int>(j)) {
               mark[w] = static_cast<int>(j);
               order.push_back(w);
             }
@@ -768,7 +757,7 @@ class PartitionSearch {
       } else {
         for (std::size_t head = 0; head < order.size() && static_cast<long>(order.size()) < cells; ++head) {
           for (VertexId w : graph_.neighbours(order[head])) {
-            if (owner[w] == a && !is_start[w] && mark[w] != static_cast<int>(j)) {
+            if (owner[w] == a && !is_start_[w] && mark[w] != static_cast<int>(j)) {
               mark[w] = static_cast<int>(j);
               order.push_back(w);
             }
@@ -835,7 +824,8 @@ class PartitionSearch {
     parallelFor(static_cast<int>(path.size()), threads_, [&](int j, int) {
       if (deadline_.passed()) return;
       matrices[j].reset(new RegionMatrix(graph_, changed[j]));
-      tours[j] = resolvedTour(*matrices[j], tours_[path[j]].tour, starts_[path[j]], seed + static_cast<std::uint32_t>(j));
+      tours[j] =
+          resolvedTour(*matrices[j], tours_[path[j]].tour, starts_[path[j]], seed + static_cast<std::uint32_t>(j));
     });
     if (deadline_.passed()) return 0;  // cut short: dropped
     std::vector<long> before;
@@ -943,14 +933,15 @@ class PartitionSearch {
   std::vector<std::vector<VertexId>> regions_;
   std::vector<RegionTour> tours_;
   RegionMatrixCache matrices_;
-  std::vector<int> keys_;  ///< cache key of each region's current cells
-  const int bound_;        ///< options_.lower_bound, else the counting part of closedWalkLowerBound
+  std::vector<int> keys_;       ///< cache key of each region's current cells
+  std::vector<char> is_start_;  ///< per cell id: 1 for a start
+  const int bound_;             ///< options_.lower_bound, else the counting part of closedWalkLowerBound
   std::uint32_t slices_ = 0;
   long first_longest_ = 0;
   int chains_tried_ = 0;
   int chains_kept_ = 0;
   int next_key_ = 1 << 30;  ///< cache keys of regions changed by chains
-  int move_halvings_ = 0;  ///< halvings of the next round's move cap (rounds dropped in a row)
+  int move_halvings_ = 0;   ///< halvings of the next round's move cap (rounds dropped in a row)
 };
 
 }  // namespace

@@ -246,7 +246,8 @@ TEST(PlanPartitioned, WorkOnlyIsMonotoneInItsCyclesAndReproducible) {
           shortened += longest < previous ? 1 : 0;
         }
         if (cycles == 1 || cycles == 4) {
-          EXPECT_EQ(planPartitioned(graph, starts, options).walks, plan.walks) << robots << " robots, cycles " << cycles;
+          EXPECT_EQ(planPartitioned(graph, starts, options).walks, plan.walks)
+              << robots << " robots, cycles " << cycles;
         }
         if (cycles == 4) chains_kept += stats.chains_kept;
         previous = longest;

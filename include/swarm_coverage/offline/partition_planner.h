@@ -85,19 +85,19 @@ struct PartitionOptions {
 /// slices of 4 x 2^e kicks per vertex (the min-max objective: only the longest tour counts) until 4 slices in a row did
 /// not shorten it; (2) runs ejection chains: from the longest tours, cells pass along a path of neighbouring regions
 /// (region adjacency graph, breadth-first, at most 6 hops) to a region with a shorter tour, each region giving the
-/// cells nearest to the next one (where that cuts off too much of it, one simple point at a time instead), so that the intermediate regions keep their size while the work moves to the short
-/// end; the tours of the path's regions are re-solved (the old tour without the cells that left, the new ones at their
-/// cheapest insertion, then 3 kicks per vertex) and the chain is kept when the sorted tour lengths get
-/// leximax-shorter (this passes work across the narrow passages that two-region boundary moves cannot); (3) one
-/// round of boundary moves by measured lengths, whose changed regions' tours are re-solved from their old ones
-/// like a chain's (regions up to kMaxRegionMatrixVertices cells). A cycle that does not shorten the longest tour escalates the next
-/// one (level e = 0..3, then 0 again, with new seeds: more kicks, more chain targets). The cycles stop when the
-/// budget ends, the plan meets its lower bound (`lower_bound`, else the counting bound; with one robot, when its
-/// tour meets its region's bound, |R| rounded up to even), or, once within 1.05 of the lower bound, after 3 cycles in a row that
-/// did not shorten the longest tour; far from the bound they go on while the budget lasts (with neither a budget nor
-/// a cycle cap, they stop after 12 such cycles). A
-/// region larger than kMaxRegionMatrixVertices is split the same way into sub-regions seeded at its start and at
-/// farthest points; the sub-regions' closed tours are spliced into the start's one where two of them run side by
+/// cells nearest to the next one (where that cuts off too much of it, one simple point at a time instead), so that the
+/// intermediate regions keep their size while the work moves to the short end; the tours of the path's regions are
+/// re-solved (the old tour without the cells that left, the new ones at their cheapest insertion, then 3 kicks per
+/// vertex) and the chain is kept when the sorted tour lengths get leximax-shorter (this passes work across the narrow
+/// passages that two-region boundary moves cannot); (3) one round of boundary moves by measured lengths, whose changed
+/// regions' tours are re-solved from their old ones like a chain's (regions up to kMaxRegionMatrixVertices cells). A
+/// cycle that does not shorten the longest tour escalates the next one (level e = 0..3, then 0 again, with new seeds:
+/// more kicks, more chain targets). The cycles stop when the budget ends, the plan meets its lower bound
+/// (`lower_bound`, else the counting bound; with one robot, when its tour meets its region's bound, |R| rounded up to
+/// even), or, once within 1.05 of the lower bound, after 3 cycles in a row that did not shorten the longest tour; far
+/// from the bound they go on while the budget lasts (with neither a budget nor a cycle cap, they stop after 12 such
+/// cycles). A region larger than kMaxRegionMatrixVertices is split the same way into sub-regions seeded at its start
+/// and at farthest points; the sub-regions' closed tours are spliced into the start's one where two of them run side by
 /// side (joinClosedWalks, walk_splice.h: no extra move, or 2 where they only touch). Vertices no start reaches are
 /// left out (status kStuck, `unvisited` counts them).
 ///
