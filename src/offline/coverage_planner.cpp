@@ -13,6 +13,7 @@
 #include "swarm_coverage/offline/partition_planner.h"
 #include "swarm_coverage/offline/rectangle_tour.h"
 #include "swarm_coverage/offline/shortest_path_source.h"
+#include "swarm_coverage/offline/tour_annealing.h"
 #include "swarm_coverage/offline/tour_search.h"
 #include "swarm_coverage/offline/tour_split.h"
 
@@ -116,6 +117,12 @@ constexpr long kChainTrialsPerEntry = 8;
 constexpr int kChainDepth = 3;
 constexpr long kChainKicksPerEntry = 0;
 
+/// Then simulated annealing of the division of cells (tour_annealing.h): kAnnealProposalsPerVertex x |V| proposals
+/// in epoch 0, doubled each epoch up to kMaxAnnealShift times (session 7 at 5 s, one run each on the 32 instances
+/// of issue 15 that `improved` plans: shorter on 16, never longer; passages_96 with 20 robots 244 -> 232).
+constexpr long kAnnealProposalsPerVertex = 20;
+constexpr int kMaxAnnealShift = 6;
+
 /// Kicks per tour vertex of polishTours.
 constexpr long kPolishKicksPerVertex = 5;
 /// Anytime cycles of the cycled partition candidate (a step of its own; session 6 at 5 s, one run each: room-32-32-4
@@ -214,7 +221,9 @@ class StepBudget {
 /// then polished tour by tour (polishTours) and searched by improveTours (seed = options.seed + 1009 e + c,
 /// kFirstEpochRounds << e perturbation rounds), then, with several robots, given re-solved transfers from its longest
 /// tour (transferFromLongest, work-capped; the deadline only stops it between trials) and chains of re-splits from it
-/// (resplitChainsFromLongest, the same way). Ends when the budget or the step
+/// (resplitChainsFromLongest, the same way) and simulated annealing of which tour covers which cell (annealTours,
+/// kAnnealProposalsPerVertex x |V| << min(e, kMaxAnnealShift) proposals, the same way: it takes sideways and worse
+/// moves where every leximax move first needs one). Ends when the budget or the step
 /// cap ends, the longest tour meets `bound`, or after kStallEpochs epochs without a shorter plan once it is within
 /// kNearBound of the bound or an epoch's rounds reach kSaturationRoundsPerVertex x |V|.
 OfflinePlan planImproved(const NavigationGraph& graph, const std::vector<VertexId>& starts, const AllPairsPaths& paths,
@@ -338,6 +347,14 @@ OfflinePlan planImproved(const NavigationGraph& graph, const std::vector<VertexI
                                      kChainKicksPerEntry, kChainDepth);
           }
         }
+      }
+      if (several && !budget.cut()) {
+        TourAnnealingOptions anneal;
+        anneal.max_proposals = (kAnnealProposalsPerVertex * static_cast<long>(graph.vertexCount()))
+                               << std::min(epoch, kMaxAnnealShift);
+        anneal.seed = search.seed;
+        anneal.target = bound;
+        annealTours(&candidates[c], paths, anneal, deadline);
       }
       consider(candidates[c]);  // on the uncut step's path, and that path keeps its best
       if (budget.cut()) {

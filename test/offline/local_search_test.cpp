@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <functional>
 
+#include "offline/capped_move_checker.h"
 #include "offline/plan_checker.h"
 #include "swarm_coverage/offline/lower_bound.h"
 #include "swarm_coverage/offline/vrp_greedy.h"
@@ -12,6 +12,7 @@
 namespace swarm_coverage {
 namespace {
 
+using testing_support::expectCoverageKeptMonotoneAndReproducible;
 using testing_support::gridFromRows;
 using testing_support::isValidClosedCoverage;
 
@@ -120,40 +121,6 @@ TEST(TransferFromLongest, MovesBoundaryCellsUntilTheLongestCannotShrink) {
   std::vector<Path> untouched = {{0, 1, 2, 3, 4, 5, 6, 0}, {7, 7}};
   EXPECT_EQ(transferFromLongest(&untouched, d, 0, Deadline::after(60.0)), 0);
   EXPECT_EQ(untouched, std::vector<Path>({{0, 1, 2, 3, 4, 5, 6, 0}, {7, 7}}));
-}
-
-/// A work-capped move (`cap` trials) of the tours of a plan, as planImproved calls it.
-using CappedMove = std::function<void(std::vector<Path>*, const AllPairsPaths&, long cap)>;
-
-/// On each map, from the greedy plan of three spread starts: the move keeps a valid coverage, a larger cap is never
-/// longer, one cap gives one result, and the largest cap shortens the longest tour on at least two of the maps.
-void expectCoverageKeptMonotoneAndReproducible(const std::vector<GridMap>& maps, const CappedMove& move) {
-  int shortened = 0;
-  for (const GridMap& map : maps) {
-    const NavigationGraph graph(map);
-    const AllPairsPaths d(graph);
-    const std::vector<VertexId> vertices = graph.vertices();
-    const std::vector<VertexId> starts = {vertices.front(), vertices.back(), vertices[vertices.size() / 2]};
-    const OfflinePlan greedy = planGreedyFloydWarshallFast(graph, starts, d);
-    long previous_max = longest(greedy.tours, d);
-    std::vector<Path> last;
-    for (long cap : {0L, 2L, 8L, 40L, 400L}) {
-      std::vector<Path> tours = greedy.tours;
-      move(&tours, d, cap);
-      std::vector<Path> again = greedy.tours;
-      move(&again, d, cap);
-      EXPECT_EQ(tours, again) << "cap " << cap;
-      std::vector<Path> walks;
-      for (const Path& t : tours) walks.push_back(expandTour(t, d));
-      EXPECT_TRUE(isValidClosedCoverage(graph, starts, walks)) << "cap " << cap;
-      const long now = longest(tours, d);
-      EXPECT_LE(now, previous_max) << "a larger cap is never longer (cap " << cap << ")";
-      previous_max = now;
-      last = tours;
-    }
-    if (longest(last, d) < longest(greedy.tours, d)) ++shortened;
-  }
-  EXPECT_GE(shortened, 2);
 }
 
 TEST(TransferFromLongest, KeepsCoverageNeverLengthensAndIsReproducible) {
