@@ -433,7 +433,8 @@ class ChainResplit {
         kicks_per_entry_(kicks_per_entry),
         max_depth_(max_depth),
         mark_(static_cast<std::size_t>(graph_.cellCount()), 0),
-        owner_(static_cast<std::size_t>(graph_.cellCount()), -1) {
+        owner_(static_cast<std::size_t>(graph_.cellCount()), -1),
+        depth_of_(static_cast<std::size_t>(graph_.cellCount()), -1) {
     for (const Path& tour : t_) {
       if (tour.size() < 2 || tour.front() != tour.back()) {
         throw std::invalid_argument("resplitChainsFromLongest: a tour is not closed");
@@ -532,8 +533,8 @@ class ChainResplit {
       // ties farther from s_a first. The first delta that brings tour a below the limit is that ranking's split.
       std::vector<long> level(movable.size(), std::numeric_limits<long>::max());
       {
-        std::vector<VertexId> frontier;
-        std::vector<long> depth_of(static_cast<std::size_t>(graph_.cellCount()), -1);
+        std::vector<VertexId> frontier;  // every cell given a depth, so that depth_of_ is reset below
+        std::vector<long>& depth_of = depth_of_;
         for (VertexId v : movable) {
           for (VertexId u : graph_.neighbours(v)) {
             if (owner_[u] == j && depth_of[v] < 0) {
@@ -553,6 +554,7 @@ class ChainResplit {
         for (std::size_t k = 0; k < movable.size(); ++k) {
           if (depth_of[movable[k]] >= 0) level[k] = depth_of[movable[k]];
         }
+        for (VertexId v : frontier) depth_of[v] = -1;
       }
       for (VertexId v : movable) mark_[v] = 0;
       for (int ranking = 0; ranking < 2; ++ranking) {
@@ -608,6 +610,7 @@ class ChainResplit {
   const int max_depth_;
   std::vector<char> mark_;
   std::vector<int> owner_;
+  std::vector<long> depth_of_;  ///< per cell: grid steps from the boundary with a partner (-1 between uses)
   std::vector<long> lengths_;
   long limit_ = 0;
   long trials_ = 0;
