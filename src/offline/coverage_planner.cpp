@@ -119,7 +119,7 @@ constexpr long kChainKicksPerEntry = 0;
 
 /// Then simulated annealing of the division of cells (tour_annealing.h): kAnnealProposalsPerVertex x |V| proposals
 /// in epoch 0, doubled each epoch up to kMaxAnnealShift times (session 7 at 5 s, one run each on the 32 instances
-/// of issue 15 that `improved` plans: shorter on 16, never longer; passages_96 with 20 robots 244 -> 232).
+/// of issue 15 that `improved` plans: shorter on 19, never longer; passages_96 with 20 robots 244 -> 232).
 constexpr long kAnnealProposalsPerVertex = 20;
 constexpr int kMaxAnnealShift = 6;
 

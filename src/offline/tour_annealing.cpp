@@ -35,12 +35,7 @@ class Annealing {
       : paths_(paths), graph_(paths.graph()), options_(options), random_(options.seed) {
     owner_.assign(graph_.vertexCount(), -1);
     fixed_.assign(graph_.vertexCount(), 0);
-    for (const Path& tour : tours) {
-      if (tour.size() < 2 || tour.front() != tour.back())
-        throw std::invalid_argument("annealTours: a tour is not closed");
-      if (graph_.denseIndex(tour.front()) < 0) throw std::invalid_argument("annealTours: a start is not a vertex");
-      fixed_[graph_.denseIndex(tour.front())] = 1;
-    }
+    for (const Path& tour : tours) fixed_[graph_.denseIndex(tour.front())] = 1;  // checked by annealTours
     // Each tour lists the cells of its walk that no earlier tour lists (never longer: a dropped visit is a shortcut).
     for (std::size_t i = 0; i < tours.size(); ++i) {
       const Path walk = expandTour(tours[i], paths_);
@@ -64,7 +59,6 @@ class Annealing {
 
   TourAnnealingStats run(const Deadline& deadline) {
     TourAnnealingStats stats;
-    stats.initial_max = cap_;
     const long per_cycle = std::max(1L, options_.proposals_per_cycle);
     const double cooling =
         std::pow(options_.end_temperature / options_.start_temperature, 1.0 / static_cast<double>(per_cycle));
@@ -223,9 +217,10 @@ TourAnnealingStats annealTours(std::vector<Path>* tours, const AllPairsPaths& pa
                                const TourAnnealingOptions& options, const Deadline& deadline) {
   std::vector<long> before;
   for (const Path& tour : *tours) {
-    if (tour.size() < 2 || tour.front() != tour.back())
+    if (tour.size() < 2 || tour.front() != tour.back()) {
       throw std::invalid_argument("annealTours: a tour is not closed");
-    before.push_back(tourLength(tour, paths));
+    }
+    before.push_back(tourLength(tour, paths));  // throws when two of its vertices are not connected
   }
   before = sortedDescending(before);
   Annealing annealing(*tours, paths, options);

@@ -12,6 +12,7 @@
 namespace swarm_coverage {
 namespace {
 
+using testing_support::CappedMove;
 using testing_support::expectCoverageKeptMonotoneAndReproducible;
 using testing_support::gridFromRows;
 using testing_support::isValidClosedCoverage;
@@ -70,15 +71,14 @@ TEST(AnnealTours, KeepsCoverageNeverLengthensAndIsReproducible) {
       gridFromRows(
           {"...#...#...", "...........", "...#...#...", "##.###.##.#", "...#...#...", "...........", "...#...#..."}),
   };
-  expectCoverageKeptMonotoneAndReproducible(maps,
-                                            [](std::vector<Path>* tours, const AllPairsPaths& d, long cap) {
-                                              TourAnnealingOptions options;
-                                              options.max_proposals = cap;
-                                              options.proposals_per_cycle =
-                                                  500;  // a restart from the best plan within the largest cap
-                                              annealTours(tours, d, options, Deadline::after(60.0));
-                                            },
-                                            {0, 10, 100, 1000, 3000});
+  // Caps of up to 3000 proposals, with a restart from the best plan every 500.
+  const CappedMove anneal = [](std::vector<Path>* tours, const AllPairsPaths& d, long cap) {
+    TourAnnealingOptions options;
+    options.max_proposals = cap;
+    options.proposals_per_cycle = 500;
+    annealTours(tours, d, options, Deadline::after(60.0));
+  };
+  expectCoverageKeptMonotoneAndReproducible(maps, anneal, {0, 10, 100, 1000, 3000});
 }
 
 TEST(AnnealTours, RejectsOpenTours) {
