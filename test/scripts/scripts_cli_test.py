@@ -98,6 +98,7 @@ class ScriptsCliTest(unittest.TestCase):
             self.expect_arg_error("experiments-online", [option], option)
             self.expect_arg_error("experiments-online", [option, "--skip-build"], option)
         self.expect_arg_error("bench_ortools.py", ["--map"], "--map")
+        self.expect_arg_error("cover_feasibility_cpsat.py", ["--length"], "--length")
         self.expect_arg_error("plot_online.py", ["--data"], "--data")
 
     def test_bad_operands_exit_2(self):
@@ -108,6 +109,13 @@ class ScriptsCliTest(unittest.TestCase):
         self.expect_arg_error("fuzz", ["0"], "SECONDS")
         self.expect_arg_error("ros", [], "COMMAND")
         self.expect_arg_error("install-deps", ["extra"], "extra")
+        missing_map = os.path.join(self.tmp, "no_such_map.txt")
+        self.expect_arg_error("cover_feasibility_cpsat.py", ["--map", missing_map, "--starts", "1", "--length", "4"],
+                              "no_such_map.txt")
+        self.expect_arg_error("cover_feasibility_cpsat.py", ["--map", missing_map, "--length", "4"], "--starts",
+                              "--plan")
+        self.expect_arg_error("cover_feasibility_cpsat.py",
+                              ["--map", missing_map, "--starts", "1", "--length", "-2"], "--length")
         self.expect_arg_error("check-workspace-builds", ["extra"], "extra")
         self.expect_arg_error("bench-swarm", ["--robots", "0"], "--robots")
         self.expect_arg_error("bench-swarm", ["--sims", "kinematic,gazebo"], "--sims", "gazebo")
