@@ -310,7 +310,8 @@ class Search {
   long moves_ = 0;
 };
 
-/// Length of a closed tour by the matrix's unchecked dense lookup (its vertices are the matrix graph's).
+}  // namespace
+
 long denseTourLength(const Path& tour, const AllPairsPaths& paths) {
   const NavigationGraph& graph = paths.graph();
   long length = 0;
@@ -320,13 +321,13 @@ long denseTourLength(const Path& tour, const AllPairsPaths& paths) {
   return length;
 }
 
-/// `tour` with `v` inserted where it adds the least length (between two consecutive entries).
 Path withCheapestInsertion(const Path& tour, VertexId v, const AllPairsPaths& paths) {
+  const NavigationGraph& graph = paths.graph();
+  auto d = [&](VertexId a, VertexId b) { return paths.denseDistance(graph.denseIndex(a), graph.denseIndex(b)); };
   std::size_t best_at = 1;
   long best_cost = -1;
   for (std::size_t k = 1; k < tour.size(); ++k) {
-    const long cost =
-        paths.distance(tour[k - 1], v) + paths.distance(v, tour[k]) - paths.distance(tour[k - 1], tour[k]);
+    const long cost = d(tour[k - 1], v) + d(v, tour[k]) - d(tour[k - 1], tour[k]);
     if (best_cost < 0 || cost < best_cost) {
       best_cost = cost;
       best_at = k;
@@ -336,8 +337,6 @@ Path withCheapestInsertion(const Path& tour, VertexId v, const AllPairsPaths& pa
   result.insert(result.begin() + static_cast<std::ptrdiff_t>(best_at), v);
   return result;
 }
-
-}  // namespace
 
 int transferFromLongest(std::vector<Path>* tours, const AllPairsPaths& paths, long max_trials, const Deadline& deadline,
                         long kicks_per_entry) {

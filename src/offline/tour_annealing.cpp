@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "swarm_coverage/core/seeded_random.h"
+#include "swarm_coverage/offline/local_search.h"
 #include "swarm_coverage/offline/offline_plan.h"
 #include "swarm_coverage/offline/tour_search.h"
 
@@ -89,16 +90,7 @@ class Annealing {
   const std::vector<long>& bestKey() const { return best_key_; }
 
  private:
-  long d(VertexId a, VertexId b) const { return paths_.denseDistance(graph_.denseIndex(a), graph_.denseIndex(b)); }
-  long length(const Path& tour) const {
-    long total = 0;
-    for (std::size_t k = 1; k < tour.size(); ++k) {
-      const long step = d(tour[k - 1], tour[k]);
-      if (step < 0) throw std::invalid_argument("annealTours: two tour vertices are not connected");
-      total += step;
-    }
-    return total;
-  }
+  long length(const Path& tour) const { return denseTourLength(tour, paths_); }
   void descend(Path* tour) const {
     if (tour->size() < 4) return;
     TourSearchOptions options;
@@ -140,7 +132,7 @@ class Annealing {
       if (std::find(moving.begin(), moving.end(), x) == moving.end()) new_a.push_back(x);
     }
     Path new_b = tours_[b];
-    for (VertexId x : moving) insertCheapest(&new_b, x);
+    for (VertexId x : moving) new_b = withCheapestInsertion(new_b, x, paths_);
     descend(&new_a);
     descend(&new_b);
     const long la = length(new_a);
@@ -168,19 +160,6 @@ class Annealing {
     if (movable_.empty()) return -1;
     const std::vector<int>& pool = !above_.empty() && random_.bernoulli(kFromAboveTarget) ? above_ : movable_;
     return pool[random_.below(static_cast<std::uint32_t>(pool.size()))];
-  }
-
-  void insertCheapest(Path* tour, VertexId v) const {
-    std::size_t at = 1;
-    long best = -1;
-    for (std::size_t k = 1; k < tour->size(); ++k) {
-      const long added = d((*tour)[k - 1], v) + d(v, (*tour)[k]) - d((*tour)[k - 1], (*tour)[k]);
-      if (best < 0 || added < best) {
-        best = added;
-        at = k;
-      }
-    }
-    tour->insert(tour->begin() + static_cast<std::ptrdiff_t>(at), v);
   }
 
   void keepBest() {

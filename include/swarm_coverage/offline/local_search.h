@@ -49,6 +49,14 @@ struct LocalSearchStats {
 LocalSearchStats improveTours(std::vector<Path>* tours, const AllPairsPaths& paths,
                               const LocalSearchOptions& options = LocalSearchOptions());
 
+/// Length of a closed tour by the matrix's unchecked dense lookup [moves]; its vertices must be vertices of the
+/// matrix's graph, connected to each other (as in every tour the searches below build).
+long denseTourLength(const Path& tour, const AllPairsPaths& paths);
+
+/// `tour` with `v` inserted where it adds the least length (between two consecutive entries; the first such place).
+/// Same preconditions as denseTourLength.
+Path withCheapestInsertion(const Path& tour, VertexId v, const AllPairsPaths& paths);
+
 /// Re-solved transfers from the longest tour (issue 15): one cell v of the longest tour (not its start), or two
 /// consecutive entries v, w of it that are grid neighbours, next to a vertex of another tour j, move to j (each at
 /// j's cheapest insertion position), and both changed tours are re-solved by improveSingleTour (its descent, then
