@@ -131,21 +131,22 @@ bool reachFeasible(const ReachDemands& demands, const std::vector<long>& robots_
   return flow.run(source, sink) >= demands.needed;
 }
 
-/// The least even limit >= `from` that reachFeasible accepts (0 when nothing is to be covered), by galloping up
-/// from `from` and then bisection. `most` [moves / 2]: a limit at which the test passes.
-int leastReachLimit(const ReachDemands& demands, const std::vector<long>& robots_at, long most, int from) {
-  if (demands.items.empty()) return 0;
+/// The least even limit >= `from` that `feasible` accepts, by galloping up from `from` and then bisection; the test
+/// must be monotone (passing at a limit, it passes at every larger one). `most` [moves / 2]: a limit at which it
+/// passes.
+template <class Feasible>
+int leastEvenLimit(long most, int from, Feasible feasible) {
   // In units of 2 moves.
   long low = std::max(1, from / 2);
   long high = low;
-  for (long step = 1; !reachFeasible(demands, robots_at, static_cast<int>(2 * high)); step *= 2) {
+  for (long step = 1; !feasible(static_cast<int>(2 * high)); step *= 2) {
     if (high >= most) return 0;  // cannot happen: feasible at `most`
     low = high + 1;
     high = std::min(most, high + step);
   }
   while (low < high) {
     const long middle = low + (high - low) / 2;
-    if (reachFeasible(demands, robots_at, static_cast<int>(2 * middle))) {
+    if (feasible(static_cast<int>(2 * middle))) {
       high = middle;
     } else {
       low = middle + 1;
@@ -154,11 +155,111 @@ int leastReachLimit(const ReachDemands& demands, const std::vector<long>& robots
   return static_cast<int>(2 * low);
 }
 
+/// The least even limit >= `from` that reachFeasible accepts (0 when nothing is to be covered).
+int leastReachLimit(const ReachDemands& demands, const std::vector<long>& robots_at, long most, int from) {
+  if (demands.items.empty()) return 0;
+  return leastEvenLimit(most, from, [&](int limit) { return reachFeasible(demands, robots_at, limit); });
+}
+
+/// Part (j): the slots of colour `colour` that a closed walk of length <= `limit` from a start of colour
+/// `start_colour` has at distance >= d >= 1 from its start: limit / 2, less the slots of that colour among the
+/// 2 d - 1 it spends nearer (one at each distance 0 .. d-1 on the way out, d-1 .. 1 on the way back).
+long layerSlots(int limit, int start_colour, int colour, int d) {
+  const int parity = start_colour ^ colour;  // the distances whose vertices have `colour`
+  auto withParity = [parity](int low, int high) {  // the integers of [low, high] of that parity
+    const int first = low + ((low % 2) != parity ? 1 : 0);
+    return first > high ? 0 : (high - first) / 2 + 1;
+  };
+  return limit / 2 - withParity(0, d - 1) - withParity(1, d - 1);
+}
+
+/// At most this many layers per start in the flow of (j): deeper starts share a layer between several distances
+/// (a vertex goes to the deepest layer not beyond its distance, which only drops constraints).
+constexpr int kMaxLayers = 16;
+/// Part (j) is left out (0) when one of its networks would have more (vertex, start) edges than this: a work cap
+/// (about 0.1 s on a 2-core Xeon at this size; on the 256x256 city maps with 50 robots it would take seconds).
+constexpr long kMaxLayerPairs = 60000;
+
+/// The outcome of the flow test of (j) at one limit.
+enum class LayerTest { kPasses, kFails, kTooLarge };
+
+/// The data of the flow test of part (j).
+struct LayeredReach {
+  std::vector<long> robots_at;               ///< robots per distinct start
+  std::vector<int> start_colour;             ///< per distinct start
+  std::vector<std::vector<int>> distance;    ///< per distinct start, by cell id (-1: unreachable)
+  std::vector<VertexId> demand[2];           ///< the non-start vertices reachable from a start, per colour
+};
+
+/// Part (j): true when, for both colours X, every non-start vertex of colour X can be given to a robot whose
+/// walk may visit it, each robot of start s getting at most layerSlots(limit, colour(s), X, d) of the vertices at
+/// distance >= d from s, for every d >= 1 (nested sets: a chain of layer nodes per start).
+LayerTest layeredReachTest(const LayeredReach& data, int limit) {
+  const int half = limit / 2;
+  const int k = static_cast<int>(data.robots_at.size());
+  for (int colour = 0; colour < 2; ++colour) {
+    const std::vector<VertexId>& demand = data.demand[colour];
+    if (demand.empty()) continue;
+    // Layers per start: distances layer_at[j][0] = 1 < layer_at[j][1] < ... <= the deepest distance with a slot.
+    std::vector<std::vector<int>> layer_at(k);
+    std::vector<int> first_node(k, 0);
+    int nodes = 2;
+    for (int j = 0; j < k; ++j) {
+      int depth = 0;
+      while (depth < half && layerSlots(limit, data.start_colour[j], colour, depth + 1) > 0) ++depth;
+      const int layers = std::min(depth, kMaxLayers);
+      for (int i = 0; i < layers; ++i) {
+        const int d = layers == depth ? i + 1 : 1 + static_cast<int>(static_cast<long>(i) * (depth - 1) / (layers - 1));
+        layer_at[j].push_back(d);
+      }
+      first_node[j] = nodes;
+      nodes += layers;
+    }
+    const int first_vertex = nodes;
+    long pairs = 0;  // the (vertex, start) edges of the network
+    for (VertexId v : demand) {
+      for (int j = 0; j < k; ++j) {
+        const int d = data.distance[j][v];
+        pairs += d >= 1 && !layer_at[j].empty() && d <= layer_at[j].back() ? 1 : 0;
+      }
+    }
+    if (pairs > kMaxLayerPairs) return LayerTest::kTooLarge;
+    MaxFlow flow(first_vertex + static_cast<int>(demand.size()));
+    const int source = 0;
+    const int sink = 1;
+    for (int j = 0; j < k; ++j) {
+      int from = source;
+      for (std::size_t i = 0; i < layer_at[j].size(); ++i) {
+        const int node = first_node[j] + static_cast<int>(i);
+        flow.addEdge(from, node, data.robots_at[j] * layerSlots(limit, data.start_colour[j], colour, layer_at[j][i]));
+        from = node;
+      }
+    }
+    for (std::size_t n = 0; n < demand.size(); ++n) {
+      const int node = first_vertex + static_cast<int>(n);
+      bool eligible = false;
+      for (int j = 0; j < k; ++j) {
+        const int d = data.distance[j][demand[n]];
+        if (d < 1 || layer_at[j].empty() || d > layer_at[j].back()) continue;  // no slot of this colour that far
+        // the deepest layer at a distance <= d
+        const auto layer = std::upper_bound(layer_at[j].begin(), layer_at[j].end(), d) - layer_at[j].begin() - 1;
+        flow.addEdge(first_node[j] + static_cast<int>(layer), node, 1);
+        eligible = true;
+      }
+      if (!eligible) return LayerTest::kFails;
+      flow.addEdge(node, sink, 1);
+    }
+    if (flow.run(source, sink) < static_cast<long>(demand.size())) return LayerTest::kFails;
+  }
+  return LayerTest::kPasses;
+}
+
 /// Parts (f) and (h) of closedWalkLowerBound: *reach is the least even limit >= `from` passing the test of (f),
 /// *with_revisits the least one >= max(*reach, `from_revisits`) passing the test of (h) (0 when nothing is to be
 /// covered).
 void reachBounds(const NavigationGraph& graph, const std::vector<VertexId>& starts, const std::vector<int>& nearest,
-                 const CutVertexRevisits& cuts, int from, int from_revisits, int* reach, int* with_revisits) {
+                 const CutVertexRevisits& cuts, int from, int from_revisits, int* reach, int* with_revisits,
+                 int* layered) {
   std::vector<VertexId> distinct = starts;
   std::sort(distinct.begin(), distinct.end());
   distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
@@ -184,6 +285,24 @@ void reachBounds(const NavigationGraph& graph, const std::vector<VertexId>& star
   // Feasible at 2 (|V| + R) moves: every radius covers each component, one robot's capacity every unit.
   const long most = std::max<long>(1, graph.vertexCount() + cuts.total);
   *reach = leastReachLimit(demands, robots_at, most, from);
+  *layered = 0;
+  if (!demands.items.empty()) {
+    LayeredReach layers;
+    layers.robots_at = robots_at;
+    for (VertexId s : distinct) layers.start_colour.push_back((graph.map().rowOf(s) + graph.map().colOf(s)) % 2);
+    layers.distance = distance;
+    for (VertexId v : graph.vertices()) {
+      if (nearest[v] < 0 || std::binary_search(distinct.begin(), distinct.end(), v)) continue;
+      layers.demand[(graph.map().rowOf(v) + graph.map().colOf(v)) % 2].push_back(v);
+    }
+    bool too_large = false;
+    const int least = leastEvenLimit(most, std::max(from, *reach), [&](int limit) {
+      const LayerTest test = layeredReachTest(layers, limit);
+      too_large = too_large || test == LayerTest::kTooLarge;
+      return test != LayerTest::kFails;  // a network too large ends the search (its result is dropped)
+    });
+    *layered = too_large ? 0 : least;
+  }
   if (cuts.at.empty() && cuts.at_starts.empty()) {  // the same test: (f) passes at every limit above *reach
     *with_revisits = *reach == 0 ? 0 : std::max(*reach, from_revisits);
     return;
@@ -227,14 +346,16 @@ CoverageLowerBound boundFrom(const NavigationGraph& graph, const std::vector<Ver
   bound.distance = 2 * farthest;
   const int others_bound = std::max({bound.counting, bound.dead_end, bound.colour, bound.distance});
   reachBounds(graph, starts, nearest, cuts, others_bound, std::max(others_bound, bound.cut_vertex), &bound.reach,
-              &bound.reach_revisits);
+              &bound.reach_revisits, &bound.reach_layers);
   bound.previous = std::max(others_bound, bound.reach);
-  bound.value = std::max({bound.previous, bound.cut_vertex, bound.cut_colour, bound.reach_revisits});
+  bound.value =
+      std::max({bound.previous, bound.cut_vertex, bound.cut_colour, bound.reach_revisits, bound.reach_layers});
   bound.kind =
       "closed-walk: max(even ceil((|V|-k)/N) + 1, even ceil((|V|-k+|pendant bridges|)/N) + 1, "
       "even ceil((|V|-k+cut-vertex revisits)/N) + 1, 2 ceil(max(|B-S|,|W-S|)/N) (+ cut revisits per colour), "
       "2 max_v min_i d(s_i, v), "
-      "least even L with a flow of |V|-k (+ cut-vertex revisits) to robots within L/2 taking <= L-1 each)";
+      "least even L with a flow of |V|-k (+ cut-vertex revisits) to robots within L/2 taking <= L-1 each, "
+      "least even L with a flow per colour to robots taking <= L/2 - (slots nearer than d) beyond each distance d)";
   return bound;
 }
 

@@ -150,6 +150,8 @@ int planCommand(const Arguments& args) {
     w.value(result.lower_bound.cut_colour);
     w.key("reach_revisits");
     w.value(result.lower_bound.reach_revisits);
+    w.key("reach_layers");
+    w.value(result.lower_bound.reach_layers);
     w.key("previous");
     w.value(result.lower_bound.previous);
     w.endObject();

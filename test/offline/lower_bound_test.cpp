@@ -10,6 +10,7 @@
 
 #include "offline/exact_solver.h"
 #include "offline/plan_checker.h"
+#include "swarm_coverage/offline/partition_planner.h"
 #include "swarm_coverage/offline/shortest_path_source.h"
 
 namespace swarm_coverage {
@@ -197,6 +198,40 @@ TEST(LowerBound, ReachBoundNeverExceedsTheBruteForceOptimum) {
   EXPECT_GT(raised, instances / 50);  // 43 of 1215 when written
 }
 
+// Part (j) where every other part is below the optimum: a free 5x2 grid, two robots at (0,2) and one at (1,2).
+// At L = 4 the robot at (1,2) has L/2 = 2 slots of its own colour, one taken by its start, so it covers at most
+// one of (1,0) and (1,4); nobody else reaches them (they are 3 from (0,2), beyond L/2). So L >= 6, the optimum;
+// counting gives ceil(8 / 3) + 1 = 4 and the reach flow of (f), which does not tell the colours apart, 4 too.
+TEST(LowerBound, LayeredReachHandValues) {
+  const NavigationGraph strip(gridFromRows({".....", "....."}));
+  const std::vector<VertexId> starts = {2, 2, 7};
+  const CoverageLowerBound b = boundOf(strip, starts);
+  EXPECT_EQ(b.counting, 4);
+  EXPECT_EQ(b.reach, 4);
+  EXPECT_EQ(std::max({b.previous, b.cut_vertex, b.cut_colour, b.reach_revisits}), 4);
+  EXPECT_EQ(b.reach_layers, 6);
+  EXPECT_EQ(b.value, 6);
+  EXPECT_EQ(testing_support::exactMinMaxCoverage(strip, starts), 6);
+  // One robot in the middle of a 3x3 room (its corners have the start's colour): 4 corners need 4 slots of that
+  // colour besides the start, so L/2 - 1 >= 4 and L >= 10 = counting, the optimum.
+  const NavigationGraph room(gridFromRows({"...", "...", "..."}));
+  const CoverageLowerBound r = boundOf(room, {4});
+  EXPECT_EQ(r.reach_layers, 10);
+  EXPECT_EQ(testing_support::exactMinMaxCoverage(room, {4}), 10);
+}
+
+// Part (j) is left out (0) when its network would pass the work cap, and the other parts still give the bound.
+TEST(LowerBound, LayeredReachLeftOutAboveItsWorkCap) {
+  GridMap open(120, 120);
+  const NavigationGraph graph(open);
+  const std::vector<VertexId> starts = farthestPointStarts(graph, 50);
+  const CoverageLowerBound b = closedWalkLowerBound(graph, starts);
+  EXPECT_EQ(b.reach_layers, 0);
+  EXPECT_EQ(b.value, std::max({b.previous, b.cut_vertex, b.cut_colour, b.reach_revisits}));
+  EXPECT_GE(b.value, b.counting);
+  EXPECT_GT(b.counting, 0);
+}
+
 TEST(LowerBound, CutVertexHandValues) {
   // A start between two 2x2 rooms, each behind a one-cell door, one robot. Each room is a cut pair of its door
   // with E = 2 (4 cells + 1 is odd, rounded up: 6 moves from the door), so R = 4 against 2 pendant bridges;
@@ -292,6 +327,7 @@ TEST(LowerBound, CutVertexBoundNeverExceedsTheBruteForceOptimumAndIsTighterThanB
   long raised = 0;            // value > previous
   long raised_by_reach = 0;   // reach_revisits > max(previous, cut_vertex)
   long raised_by_colour = 0;  // cut_colour > max(previous, cut_vertex)
+  long raised_by_layers = 0;  // reach_layers > every other part
   long tight_before = 0;      // previous == optimum
   long tight_now = 0;         // value == optimum
   forEachConnectedMap({{5, 2}, {3, 3}, {4, 3}}, 3, [&](const NavigationGraph& graph, const std::string& which) {
@@ -312,10 +348,14 @@ TEST(LowerBound, CutVertexBoundNeverExceedsTheBruteForceOptimumAndIsTighterThanB
       ASSERT_GE(b.reach_revisits, b.reach) << where;
       ASSERT_GE(b.value, b.previous) << where;
       ASSERT_GE(b.cut_colour, b.colour) << where;
+      ASSERT_TRUE(b.reach_layers == 0 || b.reach_layers >= b.previous) << where;
+      ASSERT_EQ(b.reach_layers == 0, b.counting == 0) << where;  // 0 only when every vertex is a start
       ++instances;
       raised += b.value > b.previous ? 1 : 0;
       raised_by_reach += b.reach_revisits > std::max(b.previous, b.cut_vertex) ? 1 : 0;
       raised_by_colour += b.cut_colour > std::max(b.previous, b.cut_vertex) ? 1 : 0;
+      raised_by_layers +=
+          b.reach_layers > std::max({b.previous, b.cut_vertex, b.cut_colour, b.reach_revisits}) ? 1 : 0;
       tight_before += b.previous == optimum ? 1 : 0;
       tight_now += b.value == optimum ? 1 : 0;
     };
@@ -330,12 +370,13 @@ TEST(LowerBound, CutVertexBoundNeverExceedsTheBruteForceOptimumAndIsTighterThanB
   });
   std::printf(
       "[          ] %ld instances: raised on %ld (by the reach with revisits on %ld, by the colours with "
-      "revisits on %ld); optimum met on %ld before, %ld now\n",
-      instances, raised, raised_by_reach, raised_by_colour, tight_before, tight_now);
+      "revisits on %ld, by the layered reach on %ld); optimum met on %ld before, %ld now\n",
+      instances, raised, raised_by_reach, raised_by_colour, raised_by_layers, tight_before, tight_now);
   EXPECT_GT(instances, 100000);
   EXPECT_GT(raised, instances / 50);
   EXPECT_GT(raised_by_reach, 0);
   EXPECT_GT(raised_by_colour, 0);
+  EXPECT_GT(raised_by_layers, 0);
   EXPECT_GT(tight_now, tight_before + instances / 100);
 }
 

@@ -14,7 +14,7 @@ namespace swarm_coverage {
 /// The parts of the lower bound and their maximum.
 struct CoverageLowerBound {
   int value = 0;            ///< max of every part below [moves]
-  int previous = 0;         ///< max(counting, dead_end, colour, distance, reach): the bound before (g), (h)
+  int previous = 0;         ///< max(counting, dead_end, colour, distance, reach): the bound before (g) - (j)
   int counting = 0;         ///< even ceil((|V| - k) / N) + 1, 0 when |V| = k
   int dead_end = 0;         ///< even ceil((|V| - k + |B|) / N) + 1 (B: pendant bridges, see (e)), 0 when |V| = k
   int pendant_bridges = 0;  ///< |B| of (e)
@@ -25,6 +25,8 @@ struct CoverageLowerBound {
   int cut_revisits = 0;     ///< R of (g): sum of E(C) over the outermost start-free cut components
   int reach_revisits = 0;   ///< the least even L passing the flow test of (h), 0 when |V| = k
   int cut_colour = 0;       ///< 2 ceil(max_X (|X - S| + R_X) / N) of (i): (c) with the revisits of (g) per colour
+  int reach_layers = 0;     ///< the least even L >= previous passing the flow test of (j); 0 when |V| = k or when a
+                            ///< network of (j) would exceed its work cap (kMaxLayerPairs in lower_bound.cpp)
   std::string kind;         ///< a one-line statement of the bound (for the result JSON)
 };
 
@@ -121,6 +123,22 @@ struct CoverageLowerBound {
 ///     closed). So N L / 2 >= |X - S| + R_X with R_X = sum over the outermost C of (|C| + E(C)) / 2 - |X n C|
 ///     (>= 0, as E(C) >= 2 max(sigma + 1, tau) - |C|), and L >= 2 ceil((|X - S| + R_X) / N) for both
 ///     colours X.
+/// (j) Layered reach per colour (issue 15: rooms behind doors, where (f) and (c) each leave slack that only their
+///     combination removes). Take robot i's closed walk of length l_i <= L and a colour X. Its l_i slots
+///     v_0 .. v_{l_i - 1} hold l_i / 2 vertices of colour X by (c). If it visits a vertex at distance >= d >= 1 from
+///     s_i, it has, before the first such slot, one slot at each distance 0, 1, .., d-1, and after the last one a
+///     slot at each distance d-1, .., 1 (a move changes the distance by at most 1, and v_{l_i} = v_0): 2 d - 1 slots
+///     nearer than d, whose colours are known (a vertex at distance delta from s_i has the colour of s_i when delta
+///     is even). So at most c_i(X, d) = L / 2 - (the slots of colour X among those 2 d - 1) of its slots hold
+///     vertices of colour X at distance >= d, and none when c_i(X, d) <= 0. Giving each non-start vertex of colour X
+///     to one robot that visits it is then a flow of |X - S| in the network source -> layer (i, 1) -> layer (i, 2)
+///     -> .. (capacities c_i(X, 1), c_i(X, 2), ..; robots sharing a start pooled), layer (i, d) -> each vertex at
+///     distance exactly d from s_i -> sink (capacity 1): the sets "distance >= d" are nested, so the chain carries
+///     every constraint. Its existence is monotone in L, so the least even L for which both colours reach |X - S|
+///     is a lower bound. Deep starts (more than 16 distances) share a layer among several distances (a vertex goes
+///     to the deepest layer at or below its distance): that drops constraints only, so the bound stays valid. It
+///     is >= (c) (layer 1 alone) and implies (f)'s test (c_i(B, d) + c_i(W, d) = L - 2 d + 1 <= L - 1). On
+///     room-32-32-4 with 50 spread robots it gives 18 where every other part gives at most 16 (the optimum is 20).
 /// All hold for every feasible plan, so their maximum is a lower bound.
 /// Vertices not reachable from any start are ignored (they cannot be covered).
 /// @throw std::invalid_argument if there are no starts or a start is not a vertex.
