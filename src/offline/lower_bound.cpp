@@ -165,7 +165,7 @@ int leastReachLimit(const ReachDemands& demands, const std::vector<long>& robots
 /// `start_colour` has at distance >= d >= 1 from its start: limit / 2, less the slots of that colour among the
 /// 2 d - 1 it spends nearer (one at each distance 0 .. d-1 on the way out, d-1 .. 1 on the way back).
 long layerSlots(int limit, int start_colour, int colour, int d) {
-  const int parity = start_colour ^ colour;  // the distances whose vertices have `colour`
+  const int parity = start_colour ^ colour;        // the distances whose vertices have `colour`
   auto withParity = [parity](int low, int high) {  // the integers of [low, high] of that parity
     const int first = low + ((low % 2) != parity ? 1 : 0);
     return first > high ? 0 : (high - first) / 2 + 1;
@@ -185,10 +185,10 @@ enum class LayerTest { kPasses, kFails, kTooLarge };
 
 /// The data of the flow test of part (j).
 struct LayeredReach {
-  std::vector<long> robots_at;               ///< robots per distinct start
-  std::vector<int> start_colour;             ///< per distinct start
-  std::vector<std::vector<int>> distance;    ///< per distinct start, by cell id (-1: unreachable)
-  std::vector<VertexId> demand[2];           ///< the non-start vertices reachable from a start, per colour
+  std::vector<long> robots_at;             ///< robots per distinct start
+  std::vector<int> start_colour;           ///< per distinct start
+  std::vector<std::vector<int>> distance;  ///< per distinct start, by cell id (-1: unreachable)
+  std::vector<VertexId> demand[2];         ///< the non-start vertices reachable from a start, per colour
 };
 
 /// Part (j): true when, for both colours X, every non-start vertex of colour X can be given to a robot whose
@@ -450,9 +450,9 @@ CutVertexRevisits cutVertexRevisits(const NavigationGraph& graph, const std::vec
   const std::vector<int>& low = state.low;
   std::vector<int>& starts_below = state.starts_below;
   const int cells = graph.cellCount();
-  std::vector<long> size(cells, 0);         // vertices in the depth-first subtree
-  std::vector<long> pending(cells, 0);      // sum of E over the outermost pairs inside the subtree
-  std::vector<long> even_below(cells, 0);   // vertices of colour 0 ((row + col) even) in the subtree
+  std::vector<long> size(cells, 0);        // vertices in the depth-first subtree
+  std::vector<long> pending(cells, 0);     // sum of E over the outermost pairs inside the subtree
+  std::vector<long> even_below(cells, 0);  // vertices of colour 0 ((row + col) even) in the subtree
   std::vector<long> pending_colour[2] = {std::vector<long>(cells, 0), std::vector<long>(cells, 0)};  // (i) sums
   std::vector<long> at_start(cells, 0);  // sum of e(C) over the start pairs of each start
   std::vector<long> robots_at(cells, 0);

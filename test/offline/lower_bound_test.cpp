@@ -354,8 +354,7 @@ TEST(LowerBound, CutVertexBoundNeverExceedsTheBruteForceOptimumAndIsTighterThanB
       raised += b.value > b.previous ? 1 : 0;
       raised_by_reach += b.reach_revisits > std::max(b.previous, b.cut_vertex) ? 1 : 0;
       raised_by_colour += b.cut_colour > std::max(b.previous, b.cut_vertex) ? 1 : 0;
-      raised_by_layers +=
-          b.reach_layers > std::max({b.previous, b.cut_vertex, b.cut_colour, b.reach_revisits}) ? 1 : 0;
+      raised_by_layers += b.reach_layers > std::max({b.previous, b.cut_vertex, b.cut_colour, b.reach_revisits}) ? 1 : 0;
       tight_before += b.previous == optimum ? 1 : 0;
       tight_now += b.value == optimum ? 1 : 0;
     };
