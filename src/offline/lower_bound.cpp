@@ -131,9 +131,9 @@ bool reachFeasible(const ReachDemands& demands, const std::vector<long>& robots_
   return flow.run(source, sink) >= demands.needed;
 }
 
-/// The least even limit >= `from` that `feasible` accepts, by galloping up from `from` and then bisection; the test
-/// must be monotone (passing at a limit, it passes at every larger one). `most` [moves / 2]: a limit at which it
-/// passes.
+/// An even limit >= `from` that `feasible` accepts, by galloping up from `from` and then bisection: either `from`
+/// or one whose predecessor (limit - 2) was tested and failed. When the test is monotone (passing at a limit, it
+/// passes at every larger one) it is the least passing limit. `most` [moves / 2]: a limit at which it passes.
 template <class Feasible>
 int leastEvenLimit(long most, int from, Feasible feasible) {
   // In units of 2 moves.
@@ -193,7 +193,8 @@ struct LayeredReach {
 
 /// Part (j): true when, for both colours X, every non-start vertex of colour X can be given to a robot whose
 /// walk may visit it, each robot of start s getting at most layerSlots(limit, colour(s), X, d) of the vertices at
-/// distance >= d from s, for every d >= 1 (nested sets: a chain of layer nodes per start).
+/// distance >= d from s, for every layer distance d (every d >= 1 when s has at most kMaxLayers of them; nested sets:
+/// a chain of layer nodes per start).
 LayerTest layeredReachTest(const LayeredReach& data, int limit) {
   const int half = limit / 2;
   const int k = static_cast<int>(data.robots_at.size());

@@ -134,11 +134,14 @@ struct CoverageLowerBound {
 ///     to one robot that visits it is then a flow of |X - S| in the network source -> layer (i, 1) -> layer (i, 2)
 ///     -> .. (capacities c_i(X, 1), c_i(X, 2), ..; robots sharing a start pooled), layer (i, d) -> each vertex at
 ///     distance exactly d from s_i -> sink (capacity 1): the sets "distance >= d" are nested, so the chain carries
-///     every constraint. Its existence is monotone in L, so the least even L for which both colours reach |X - S|
-///     is a lower bound. Deep starts (more than 16 distances) share a layer among several distances (a vertex goes
-///     to the deepest layer at or below its distance): that drops constraints only, so the bound stays valid. It
-///     is >= (c) (layer 1 alone) and implies (f)'s test (c_i(B, d) + c_i(W, d) = L - 2 d + 1 <= L - 1). On
-///     room-32-32-4 with 50 spread robots it gives 18 where every other part gives at most 16 (the optimum is 20).
+///     every constraint. c_i(X, d) never grows with d and is <= 0 beyond L / 2, so a vertex farther than the last
+///     layer with a positive capacity cannot go to robot i. Deep starts (more than 16 distances) share a layer among
+///     several distances (a vertex goes to the deepest layer at or below its distance): that drops constraints only.
+///     So when a colour's maximum flow is below |X - S| at some L, no plan has all walks <= L, and L* > L. The
+///     search (gallop, then bisection) returns an even L whose predecessor L - 2 failed (or its starting value,
+///     itself a bound), hence a lower bound; without shared layers the test is monotone in L and it is the least
+///     passing L. It is >= (c) (layer 1 alone) and implies (f)'s test (c_i(B, d) + c_i(W, d) = L - 2 d + 1 <= L - 1).
+///     On room-32-32-4 with 50 spread robots it gives 18 where every other part gives at most 16 (the optimum is 20).
 /// All hold for every feasible plan, so their maximum is a lower bound.
 /// Vertices not reachable from any start are ignored (they cannot be covered).
 /// @throw std::invalid_argument if there are no starts or a start is not a vertex.
