@@ -13,6 +13,9 @@
 namespace swarm_coverage {
 namespace {
 
+/// The colour class of vertex v, (row + col) mod 2: every edge of the grid joins the two classes.
+int colourOf(const NavigationGraph& graph, VertexId v) { return (graph.map().rowOf(v) + graph.map().colOf(v)) % 2; }
+
 /// The even value ceil(count / robots) + 1 (0 when count <= 0): parts (a) and (e).
 int evenCountingBound(long count, long robots) {
   if (count <= 0) return 0;
@@ -185,10 +188,10 @@ enum class LayerTest { kPasses, kFails, kTooLarge };
 
 /// The data of the flow test of part (j).
 struct LayeredReach {
-  std::vector<long> robots_at;             ///< robots per distinct start
-  std::vector<int> start_colour;           ///< per distinct start
-  std::vector<std::vector<int>> distance;  ///< per distinct start, by cell id (-1: unreachable)
-  std::vector<VertexId> demand[2];         ///< the non-start vertices reachable from a start, per colour
+  const std::vector<long>& robots_at;             ///< robots per distinct start
+  const std::vector<std::vector<int>>& distance;  ///< per distinct start, by cell id (-1: unreachable)
+  std::vector<int> start_colour;                  ///< per distinct start
+  std::vector<VertexId> demand[2];                ///< the non-start vertices reachable from a start, per colour
 };
 
 /// Part (j): true when, for both colours X, every non-start vertex of colour X can be given to a robot whose
@@ -201,28 +204,31 @@ LayerTest layeredReachTest(const LayeredReach& data, int limit) {
   for (int colour = 0; colour < 2; ++colour) {
     const std::vector<VertexId>& demand = data.demand[colour];
     if (demand.empty()) continue;
-    // Layers per start: distances layer_at[j][0] = 1 < layer_at[j][1] < ... <= the deepest distance with a slot.
-    std::vector<std::vector<int>> layer_at(k);
-    std::vector<int> first_node(k, 0);
-    int nodes = 2;
-    for (int j = 0; j < k; ++j) {
+    // Layer distances by start colour (they depend on nothing else): 1 = l[0] < l[1] < ... <= the deepest
+    // distance with a slot of `colour`.
+    std::vector<int> layers_for[2];
+    for (int start_colour = 0; start_colour < 2; ++start_colour) {
       int depth = 0;
-      while (depth < half && layerSlots(limit, data.start_colour[j], colour, depth + 1) > 0) ++depth;
+      while (depth < half && layerSlots(limit, start_colour, colour, depth + 1) > 0) ++depth;
       const int layers = std::min(depth, kMaxLayers);
       for (int i = 0; i < layers; ++i) {
         const int d = layers == depth ? i + 1 : 1 + static_cast<int>(static_cast<long>(i) * (depth - 1) / (layers - 1));
-        layer_at[j].push_back(d);
+        layers_for[start_colour].push_back(d);
       }
+    }
+    auto layerAt = [&](int j) -> const std::vector<int>& { return layers_for[data.start_colour[j]]; };
+    // True when the walks from start j may put a vertex of `colour` at distance d (no slot of it farther out).
+    auto reaches = [&](int j, int d) { return d >= 1 && !layerAt(j).empty() && d <= layerAt(j).back(); };
+    std::vector<int> first_node(k, 0);
+    int nodes = 2;
+    for (int j = 0; j < k; ++j) {
       first_node[j] = nodes;
-      nodes += layers;
+      nodes += static_cast<int>(layerAt(j).size());
     }
     const int first_vertex = nodes;
     long pairs = 0;  // the (vertex, start) edges of the network
     for (VertexId v : demand) {
-      for (int j = 0; j < k; ++j) {
-        const int d = data.distance[j][v];
-        pairs += d >= 1 && !layer_at[j].empty() && d <= layer_at[j].back() ? 1 : 0;
-      }
+      for (int j = 0; j < k; ++j) pairs += reaches(j, data.distance[j][v]) ? 1 : 0;
     }
     if (pairs > kMaxLayerPairs) return LayerTest::kTooLarge;
     MaxFlow flow(first_vertex + static_cast<int>(demand.size()));
@@ -230,9 +236,10 @@ LayerTest layeredReachTest(const LayeredReach& data, int limit) {
     const int sink = 1;
     for (int j = 0; j < k; ++j) {
       int from = source;
-      for (std::size_t i = 0; i < layer_at[j].size(); ++i) {
+      const std::vector<int>& layer_at = layerAt(j);
+      for (std::size_t i = 0; i < layer_at.size(); ++i) {
         const int node = first_node[j] + static_cast<int>(i);
-        flow.addEdge(from, node, data.robots_at[j] * layerSlots(limit, data.start_colour[j], colour, layer_at[j][i]));
+        flow.addEdge(from, node, data.robots_at[j] * layerSlots(limit, data.start_colour[j], colour, layer_at[i]));
         from = node;
       }
     }
@@ -241,9 +248,10 @@ LayerTest layeredReachTest(const LayeredReach& data, int limit) {
       bool eligible = false;
       for (int j = 0; j < k; ++j) {
         const int d = data.distance[j][demand[n]];
-        if (d < 1 || layer_at[j].empty() || d > layer_at[j].back()) continue;  // no slot of this colour that far
+        if (!reaches(j, d)) continue;
+        const std::vector<int>& layer_at = layerAt(j);
         // the deepest layer at a distance <= d
-        const auto layer = std::upper_bound(layer_at[j].begin(), layer_at[j].end(), d) - layer_at[j].begin() - 1;
+        const auto layer = std::upper_bound(layer_at.begin(), layer_at.end(), d) - layer_at.begin() - 1;
         flow.addEdge(first_node[j] + static_cast<int>(layer), node, 1);
         eligible = true;
       }
@@ -278,24 +286,19 @@ void reachBounds(const NavigationGraph& graph, const std::vector<VertexId>& star
     return list;
   };
   ReachDemands demands;
+  LayeredReach layers{robots_at, distance, {}, {}};
+  for (VertexId s : distinct) layers.start_colour.push_back(colourOf(graph, s));
   for (VertexId v : graph.vertices()) {
     if (nearest[v] < 0 || std::binary_search(distinct.begin(), distinct.end(), v)) continue;
     demands.items.push_back({nearestStarts(v), 1, 0});
     ++demands.needed;
+    layers.demand[colourOf(graph, v)].push_back(v);
   }
   // Feasible at 2 (|V| + R) moves: every radius covers each component, one robot's capacity every unit.
   const long most = std::max<long>(1, graph.vertexCount() + cuts.total);
   *reach = leastReachLimit(demands, robots_at, most, from);
   *layered = 0;
   if (!demands.items.empty()) {
-    LayeredReach layers;
-    layers.robots_at = robots_at;
-    for (VertexId s : distinct) layers.start_colour.push_back((graph.map().rowOf(s) + graph.map().colOf(s)) % 2);
-    layers.distance = distance;
-    for (VertexId v : graph.vertices()) {
-      if (nearest[v] < 0 || std::binary_search(distinct.begin(), distinct.end(), v)) continue;
-      layers.demand[(graph.map().rowOf(v) + graph.map().colOf(v)) % 2].push_back(v);
-    }
     bool too_large = false;
     const int least = leastEvenLimit(most, std::max(from, *reach), [&](int limit) {
       const LayerTest test = layeredReachTest(layers, limit);
@@ -328,7 +331,7 @@ CoverageLowerBound boundFrom(const NavigationGraph& graph, const std::vector<Ver
   for (VertexId v : graph.vertices()) {
     if (nearest[v] < 0) continue;
     ++reachable;
-    if (!distinct.count(v)) ++colour_count[(graph.map().rowOf(v) + graph.map().colOf(v)) % 2];
+    if (!distinct.count(v)) ++colour_count[colourOf(graph, v)];
     farthest = std::max(farthest, nearest[v]);
   }
   CoverageLowerBound bound;
@@ -458,7 +461,6 @@ CutVertexRevisits cutVertexRevisits(const NavigationGraph& graph, const std::vec
   std::vector<long> at_start(cells, 0);  // sum of e(C) over the start pairs of each start
   std::vector<long> robots_at(cells, 0);
   for (VertexId s : starts) ++robots_at[s];
-  auto colourOf = [&graph](VertexId v) { return (graph.map().rowOf(v) + graph.map().colOf(v)) % 2; };
   CutVertexRevisits result;
   // A child c of p whose subtree has low[c] >= entered[p] is one component of G - p; it holds no start when
   // starts_below[c] == 0 (the root's side holds the root).
@@ -467,7 +469,7 @@ CutVertexRevisits cutVertexRevisits(const NavigationGraph& graph, const std::vec
       [&](VertexId v) {
         starts_below[v] = is_start[v];
         size[v] = 1;
-        even_below[v] = colourOf(v) == 0;
+        even_below[v] = colourOf(graph, v) == 0;
       },
       [&](VertexId c, VertexId p) {
         starts_below[p] += starts_below[c];
@@ -476,7 +478,7 @@ CutVertexRevisits cutVertexRevisits(const NavigationGraph& graph, const std::vec
         if (low[c] >= entered[p] && starts_below[c] == 0) {
           long revisits = 1 + pending[c];
           if ((size[c] + revisits) % 2 != 0) ++revisits;  // T(C) = |C| + E(C) is even
-          const long like_v = colourOf(p) == 0 ? even_below[c] : size[c] - even_below[c];
+          const long like_v = colourOf(graph, p) == 0 ? even_below[c] : size[c] - even_below[c];
           revisits = std::max(revisits, 2 * std::max(like_v + 1, size[c] - like_v) - size[c]);  // colours
           if (is_start[p]) {  // a start pair: its own revisits are pooled per start, the nested ones stay outermost
             at_start[p] += revisits - pending[c];
